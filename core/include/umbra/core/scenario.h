@@ -1,0 +1,77 @@
+// The scenario file (docs/scenario.md): region, densities, robots and options.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "umbra/core/controller.h"
+#include "umbra/core/gaussian_mixture.h"
+#include "umbra/core/geometry.h"
+#include "umbra/core/robot_id.h"
+
+namespace umbra {
+
+/// One robot of the mission.
+struct RobotSpec {
+  RobotId id;
+  Vec2 start = Vec2::Zero();                 ///< metres, inside the region
+  std::optional<double> max_speed_mps;       ///< overrides hardware.max_speed_mps
+};
+
+/// The simulated hardware bridge's parameters (used by umbra-sim).
+struct HardwareOptions {
+  double max_speed_mps = 0.5;    ///< > 0
+  double max_accel_mps2 = 2.0;   ///< > 0
+  double cmd_loss = 0.0;         ///< probability in [0, 1)
+  double pose_loss = 0.0;        ///< probability in [0, 1)
+  double cmd_timeout_s = 0.5;    ///< > 0; watchdog zeroes the velocity after this
+  double rate_hz = 100.0;        ///< > 0; integration rate
+
+  /// Throws std::invalid_argument naming the field and value.
+  void Validate() const;
+};
+
+/// A validated mission. Every field has passed its check.
+struct Scenario {
+  std::string name = "unnamed";
+  ConvexPolygon region;
+  double k1 = 1.0;  ///< > 0, weight of coverage (φ1)
+  double k2 = 1.0;  ///< > 0, weight of exposure (φ2)
+  GaussianMixture interest;  ///< φ1
+  GaussianMixture avoid;     ///< φ2
+  std::vector<RobotSpec> robots;
+  ControllerOptions controller;
+  HardwareOptions hardware;
+
+  /// The speed limit of robot `index`: its own, else the hardware's. m/s.
+  double MaxSpeedOf(std::size_t index) const;
+  /// Checks cross-field rules (ids unique and positive, starts inside the
+  /// region and distinct). Throws std::invalid_argument naming the robot.
+  void Validate() const;
+};
+
+/// A scenario that could not be read. what() reads
+/// "FILE: FIELD (line L): PROBLEM".
+class ScenarioError : public std::runtime_error {
+ public:
+  ScenarioError(const std::string& file, const std::string& field, int line,
+                const std::string& problem);
+  const std::string& field() const { return field_; }
+  int line() const { return line_; }
+
+ private:
+  std::string field_;
+  int line_;
+};
+
+/// Parses and validates YAML text. `source` names the file in errors.
+/// Throws ScenarioError.
+Scenario ParseScenario(const std::string& yaml_text, const std::string& source);
+
+/// Reads and parses a file. Throws ScenarioError (also when unreadable).
+Scenario LoadScenario(const std::filesystem::path& path);
+
+}  // namespace umbra

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Installs Umbra's build and test dependencies from Debian 12 packages.
+# Idempotent: packages already present are skipped, and apt is not touched
+# when nothing is missing.
+set -euo pipefail
+
+PACKAGES=(
+  build-essential cmake ninja-build pkg-config git
+  libeigen3-dev libcgal-dev libboost-dev libgmp-dev libmpfr-dev
+  libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
+)
+# Extra packages for the optional suites: sanitizers/fuzzing, browser, netns.
+if [[ "${UMBRA_EXTRA_DEPS:-0}" == 1 ]]; then
+  PACKAGES+=(clang libclang-rt-14-dev chromium iproute2 nftables iputils-ping procps)
+fi
+
+missing=()
+for pkg in "${PACKAGES[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$pkg")
+  fi
+done
+
+if ((${#missing[@]} == 0)); then
+  echo "install-deps: all ${#PACKAGES[@]} packages present"
+  exit 0
+fi
+
+SUDO=""
+if [[ $(id -u) -ne 0 ]]; then SUDO="sudo"; fi
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
