@@ -1,11 +1,13 @@
 # umbra::core — the pure mathematics. No DDS, no I/O beyond reading scenarios.
 add_library(umbra_core
   src/cell_integrals.cc
+  src/control_law.cc
   src/controller.cc
   src/gaussian_mixture.cc
   src/geometry.cc
   src/objective.cc
   src/scenario.cc
+  src/simulation.cc
   src/voronoi.cc
 )
 add_library(umbra::core ALIAS umbra_core)

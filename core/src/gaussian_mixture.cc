@@ -1,7 +1,6 @@
 #include "umbra/core/gaussian_mixture.h"
 
-#include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -66,15 +65,20 @@ PreparedMixture PreparedMixture::From(const GaussianMixture& mixture) {
   for (const GaussianComponent& c : mixture.components) {
     WhitenedGaussian w;
     w.mean = c.mean;
-    const Eigen::Matrix2d sym = 0.5 * (c.covariance + c.covariance.transpose());
-    w.chol_lower = sym.llt().matrixL();
-    w.whiten = w.chol_lower.inverse();
+    // Closed-form 2x2 Cholesky factor and largest eigenvalue.
+    const double sxx = c.covariance(0, 0);
+    const double sxy = 0.5 * (c.covariance(0, 1) + c.covariance(1, 0));
+    const double syy = c.covariance(1, 1);
+    const double l00 = std::sqrt(sxx);
+    const double l10 = sxy / l00;
+    const double l11 = std::sqrt(syy - l10 * l10);
+    w.chol_lower << l00, 0.0, l10, l11;
+    w.whiten << 1.0 / l00, 0.0, -l10 / (l00 * l11), 1.0 / l11;
     w.metric = w.chol_lower.transpose() * w.chol_lower;
     w.weight = c.weight;
-    const double sigma_max = std::sqrt(Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(sym)
-                                           .eigenvalues()
-                                           .maxCoeff());
-    w.cutoff_radius_m = kCutoffSigmas * sigma_max;
+    const double half_gap = 0.5 * (sxx - syy);
+    const double eigen_max = 0.5 * (sxx + syy) + std::sqrt(half_gap * half_gap + sxy * sxy);
+    w.cutoff_radius_m = kCutoffSigmas * std::sqrt(eigen_max);
     prepared.components.push_back(w);
   }
   return prepared;

@@ -1,0 +1,8 @@
+# `umbra`, the command line: eval, simulate (and the supervisor's verbs).
+add_executable(umbra
+  main.cc
+  eval_command.cc
+  simulate_command.cc
+)
+target_link_libraries(umbra PRIVATE umbra::core umbra::report CLI11::CLI11 spdlog::spdlog
+  nlohmann_json::nlohmann_json)

@@ -1,0 +1,39 @@
+#include "umbra/core/objective.h"
+
+#include "umbra/core/voronoi.h"
+
+namespace umbra {
+
+AgentTerms EvaluateAgent(const CoverageProblem& problem, const Vec2& x, ConvexPolygon cell) {
+  AgentTerms terms;
+  terms.interest = IntegrateMixture(cell, problem.interest, x);
+  terms.avoid = IntegrateMixture(cell, problem.avoid, x);
+  terms.cell = std::move(cell);
+  // Eq. 7 written with first moments, so an empty cell gives a zero gradient:
+  // 2k1(∫qφ1 - x·A1) - 2k2(∫qφ2 - x·A2).
+  const Vec2 pull = terms.interest.first_moment - terms.interest.mass * x;
+  const Vec2 push = terms.avoid.first_moment - terms.avoid.mass * x;
+  terms.gradient = 2.0 * problem.k1 * pull - 2.0 * problem.k2 * push;
+  if (terms.interest.mass > 0.0) {
+    // Eq. 8 and 9: the residual is ∇_iH / (2 k1 A1).
+    terms.zeta = problem.k2 * terms.avoid.mass / (problem.k1 * terms.interest.mass);
+    terms.residual = terms.gradient / (2.0 * problem.k1 * terms.interest.mass);
+  }
+  return terms;
+}
+
+Evaluation Evaluate(const CoverageProblem& problem, std::span<const Vec2> positions) {
+  Evaluation eval;
+  std::vector<ConvexPolygon> cells = ComputeVoronoiCells(problem.region, positions);
+  eval.agents.reserve(positions.size());
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    eval.agents.push_back(EvaluateAgent(problem, positions[i], std::move(cells[i])));
+    const AgentTerms& a = eval.agents.back();
+    eval.coverage += a.coverage();
+    eval.exposure += a.exposure();
+  }
+  eval.H = problem.k1 * eval.coverage - problem.k2 * eval.exposure;
+  return eval;
+}
+
+}  // namespace umbra

@@ -1,0 +1,381 @@
+#include "umbra/core/scenario.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <set>
+#include <sstream>
+#include <system_error>
+
+namespace umbra {
+namespace {
+
+// The range a number must lie in. NaN and ±inf break every bound.
+enum class Bound { kAny, kPositive, kNonNegative, kProbability, kOpenUnit };
+
+std::string Format(double value) {
+  std::ostringstream out;
+  out.precision(12);
+  out << value;
+  return out.str();
+}
+
+// Why `value` breaks `bound` ("must be > 0, got -1"), or nullopt.
+std::optional<std::string> CheckBound(double value, Bound bound) {
+  if (!std::isfinite(value)) return "must be a finite number, got " + Format(value);
+  const std::string got = ", got " + Format(value);
+  switch (bound) {
+    case Bound::kAny: return std::nullopt;
+    case Bound::kPositive: if (value > 0.0) return std::nullopt; return "must be > 0" + got;
+    case Bound::kNonNegative: if (value >= 0.0) return std::nullopt; return "must be >= 0" + got;
+    case Bound::kProbability:
+      if (value >= 0.0 && value < 1.0) return std::nullopt;
+      return "must be a probability in [0, 1)" + got;
+    case Bound::kOpenUnit:
+      if (value > 0.0 && value < 1.0) return std::nullopt;
+      return "must be in (0, 1)" + got;
+  }
+  return std::nullopt;
+}
+
+// One numeric key of an option section: its YAML name, bound and struct member.
+template <typename T>
+struct NumberField {
+  const char* key;
+  Bound bound;
+  double T::*member;
+};
+
+// The YAML `controller:` keys. `gain` is ControllerOptions::gain_per_s.
+constexpr NumberField<ControllerOptions> kControllerFields[] = {
+    {"gain", Bound::kPositive, &ControllerOptions::gain_per_s},
+    {"rate_hz", Bound::kPositive, &ControllerOptions::rate_hz},
+    {"tolerance", Bound::kOpenUnit, &ControllerOptions::tolerance},
+    {"max_time_s", Bound::kPositive, &ControllerOptions::max_time_s},
+};
+
+// The YAML `hardware:` keys; HardwareOptions::Validate checks the same table.
+constexpr NumberField<HardwareOptions> kHardwareFields[] = {
+    {"max_speed_mps", Bound::kPositive, &HardwareOptions::max_speed_mps},
+    {"max_accel_mps2", Bound::kPositive, &HardwareOptions::max_accel_mps2},
+    {"cmd_loss", Bound::kProbability, &HardwareOptions::cmd_loss},
+    {"pose_loss", Bound::kProbability, &HardwareOptions::pose_loss},
+    {"cmd_timeout_s", Bound::kPositive, &HardwareOptions::cmd_timeout_s},
+    {"rate_hz", Bound::kPositive, &HardwareOptions::rate_hz},
+};
+
+// Top-level keys. A future `faults:` list (issue 5) is added here and read by
+// its own ReadFaults() in ParseRoot; until then it is an unknown key.
+const std::set<std::string> kTopLevelKeys = {
+    "name",  "region",      "k1",     "k2",         "interest", "interest_floor",
+    "avoid", "avoid_floor", "robots", "controller", "hardware"};
+const std::set<std::string> kComponentKeys = {"mean", "sigma2", "cov", "weight"};
+const std::set<std::string> kRobotKeys = {"id", "start", "max_speed_mps"};
+
+// A robot rule broken: robots[index].key, and why.
+struct RobotProblem {
+  std::size_t index;
+  std::string key;
+  std::string message;
+};
+
+// The first robot that breaks a cross-field rule (ids positive and unique,
+// starts inside the region and distinct, speed limits positive).
+std::optional<RobotProblem> FindRobotProblem(const Scenario& s) {
+  // Round-off slack: a start on the boundary counts as inside.
+  const double tolerance_m = 1e-9 * s.region.Diameter();
+  std::set<RobotId> ids;
+  for (std::size_t i = 0; i < s.robots.size(); ++i) {
+    const RobotSpec& robot = s.robots[i];
+    if (!robot.id.valid()) return RobotProblem{i, "id", "must be > 0, got " + robot.id.ToString()};
+    if (!ids.insert(robot.id).second) {
+      return RobotProblem{i, "id", "repeats robot id " + robot.id.ToString()};
+    }
+    const std::string at = "[" + Format(robot.start.x()) + ", " + Format(robot.start.y()) + "]";
+    if (!robot.start.allFinite() || !s.region.Contains(robot.start, tolerance_m)) {
+      return RobotProblem{i, "start", at + " is outside the region"};
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      if ((s.robots[j].start - robot.start).norm() <= tolerance_m) {
+        return RobotProblem{i, "start", at + " is also the start of robots[" + std::to_string(j) +
+                                            "] (id " + s.robots[j].id.ToString() + ")"};
+      }
+    }
+    if (robot.max_speed_mps) {
+      if (auto why = CheckBound(*robot.max_speed_mps, Bound::kPositive)) {
+        return RobotProblem{i, "max_speed_mps", *why};
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+bool IsZero(const GaussianMixture& m) { return m.components.empty() && m.floor <= 0.0; }
+
+// Reads typed values out of YAML nodes; every failure names the file, the
+// field path and the node's line.
+class Reader {
+ public:
+  explicit Reader(std::string source) : source_(std::move(source)) {}
+
+  static int LineOf(const YAML::Node& node) {
+    if (!node.IsDefined()) return -1;
+    const int line = node.Mark().line;
+    return line >= 0 ? line + 1 : -1;
+  }
+
+  [[noreturn]] void Fail(const YAML::Node& node, const std::string& field,
+                         const std::string& problem) const {
+    throw ScenarioError(source_, field, LineOf(node), problem);
+  }
+
+  // The one place a number is read: a plain scalar, convertible, then bounded.
+  double Number(const YAML::Node& node, const std::string& field, Bound bound) const {
+    if (!node.IsScalar() || node.Tag() == "!") Fail(node, field, "expected a number");
+    double value = 0.0;
+    if (!YAML::convert<double>::decode(node, value)) {
+      Fail(node, field, "expected a number, got '" + node.Scalar() + "'");
+    }
+    if (auto why = CheckBound(value, bound)) Fail(node, field, *why);
+    return value;
+  }
+
+  // A decimal integer such as a robot id (yaml-cpp alone would read 010 as 8).
+  std::int32_t Integer(const YAML::Node& node, const std::string& field) const {
+    const std::string text = node.IsScalar() && node.Tag() != "!" ? node.Scalar() : "";
+    std::int32_t value = 0;
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (text.empty() || error != std::errc() || end != text.data() + text.size()) {
+      Fail(node, field, "expected an integer" + (text.empty() ? "" : ", got '" + text + "'"));
+    }
+    return value;
+  }
+
+  Vec2 Point(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsSequence() || node.size() != 2) Fail(node, field, "expected a point [x, y]");
+    return {Number(node[0], field + "[0]", Bound::kAny), Number(node[1], field + "[1]", Bound::kAny)};
+  }
+
+  // A list, possibly empty.
+  void ExpectList(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsSequence()) Fail(node, field, "expected a list");
+  }
+
+  // A mapping whose keys are all in `allowed`, each once.
+  void ExpectMap(const YAML::Node& node, const std::string& field,
+                 const std::set<std::string>& allowed) const {
+    if (!node.IsMap()) Fail(node, field, "expected a mapping of keys to values");
+    std::set<std::string> seen;
+    for (const auto& entry : node) {
+      const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : "";
+      const std::string path = field.empty() ? key : field + "." + key;
+      if (!allowed.contains(key)) Fail(entry.first, path, "unknown key '" + key + "'");
+      if (!seen.insert(key).second) Fail(entry.first, path, "key given twice");
+    }
+  }
+
+  template <typename T, std::size_t N>
+  T Section(const YAML::Node& root, const std::string& name, const NumberField<T> (&fields)[N]) {
+    T options;
+    const YAML::Node node = root[name];
+    if (!node) return options;
+    std::set<std::string> keys;
+    for (const auto& f : fields) keys.insert(f.key);
+    ExpectMap(node, name, keys);
+    for (const auto& f : fields) {
+      if (node[f.key]) options.*f.member = Number(node[f.key], name + "." + f.key, f.bound);
+    }
+    return options;
+  }
+
+ private:
+  std::string source_;
+};
+
+ConvexPolygon ReadRegion(const Reader& r, const YAML::Node& root) {
+  const YAML::Node node = root["region"];
+  if (!node) r.Fail(root, "region", "is required");
+  r.ExpectList(node, "region");
+  std::vector<Vec2> vertices;
+  for (std::size_t k = 0; k < node.size(); ++k) {
+    vertices.push_back(r.Point(node[k], "region[" + std::to_string(k) + "]"));
+  }
+  try {
+    return ConvexPolygon::FromVertices(std::move(vertices));
+  } catch (const std::invalid_argument& e) {
+    r.Fail(node, "region", e.what());
+  }
+}
+
+GaussianComponent ReadComponent(const Reader& r, const YAML::Node& node, const std::string& field) {
+  r.ExpectMap(node, field, kComponentKeys);
+  if (!node["mean"]) r.Fail(node, field + ".mean", "is required");
+  if (!node["sigma2"] == !node["cov"]) {
+    r.Fail(node, field, "give exactly one of sigma2 (isotropic) or cov (2x2 matrix)");
+  }
+  GaussianComponent c;
+  c.mean = r.Point(node["mean"], field + ".mean");
+  if (node["weight"]) c.weight = r.Number(node["weight"], field + ".weight", Bound::kPositive);
+  if (node["sigma2"]) {
+    const double s = r.Number(node["sigma2"], field + ".sigma2", Bound::kPositive);
+    c.covariance = s * Eigen::Matrix2d::Identity();
+    return c;
+  }
+  const YAML::Node cov = node["cov"];
+  if (!cov.IsSequence() || cov.size() != 2) r.Fail(cov, field + ".cov", "expected [[a, b], [b, c]]");
+  c.covariance.row(0) = r.Point(cov[0], field + ".cov[0]").transpose();
+  c.covariance.row(1) = r.Point(cov[1], field + ".cov[1]").transpose();
+  try {
+    c.Validate();  // only the covariance can still be wrong
+  } catch (const std::invalid_argument& e) {
+    r.Fail(cov, field + ".cov", e.what());
+  }
+  return c;
+}
+
+GaussianMixture ReadMixture(const Reader& r, const YAML::Node& root, const std::string& key) {
+  GaussianMixture mixture;
+  const std::string floor_key = key + "_floor";
+  if (root[floor_key]) mixture.floor = r.Number(root[floor_key], floor_key, Bound::kNonNegative);
+  const YAML::Node list = root[key];
+  if (!list) return mixture;
+  r.ExpectList(list, key);
+  for (std::size_t j = 0; j < list.size(); ++j) {
+    mixture.components.push_back(ReadComponent(r, list[j], key + "[" + std::to_string(j) + "]"));
+  }
+  return mixture;
+}
+
+std::vector<RobotSpec> ReadRobots(const Reader& r, const YAML::Node& root) {
+  const YAML::Node list = root["robots"];
+  if (!list) r.Fail(root, "robots", "is required");
+  r.ExpectList(list, "robots");
+  if (list.size() == 0) r.Fail(list, "robots", "needs at least one robot");
+  std::vector<RobotSpec> robots;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const YAML::Node node = list[i];
+    const std::string field = "robots[" + std::to_string(i) + "]";
+    r.ExpectMap(node, field, kRobotKeys);
+    if (!node["id"]) r.Fail(node, field + ".id", "is required");
+    if (!node["start"]) r.Fail(node, field + ".start", "is required");
+    RobotSpec robot;
+    robot.id = RobotId(r.Integer(node["id"], field + ".id"));
+    robot.start = r.Point(node["start"], field + ".start");
+    if (node["max_speed_mps"]) {
+      robot.max_speed_mps = r.Number(node["max_speed_mps"], field + ".max_speed_mps", Bound::kAny);
+    }
+    robots.push_back(robot);
+  }
+  return robots;
+}
+
+std::string ReadName(const Reader& r, const YAML::Node& root) {
+  const YAML::Node node = root["name"];
+  if (!node) return Scenario{}.name;
+  if (!node.IsScalar() || node.Scalar().empty()) r.Fail(node, "name", "expected a non-empty string");
+  return node.Scalar();
+}
+
+Scenario ParseRoot(Reader& r, const YAML::Node& root) {
+  r.ExpectMap(root, "", kTopLevelKeys);
+  Scenario s;
+  s.name = ReadName(r, root);
+  s.region = ReadRegion(r, root);
+  if (root["k1"]) s.k1 = r.Number(root["k1"], "k1", Bound::kPositive);
+  if (root["k2"]) s.k2 = r.Number(root["k2"], "k2", Bound::kPositive);
+  s.interest = ReadMixture(r, root, "interest");
+  if (IsZero(s.interest)) {
+    r.Fail(root["interest"] ? root["interest"] : root, "interest",
+           "phi_1 must not vanish: give at least one component or interest_floor > 0");
+  }
+  s.avoid = ReadMixture(r, root, "avoid");
+  s.robots = ReadRobots(r, root);
+  if (auto problem = FindRobotProblem(s)) {
+    r.Fail(root["robots"][problem->index][problem->key],
+           "robots[" + std::to_string(problem->index) + "]." + problem->key, problem->message);
+  }
+  s.controller = r.Section(root, "controller", kControllerFields);
+  s.hardware = r.Section(root, "hardware", kHardwareFields);
+  return s;
+}
+
+}  // namespace
+
+ScenarioError::ScenarioError(const std::string& file, const std::string& field, int line,
+                             const std::string& problem)
+    : std::runtime_error(file + ": " + field +
+                         (line >= 0 ? " (line " + std::to_string(line) + ")" : "") + ": " +
+                         problem),
+      field_(field),
+      line_(line) {}
+
+void HardwareOptions::Validate() const {
+  for (const auto& f : kHardwareFields) {
+    if (auto why = CheckBound(this->*f.member, f.bound)) {
+      throw std::invalid_argument(std::string("hardware.") + f.key + " " + *why);
+    }
+  }
+}
+
+double Scenario::MaxSpeedOf(std::size_t index) const {
+  return robots.at(index).max_speed_mps.value_or(hardware.max_speed_mps);
+}
+
+void Scenario::Validate() const {
+  for (const auto& [key, k] : {std::pair{"k1", k1}, std::pair{"k2", k2}}) {
+    if (auto why = CheckBound(k, Bound::kPositive)) throw std::invalid_argument(key + (" " + *why));
+  }
+  if (region.empty()) throw std::invalid_argument("region is empty");
+  for (const auto& [key, m] : {std::pair{"interest", &interest}, std::pair{"avoid", &avoid}}) {
+    try {
+      m->Validate();
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(key + (": " + std::string(e.what())));
+    }
+  }
+  if (IsZero(interest)) throw std::invalid_argument("interest (phi_1) is identically zero");
+  if (robots.empty()) throw std::invalid_argument("robots is empty");
+  if (auto p = FindRobotProblem(*this)) {
+    throw std::invalid_argument("robots[" + std::to_string(p->index) + "]." + p->key + " (id " +
+                                robots[p->index].id.ToString() + ") " + p->message);
+  }
+  controller.Validate();
+  hardware.Validate();
+}
+
+Scenario ParseScenario(const std::string& yaml_text, const std::string& source) {
+  Reader reader(source);
+  Scenario scenario;
+  try {
+    scenario = ParseRoot(reader, YAML::Load(yaml_text));
+  } catch (const YAML::Exception& e) {
+    const int line = e.mark.line >= 0 ? e.mark.line + 1 : -1;
+    throw ScenarioError(source, "<syntax>", line, e.msg);
+  }
+  // Every rule was checked where it was read; this catches any that drifts.
+  try {
+    scenario.Validate();
+  } catch (const std::invalid_argument& e) {
+    throw ScenarioError(source, "<scenario>", -1, e.what());
+  }
+  return scenario;
+}
+
+Scenario LoadScenario(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) {
+    throw ScenarioError(file, "<file>", -1, "is a directory, not a scenario file");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ScenarioError(file, "<file>", -1, "cannot be opened (missing or unreadable)");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw ScenarioError(file, "<file>", -1, "could not be read");
+  return ParseScenario(text.str(), file);
+}
+
+}  // namespace umbra

@@ -1,0 +1,9 @@
+# umbra::report — run directories: CSV logs, atomic summary.json, figure.svg.
+add_library(umbra_report
+  src/run_directory.cc
+  src/svg_figure.cc
+)
+add_library(umbra::report ALIAS umbra_report)
+target_include_directories(umbra_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(umbra_report
+  PUBLIC umbra::core nlohmann_json::nlohmann_json)
