@@ -5,7 +5,6 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
-#include <limits>
 #include <set>
 #include <sstream>
 #include <system_error>
@@ -28,9 +27,14 @@ std::optional<std::string> CheckBound(double value, Bound bound) {
   if (!std::isfinite(value)) return "must be a finite number, got " + Format(value);
   const std::string got = ", got " + Format(value);
   switch (bound) {
-    case Bound::kAny: return std::nullopt;
-    case Bound::kPositive: if (value > 0.0) return std::nullopt; return "must be > 0" + got;
-    case Bound::kNonNegative: if (value >= 0.0) return std::nullopt; return "must be >= 0" + got;
+    case Bound::kAny:
+      return std::nullopt;
+    case Bound::kPositive:
+      if (value > 0.0) return std::nullopt;
+      return "must be > 0" + got;
+    case Bound::kNonNegative:
+      if (value >= 0.0) return std::nullopt;
+      return "must be >= 0" + got;
     case Bound::kProbability:
       if (value >= 0.0 && value < 1.0) return std::nullopt;
       return "must be a probability in [0, 1)" + got;
@@ -69,9 +73,9 @@ constexpr NumberField<HardwareOptions> kHardwareFields[] = {
 
 // Top-level keys. A future `faults:` list (issue 5) is added here and read by
 // its own ReadFaults() in ParseRoot; until then it is an unknown key.
-const std::set<std::string> kTopLevelKeys = {
-    "name",  "region",      "k1",     "k2",         "interest", "interest_floor",
-    "avoid", "avoid_floor", "robots", "controller", "hardware"};
+const std::set<std::string> kTopLevelKeys = {"name",     "region",         "k1",      "k2",
+                                             "interest", "interest_floor", "avoid",   "avoid_floor",
+                                             "robots",   "controller",     "hardware"};
 const std::set<std::string> kComponentKeys = {"mean", "sigma2", "cov", "weight"};
 const std::set<std::string> kRobotKeys = {"id", "start", "max_speed_mps"};
 
@@ -100,8 +104,9 @@ std::optional<RobotProblem> FindRobotProblem(const Scenario& s) {
     }
     for (std::size_t j = 0; j < i; ++j) {
       if ((s.robots[j].start - robot.start).norm() <= tolerance_m) {
-        return RobotProblem{i, "start", at + " is also the start of robots[" + std::to_string(j) +
-                                            "] (id " + s.robots[j].id.ToString() + ")"};
+        return RobotProblem{i, "start",
+                            at + " is also the start of robots[" + std::to_string(j) + "] (id " +
+                                s.robots[j].id.ToString() + ")"};
       }
     }
     if (robot.max_speed_mps) {
@@ -156,7 +161,8 @@ class Reader {
 
   Vec2 Point(const YAML::Node& node, const std::string& field) const {
     if (!node.IsSequence() || node.size() != 2) Fail(node, field, "expected a point [x, y]");
-    return {Number(node[0], field + "[0]", Bound::kAny), Number(node[1], field + "[1]", Bound::kAny)};
+    return {Number(node[0], field + "[0]", Bound::kAny),
+            Number(node[1], field + "[1]", Bound::kAny)};
   }
 
   // A list, possibly empty.
@@ -170,7 +176,10 @@ class Reader {
     if (!node.IsMap()) Fail(node, field, "expected a mapping of keys to values");
     std::set<std::string> seen;
     for (const auto& entry : node) {
-      const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : "";
+      if (!entry.first.IsScalar()) {
+        Fail(entry.first, field.empty() ? "<document>" : field, "keys must be plain names");
+      }
+      const std::string key = entry.first.Scalar();
       const std::string path = field.empty() ? key : field + "." + key;
       if (!allowed.contains(key)) Fail(entry.first, path, "unknown key '" + key + "'");
       if (!seen.insert(key).second) Fail(entry.first, path, "key given twice");
@@ -178,7 +187,8 @@ class Reader {
   }
 
   template <typename T, std::size_t N>
-  T Section(const YAML::Node& root, const std::string& name, const NumberField<T> (&fields)[N]) {
+  T Section(const YAML::Node& root, const std::string& name,
+            const NumberField<T> (&fields)[N]) const {
     T options;
     const YAML::Node node = root[name];
     if (!node) return options;
@@ -225,7 +235,9 @@ GaussianComponent ReadComponent(const Reader& r, const YAML::Node& node, const s
     return c;
   }
   const YAML::Node cov = node["cov"];
-  if (!cov.IsSequence() || cov.size() != 2) r.Fail(cov, field + ".cov", "expected [[a, b], [b, c]]");
+  if (!cov.IsSequence() || cov.size() != 2) {
+    r.Fail(cov, field + ".cov", "expected [[a, b], [b, c]]");
+  }
   c.covariance.row(0) = r.Point(cov[0], field + ".cov[0]").transpose();
   c.covariance.row(1) = r.Point(cov[1], field + ".cov[1]").transpose();
   try {
@@ -275,11 +287,14 @@ std::vector<RobotSpec> ReadRobots(const Reader& r, const YAML::Node& root) {
 std::string ReadName(const Reader& r, const YAML::Node& root) {
   const YAML::Node node = root["name"];
   if (!node) return Scenario{}.name;
-  if (!node.IsScalar() || node.Scalar().empty()) r.Fail(node, "name", "expected a non-empty string");
+  if (!node.IsScalar() || node.Scalar().empty()) {
+    r.Fail(node, "name", "expected a non-empty string");
+  }
   return node.Scalar();
 }
 
-Scenario ParseRoot(Reader& r, const YAML::Node& root) {
+Scenario ParseRoot(const Reader& r, const YAML::Node& root) {
+  if (!root.IsMap()) r.Fail(root, "<document>", "expected a mapping of top-level keys");
   r.ExpectMap(root, "", kTopLevelKeys);
   Scenario s;
   s.name = ReadName(r, root);

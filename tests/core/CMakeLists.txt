@@ -2,5 +2,8 @@
 umbra_add_test(cell_integrals LIBS umbra::core)
 umbra_add_test(controller LIBS umbra::core)
 umbra_add_test(objective LIBS umbra::core)
+umbra_add_test(scenario LIBS umbra::core)
+# The shipped scenarios/*.yaml are loaded from the source tree.
+target_compile_definitions(scenario_test PRIVATE UMBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 umbra_add_test(simulation LIBS umbra::core)
 umbra_add_test(voronoi LIBS umbra::core)
