@@ -2,6 +2,7 @@
 add_executable(umbra
   main.cc
   eval_command.cc
+  positions_csv.cc
   simulate_command.cc
 )
 target_link_libraries(umbra PRIVATE umbra::core umbra::report CLI11::CLI11 spdlog::spdlog

@@ -1,0 +1,101 @@
+// `umbra eval --mission M.yaml [--positions P.csv] --json`
+#include <cstdio>
+#include <iostream>
+#include <map>
+
+#include "commands.h"
+#include "positions_csv.h"
+#include "umbra/core/scenario.h"
+#include "umbra/core/simulation.h"
+#include "umbra/report/json_encoding.h"
+
+namespace umbra::cli {
+namespace {
+
+struct EvalOptions {
+  std::string mission;
+  std::string positions;
+  bool json = false;
+};
+
+struct Team {
+  std::vector<RobotId> ids;
+  std::vector<Vec2> positions;
+  std::vector<double> max_speeds_mps;
+};
+
+// The robots' start positions, or the sub-team a positions file names.
+Team ChooseTeam(const Scenario& scenario, const std::string& positions_file) {
+  Team team;
+  std::map<RobotId, std::size_t> index;
+  for (std::size_t i = 0; i < scenario.robots.size(); ++i) index[scenario.robots[i].id] = i;
+  if (positions_file.empty()) {
+    for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
+      team.ids.push_back(scenario.robots[i].id);
+      team.positions.push_back(scenario.robots[i].start);
+      team.max_speeds_mps.push_back(scenario.MaxSpeedOf(i));
+    }
+    return team;
+  }
+  for (const RobotPosition& row : ReadPositionsCsv(positions_file)) {
+    const auto found = index.find(row.id);
+    if (found == index.end()) {
+      throw std::runtime_error(positions_file + ": id " + row.id.ToString() +
+                               " is not a robot of the mission");
+    }
+    if (!scenario.region.Contains(row.position, ActiveTolerance(scenario.region))) {
+      throw std::runtime_error(positions_file + ": robot " + row.id.ToString() +
+                               " is outside the region");
+    }
+    team.ids.push_back(row.id);
+    team.positions.push_back(row.position);
+    team.max_speeds_mps.push_back(scenario.MaxSpeedOf(found->second));
+  }
+  return team;
+}
+
+int RunEval(const EvalOptions& options) {
+  const Scenario scenario = LoadScenario(options.mission);
+  const Team team = ChooseTeam(scenario, options.positions);
+  const CoverageProblem problem = MakeProblem(scenario);
+  const Evaluation evaluation = Evaluate(problem, team.positions);
+  std::vector<AgentControl> controls;
+  for (std::size_t i = 0; i < team.ids.size(); ++i) {
+    controls.push_back(ComputeAgentControl(problem, evaluation.agents[i], team.positions[i],
+                                           scenario.controller, team.max_speeds_mps[i]));
+  }
+  const nlohmann::json out = report::EvaluationToJson(team.ids, team.positions, evaluation, controls);
+  if (options.json) {
+    std::cout << out.dump(2) << '\n';
+    return kConverged;
+  }
+  std::printf("H = %.12g  (coverage %.12g, exposure %.12g)\n", evaluation.H, evaluation.coverage,
+              evaluation.exposure);
+  std::printf("%6s %12s %12s %12s %12s %6s\n", "id", "x", "y", "|grad|", "|d|/scale", "kkt");
+  for (std::size_t i = 0; i < team.ids.size(); ++i) {
+    std::printf("%6d %12.6f %12.6f %12.4e %12.4e %6s\n", team.ids[i].value(), team.positions[i].x(),
+                team.positions[i].y(), evaluation.agents[i].gradient.norm(),
+                controls[i].normalized_direction_m, controls[i].projection.kkt ? "yes" : "no");
+  }
+  return kConverged;
+}
+
+}  // namespace
+
+void AddEvalCommand(CLI::App& app, int* exit_code) {
+  auto options = std::make_shared<EvalOptions>();
+  CLI::App* eval = app.add_subcommand("eval", "Evaluate H, cells, gradients and KKT for positions");
+  eval->add_option("--mission", options->mission, "Scenario YAML")->required();
+  eval->add_option("--positions", options->positions, "CSV with header id,x,y (default: starts)");
+  eval->add_flag("--json", options->json, "Print one JSON object");
+  eval->callback([options, exit_code] {
+    try {
+      *exit_code = RunEval(*options);
+    } catch (const std::exception& e) {
+      std::cerr << "umbra eval: error: " << e.what() << '\n';
+      *exit_code = kBadInput;
+    }
+  });
+}
+
+}  // namespace umbra::cli

@@ -1,0 +1,32 @@
+// `umbra`: evaluate, simulate and (with the runtime) launch and supervise missions.
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+
+#include "commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"Umbra: multi-robot coverage while not being covered"};
+  app.require_subcommand(1);
+  std::string log_level = "info";
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error, off")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+  int exit_code = umbra::cli::kBadInput;
+  umbra::cli::AddEvalCommand(app, &exit_code);
+  umbra::cli::AddSimulateCommand(app, &exit_code);
+  app.parse_complete_callback([&] { spdlog::set_level(spdlog::level::from_str(log_level)); });
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return umbra::cli::kBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "umbra: error: " << e.what() << '\n';
+    return umbra::cli::kBadInput;
+  }
+  return exit_code;
+}

@@ -1,5 +1,6 @@
 # umbra::report — run directories: CSV logs, atomic summary.json, figure.svg.
 add_library(umbra_report
+  src/json_encoding.cc
   src/run_directory.cc
   src/svg_figure.cc
 )

@@ -28,9 +28,38 @@ double NormalInterval(double a, double b) {
   return 0.5 * (std::erf(b * kInvSqrt2) - std::erf(a * kInvSqrt2));
 }
 
+// Vertices closer than this (whitened) to the mean use the series below.
+constexpr double kSeriesRadiusSquared = 1.0;
+
+// (1/2π)∫_0^a (1 - e^{-h²(1+x²)/2})/(1+x²) dx for r² = h²(1+a²) <= 1, by
+// expanding 1 - e^{-u} and integrating (1+x²)^j with its recurrence, scaled
+// by (1+a²)^j so nothing overflows for thin triangles (a ≫ 1):
+//   Σ_k (-1)^{k+1} (r²/2)^k / k! · J̃_{k-1} / (1+a²),  J̃_0 = a,
+//   J̃_j = (a + 2j·J̃_{j-1}/(1+a²)) / (2j+1).
+// The closed form atan(a)/2π - T(h, a) loses every digit to cancellation when
+// the triangle is small against σ; the series keeps full precision.
+double SmallRightTriangleMass(double h, double a) {
+  const double one_plus_a2 = 1.0 + a * a;
+  const double half_r2 = 0.5 * h * h * one_plus_a2;
+  double j_scaled = a;
+  double coefficient = half_r2;  // (-1)^{k+1} (r²/2)^k / k!
+  double sum = coefficient * j_scaled;
+  for (int k = 2; k < 40; ++k) {
+    j_scaled = (a + 2.0 * (k - 1) * j_scaled / one_plus_a2) / (2.0 * k - 1.0);
+    coefficient *= -half_r2 / k;
+    const double term = coefficient * j_scaled;
+    sum += term;
+    if (std::abs(term) <= 1e-17 * std::abs(sum)) break;
+  }
+  return sum / one_plus_a2 * kInvTwoPi;
+}
+
 // Mass of the standard normal over the right triangle (0, foot, foot + s·t)
 // with |foot| = h > 0, signed by s: atan(s/h)/2π - sign(s)·T(h, |s|/h).
 double RightTriangleMass(double h, double s) {
+  if (h * h + s * s <= kSeriesRadiusSquared) {
+    return std::copysign(SmallRightTriangleMass(h, std::abs(s) / h), s);
+  }
   const double angle_term = std::atan(s / h) * kInvTwoPi;
   if (h > kNegligibleDistance || s == 0.0) return angle_term;
   const double owen = boost::math::owens_t(h, std::abs(s) / h);
@@ -79,7 +108,10 @@ StandardMoments IntegrateStandard(const Vec2* z, std::size_t n) {
       out.m0 += std::copysign(RightTriangleMass(abs_h, sb) - RightTriangleMass(abs_h, sa), h);
     }
     const double line_mass = std::exp(-0.5 * h * h) * kInvSqrtTwoPi * NormalInterval(sa, sb);
-    const double line_first = kInvTwoPi * (exp_half_r2[k] - exp_half_r2[(k + 1) % n]);
+    // (e^{-|a|²/2} - e^{-|b|²/2})/2π, written with expm1 so that short edges
+    // near the mean keep their digits.
+    const double line_first =
+        -kInvTwoPi * exp_half_r2[k] * std::expm1(-0.5 * (b - a).dot(b + a));
     out.m1 -= line_mass * normal;
     boundary += (h * line_mass * normal + line_first * t) * normal.transpose();
   }

@@ -35,12 +35,15 @@ std::vector<ConvexPolygon> ComputeVoronoiCells(const ConvexPolygon& region,
   for (std::size_t i = 0; i < sites.size(); ++i) {
     points.emplace_back(Kernel::Point_2(sites[i].x(), sites[i].y()), i);
   }
-  // CGAL keeps the first of coincident points, so owners are marked below.
+  // CGAL keeps one vertex of coincident points; the others keep empty cells.
   Delaunay dt;
   dt.insert(points.begin(), points.end());
   if (dt.dimension() < 2) {
     // Collinear sites: the triangulation has no faces to circulate; clip by all.
-    for (std::size_t i = 0; i < sites.size(); ++i) cells[i] = ComputeVoronoiCell(region, sites[i], sites);
+    for (std::size_t i = 0; i < sites.size(); ++i) {
+      const auto earlier = std::find(sites.begin(), sites.begin() + i, sites[i]);
+      if (earlier == sites.begin() + i) cells[i] = ComputeVoronoiCell(region, sites[i], sites);
+    }
     return cells;
   }
   for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v) {

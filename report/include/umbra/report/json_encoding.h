@@ -1,0 +1,26 @@
+// JSON encodings shared by `umbra eval`, `umbra simulate` and the supervisor.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "umbra/core/control_law.h"
+#include "umbra/core/objective.h"
+#include "umbra/core/robot_id.h"
+
+namespace umbra::report {
+
+/// [x, y]
+nlohmann::json ToJson(const Vec2& v);
+/// [[x, y], ...], counter-clockwise
+nlohmann::json ToJson(const ConvexPolygon& polygon);
+
+/// The `umbra eval` object: H, coverage, exposure and one entry per agent with
+/// its cell, masses, centroids (null for zero mass), gradient (Eq. 7),
+/// direction d_i, active edges, multipliers, kkt, ζ_i and the Eq. 8 residual.
+/// Preconditions: ids, positions, evaluation.agents and controls have equal sizes.
+nlohmann::json EvaluationToJson(const std::vector<RobotId>& ids, const std::vector<Vec2>& positions,
+                                const Evaluation& evaluation,
+                                const std::vector<AgentControl>& controls);
+
+}  // namespace umbra::report

@@ -1,0 +1,51 @@
+#include "umbra/report/json_encoding.h"
+
+namespace umbra::report {
+namespace {
+
+nlohmann::json OptionalJson(const std::optional<Vec2>& v) {
+  return v ? ToJson(*v) : nlohmann::json(nullptr);
+}
+
+}  // namespace
+
+nlohmann::json ToJson(const Vec2& v) { return nlohmann::json::array({v.x(), v.y()}); }
+
+nlohmann::json ToJson(const ConvexPolygon& polygon) {
+  nlohmann::json ring = nlohmann::json::array();
+  for (const Vec2& v : polygon.vertices()) ring.push_back(ToJson(v));
+  return ring;
+}
+
+nlohmann::json EvaluationToJson(const std::vector<RobotId>& ids, const std::vector<Vec2>& positions,
+                                const Evaluation& evaluation,
+                                const std::vector<AgentControl>& controls) {
+  nlohmann::json agents = nlohmann::json::array();
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    const AgentTerms& a = evaluation.agents[i];
+    const AgentControl& c = controls[i];
+    agents.push_back({
+        {"id", ids[i].value()},
+        {"position", ToJson(positions[i])},
+        {"cell", ToJson(a.cell)},
+        {"mass1", a.interest.mass},
+        {"centroid1", OptionalJson(a.interest.Centroid())},
+        {"mass2", a.avoid.mass},
+        {"centroid2", OptionalJson(a.avoid.Centroid())},
+        {"gradient", ToJson(a.gradient)},
+        {"direction", ToJson(c.projection.direction)},
+        {"active_edges", c.projection.active_edges},
+        {"multipliers", c.projection.multipliers},
+        {"kkt", c.projection.kkt},
+        {"zeta", a.zeta ? nlohmann::json(*a.zeta) : nlohmann::json(nullptr)},
+        {"residual", OptionalJson(a.residual)},
+        {"normalized_direction_m", c.normalized_direction_m},
+    });
+  }
+  return {{"H", evaluation.H},
+          {"coverage", evaluation.coverage},
+          {"exposure", evaluation.exposure},
+          {"agents", agents}};
+}
+
+}  // namespace umbra::report
