@@ -19,10 +19,13 @@ interest:                     # phi_1: places to cover
   - {mean: [2.5, 2.5], sigma2: 0.5, weight: 1.0}
   - {mean: [5.5, 8.5], sigma2: 0.5, weight: 1.0}
 
+# With f(r) = -r² an observer's mass rewards distance from it everywhere, so
+# k2 times the avoid mass must stay well below k1 times the interest mass, or
+# the whole team flees into a corner: here 2 x 0.45 against 6.
 avoid:                        # phi_2: observers to stay away from
-  - {mean: [8.4, 8.8], sigma2: 0.1, weight: 1.0}   # beside the top-right peak
-  - {mean: [2.8, 6.8], sigma2: 0.1, weight: 1.0}   # beside the top-left peak
-  - {mean: [7.3, 1.8], sigma2: 0.1, weight: 1.0}   # beside the bottom-right peak
+  - {mean: [8.4, 8.8], sigma2: 0.1, weight: 0.15}   # beside the top-right peak
+  - {mean: [2.8, 6.8], sigma2: 0.1, weight: 0.15}   # beside the top-left peak
+  - {mean: [7.3, 1.8], sigma2: 0.1, weight: 0.15}   # beside the bottom-right peak
 
 robots:                       # a 5 x 2 cluster in the bottom-left corner
   - {id: 1, start: [0.5, 0.5]}

@@ -8,7 +8,7 @@ k2: 2.0
 interest:
   - {mean: [3.0, 3.0], sigma2: 0.5}
 avoid:
-  - {mean: [3.3, 2.4], sigma2: 0.1}
+  - {mean: [3.3, 2.4], sigma2: 0.1, weight: 0.15}
 robots:
   - {id: 1, start: [0.5, 0.5]}
   - {id: 2, start: [1.0, 0.5]}
