@@ -1,0 +1,7 @@
+#!/usr/bin/env bash
+# The main job: build, then run the bundled default scenario into runs/default.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+"$root/scripts/build.sh"
+cd "$root"
+exec "${UMBRA_BUILD_DIR:-$root/build}/cli/umbra" simulate scenarios/default.yaml --out runs/default "$@"
