@@ -7,3 +7,7 @@ add_executable(umbra
 )
 target_link_libraries(umbra PRIVATE umbra::core umbra::report CLI11::CLI11 spdlog::spdlog
   nlohmann_json::nlohmann_json)
+if(TARGET umbra::supervisor)
+  target_link_libraries(umbra PRIVATE umbra::supervisor)
+  target_compile_definitions(umbra PRIVATE UMBRA_WITH_DDS)
+endif()

@@ -4,10 +4,13 @@
 
 #include <CLI/CLI.hpp>
 
+#include "umbra/report/exit_codes.h"
+
 namespace umbra::cli {
 
-/// Exit codes shared by every verb.
-enum ExitCode : int { kConverged = 0, kNotConverged = 1, kBadInput = 2 };
+using report::kBadInput;
+using report::kConverged;
+using report::kNotConverged;
 
 void AddEvalCommand(CLI::App& app, int* exit_code);
 void AddSimulateCommand(CLI::App& app, int* exit_code);

@@ -6,6 +6,9 @@
 #include <iostream>
 
 #include "commands.h"
+#ifdef UMBRA_WITH_DDS
+#include "umbra/supervisor/commands.h"
+#endif
 
 int main(int argc, char** argv) {
   CLI::App app{"Umbra: multi-robot coverage while not being covered"};
@@ -16,6 +19,12 @@ int main(int argc, char** argv) {
   int exit_code = umbra::cli::kBadInput;
   umbra::cli::AddEvalCommand(app, &exit_code);
   umbra::cli::AddSimulateCommand(app, &exit_code);
+#ifdef UMBRA_WITH_DDS
+  umbra::supervisor::AddLaunchCommand(app, &exit_code);
+  umbra::supervisor::AddSuperviseCommand(app, &exit_code);
+  umbra::supervisor::AddStatusCommand(app, &exit_code);
+  umbra::supervisor::AddStopCommand(app, &exit_code);
+#endif
   app.parse_complete_callback([&] { spdlog::set_level(spdlog::level::from_str(log_level)); });
   try {
     app.parse(argc, argv);

@@ -12,4 +12,4 @@ avoid:
 robots:
   - {id: 1, start: [0.5, 0.5]}
   - {id: 2, start: [1.0, 0.5]}
-controller: {gain: 1.0, rate_hz: 20, tolerance: 1.0e-3, max_time_s: 60}
+controller: {gain: 1.0, rate_hz: 20, tolerance: 1.0e-4, max_time_s: 60}

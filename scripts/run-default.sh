@@ -4,4 +4,4 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/build.sh"
 cd "$root"
-exec "${UMBRA_BUILD_DIR:-$root/build}/cli/umbra" simulate scenarios/default.yaml --out runs/default "$@"
+exec "${UMBRA_BUILD_DIR:-$root/build}/bin/umbra" simulate scenarios/default.yaml --out runs/default "$@"

@@ -8,42 +8,54 @@
 namespace umbra::report {
 namespace {
 
-std::ofstream OpenLog(const std::filesystem::path& file, const char* header) {
-  std::ofstream out(file, std::ios::trunc);
-  if (!out) throw std::runtime_error("cannot write " + file.string());
-  out.precision(17);
-  out << header << '\n';
-  out.flush();
-  return out;
+std::filesystem::path CreateWritable(const std::filesystem::path& dir) {
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (error || !std::filesystem::is_directory(dir)) {
+    throw std::runtime_error("cannot create output directory " + dir.string() +
+                             (error ? ": " + error.message() : ""));
+  }
+  if (::access(dir.c_str(), W_OK) != 0) {
+    throw std::runtime_error("output directory " + dir.string() + " is not writable");
+  }
+  return dir;
 }
 
 }  // namespace
 
-RunDirectory::RunDirectory(std::filesystem::path dir) : dir_(std::move(dir)) {
-  std::error_code error;
-  std::filesystem::create_directories(dir_, error);
-  if (error || !std::filesystem::is_directory(dir_)) {
-    throw std::runtime_error("cannot create output directory " + dir_.string() +
-                             (error ? ": " + error.message() : ""));
+CsvLog::CsvLog(const std::filesystem::path& file, const std::string& header)
+    : out_(file, std::ios::trunc) {
+  if (!out_) throw std::runtime_error("cannot write " + file.string());
+  out_.precision(17);
+  out_ << header << '\n';
+  out_.flush();
+}
+
+RunDirectory::RunDirectory(std::filesystem::path dir)
+    : dir_(CreateWritable(dir)),
+      trajectory_(dir_ / "trajectory.csv", "t,id,x,y"),
+      objective_(dir_ / "objective.csv", "t,H,coverage,exposure") {}
+
+CsvLog& RunDirectory::states() {
+  if (!states_) {
+    states_ = std::make_unique<CsvLog>(
+        dir_ / "states.csv", "t,id,x,y,vx,vy,mass1,mass2,direction_m,converged,kkt,seq");
   }
-  if (::access(dir_.c_str(), W_OK) != 0) {
-    throw std::runtime_error("output directory " + dir_.string() + " is not writable");
-  }
-  trajectory_ = OpenLog(dir_ / "trajectory.csv", "t,id,x,y");
-  objective_ = OpenLog(dir_ / "objective.csv", "t,H,coverage,exposure");
+  return *states_;
 }
 
 void RunDirectory::AppendPose(double t_s, RobotId id, const Vec2& position) {
-  trajectory_ << t_s << ',' << id.value() << ',' << position.x() << ',' << position.y() << '\n';
+  trajectory_.row() << t_s << ',' << id.value() << ',' << position.x() << ',' << position.y() << '\n';
 }
 
 void RunDirectory::AppendObjective(double t_s, double h, double coverage, double exposure) {
-  objective_ << t_s << ',' << h << ',' << coverage << ',' << exposure << '\n';
+  objective_.row() << t_s << ',' << h << ',' << coverage << ',' << exposure << '\n';
 }
 
 void RunDirectory::Flush() {
-  trajectory_.flush();
-  objective_.flush();
+  trajectory_.Flush();
+  objective_.Flush();
+  if (states_) states_->Flush();
 }
 
 void RunDirectory::WriteFileAtomically(const std::string& name, const std::string& content) const {

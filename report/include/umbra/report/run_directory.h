@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -12,7 +13,21 @@
 
 namespace umbra::report {
 
-/// The files of one run: trajectory.csv, objective.csv, summary.json, figure.svg.
+/// A CSV file whose header is written at once and whose rows reach the OS on Flush().
+class CsvLog {
+ public:
+  /// Truncates `file` and writes `header`. Throws std::runtime_error naming the file.
+  CsvLog(const std::filesystem::path& file, const std::string& header);
+  /// One row; the caller formats the comma-separated cells.
+  std::ostream& row() { return out_; }
+  void Flush() { out_.flush(); }
+
+ private:
+  std::ofstream out_;
+};
+
+/// The files of one run: trajectory.csv, objective.csv, summary.json, figure.svg
+/// (and, for distributed runs, states.csv).
 class RunDirectory {
  public:
   /// Creates `dir` and its parents and opens the CSV logs with their headers.
@@ -25,6 +40,8 @@ class RunDirectory {
   void AppendPose(double t_s, RobotId id, const Vec2& position);
   /// One objective row `t,H,coverage,exposure`.
   void AppendObjective(double t_s, double h, double coverage, double exposure);
+  /// Opens states.csv: `t,id,x,y,vx,vy,mass1,mass2,direction_m,converged,kkt,seq`.
+  CsvLog& states();
   /// Pushes buffered rows to the OS (call once per recorded step).
   void Flush();
 
@@ -35,8 +52,9 @@ class RunDirectory {
 
  private:
   std::filesystem::path dir_;
-  std::ofstream trajectory_;
-  std::ofstream objective_;
+  CsvLog trajectory_;
+  CsvLog objective_;
+  std::unique_ptr<CsvLog> states_;
 };
 
 }  // namespace umbra::report

@@ -1,0 +1,15 @@
+# umbra::agent — one robot's control over DDS, and the `umbra-agent` executable.
+add_library(umbra_agent
+  src/agent_app.cc
+  src/agent_core.cc
+  src/loop_stats.cc
+  src/peer_table.cc
+)
+add_library(umbra::agent ALIAS umbra_agent)
+target_include_directories(umbra_agent PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(umbra_agent
+  PUBLIC umbra::core umbra::transport nlohmann_json::nlohmann_json
+  PRIVATE spdlog::spdlog)
+
+add_executable(umbra-agent src/main.cc)
+target_link_libraries(umbra-agent PRIVATE umbra::agent umbra::transport CLI11::CLI11 spdlog::spdlog)

@@ -1,0 +1,73 @@
+// `umbra-agent`: one robot, one DDS participant, its own control.
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+
+#include "umbra/agent/agent_core.h"
+#include "umbra/agent/loop_stats.h"
+#include "umbra/transport/participant.h"
+
+namespace umbra::agent {
+
+struct AgentOptions {
+  RobotId id;
+  transport::ParticipantOptions participant;
+  /// A peer not heard for this long is dropped from the cell computation, s.
+  double peer_timeout_s = 1.0;
+  /// Without a pose this recent the agent holds (commands nothing), s.
+  double pose_timeout_s = 0.5;
+  void Validate() const;
+};
+
+/// Owns the DDS entities: reads Mission, its own Pose (content-filtered),
+/// every AgentState and SupervisorCommand; writes VelocityCommand and
+/// AgentState. Run() controls at controller.rate_hz, each step triggered by
+/// the first fresh pose of the period, until Stop() or SHUTDOWN.
+class AgentApp {
+ public:
+  explicit AgentApp(const AgentOptions& options);
+  ~AgentApp();
+
+  void Run();
+  void Stop();
+  const LoopStats& stats() const { return stats_; }
+
+ private:
+  void CreateEndpoints();
+  void OnMission(const msg::Mission& mission);
+  void OnPose(const msg::Pose& pose, const transport::SampleMeta& meta);
+  void OnPeerState(const msg::AgentState& state, const transport::SampleMeta& meta);
+  void OnSupervisor(const msg::SupervisorCommand& command);
+  /// Writes the command and the state. Called without the lock held.
+  void Publish(const StepOutput& out, std::uint32_t mission_version, bool running);
+  double NowS() const;
+  void WarnRateLimited(const std::string& what);
+
+  AgentOptions options_;
+  transport::Participant participant_;
+  std::unique_ptr<transport::Writer<msg::VelocityCommand>> command_writer_;
+  std::unique_ptr<transport::Writer<msg::AgentState>> state_writer_;
+  std::unique_ptr<transport::Reader<msg::Mission>> mission_reader_;
+  std::unique_ptr<transport::Reader<msg::Pose>> pose_reader_;
+  std::unique_ptr<transport::Reader<msg::AgentState>> state_reader_;
+  std::unique_ptr<transport::Reader<msg::SupervisorCommand>> supervisor_reader_;
+
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  AgentCore core_;
+  bool fresh_pose_ = false;
+  std::int64_t pose_received_ns_ = 0;  ///< the fresh pose's source stamp
+  std::string duplicate_writer_;       ///< another live writer of our id
+  std::atomic<std::uint64_t> seq_{0};
+  std::atomic<bool> stop_{false};
+  LoopStats stats_;
+  double last_warning_s_ = -1e9;
+  const std::chrono::steady_clock::time_point epoch_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace umbra::agent

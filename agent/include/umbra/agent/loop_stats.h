@@ -1,0 +1,31 @@
+// Timing of an agent's control loop, for logs and benchmarks.
+#pragma once
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+namespace umbra::agent {
+
+class LoopStats {
+ public:
+  /// One control step at time now_s (monotonic), `latency_s` after its pose arrived.
+  void RecordStep(double now_s, double latency_s, double period_s);
+  void RecordSamplesReceived(std::uint64_t count) { samples_received_ += count; }
+
+  std::uint64_t steps() const { return steps_; }
+  /// Steps that came more than 1.5 periods after the previous one.
+  std::uint64_t missed_periods() const { return missed_; }
+  /// {steps, rate_hz, missed_periods, latency_p50_ms, latency_p99_ms, samples_received, ...}
+  nlohmann::json ToJson() const;
+
+ private:
+  std::uint64_t steps_ = 0;
+  std::uint64_t missed_ = 0;
+  std::uint64_t samples_received_ = 0;
+  double first_s_ = 0.0;
+  double last_s_ = 0.0;
+  std::vector<double> latencies_s_;
+};
+
+}  // namespace umbra::agent

@@ -1,0 +1,224 @@
+#include "umbra/agent/agent_app.h"
+
+#include <spdlog/spdlog.h>
+
+#include <stdexcept>
+
+#include "umbra/transport/convert.h"
+
+namespace umbra::agent {
+namespace {
+
+// Warnings about bad samples are logged at most this often, s.
+constexpr double kWarningInterval_s = 2.0;
+
+template <class Msg>
+transport::ReaderCallbacks<Msg> Callbacks(std::function<void(const Msg&, const transport::SampleMeta&)> on_data,
+                                          std::function<void(const std::string&)> on_rejected) {
+  transport::ReaderCallbacks<Msg> callbacks;
+  callbacks.on_data = std::move(on_data);
+  callbacks.on_rejected = [on_rejected](const std::string& why, const transport::SampleMeta&) {
+    on_rejected(why);
+  };
+  return callbacks;
+}
+
+// A writer GUID "prefix|entity" belongs to the participant "prefix|...".
+bool FromParticipant(const std::string& writer_guid, const std::string& participant_guid) {
+  return writer_guid.substr(0, writer_guid.find('|')) ==
+         participant_guid.substr(0, participant_guid.find('|'));
+}
+
+}  // namespace
+
+void AgentOptions::Validate() const {
+  if (!id.valid()) throw std::invalid_argument("--id must be a positive integer, got " + id.ToString());
+  if (!(peer_timeout_s > 0.0)) throw std::invalid_argument("peer timeout must be > 0");
+  if (!(pose_timeout_s > 0.0)) throw std::invalid_argument("pose timeout must be > 0");
+  participant.Validate();
+}
+
+AgentApp::AgentApp(const AgentOptions& options)
+    : options_(options), participant_(options.participant), core_(options.id) {
+  options_.Validate();
+  CreateEndpoints();
+  spdlog::info("umbra-agent {} on domain {} as {}", options_.id.value(), participant_.domain_id(),
+               participant_.guid());
+}
+
+AgentApp::~AgentApp() { Stop(); }
+
+void AgentApp::CreateEndpoints() {
+  command_writer_ = participant_.CreateWriter<msg::VelocityCommand>();
+  state_writer_ = participant_.CreateWriter<msg::AgentState>();
+  const auto warn = [this](const std::string& why) { WarnRateLimited(why); };
+  mission_reader_ = participant_.CreateReader<msg::Mission>(Callbacks<msg::Mission>(
+      [this](const msg::Mission& m, const transport::SampleMeta&) { OnMission(m); }, warn));
+  // Only this robot's pose: the filter runs on the writer where it can.
+  const transport::ContentFilter own_pose{"id = %0", {options_.id.ToString()}};
+  pose_reader_ = participant_.CreateReader<msg::Pose>(
+      Callbacks<msg::Pose>([this](const msg::Pose& p, const transport::SampleMeta& meta) { OnPose(p, meta); },
+                           warn),
+      &own_pose);
+  auto state_callbacks = Callbacks<msg::AgentState>(
+      [this](const msg::AgentState& s, const transport::SampleMeta& meta) { OnPeerState(s, meta); }, warn);
+  state_callbacks.on_writer_lost = [this](const transport::WriterLoss& loss) {
+    std::lock_guard lock(mutex_);
+    for (RobotId id : loss.ids) {
+      core_.peers().Remove(id);
+      spdlog::info("peer {} lost ({})", id.value(),
+                   loss.reason == transport::LossReason::kLivelinessLost ? "liveliness" : "unmatched");
+    }
+  };
+  state_reader_ = participant_.CreateReader<msg::AgentState>(std::move(state_callbacks));
+  supervisor_reader_ = participant_.CreateReader<msg::SupervisorCommand>(Callbacks<msg::SupervisorCommand>(
+      [this](const msg::SupervisorCommand& c, const transport::SampleMeta&) { OnSupervisor(c); }, warn));
+}
+
+double AgentApp::NowS() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - epoch_).count();
+}
+
+void AgentApp::WarnRateLimited(const std::string& what) {
+  const double now_s = NowS();
+  if (now_s - last_warning_s_ < kWarningInterval_s) return;
+  last_warning_s_ = now_s;
+  spdlog::warn("ignoring sample: {}", what);
+}
+
+void AgentApp::OnMission(const msg::Mission& mission) {
+  const Scenario scenario = transport::FromMessage(mission);
+  std::lock_guard lock(mutex_);
+  if (core_.SetMission(scenario, mission.version())) {
+    spdlog::info("mission '{}' version {}", scenario.name, mission.version());
+  } else if (mission.version() > core_.mission_version()) {
+    spdlog::warn("mission version {} does not list robot {}", mission.version(), options_.id.value());
+  }
+  wake_.notify_all();
+}
+
+void AgentApp::OnPose(const msg::Pose& pose, const transport::SampleMeta& meta) {
+  if (pose.id() != options_.id.value()) return;  // in case the filter is not applied
+  std::lock_guard lock(mutex_);
+  core_.SetPose(Vec2(pose.x(), pose.y()), NowS());
+  fresh_pose_ = true;
+  pose_received_ns_ = meta.source_stamp_ns;
+  stats_.RecordSamplesReceived(1);
+  wake_.notify_all();
+}
+
+void AgentApp::OnPeerState(const msg::AgentState& state, const transport::SampleMeta& meta) {
+  std::lock_guard lock(mutex_);
+  stats_.RecordSamplesReceived(1);
+  const PeerRejection rejection =
+      core_.peers().Update(RobotId(state.id()), Vec2(state.x(), state.y()), state.seq(),
+                           state.mission_version(), core_.mission_version(), state.converged(), NowS());
+  if (rejection == PeerRejection::kOwnId && !FromParticipant(meta.writer_guid, participant_.guid())) {
+    // Two agents with one id: the one that has run longer (larger seq) keeps it.
+    if (state.seq() > seq_ || (state.seq() == seq_ && meta.writer_guid < participant_.guid())) {
+      duplicate_writer_ = meta.writer_guid;
+      wake_.notify_all();
+    } else {
+      WarnRateLimited("another agent claims robot " + std::to_string(state.id()) + "; it should yield");
+    }
+  } else if (rejection == PeerRejection::kOutOfOrder) {
+    WarnRateLimited("out-of-order state from robot " + std::to_string(state.id()));
+  } else if (rejection == PeerRejection::kOldMission) {
+    WarnRateLimited("state of robot " + std::to_string(state.id()) + " is for an old mission");
+  }
+}
+
+void AgentApp::OnSupervisor(const msg::SupervisorCommand& command) {
+  if (command.target_id() != 0 && command.target_id() != options_.id.value()) return;
+  std::lock_guard lock(mutex_);
+  switch (command.kind()) {
+    case msg::COMMAND_START:
+    case msg::COMMAND_RESUME: core_.set_mode(RunMode::kRunning); break;
+    case msg::COMMAND_PAUSE: core_.set_mode(RunMode::kPaused); break;
+    case msg::COMMAND_STOP: core_.set_mode(RunMode::kStopped); break;
+    case msg::COMMAND_SHUTDOWN:
+      stop_ = true;
+      wake_.notify_all();
+      break;
+  }
+}
+
+void AgentApp::Publish(const StepOutput& out, std::uint32_t mission_version, bool running) {
+  const std::int64_t now_ns = transport::NowNs();
+  const std::uint64_t seq = ++seq_;
+  msg::VelocityCommand command;
+  command.id(options_.id.value());
+  command.vx(out.velocity_mps.x());
+  command.vy(out.velocity_mps.y());
+  command.seq(seq);
+  command.stamp_ns(now_ns);
+  command_writer_->Write(command);
+
+  msg::AgentState state;
+  state.id(options_.id.value());
+  state.mission_version(mission_version);
+  state.x(out.position.x());
+  state.y(out.position.y());
+  state.vx(out.velocity_mps.x());
+  state.vy(out.velocity_mps.y());
+  state.mass1(out.terms.interest.mass);
+  state.mass2(out.terms.avoid.mass);
+  const Vec2 c1 = out.terms.interest.Centroid().value_or(out.position);
+  const Vec2 c2 = out.terms.avoid.Centroid().value_or(out.position);
+  state.centroid1_x(c1.x());
+  state.centroid1_y(c1.y());
+  state.centroid2_x(c2.x());
+  state.centroid2_y(c2.y());
+  state.h_i(out.h_i);
+  state.direction_norm(out.control.normalized_direction_m);
+  state.active_edges(std::vector<int32_t>(out.control.projection.active_edges.begin(),
+                                          out.control.projection.active_edges.end()));
+  state.converged(out.control.projection.kkt && running);
+  state.kkt(out.control.projection.kkt);
+  state.seq(seq);
+  state.stamp_ns(now_ns);
+  state_writer_->Write(state);
+}
+
+void AgentApp::Run() {
+  auto next_due = std::chrono::steady_clock::now();
+  while (!stop_) {
+    std::unique_lock lock(mutex_);
+    wake_.wait_until(lock, next_due, [this] { return stop_.load() || !duplicate_writer_.empty(); });
+    // Each step is triggered by a pose that arrives after it is due.
+    fresh_pose_ = false;
+    const double period_s = core_.has_mission() ? core_.scenario()->controller.period_s() : 0.05;
+    const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double>(period_s));
+    wake_.wait_for(lock, 2 * period, [this] {
+      return stop_.load() || fresh_pose_ || !duplicate_writer_.empty();
+    });
+    if (!duplicate_writer_.empty()) {
+      throw std::runtime_error("another agent already runs as robot " + options_.id.ToString() +
+                               " (writer " + duplicate_writer_ + "); refusing to start");
+    }
+    next_due += period;
+    if (stop_ || !fresh_pose_) continue;  // no new pose: hold, command nothing
+    const std::optional<StepOutput> out = core_.Step(NowS(), options_.peer_timeout_s);
+    if (!out) continue;
+    const std::int64_t pose_stamp_ns = pose_received_ns_;
+    const std::uint32_t mission_version = core_.mission_version();
+    const bool running = core_.mode() == RunMode::kRunning;
+    // DDS may deliver our own state to our own reader on this thread: unlock first.
+    lock.unlock();
+    Publish(*out, mission_version, running);
+    lock.lock();
+    stats_.RecordStep(NowS(), 1e-9 * static_cast<double>(transport::NowNs() - pose_stamp_ns), period_s);
+    // After a stall, do not try to catch up with a burst of steps.
+    const auto now = std::chrono::steady_clock::now();
+    if (next_due < now - period) next_due = now;
+  }
+  spdlog::info("umbra-agent {} done: {}", options_.id.value(), stats_.ToJson().dump());
+}
+
+void AgentApp::Stop() {
+  stop_ = true;
+  wake_.notify_all();
+}
+
+}  // namespace umbra::agent

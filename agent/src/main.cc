@@ -1,0 +1,75 @@
+// umbra-agent: one robot's controller. main parses flags and signals;
+// AgentApp owns the DDS entities.
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <csignal>
+#include <fstream>
+#include <thread>
+
+#include "umbra/agent/agent_app.h"
+#include "umbra/transport/options.h"
+
+namespace {
+
+std::atomic<umbra::agent::AgentApp*> g_app{nullptr};
+
+void WaitForSignals(sigset_t set) {
+  int signal = 0;
+  sigwait(&set, &signal);
+  if (auto* app = g_app.load()) app->Stop();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App cli{"umbra-agent: one robot of an Umbra team"};
+  int id = 0;
+  std::optional<int> domain;
+  std::optional<std::string> transport_flag;
+  std::optional<std::string> profiles;
+  std::string stats_file;
+  std::string log_level = "info";
+  double lease_s = 1.0;
+  cli.add_option("--id", id, "Robot id from the mission's robot list")->required();
+  cli.add_option("--domain", domain, "DDS domain id (default: env UMBRA_DOMAIN, else 0)");
+  cli.add_option("--transport", transport_flag, "local (default) or network, or a profile name");
+  cli.add_option("--profiles", profiles, "Fast DDS XML profiles file");
+  cli.add_option("--lease", lease_s, "Liveliness lease of this agent's state, s");
+  cli.add_option("--stats", stats_file, "Write loop statistics (JSON) here on exit");
+  cli.add_option("--log-level", log_level)->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return cli.exit(e) == 0 ? 0 : 2;
+  }
+  spdlog::set_level(spdlog::level::from_str(log_level));
+  spdlog::set_pattern("[%H:%M:%S.%e] [agent " + std::to_string(id) + "] [%l] %v");
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &set, nullptr);
+  try {
+    umbra::agent::AgentOptions options;
+    options.id = umbra::RobotId(id);
+    options.participant.domain_id = umbra::transport::ResolveDomainId(domain);
+    options.participant.name = "umbra-agent-" + std::to_string(id);
+    options.participant.profile = umbra::transport::ResolveProfile(transport_flag);
+    options.participant.profiles_file = umbra::transport::ResolveProfilesFile(profiles).string();
+    options.participant.liveliness_lease_s = lease_s;
+    options.Validate();
+    umbra::agent::AgentApp app(options);
+    g_app = &app;
+    std::thread(WaitForSignals, set).detach();
+    app.Run();
+    g_app = nullptr;
+    if (!stats_file.empty()) std::ofstream(stats_file) << app.stats().ToJson().dump(2) << '\n';
+  } catch (const std::exception& e) {
+    g_app = nullptr;
+    spdlog::error("{}", e.what());
+    return 2;
+  }
+  return 0;
+}

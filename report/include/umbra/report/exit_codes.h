@@ -1,0 +1,12 @@
+// Process exit codes shared by every verb of `umbra`.
+#pragma once
+
+namespace umbra::report {
+
+enum ExitCode : int {
+  kConverged = 0,     ///< the run converged (or the verb succeeded)
+  kNotConverged = 1,  ///< no convergence within the time budget, or interrupted
+  kBadInput = 2,      ///< bad flags, scenario, files or environment
+};
+
+}  // namespace umbra::report

@@ -1,0 +1,13 @@
+# umbra::sim — the simulated hardware bridge, and the `umbra-sim` executable.
+add_library(umbra_sim
+  src/hardware_model.cc
+  src/sim_app.cc
+)
+add_library(umbra::sim ALIAS umbra_sim)
+target_include_directories(umbra_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(umbra_sim
+  PUBLIC umbra::core umbra::transport
+  PRIVATE spdlog::spdlog)
+
+add_executable(umbra-sim src/main.cc)
+target_link_libraries(umbra-sim PRIVATE umbra::sim umbra::transport CLI11::CLI11 spdlog::spdlog)

@@ -1,0 +1,76 @@
+// The simulated robots behind the bridge: first-order kinematics with speed
+// and acceleration limits, a command watchdog, seeded packet loss, and a hard
+// guarantee that no robot leaves the region.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <random>
+#include <vector>
+
+#include "umbra/core/robot_id.h"
+#include "umbra/core/scenario.h"
+
+namespace umbra::sim {
+
+/// One simulated robot.
+struct SimRobot {
+  RobotId id;
+  Vec2 position = Vec2::Zero();      ///< m
+  Vec2 velocity = Vec2::Zero();      ///< applied, m/s
+  Vec2 setpoint = Vec2::Zero();      ///< last accepted command, m/s
+  double max_speed_mps = 0.0;
+  double last_command_s = -1e300;    ///< when the last command was accepted
+};
+
+/// Counters of what the bridge did, for logs and tests.
+struct HardwareCounters {
+  std::uint64_t commands_accepted = 0;
+  std::uint64_t commands_dropped = 0;   ///< by cmd_loss
+  std::uint64_t commands_unknown = 0;   ///< for an id not in the mission
+  std::uint64_t poses_dropped = 0;      ///< by pose_loss
+  std::uint64_t watchdog_stops = 0;     ///< robots zeroed for lack of commands
+};
+
+class HardwareModel {
+ public:
+  /// Precondition: scenario validated. `seed` fixes the loss draws.
+  HardwareModel(const Scenario& scenario, std::uint64_t seed);
+
+  /// A new mission: robots already simulated keep their positions (a restart
+  /// resumes from where the robots are), new ones appear at their starts,
+  /// robots no longer listed are removed. Limits and loss rates are taken over.
+  void ApplyMission(const Scenario& scenario);
+
+  /// Offers a velocity command. Returns false when it is dropped (cmd_loss) or
+  /// names an unknown robot. Non-finite commands are refused and count as unknown.
+  bool OfferCommand(RobotId id, const Vec2& velocity_mps, double now_s);
+
+  /// Advances every robot by dt_s: watchdog (setpoint zeroed after
+  /// cmd_timeout_s without commands), acceleration limit, speed limit, then
+  /// integration that stops on the region's boundary.
+  void Step(double now_s, double dt_s);
+
+  /// Draws whether the next pose is lost (pose_loss).
+  bool DropPose();
+
+  /// Overrides the loss probabilities (fault injection). Each in [0, 1).
+  void SetLoss(double cmd_loss, double pose_loss);
+
+  const std::vector<SimRobot>& robots() const { return robots_; }
+  const HardwareCounters& counters() const { return counters_; }
+  const Scenario& scenario() const { return scenario_; }
+
+ private:
+  SimRobot* Find(RobotId id);
+
+  Scenario scenario_;
+  std::vector<SimRobot> robots_;
+  HardwareCounters counters_;
+  std::mt19937_64 rng_;
+  std::uniform_real_distribution<double> uniform_{0.0, 1.0};
+  double cmd_loss_ = 0.0;
+  double pose_loss_ = 0.0;
+};
+
+}  // namespace umbra::sim

@@ -1,0 +1,55 @@
+// `umbra-sim`: the simulated hardware of every robot of the mission, on DDS.
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
+
+#include "umbra/sim/hardware_model.h"
+#include "umbra/transport/participant.h"
+
+namespace umbra::sim {
+
+struct SimOptions {
+  transport::ParticipantOptions participant;
+  std::uint64_t seed = 1;  ///< fixes the loss draws
+};
+
+/// Owns the DDS entities: reads Mission, VelocityCommand and SupervisorCommand,
+/// writes Pose. Run() integrates at hardware.rate_hz until Stop() or a
+/// SHUTDOWN command.
+class SimApp {
+ public:
+  explicit SimApp(const SimOptions& options);
+  ~SimApp();
+
+  void Run();
+  void Stop();
+
+ private:
+  void OnMission(const msg::Mission& mission);
+  void OnCommand(const msg::VelocityCommand& command);
+  void OnSupervisor(const msg::SupervisorCommand& command);
+  void PublishPoses(double now_s);
+  double NowS() const;
+
+  SimOptions options_;
+  transport::Participant participant_;
+  std::unique_ptr<transport::Writer<msg::Pose>> pose_writer_;
+  std::unique_ptr<transport::Reader<msg::Mission>> mission_reader_;
+  std::unique_ptr<transport::Reader<msg::VelocityCommand>> command_reader_;
+  std::unique_ptr<transport::Reader<msg::SupervisorCommand>> supervisor_reader_;
+
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::optional<HardwareModel> model_;
+  std::uint32_t mission_version_ = 0;
+  std::uint64_t pose_seq_ = 0;
+  std::atomic<bool> stop_{false};
+  const std::chrono::steady_clock::time_point epoch_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace umbra::sim

@@ -1,0 +1,69 @@
+// umbra-sim: the simulated hardware bridge. main parses flags and signals;
+// SimApp owns the DDS entities.
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <csignal>
+#include <thread>
+
+#include "umbra/sim/sim_app.h"
+#include "umbra/transport/options.h"
+
+namespace {
+
+std::atomic<umbra::sim::SimApp*> g_app{nullptr};
+
+void WaitForSignals(sigset_t set) {
+  int signal = 0;
+  sigwait(&set, &signal);
+  spdlog::info("signal {}: stopping", signal);
+  if (auto* app = g_app.load()) app->Stop();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App cli{"umbra-sim: simulated hardware for every robot of the mission"};
+  std::optional<int> domain;
+  std::optional<std::string> transport_flag;
+  std::optional<std::string> profiles;
+  std::uint64_t seed = 1;
+  std::string log_level = "info";
+  cli.add_option("--domain", domain, "DDS domain id (default: env UMBRA_DOMAIN, else 0)");
+  cli.add_option("--transport", transport_flag, "local (default) or network, or a profile name");
+  cli.add_option("--profiles", profiles, "Fast DDS XML profiles file");
+  cli.add_option("--seed", seed, "Seed of the loss draws");
+  cli.add_option("--log-level", log_level)->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return cli.exit(e) == 0 ? 0 : 2;
+  }
+  spdlog::set_level(spdlog::level::from_str(log_level));
+  spdlog::set_pattern("[%H:%M:%S.%e] [sim] [%l] %v");
+  // Signals are taken by one thread with sigwait, so the handler does no unsafe work.
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &set, nullptr);
+  try {
+    umbra::sim::SimOptions options;
+    options.participant.domain_id = umbra::transport::ResolveDomainId(domain);
+    options.participant.name = "umbra-sim";
+    options.participant.profile = umbra::transport::ResolveProfile(transport_flag);
+    options.participant.profiles_file = umbra::transport::ResolveProfilesFile(profiles).string();
+    options.seed = seed;
+    umbra::sim::SimApp app(options);
+    g_app = &app;
+    std::thread signals(WaitForSignals, set);
+    signals.detach();
+    app.Run();
+    g_app = nullptr;
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  }
+  return 0;
+}

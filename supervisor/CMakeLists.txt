@@ -1,0 +1,15 @@
+# umbra::supervisor — the verbs launch, supervise, status and stop of `umbra`.
+add_library(umbra_supervisor
+  src/child_process.cc
+  src/dds_flags.cc
+  src/launch_command.cc
+  src/monitor_commands.cc
+  src/run_summary.cc
+  src/supervision.cc
+  src/team_monitor.cc
+)
+add_library(umbra::supervisor ALIAS umbra_supervisor)
+target_include_directories(umbra_supervisor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(umbra_supervisor
+  PUBLIC umbra::core umbra::report umbra::transport CLI11::CLI11
+  PRIVATE spdlog::spdlog)

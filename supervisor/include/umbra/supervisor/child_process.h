@@ -1,0 +1,50 @@
+// Child processes that never outlive the supervisor.
+#pragma once
+
+#include <sys/types.h>
+
+#include <chrono>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace umbra::supervisor {
+
+/// A process started by the launcher. It gets SIGKILL when the launcher dies
+/// (PR_SET_PDEATHSIG), so it cannot be orphaned even if the launcher crashes;
+/// its stdout and stderr go to `log_file`.
+class ChildProcess {
+ public:
+  /// fork + exec of argv[0] (a path). Throws std::runtime_error when the fork
+  /// fails; an exec failure shows as exit code 127.
+  ChildProcess(const std::vector<std::string>& argv, const std::filesystem::path& log_file);
+  ~ChildProcess();  ///< Kills (SIGKILL) and reaps a child still running.
+  ChildProcess(const ChildProcess&) = delete;
+  ChildProcess& operator=(const ChildProcess&) = delete;
+
+  pid_t pid() const { return pid_; }
+  /// Reaps without blocking. Returns the exit status once the child has ended
+  /// (exit code, or 128 + signal).
+  std::optional<int> Poll();
+  bool running() { return !Poll().has_value(); }
+  /// Sends a signal if the child is still running.
+  void Signal(int signal);
+  /// SIGTERM, then SIGKILL if it has not ended after `grace`. Returns its status.
+  int Terminate(std::chrono::milliseconds grace);
+  /// Waits up to `timeout` for the child to end by itself.
+  std::optional<int> WaitFor(std::chrono::milliseconds timeout);
+
+ private:
+  pid_t pid_ = -1;
+  std::optional<int> status_;
+};
+
+/// The directory holding the running executable (from /proc/self/exe).
+std::filesystem::path ExecutableDir();
+
+/// Finds a sibling program: env `env_var` if set, else `name` next to this
+/// executable. Throws std::runtime_error listing what was tried.
+std::filesystem::path FindProgram(const std::string& name, const char* env_var);
+
+}  // namespace umbra::supervisor

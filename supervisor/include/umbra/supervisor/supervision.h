@@ -1,0 +1,58 @@
+// The supervisor's loop, shared by `umbra launch` and `umbra supervise`:
+// record, evaluate H, show progress, detect convergence.
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <map>
+#include <vector>
+
+#include "umbra/core/objective.h"
+#include "umbra/core/scenario.h"
+#include "umbra/report/run_directory.h"
+#include "umbra/report/svg_figure.h"
+#include "umbra/supervisor/team_monitor.h"
+
+namespace umbra::supervisor {
+
+struct SupervisionOptions {
+  /// Every live agent must report converged for this long, s.
+  double hold_s = 2.0;
+  /// Give up after this long, s (the scenario's controller.max_time_s by default).
+  double max_time_s = 300.0;
+  /// How often H is evaluated, rows flushed and progress shown, s.
+  double tick_s = 0.1;
+  /// An agent silent for longer than this is not counted as live, s.
+  double stale_s = 1.5;
+  /// Live agents required (0: every robot of the mission).
+  std::size_t expected_agents = 0;
+  bool progress = false;          ///< live progress line on stderr
+  std::string label = "launch";   ///< progress line prefix
+};
+
+struct SupervisionResult {
+  bool converged = false;
+  bool interrupted = false;
+  double time_s = 0.0;
+  double h_initial = 0.0;
+  double h_final = 0.0;
+  std::map<RobotId, AgentRecord> agents;      ///< last state of every agent heard
+  std::map<RobotId, Vec2> final_positions;    ///< last pose of every robot heard
+  std::vector<report::RobotTrack> tracks;     ///< recorded poses per robot
+  std::vector<ConvexPolygon> final_cells;     ///< of the live team at the end
+};
+
+/// Whether a team is converged: every live agent (fresh, alive, on the
+/// current mission) reports converged, and at least `expected` are live.
+bool TeamConverged(const std::map<RobotId, AgentRecord>& agents, double now_s, double stale_s,
+                   std::uint32_t mission_version, std::size_t expected);
+
+/// Runs until the team has been converged for hold_s, max_time_s passes, or
+/// `stop` is set. `on_tick(now_s)` runs every tick (the launcher polls its
+/// children and injects faults there). `run` may be null (nothing recorded).
+SupervisionResult Supervise(const Scenario& scenario, std::uint32_t mission_version,
+                            TeamMonitor& monitor, report::RunDirectory* run,
+                            const SupervisionOptions& options, const std::atomic<bool>& stop,
+                            const std::function<void(double)>& on_tick);
+
+}  // namespace umbra::supervisor

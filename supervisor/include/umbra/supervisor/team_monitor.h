@@ -1,0 +1,84 @@
+// The supervisor's DDS side: publishes the mission and commands, and hears
+// every agent's state and every robot's pose.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "umbra/core/scenario.h"
+#include "umbra/transport/participant.h"
+
+namespace umbra::supervisor {
+
+/// The latest state heard from one agent.
+struct AgentRecord {
+  RobotId id;
+  Vec2 position = Vec2::Zero();
+  Vec2 velocity_mps = Vec2::Zero();
+  double direction_m = 0.0;      ///< |d_i| / scale, metres
+  double mass1 = 0.0;
+  double mass2 = 0.0;
+  bool converged = false;
+  bool kkt = false;
+  std::vector<int> active_edges;
+  std::uint32_t mission_version = 0;
+  std::uint64_t seq = 0;
+  double heard_s = 0.0;          ///< monitor clock (s since the monitor started)
+  std::string writer_guid;
+  bool alive = true;             ///< false once its writer was lost
+};
+
+/// One pose as received.
+struct PoseSample {
+  double t_s = 0.0;  ///< monitor clock
+  RobotId id;
+  Vec2 position = Vec2::Zero();
+};
+
+class TeamMonitor {
+ public:
+  /// Throws std::runtime_error when a DDS entity cannot be created.
+  explicit TeamMonitor(const transport::ParticipantOptions& options);
+
+  /// Publishes (and keeps, for late joiners) the mission.
+  void PublishMission(const Scenario& scenario, std::uint32_t version);
+  /// Sends a lifecycle command to one robot (id 0: all) and waits up to
+  /// `timeout` for the readers matched at that time to acknowledge it.
+  void SendCommand(msg::CommandKind kind, std::int32_t target_id, std::chrono::milliseconds timeout);
+  /// Blocks until `count` command readers match or the timeout passes.
+  bool WaitForCommandReaders(std::size_t count, std::chrono::milliseconds timeout) const;
+
+  /// Poses received since the last call, in arrival order.
+  std::vector<PoseSample> DrainPoses();
+  /// States received since the last call, in arrival order.
+  std::vector<AgentRecord> DrainStates();
+  /// The latest pose of every robot heard.
+  std::map<RobotId, Vec2> LatestPoses() const;
+  /// The latest state of every agent heard (dead ones flagged).
+  std::map<RobotId, AgentRecord> Agents() const;
+  /// Seconds since the monitor started.
+  double NowS() const;
+  std::string guid() const { return participant_.guid(); }
+
+ private:
+  transport::Participant participant_;
+  std::unique_ptr<transport::Writer<msg::Mission>> mission_writer_;
+  std::unique_ptr<transport::Writer<msg::SupervisorCommand>> command_writer_;
+  std::unique_ptr<transport::Reader<msg::Pose>> pose_reader_;
+  std::unique_ptr<transport::Reader<msg::AgentState>> state_reader_;
+
+  mutable std::mutex mutex_;
+  std::vector<PoseSample> pending_poses_;
+  std::vector<AgentRecord> pending_states_;
+  std::map<RobotId, Vec2> latest_poses_;
+  std::map<RobotId, AgentRecord> agents_;
+  std::uint64_t command_seq_ = 0;
+  const std::chrono::steady_clock::time_point epoch_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace umbra::supervisor

@@ -1,0 +1,36 @@
+#include "umbra/supervisor/dds_flags.h"
+
+#include <csignal>
+#include <thread>
+
+namespace umbra::supervisor {
+
+void DdsFlags::AddTo(CLI::App& command) {
+  command.add_option("--domain", domain, "DDS domain id (default: env UMBRA_DOMAIN, else 0)");
+  command.add_option("--transport", transport,
+                     "local (loopback + shared memory, default) or network, or a profile name");
+  command.add_option("--profiles", profiles, "Fast DDS XML profiles file");
+}
+
+transport::ParticipantOptions DdsFlags::Resolve(const std::string& participant_name) const {
+  transport::ParticipantOptions options;
+  options.domain_id = transport::ResolveDomainId(domain);
+  options.name = participant_name;
+  options.profile = transport::ResolveProfile(transport);
+  options.profiles_file = transport::ResolveProfilesFile(profiles).string();
+  return options;
+}
+
+void StopOnSignals(std::atomic<bool>* stop) {
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &set, nullptr);
+  std::thread([set, stop] {
+    int signal = 0;
+    while (sigwait(&set, &signal) == 0) *stop = true;
+  }).detach();
+}
+
+}  // namespace umbra::supervisor

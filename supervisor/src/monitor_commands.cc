@@ -1,0 +1,151 @@
+// `umbra supervise`, `umbra status` and `umbra stop`: verbs for teams started elsewhere.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#include "run_summary.h"
+#include "umbra/report/exit_codes.h"
+#include "umbra/supervisor/commands.h"
+#include "umbra/supervisor/dds_flags.h"
+#include "umbra/supervisor/supervision.h"
+
+namespace umbra::supervisor {
+namespace {
+
+template <class Options, class Fn>
+void SetCallback(CLI::App* cmd, const char* verb, std::shared_ptr<Options> o, int* exit_code, Fn run) {
+  cmd->callback([o, exit_code, verb, run] {
+    try {
+      *exit_code = run(*o);
+    } catch (const std::exception& e) {
+      std::cerr << "umbra " << verb << ": error: " << e.what() << '\n';
+      *exit_code = report::kBadInput;
+    }
+  });
+}
+
+struct SuperviseOptions {
+  std::string scenario;
+  std::string out;
+  DdsFlags dds;
+  double hold_s = 2.0;
+  std::size_t expect = 0;
+  bool quiet = false;
+};
+
+int RunSupervise(const SuperviseOptions& o) {
+  const Scenario scenario = LoadScenario(o.scenario);
+  std::unique_ptr<report::RunDirectory> run;
+  if (!o.out.empty()) run = std::make_unique<report::RunDirectory>(o.out);
+  std::atomic<bool> stop{false};
+  StopOnSignals(&stop);
+  TeamMonitor monitor(o.dds.Resolve("umbra-supervisor"));
+  const auto version = static_cast<std::uint32_t>(std::time(nullptr));
+  monitor.PublishMission(scenario, version);
+  SupervisionOptions options;
+  options.hold_s = o.hold_s;
+  options.max_time_s = scenario.controller.max_time_s;
+  options.expected_agents = o.expect;
+  options.progress = !o.quiet && ::isatty(STDERR_FILENO);
+  options.label = "supervise";
+  const SupervisionResult result = Supervise(scenario, version, monitor, run.get(), options, stop, {});
+  const nlohmann::json summary = RunSummary(scenario, "supervise", result, {});
+  if (run) WriteRunOutputs(*run, scenario, result, summary);
+  std::printf("%s: %s after %.1f s with %zu agents, H %.10g\n", scenario.name.c_str(),
+              result.converged ? "converged" : "not converged", result.time_s,
+              result.agents.size(), result.h_final);
+  return result.converged ? report::kConverged : report::kNotConverged;
+}
+
+struct StatusOptions {
+  DdsFlags dds;
+  bool once = false;
+  double window_s = 2.0;
+};
+
+void PrintTable(const TeamMonitor& monitor) {
+  const double now_s = monitor.NowS();
+  std::printf("%6s %10s %10s %10s %10s %6s %12s\n", "id", "x", "y", "|d| m", "converged", "alive",
+              "last heard");
+  for (const auto& [id, r] : monitor.Agents()) {
+    std::printf("%6d %10.4f %10.4f %10.2e %10s %6s %10.1f s\n", id.value(), r.position.x(),
+                r.position.y(), r.direction_m, r.converged ? "yes" : "no", r.alive ? "yes" : "no",
+                now_s - r.heard_s);
+  }
+  std::fflush(stdout);
+}
+
+int RunStatus(const StatusOptions& o) {
+  std::atomic<bool> stop{false};
+  StopOnSignals(&stop);
+  TeamMonitor monitor(o.dds.Resolve("umbra-status"));
+  const bool live = !o.once && ::isatty(STDOUT_FILENO);
+  auto next = std::chrono::steady_clock::now();
+  do {
+    next += std::chrono::milliseconds(static_cast<int>(1000 * (o.once ? o.window_s : 1.0)));
+    while (!stop && std::chrono::steady_clock::now() < next) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));  // display refresh, not sync
+    }
+    if (live) std::printf("\033[H\033[2J");
+    PrintTable(monitor);
+  } while (!o.once && !stop);
+  return monitor.Agents().empty() ? report::kNotConverged : report::kConverged;
+}
+
+struct StopOptions {
+  DdsFlags dds;
+  int target = 0;
+  double wait_s = 3.0;
+};
+
+int RunStop(const StopOptions& o) {
+  TeamMonitor monitor(o.dds.Resolve("umbra-stop"));
+  const auto wait = std::chrono::milliseconds(static_cast<int>(1000 * o.wait_s));
+  if (!monitor.WaitForCommandReaders(1, wait)) {
+    std::fprintf(stderr, "umbra stop: no agent or bridge answered within %.1f s\n", o.wait_s);
+    return report::kNotConverged;
+  }
+  // Give the rest of the team a moment to match before the one-shot command.
+  monitor.WaitForCommandReaders(1000, std::chrono::milliseconds(500));
+  monitor.SendCommand(msg::COMMAND_SHUTDOWN, o.target, wait);
+  std::printf("shutdown sent%s\n", o.target ? (" to robot " + std::to_string(o.target)).c_str() : "");
+  return report::kConverged;
+}
+
+}  // namespace
+
+void AddSuperviseCommand(CLI::App& app, int* exit_code) {
+  auto o = std::make_shared<SuperviseOptions>();
+  CLI::App* cmd = app.add_subcommand("supervise", "Publish the mission and watch agents started elsewhere");
+  cmd->add_option("scenario", o->scenario, "Scenario YAML")->required();
+  cmd->add_option("--out", o->out, "Run directory to record into (optional)");
+  cmd->add_option("--hold", o->hold_s, "Seconds every agent must stay converged")->check(CLI::PositiveNumber);
+  cmd->add_option("--expect", o->expect, "Live agents required (default: every robot)");
+  cmd->add_flag("--quiet", o->quiet, "No live progress line");
+  o->dds.AddTo(*cmd);
+  SetCallback(cmd, "supervise", o, exit_code, RunSupervise);
+}
+
+void AddStatusCommand(CLI::App& app, int* exit_code) {
+  auto o = std::make_shared<StatusOptions>();
+  CLI::App* cmd = app.add_subcommand("status", "Live table of the agents on the domain");
+  cmd->add_flag("--once", o->once, "Print one table after --window seconds and exit");
+  cmd->add_option("--window", o->window_s, "Listening time for --once, s")->check(CLI::PositiveNumber);
+  o->dds.AddTo(*cmd);
+  SetCallback(cmd, "status", o, exit_code, RunStatus);
+}
+
+void AddStopCommand(CLI::App& app, int* exit_code) {
+  auto o = std::make_shared<StopOptions>();
+  CLI::App* cmd = app.add_subcommand("stop", "Broadcast shutdown to every agent and the bridge");
+  cmd->add_option("--target", o->target, "Only this robot's agent (default: all)");
+  cmd->add_option("--wait", o->wait_s, "Seconds to wait for readers")->check(CLI::PositiveNumber);
+  o->dds.AddTo(*cmd);
+  SetCallback(cmd, "stop", o, exit_code, RunStop);
+}
+
+}  // namespace umbra::supervisor

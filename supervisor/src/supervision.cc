@@ -1,0 +1,130 @@
+#include "umbra/supervisor/supervision.h"
+
+#include <cstdio>
+#include <thread>
+
+#include "umbra/core/simulation.h"
+
+namespace umbra::supervisor {
+namespace {
+
+bool Live(const AgentRecord& r, double now_s, double stale_s, std::uint32_t version) {
+  return r.alive && now_s - r.heard_s <= stale_s && r.mission_version == version;
+}
+
+// The positions H is evaluated at: robots whose agent is live, or every robot
+// heard before any agent reports.
+std::vector<std::pair<RobotId, Vec2>> TeamPositions(const std::map<RobotId, Vec2>& poses,
+                                                    const std::map<RobotId, AgentRecord>& agents,
+                                                    double now_s, double stale_s,
+                                                    std::uint32_t version) {
+  std::vector<std::pair<RobotId, Vec2>> team;
+  for (const auto& [id, position] : poses) {
+    const auto agent = agents.find(id);
+    if (agents.empty() || (agent != agents.end() && Live(agent->second, now_s, stale_s, version))) {
+      team.emplace_back(id, position);
+    }
+  }
+  return team;
+}
+
+void Record(TeamMonitor& monitor, report::RunDirectory* run, SupervisionResult& result,
+            std::map<RobotId, std::size_t>& track_index) {
+  for (const PoseSample& p : monitor.DrainPoses()) {
+    auto [it, inserted] = track_index.emplace(p.id, result.tracks.size());
+    if (inserted) result.tracks.push_back({p.id, {}});
+    result.tracks[it->second].path.push_back(p.position);
+    if (run) run->AppendPose(p.t_s, p.id, p.position);
+  }
+  const std::vector<AgentRecord> states = monitor.DrainStates();
+  if (!run) return;
+  for (const AgentRecord& s : states) {
+    run->states().row() << s.heard_s << ',' << s.id.value() << ',' << s.position.x() << ','
+                        << s.position.y() << ',' << s.velocity_mps.x() << ',' << s.velocity_mps.y()
+                        << ',' << s.mass1 << ',' << s.mass2 << ',' << s.direction_m << ','
+                        << s.converged << ',' << s.kkt << ',' << s.seq << '\n';
+  }
+}
+
+}  // namespace
+
+bool TeamConverged(const std::map<RobotId, AgentRecord>& agents, double now_s, double stale_s,
+                   std::uint32_t mission_version, std::size_t expected) {
+  std::size_t live = 0;
+  for (const auto& [id, r] : agents) {
+    if (!Live(r, now_s, stale_s, mission_version)) continue;
+    if (!r.converged) return false;
+    ++live;
+  }
+  return live > 0 && live >= expected;
+}
+
+SupervisionResult Supervise(const Scenario& scenario, std::uint32_t mission_version,
+                            TeamMonitor& monitor, report::RunDirectory* run,
+                            const SupervisionOptions& options, const std::atomic<bool>& stop,
+                            const std::function<void(double)>& on_tick) {
+  SupervisionResult result;
+  const CoverageProblem problem = MakeProblem(scenario);
+  std::vector<Vec2> starts;
+  for (const RobotSpec& r : scenario.robots) starts.push_back(r.start);
+  result.h_initial = result.h_final = Evaluate(problem, starts).H;
+  const std::size_t expected = options.expected_agents ? options.expected_agents : scenario.robots.size();
+  std::map<RobotId, std::size_t> track_index;
+  const double start_s = monitor.NowS();
+  double converged_since_s = -1.0;
+  auto next_tick = std::chrono::steady_clock::now();
+  while (!stop) {
+    const double now_s = monitor.NowS();
+    result.time_s = now_s - start_s;
+    if (on_tick) on_tick(result.time_s);
+    Record(monitor, run, result, track_index);
+    result.agents = monitor.Agents();
+    std::vector<Vec2> positions;
+    for (const auto& [id, x] : TeamPositions(monitor.LatestPoses(), result.agents, now_s,
+                                             options.stale_s, mission_version)) {
+      positions.push_back(x);
+    }
+    double max_direction_m = 0.0;
+    std::size_t live = 0, converged = 0;
+    for (const auto& [id, r] : result.agents) {
+      if (!Live(r, now_s, options.stale_s, mission_version)) continue;
+      ++live;
+      converged += r.converged;
+      max_direction_m = std::max(max_direction_m, r.direction_m);
+    }
+    if (!positions.empty()) {
+      const Evaluation e = Evaluate(problem, positions);
+      result.h_final = e.H;
+      if (run) run->AppendObjective(result.time_s, e.H, e.coverage, e.exposure);
+      result.final_cells.clear();
+      for (const AgentTerms& a : e.agents) result.final_cells.push_back(a.cell);
+    }
+    if (run) run->Flush();
+    if (options.progress) {
+      std::fprintf(stderr, "\r[%s] t %7.1f s  live %zu/%zu  converged %zu  H %.8g  max|d| %.2e m   ",
+                   options.label.c_str(), result.time_s, live, expected, converged, result.h_final,
+                   max_direction_m);
+    }
+    if (TeamConverged(result.agents, now_s, options.stale_s, mission_version, expected)) {
+      if (converged_since_s < 0) converged_since_s = now_s;
+      if (now_s - converged_since_s >= options.hold_s) {
+        result.converged = true;
+        break;
+      }
+    } else {
+      converged_since_s = -1.0;
+    }
+    if (result.time_s >= options.max_time_s) break;
+    next_tick += std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double>(options.tick_s));
+    std::this_thread::sleep_until(next_tick);  // the loop's period, not a synchronisation
+  }
+  result.interrupted = stop.load();
+  if (options.progress) std::fprintf(stderr, "\n");
+  Record(monitor, run, result, track_index);
+  if (run) run->Flush();
+  result.final_positions = monitor.LatestPoses();
+  return result;
+}
+
+}  // namespace umbra::supervisor

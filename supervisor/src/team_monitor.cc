@@ -1,0 +1,101 @@
+#include "umbra/supervisor/team_monitor.h"
+
+#include <spdlog/spdlog.h>
+
+#include "umbra/transport/convert.h"
+
+namespace umbra::supervisor {
+
+TeamMonitor::TeamMonitor(const transport::ParticipantOptions& options) : participant_(options) {
+  mission_writer_ = participant_.CreateWriter<msg::Mission>();
+  command_writer_ = participant_.CreateWriter<msg::SupervisorCommand>();
+  transport::ReaderCallbacks<msg::Pose> on_pose;
+  on_pose.on_data = [this](const msg::Pose& p, const transport::SampleMeta&) {
+    std::lock_guard lock(mutex_);
+    const RobotId id(p.id());
+    const Vec2 position(p.x(), p.y());
+    pending_poses_.push_back({NowS(), id, position});
+    latest_poses_[id] = position;
+  };
+  pose_reader_ = participant_.CreateReader<msg::Pose>(std::move(on_pose));
+  transport::ReaderCallbacks<msg::AgentState> on_state;
+  on_state.on_data = [this](const msg::AgentState& s, const transport::SampleMeta& meta) {
+    std::lock_guard lock(mutex_);
+    AgentRecord& r = agents_[RobotId(s.id())];
+    r.id = RobotId(s.id());
+    r.position = Vec2(s.x(), s.y());
+    r.velocity_mps = Vec2(s.vx(), s.vy());
+    r.direction_m = s.direction_norm();
+    r.mass1 = s.mass1();
+    r.mass2 = s.mass2();
+    r.converged = s.converged();
+    r.kkt = s.kkt();
+    r.active_edges.assign(s.active_edges().begin(), s.active_edges().end());
+    r.mission_version = s.mission_version();
+    r.seq = s.seq();
+    r.heard_s = NowS();
+    r.writer_guid = meta.writer_guid;
+    r.alive = true;
+    pending_states_.push_back(r);
+  };
+  on_state.on_writer_lost = [this](const transport::WriterLoss& loss) {
+    std::lock_guard lock(mutex_);
+    for (RobotId id : loss.ids) {
+      const auto it = agents_.find(id);
+      if (it != agents_.end() && it->second.writer_guid == loss.writer_guid) it->second.alive = false;
+    }
+  };
+  state_reader_ = participant_.CreateReader<msg::AgentState>(std::move(on_state));
+}
+
+void TeamMonitor::PublishMission(const Scenario& scenario, std::uint32_t version) {
+  if (!mission_writer_->Write(transport::ToMessage(scenario, version))) {
+    throw std::runtime_error("could not publish the mission");
+  }
+}
+
+bool TeamMonitor::WaitForCommandReaders(std::size_t count, std::chrono::milliseconds timeout) const {
+  return command_writer_->WaitForReaders(count, timeout);
+}
+
+void TeamMonitor::SendCommand(msg::CommandKind kind, std::int32_t target_id,
+                              std::chrono::milliseconds timeout) {
+  msg::SupervisorCommand command;
+  command.kind(kind);
+  command.target_id(target_id);
+  command.mission_version(0);
+  command.seq(++command_seq_);
+  command.stamp_ns(transport::NowNs());
+  command_writer_->Write(command);
+  command_writer_->WaitForAcknowledgments(timeout);
+}
+
+std::vector<PoseSample> TeamMonitor::DrainPoses() {
+  std::lock_guard lock(mutex_);
+  std::vector<PoseSample> out;
+  out.swap(pending_poses_);
+  return out;
+}
+
+std::vector<AgentRecord> TeamMonitor::DrainStates() {
+  std::lock_guard lock(mutex_);
+  std::vector<AgentRecord> out;
+  out.swap(pending_states_);
+  return out;
+}
+
+std::map<RobotId, Vec2> TeamMonitor::LatestPoses() const {
+  std::lock_guard lock(mutex_);
+  return latest_poses_;
+}
+
+std::map<RobotId, AgentRecord> TeamMonitor::Agents() const {
+  std::lock_guard lock(mutex_);
+  return agents_;
+}
+
+double TeamMonitor::NowS() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - epoch_).count();
+}
+
+}  // namespace umbra::supervisor
