@@ -1,8 +1,9 @@
-# umbra_add_test(NAME SOURCES... [LIBS ...] [LABELS ...])
+# umbra_add_test(NAME SOURCES... [LIBS ...] [LABELS ...] [ENV VAR=VALUE ...])
 # One GoogleTest executable, registered with ctest by gtest_discover_tests.
+# ENV sets environment variables for every test case of the executable.
 include(GoogleTest)
 function(umbra_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS;ENV" ${ARGN})
   if(NOT ARG_SOURCES)
     set(ARG_SOURCES ${name}_test.cc)
   endif()
@@ -13,6 +14,17 @@ function(umbra_add_test name)
     set(labels ${ARG_LABELS})
   endif()
   gtest_discover_tests(${name}_test
+    TEST_LIST ${name}_TESTS
     PROPERTIES LABELS "${labels}"
     DISCOVERY_TIMEOUT 60)
+  if(ARG_ENV)
+    # gtest_discover_tests' PROPERTIES flattens a list-valued ENVIRONMENT, so
+    # set it on the discovered tests from a ctest include file instead.
+    set(env_file ${CMAKE_CURRENT_BINARY_DIR}/${name}_test_env.cmake)
+    file(WRITE ${env_file}
+      "if(${name}_TESTS)\n"
+      "  set_tests_properties(\${${name}_TESTS} PROPERTIES ENVIRONMENT \"${ARG_ENV}\")\n"
+      "endif()\n")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${env_file})
+  endif()
 endfunction()

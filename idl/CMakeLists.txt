@@ -24,8 +24,13 @@ add_custom_command(
 
 add_library(umbra_idl ${umbra_idl_sources} ${umbra_idl_headers})
 add_library(umbra::idl ALIAS umbra_idl)
-target_include_directories(umbra_idl PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_include_directories(umbra_idl SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(umbra_idl PUBLIC fastcdr fastrtps)
-set_target_properties(umbra_idl PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# messagesTypeObject.h says `using namespace eprosima::fastrtps::types;` at
+# global scope, and messages.cxx includes it before <fastcdr/Cdr.h>. In C++20
+# the reversed operator==(T, const ReturnCode_t&) of fastrtps/types/TypesBase.h
+# then makes Cdr.h's own comparisons ambiguous, so the generated code is C++17.
+# (C++20 code must include messagesTypeObject.h after every Fast DDS header.)
+set_target_properties(umbra_idl PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_STANDARD 17)
 # The generated code is not ours to fix: silence its warnings, and only its own.
 set_source_files_properties(${umbra_idl_sources} PROPERTIES COMPILE_OPTIONS "-w")

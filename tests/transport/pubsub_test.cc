@@ -1,0 +1,360 @@
+// Two participants in one process exchange samples over the loopback profile.
+// Every test uses its own DDS domain (41-49) so that parallel runs never meet.
+#include <dirent.h>
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <set>
+#include <sstream>
+
+#include "dds_test_util.h"
+#include "umbra/transport/convert.h"
+#include "umbra/transport/participant.h"
+
+namespace umbra::transport {
+namespace {
+
+using test_util::Collector;
+using test_util::kDeadline;
+using test_util::LocalOptions;
+using ::testing::ElementsAre;
+using ::testing::HasSubstr;
+
+// How long one write waits for its sample before the test writes again. Best
+// effort samples sent while discovery is still completing can be lost.
+constexpr std::chrono::milliseconds kRetry{200};
+
+msg::Pose MakePose(std::int32_t id, double x, double y, std::uint64_t seq) {
+  msg::Pose pose;
+  pose.id(id);
+  pose.x(x);
+  pose.y(y);
+  pose.seq(seq);
+  pose.stamp_ns(NowNs());
+  return pose;
+}
+
+msg::AgentState MakeState(std::int32_t id, double x, double y, std::uint64_t seq) {
+  msg::AgentState state;
+  state.id(id);
+  state.x(x);
+  state.y(y);
+  state.seq(seq);
+  state.stamp_ns(NowNs());
+  return state;
+}
+
+// Writes `make()` until `done` holds, waiting kRetry between writes.
+template <class Msg, class Make, class Done>
+bool WriteUntil(Writer<Msg>& writer, Collector<Msg>& collector, Make make, Done done) {
+  const auto deadline = std::chrono::steady_clock::now() + kDeadline;
+  while (std::chrono::steady_clock::now() < deadline) {
+    EXPECT_TRUE(writer.Write(make()));
+    if (collector.WaitUntil(done, kRetry)) return true;
+  }
+  return false;
+}
+
+TEST(PubSub, PoseReachesAReaderInAnotherParticipant) {
+  Participant a(LocalOptions(41, "writer"));
+  Participant b(LocalOptions(41, "reader"));
+  EXPECT_NE(a.guid(), b.guid());
+  Collector<msg::Pose> poses;
+  auto reader = b.CreateReader<msg::Pose>(poses.callbacks());
+  auto writer = a.CreateWriter<msg::Pose>();
+  ASSERT_TRUE(writer->WaitForReaders(1, kDeadline));
+  ASSERT_TRUE(reader->WaitForWriters(1, kDeadline));
+
+  std::uint64_t seq = 0;
+  ASSERT_TRUE(WriteUntil(
+      *writer, poses, [&] { return MakePose(3, 1.25, -2.5, ++seq); },
+      [](const auto& c) { return !c.samples().empty(); }));
+  const msg::Pose got = poses.SamplesCopy().front();
+  EXPECT_EQ(got.id(), 3);
+  EXPECT_EQ(got.x(), 1.25);
+  EXPECT_EQ(got.y(), -2.5);
+  EXPECT_GE(got.seq(), 1u);
+  EXPECT_FALSE(poses.metas().front().writer_guid.empty());
+  EXPECT_GT(poses.metas().front().source_stamp_ns, 0);
+}
+
+TEST(PubSub, EveryRobotOfOneWriterArrives) {
+  // More keys than Fast DDS's default max_instances (10).
+  constexpr int kRobots = 40;
+  Participant a(LocalOptions(42, "sim"));
+  Participant b(LocalOptions(42, "agent"));
+  Collector<msg::Pose> poses;
+  auto reader = b.CreateReader<msg::Pose>(poses.callbacks());
+  auto writer = a.CreateWriter<msg::Pose>();
+  ASSERT_TRUE(writer->WaitForReaders(1, kDeadline));
+  ASSERT_TRUE(reader->WaitForWriters(1, kDeadline));
+
+  const auto all_seen = [](const Collector<msg::Pose>& c) {
+    std::set<std::int32_t> ids;
+    for (const msg::Pose& p : c.samples()) ids.insert(p.id());
+    return ids.size() == kRobots;
+  };
+  const auto deadline = std::chrono::steady_clock::now() + kDeadline;
+  bool seen = false;
+  for (std::uint64_t seq = 1; !seen && std::chrono::steady_clock::now() < deadline; ++seq) {
+    for (int id = 1; id <= kRobots; ++id) ASSERT_TRUE(writer->Write(MakePose(id, id, 0, seq)));
+    seen = poses.WaitUntil(all_seen, kRetry);
+  }
+  EXPECT_TRUE(seen);
+}
+
+TEST(PubSub, InvalidSamplesAreRejectedNotDelivered) {
+  Participant a(LocalOptions(43, "writer"));
+  Participant b(LocalOptions(43, "reader"));
+  Collector<msg::Pose> poses;
+  auto reader = b.CreateReader<msg::Pose>(poses.callbacks());
+  auto writer = a.CreateWriter<msg::Pose>();
+  ASSERT_TRUE(writer->WaitForReaders(1, kDeadline));
+  ASSERT_TRUE(reader->WaitForWriters(1, kDeadline));
+  ASSERT_TRUE(WriteUntil(
+      *writer, poses, [] { return MakePose(2, std::nan(""), 0, 1); },
+      [](const auto& c) { return !c.rejected().empty(); }));
+  EXPECT_THAT(poses.rejected().front(), HasSubstr("Pose.x = nan"));
+  EXPECT_TRUE(poses.SamplesCopy().empty());
+}
+
+// A valid mission large enough to be fragmented (> 64 KiB): a 400-gon and
+// 2500 robots on a grid.
+Scenario LargeScenario() {
+  Scenario s;
+  s.name = "large";
+  std::vector<Vec2> ring;
+  for (int k = 0; k < 400; ++k) {
+    const double a = 2.0 * std::numbers::pi * k / 400.0;
+    ring.emplace_back(100.0 * std::cos(a), 100.0 * std::sin(a));
+  }
+  s.region = ConvexPolygon::FromVertices(ring);
+  GaussianComponent c;
+  c.covariance << 100.0, 0.0, 0.0, 100.0;
+  s.interest.components = {c};
+  int id = 0;
+  for (int i = 0; i < 50; ++i) {
+    for (int j = 0; j < 50; ++j) {
+      s.robots.push_back(RobotSpec{RobotId(++id), Vec2(-49.0 + 2 * i, -49.0 + 2 * j), {}});
+    }
+  }
+  s.Validate();
+  return s;
+}
+
+TEST(PubSub, LateJoinerGetsTheMissionWrittenBeforeItExisted) {
+  const Scenario scenario = LargeScenario();
+  Participant supervisor(LocalOptions(44, "supervisor"));
+  auto writer = supervisor.CreateWriter<msg::Mission>();
+  ASSERT_TRUE(writer->Write(ToMessage(scenario, 1)));
+  ASSERT_TRUE(writer->Write(ToMessage(scenario, 2)));  // KEEP_LAST 1: only this one is kept
+
+  Participant agent(LocalOptions(44, "late agent"));
+  Collector<msg::Mission> missions;
+  auto reader = agent.CreateReader<msg::Mission>(missions.callbacks());
+  ASSERT_TRUE(missions.WaitUntil([](const auto& c) { return !c.samples().empty(); }));
+  const std::vector<msg::Mission> got = missions.SamplesCopy();
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0].version(), 2u);
+  const Scenario received = FromMessage(got[0]);
+  EXPECT_EQ(received.robots.size(), 2500u);
+  EXPECT_EQ(received.region.size(), 400u);
+  EXPECT_EQ(received.robots.back().start, scenario.robots.back().start);
+}
+
+TEST(PubSub, DestroyedWriterIsReportedUnmatchedWithItsRobots) {
+  Participant observer(LocalOptions(45, "observer"));
+  Collector<msg::AgentState> states;
+  auto reader = observer.CreateReader<msg::AgentState>(states.callbacks());
+  {
+    Participant agent(LocalOptions(45, "agent 5"));
+    auto writer = agent.CreateWriter<msg::AgentState>();
+    ASSERT_TRUE(writer->Write(MakeState(5, 1, 1, 1)));  // reliable, transient local
+    ASSERT_TRUE(states.WaitUntil([](const auto& c) { return !c.samples().empty(); }));
+    EXPECT_TRUE(states.LossesCopy().empty());
+  }
+  ASSERT_TRUE(states.WaitUntil([](const auto& c) { return !c.losses().empty(); }));
+  const std::vector<WriterLoss> losses = states.LossesCopy();
+  ASSERT_EQ(losses.size(), 1u);
+  EXPECT_EQ(losses[0].reason, LossReason::kUnmatched);
+  EXPECT_THAT(losses[0].ids, ElementsAre(RobotId(5)));
+  EXPECT_EQ(losses[0].writer_guid, states.metas().front().writer_guid);
+  EXPECT_EQ(reader->matched_writers(), 0u);
+}
+
+TEST(PubSub, ContentFilterDeliversOnlyStatesInsideTheBox) {
+  Participant a(LocalOptions(46, "agents"));
+  Participant b(LocalOptions(46, "neighbour"));
+  const ContentFilter box{"x > %0 AND x < %1 AND y > %2 AND y < %3", {"0", "10", "0", "10"}};
+  Collector<msg::AgentState> states;
+  auto reader = b.CreateReader<msg::AgentState>(states.callbacks(), &box);
+  auto writer = a.CreateWriter<msg::AgentState>();
+  ASSERT_TRUE(writer->WaitForReaders(1, kDeadline));
+
+  // Reliable and in order: once robot 1 (inside) arrives, robot 2 (outside,
+  // written first) would have arrived before it had it passed the filter.
+  ASSERT_TRUE(writer->Write(MakeState(2, 20, 5, 1)));
+  ASSERT_TRUE(writer->Write(MakeState(1, 5, 5, 1)));
+  ASSERT_TRUE(states.WaitUntil([](const auto& c) { return !c.samples().empty(); }));
+  std::vector<msg::AgentState> got = states.SamplesCopy();
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0].id(), 1);
+
+  // Move the box onto robot 2. The writer may filter with the old box until
+  // discovery tells it otherwise, so write until the new box lets robot 2 in.
+  reader->SetFilterParameters({"10", "30", "0", "10"});
+  std::uint64_t seq = 1;
+  ASSERT_TRUE(WriteUntil(
+      *writer, states, [&] { return MakeState(2, 20, 5, ++seq); },
+      [](const auto& c) { return c.samples().back().id() == 2; }));
+  got = states.SamplesCopy();
+  EXPECT_EQ(std::count_if(got.begin(), got.end(), [](const auto& s) { return s.id() == 1; }), 1);
+}
+
+TEST(PubSub, MalformedFilterThrows) {
+  Participant a(LocalOptions(47, "filter"));
+  const ContentFilter bad{"x >>> %0", {"1"}};
+  Collector<msg::AgentState> states;
+  try {
+    a.CreateReader<msg::AgentState>(states.callbacks(), &bad);
+    FAIL() << "a malformed filter was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("content filtered topic"));
+    EXPECT_THAT(e.what(), HasSubstr("x >>> %0"));
+  }
+  Collector<msg::Pose> poses;
+  auto plain = a.CreateReader<msg::Pose>(poses.callbacks());
+  EXPECT_THROW(plain->SetFilterParameters({"1"}), std::logic_error);
+}
+
+TEST(PubSub, SupervisorCommandsArriveInOrder) {
+  Participant supervisor(LocalOptions(48, "supervisor"));
+  Participant agent(LocalOptions(48, "agent"));
+  Collector<msg::SupervisorCommand> commands;
+  auto reader = agent.CreateReader<msg::SupervisorCommand>(commands.callbacks());
+  auto writer = supervisor.CreateWriter<msg::SupervisorCommand>();
+  ASSERT_TRUE(writer->WaitForReaders(1, kDeadline));
+  ASSERT_TRUE(reader->WaitForWriters(1, kDeadline));
+  const msg::CommandKind kinds[] = {msg::COMMAND_START, msg::COMMAND_PAUSE, msg::COMMAND_RESUME,
+                                    msg::COMMAND_STOP, msg::COMMAND_SHUTDOWN};
+  std::uint64_t seq = 0;
+  for (const msg::CommandKind kind : kinds) {
+    msg::SupervisorCommand command;
+    command.kind(kind);
+    command.target_id(0);
+    command.seq(++seq);
+    command.stamp_ns(NowNs());
+    ASSERT_TRUE(writer->Write(command));
+  }
+  ASSERT_TRUE(commands.WaitUntil([](const auto& c) { return c.samples().size() == 5; }));
+  const std::vector<msg::SupervisorCommand> got = commands.SamplesCopy();
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    EXPECT_EQ(got[i].kind(), kinds[i]);
+    EXPECT_EQ(got[i].seq(), i + 1);
+  }
+}
+
+// The local ends of this process's UDP sockets, as "a.b.c.d:port".
+std::vector<std::string> OwnUdpSockets() {
+  std::set<std::string> inodes;
+  if (DIR* dir = opendir("/proc/self/fd")) {
+    while (dirent* entry = readdir(dir)) {
+      char target[256] = {};
+      const std::string path = std::string("/proc/self/fd/") + entry->d_name;
+      const ssize_t n = readlink(path.c_str(), target, sizeof(target) - 1);
+      const std::string link(target, n > 0 ? static_cast<std::size_t>(n) : 0);
+      if (link.rfind("socket:[", 0) == 0) inodes.insert(link.substr(8, link.size() - 9));
+    }
+    closedir(dir);
+  }
+  std::vector<std::string> out;
+  std::ifstream udp("/proc/self/net/udp");
+  std::string line;
+  std::getline(udp, line);  // header
+  while (std::getline(udp, line)) {
+    std::istringstream fields(line);
+    std::string slot, local, remote, state, queues, timer, retransmits, uid, timeout, inode;
+    fields >> slot >> local >> remote >> state >> queues >> timer >> retransmits >> uid >>
+        timeout >> inode;
+    if (inodes.count(inode) == 0) continue;
+    const unsigned long address = std::stoul(local.substr(0, 8), nullptr, 16);  // little endian
+    const unsigned long port = std::stoul(local.substr(9), nullptr, 16);
+    std::ostringstream text;
+    text << (address & 0xff) << '.' << ((address >> 8) & 0xff) << '.' << ((address >> 16) & 0xff)
+         << '.' << ((address >> 24) & 0xff) << ':' << port;
+    out.push_back(text.str());
+  }
+  return out;
+}
+
+TEST(PubSub, LoopbackProfileStaysOnThisHost) {
+  Participant a(LocalOptions(49, "a"));
+  Participant b(LocalOptions(49, "b"));
+  ASSERT_TRUE(a.WaitForPeers(1, kDeadline));
+  ASSERT_TRUE(b.WaitForPeers(1, kDeadline));
+  const std::vector<PeerInfo> peers = a.peers();
+  ASSERT_EQ(peers.size(), 1u);
+  EXPECT_EQ(peers[0].guid, b.guid());
+  EXPECT_EQ(peers[0].name, "b");
+  ASSERT_FALSE(peers[0].locators.empty());
+  for (const std::string& locator : peers[0].locators) {
+    const bool loopback = locator.rfind("UDPv4:[127.0.0.1]:", 0) == 0;
+    const bool shm = locator.rfind("SHM:", 0) == 0;
+    EXPECT_TRUE(loopback || shm) << "announced locator " << locator;
+  }
+  // What the kernel says: every UDP socket this process opened is bound to
+  // 127.0.0.1 (a wildcard bind would receive from the real interface too).
+  const std::vector<std::string> sockets = OwnUdpSockets();
+  EXPECT_FALSE(sockets.empty());
+  for (const std::string& socket : sockets) {
+    EXPECT_EQ(socket.rfind("127.0.0.1:", 0), 0u) << "UDP socket bound to " << socket;
+  }
+}
+
+TEST(Participant, EndpointsMayOutliveTheParticipantObject) {
+  std::unique_ptr<Writer<msg::Pose>> writer;
+  std::unique_ptr<Reader<msg::Pose>> reader;
+  Collector<msg::Pose> poses;
+  {
+    Participant a(LocalOptions(40, "short-lived"));
+    writer = a.CreateWriter<msg::Pose>();
+    reader = a.CreateReader<msg::Pose>(poses.callbacks());
+  }
+  // Same participant: the reader matches the writer that outlived `a`.
+  EXPECT_TRUE(reader->WaitForWriters(1, kDeadline));
+  EXPECT_TRUE(writer->Write(MakePose(1, 0, 0, 1)));
+  writer.reset();
+  reader.reset();
+}
+
+TEST(Participant, ResolvesItsOptions) {
+  Participant p(LocalOptions(40, "resolver"));
+  EXPECT_EQ(p.domain_id(), 40);
+  EXPECT_EQ(p.options().profile, kLocalProfile);
+  EXPECT_THAT(p.options().profiles_file, HasSubstr("umbra_profiles.xml"));
+  EXPECT_FALSE(p.guid().empty());
+}
+
+TEST(Participant, ThrowsForAnUnknownProfile) {
+  ParticipantOptions options = LocalOptions(40, "nobody");
+  options.profile = "no_such_profile";
+  try {
+    Participant p(options);
+    FAIL() << "an unknown profile was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("no participant profile 'no_such_profile'"));
+  }
+}
+
+TEST(Participant, ThrowsForInvalidOptions) {
+  ParticipantOptions options = LocalOptions(400, "nobody");
+  EXPECT_THROW(Participant p(options), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace umbra::transport

@@ -1,0 +1,91 @@
+// Umbra's DDS topics and the QoS each one uses, described without DDS types.
+#pragma once
+
+#include <optional>
+#include <string_view>
+
+#include "umbra/core/robot_id.h"
+#include "umbra/idl/messages.h"
+
+namespace umbra::transport {
+
+enum class Reliability { kBestEffort, kReliable };
+enum class Durability { kVolatile, kTransientLocal };
+
+/// The QoS of one topic. Writers and readers of a topic use the same values,
+/// so every pair is compatible.
+struct TopicQos {
+  Reliability reliability = Reliability::kReliable;
+  Durability durability = Durability::kVolatile;
+  int history_depth = 1;  ///< KEEP_LAST depth, per key (instance)
+  /// AUTOMATIC liveliness with the participant's lease (see
+  /// ParticipantOptions::liveliness_lease_s). Off: infinite lease.
+  bool liveliness = false;
+};
+
+/// Topic name, QoS and key of a message type. Specialised below for every
+/// type in messages.idl; the choices are explained in transport/README.md.
+template <class Msg>
+struct TopicTraits;
+
+/// The robot a sample belongs to, for keyed types; std::nullopt for unkeyed.
+template <class Msg>
+std::optional<RobotId> KeyOf(const Msg& sample) {
+  if constexpr (TopicTraits<Msg>::kKeyed) {
+    return RobotId(sample.id());
+  } else {
+    (void)sample;
+    return std::nullopt;
+  }
+}
+
+/// One mission per domain; late joiners must get it.
+template <>
+struct TopicTraits<msg::Mission> {
+  static constexpr std::string_view kName = "umbra_mission";
+  static constexpr bool kKeyed = false;
+  static constexpr TopicQos kQos{Reliability::kReliable, Durability::kTransientLocal, 1, false};
+};
+
+/// Latest state per robot, delivered eventually (reliable) and replayed to
+/// late joiners (transient local); a dead agent is noticed by liveliness.
+template <>
+struct TopicTraits<msg::AgentState> {
+  static constexpr std::string_view kName = "umbra_agent_state";
+  static constexpr bool kKeyed = true;
+  static constexpr TopicQos kQos{Reliability::kReliable, Durability::kTransientLocal, 1, true};
+};
+
+/// High-rate setpoints: a newer one supersedes a lost one.
+template <>
+struct TopicTraits<msg::VelocityCommand> {
+  static constexpr std::string_view kName = "umbra_velocity_command";
+  static constexpr bool kKeyed = true;
+  static constexpr TopicQos kQos{Reliability::kBestEffort, Durability::kVolatile, 1, true};
+};
+
+/// High-rate measurements: a newer one supersedes a lost one.
+template <>
+struct TopicTraits<msg::Pose> {
+  static constexpr std::string_view kName = "umbra_pose";
+  static constexpr bool kKeyed = true;
+  static constexpr TopicQos kQos{Reliability::kBestEffort, Durability::kVolatile, 1, true};
+};
+
+/// Edge-triggered commands: each one delivered, none replayed to late joiners.
+template <>
+struct TopicTraits<msg::SupervisorCommand> {
+  static constexpr std::string_view kName = "umbra_supervisor_command";
+  static constexpr bool kKeyed = false;
+  static constexpr TopicQos kQos{Reliability::kReliable, Durability::kVolatile, 10, false};
+};
+
+/// Id claims stay visible to late joiners while their claimant lives.
+template <>
+struct TopicTraits<msg::IdClaim> {
+  static constexpr std::string_view kName = "umbra_id_claim";
+  static constexpr bool kKeyed = true;
+  static constexpr TopicQos kQos{Reliability::kReliable, Durability::kTransientLocal, 1, true};
+};
+
+}  // namespace umbra::transport

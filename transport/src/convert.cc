@@ -1,0 +1,297 @@
+#include "umbra/transport/convert.h"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+namespace umbra::transport {
+namespace {
+
+// Generous caps on a mission's lists, so an absurd sample is refused before
+// any quadratic check runs on it.
+constexpr std::size_t kMaxRegionVertices = 4096;
+constexpr std::size_t kMaxComponents = 4096;
+constexpr std::size_t kMaxRobots = 4096;
+constexpr std::size_t kMaxClaimantLength = 255;
+// At most two independent constraints are active in the plane (controller.h).
+constexpr std::size_t kMaxActiveEdges = 2;
+
+std::string Format(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+// Collects the first problem of a sample; `ok()` is false once one is found.
+class Check {
+ public:
+  Check(const char* type, std::string* why) : type_(type), why_(why) {}
+
+  void PositiveId(std::int32_t id) {
+    if (ok_ && id <= 0) Fail("id", std::to_string(id), "must be positive");
+  }
+  void Finite(const char* field, double value) {
+    if (ok_ && !std::isfinite(value)) Fail(field, Format(value), "is not finite");
+  }
+  void Bounded(const char* field, double value, double limit) {
+    Finite(field, value);
+    if (ok_ && std::abs(value) > limit) {
+      Fail(field, Format(value), "exceeds " + Format(limit) + " in magnitude");
+    }
+  }
+  void NonNegative(const char* field, double value) {
+    Finite(field, value);
+    if (ok_ && value < 0.0) Fail(field, Format(value), "is negative");
+  }
+  void Stamp(std::int64_t stamp_ns) {
+    if (ok_ && stamp_ns < 0) Fail("stamp_ns", std::to_string(stamp_ns), "is negative");
+  }
+  void Require(bool condition, const char* field, const std::string& value,
+               const std::string& problem) {
+    if (ok_ && !condition) Fail(field, value, problem);
+  }
+  bool ok() const { return ok_; }
+
+ private:
+  void Fail(const char* field, const std::string& value, const std::string& problem) {
+    ok_ = false;
+    if (why_ != nullptr) *why_ = std::string(type_) + "." + field + " = " + value + " " + problem;
+  }
+
+  const char* type_;
+  std::string* why_;
+  bool ok_ = true;
+};
+
+msg::GaussianMixture ToMessage(const GaussianMixture& mixture) {
+  msg::GaussianMixture out;
+  out.floor(mixture.floor);
+  for (const GaussianComponent& c : mixture.components) {
+    msg::GaussianComponent m;
+    m.mean_x(c.mean.x());
+    m.mean_y(c.mean.y());
+    m.cov_xx(c.covariance(0, 0));
+    m.cov_xy(c.covariance(0, 1));
+    m.cov_yy(c.covariance(1, 1));
+    m.weight(c.weight);
+    out.components().push_back(m);
+  }
+  return out;
+}
+
+GaussianMixture FromMessage(const msg::GaussianMixture& mixture, const char* field) {
+  if (mixture.components().size() > kMaxComponents) {
+    throw std::invalid_argument(
+        std::string("mission: ") + field + ": " + std::to_string(mixture.components().size()) +
+        " components exceed the limit of " + std::to_string(kMaxComponents));
+  }
+  GaussianMixture out;
+  out.floor = mixture.floor();
+  for (const msg::GaussianComponent& m : mixture.components()) {
+    GaussianComponent c;
+    c.mean = Vec2(m.mean_x(), m.mean_y());
+    c.covariance << m.cov_xx(), m.cov_xy(), m.cov_xy(), m.cov_yy();
+    c.weight = m.weight();
+    out.components.push_back(c);
+  }
+  try {
+    out.Validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("mission: ") + field + ": " + e.what());
+  }
+  return out;
+}
+
+// Runs `validate`, prefixing its message with "mission: ".
+template <class F>
+void Prefixed(F&& validate) {
+  try {
+    validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("mission: ") + e.what());
+  }
+}
+
+}  // namespace
+
+msg::Mission ToMessage(const Scenario& scenario, std::uint32_t version) {
+  msg::Mission out;
+  out.version(version);
+  out.name(scenario.name);
+  for (const Vec2& v : scenario.region.vertices()) {
+    msg::Point2 p;
+    p.x(v.x());
+    p.y(v.y());
+    out.region().push_back(p);
+  }
+  out.k1(scenario.k1);
+  out.k2(scenario.k2);
+  out.interest(ToMessage(scenario.interest));
+  out.avoid(ToMessage(scenario.avoid));
+  out.controller().gain_per_s(scenario.controller.gain_per_s);
+  out.controller().rate_hz(scenario.controller.rate_hz);
+  out.controller().tolerance(scenario.controller.tolerance);
+  out.controller().max_time_s(scenario.controller.max_time_s);
+  out.hardware().max_speed_mps(scenario.hardware.max_speed_mps);
+  out.hardware().max_accel_mps2(scenario.hardware.max_accel_mps2);
+  out.hardware().cmd_loss(scenario.hardware.cmd_loss);
+  out.hardware().pose_loss(scenario.hardware.pose_loss);
+  out.hardware().cmd_timeout_s(scenario.hardware.cmd_timeout_s);
+  out.hardware().rate_hz(scenario.hardware.rate_hz);
+  for (const RobotSpec& robot : scenario.robots) {
+    msg::RobotEntry r;
+    r.id(robot.id.value());
+    r.start_x(robot.start.x());
+    r.start_y(robot.start.y());
+    r.max_speed_mps(robot.max_speed_mps.value_or(0.0));
+    out.robots().push_back(r);
+  }
+  return out;
+}
+
+Scenario FromMessage(const msg::Mission& mission) {
+  Scenario s;
+  s.name = mission.name();
+  if (mission.region().size() > kMaxRegionVertices) {
+    throw std::invalid_argument("mission: region: " + std::to_string(mission.region().size()) +
+                                " vertices exceed the limit of " +
+                                std::to_string(kMaxRegionVertices));
+  }
+  std::vector<Vec2> vertices;
+  vertices.reserve(mission.region().size());
+  for (const msg::Point2& p : mission.region()) vertices.emplace_back(p.x(), p.y());
+  Prefixed([&] {
+    try {
+      s.region = ConvexPolygon::FromVertices(std::move(vertices));
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("region: ") + e.what());
+    }
+  });
+  s.k1 = mission.k1();
+  s.k2 = mission.k2();
+  s.interest = FromMessage(mission.interest(), "interest");
+  s.avoid = FromMessage(mission.avoid(), "avoid");
+
+  const msg::ControllerParams& c = mission.controller();
+  s.controller.gain_per_s = c.gain_per_s();
+  s.controller.rate_hz = c.rate_hz();
+  s.controller.tolerance = c.tolerance();
+  s.controller.max_time_s = c.max_time_s();
+  Prefixed([&] { s.controller.Validate(); });
+  const msg::HardwareParams& h = mission.hardware();
+  s.hardware.max_speed_mps = h.max_speed_mps();
+  s.hardware.max_accel_mps2 = h.max_accel_mps2();
+  s.hardware.cmd_loss = h.cmd_loss();
+  s.hardware.pose_loss = h.pose_loss();
+  s.hardware.cmd_timeout_s = h.cmd_timeout_s();
+  s.hardware.rate_hz = h.rate_hz();
+  Prefixed([&] { s.hardware.Validate(); });
+
+  if (mission.robots().size() > kMaxRobots) {
+    throw std::invalid_argument("mission: robots: " + std::to_string(mission.robots().size()) +
+                                " robots exceed the limit of " + std::to_string(kMaxRobots));
+  }
+  for (std::size_t i = 0; i < mission.robots().size(); ++i) {
+    const msg::RobotEntry& r = mission.robots()[i];
+    RobotSpec robot;
+    robot.id = RobotId(r.id());
+    robot.start = Vec2(r.start_x(), r.start_y());
+    const double speed = r.max_speed_mps();
+    if (speed != 0.0) {
+      if (!std::isfinite(speed) || speed < 0.0) {
+        throw std::invalid_argument(
+            "mission: robots[" + std::to_string(i) + "].max_speed_mps (id " + robot.id.ToString() +
+            ") must be finite and > 0 (or 0 for " + "the hardware's), got " + Format(speed));
+      }
+      robot.max_speed_mps = speed;
+    }
+    s.robots.push_back(robot);
+  }
+  Prefixed([&] { s.Validate(); });
+  return s;
+}
+
+bool IsValid(const msg::AgentState& state, std::string* why) {
+  Check check("AgentState", why);
+  check.PositiveId(state.id());
+  check.Bounded("x", state.x(), kMaxAbsCoordinate_m);
+  check.Bounded("y", state.y(), kMaxAbsCoordinate_m);
+  check.Bounded("vx", state.vx(), kMaxAbsVelocity_mps);
+  check.Bounded("vy", state.vy(), kMaxAbsVelocity_mps);
+  check.NonNegative("mass1", state.mass1());
+  check.Bounded("centroid1_x", state.centroid1_x(), kMaxAbsCoordinate_m);
+  check.Bounded("centroid1_y", state.centroid1_y(), kMaxAbsCoordinate_m);
+  check.NonNegative("mass2", state.mass2());
+  check.Bounded("centroid2_x", state.centroid2_x(), kMaxAbsCoordinate_m);
+  check.Bounded("centroid2_y", state.centroid2_y(), kMaxAbsCoordinate_m);
+  check.Finite("h_i", state.h_i());
+  check.NonNegative("direction_norm", state.direction_norm());
+  check.Require(state.active_edges().size() <= kMaxActiveEdges, "active_edges",
+                "[" + std::to_string(state.active_edges().size()) + " edges]",
+                "has more than " + std::to_string(kMaxActiveEdges) + " edges");
+  for (const std::int32_t edge : state.active_edges()) {
+    check.Require(edge >= 0, "active_edges", std::to_string(edge), "is a negative edge index");
+  }
+  check.Stamp(state.stamp_ns());
+  return check.ok();
+}
+
+bool IsValid(const msg::Pose& pose, std::string* why) {
+  Check check("Pose", why);
+  check.PositiveId(pose.id());
+  check.Bounded("x", pose.x(), kMaxAbsCoordinate_m);
+  check.Bounded("y", pose.y(), kMaxAbsCoordinate_m);
+  check.Stamp(pose.stamp_ns());
+  return check.ok();
+}
+
+bool IsValid(const msg::VelocityCommand& command, std::string* why) {
+  Check check("VelocityCommand", why);
+  check.PositiveId(command.id());
+  check.Bounded("vx", command.vx(), kMaxAbsVelocity_mps);
+  check.Bounded("vy", command.vy(), kMaxAbsVelocity_mps);
+  check.Stamp(command.stamp_ns());
+  return check.ok();
+}
+
+bool IsValid(const msg::SupervisorCommand& command, std::string* why) {
+  Check check("SupervisorCommand", why);
+  const auto kind = static_cast<std::uint32_t>(command.kind());
+  check.Require(kind <= static_cast<std::uint32_t>(msg::COMMAND_SHUTDOWN), "kind",
+                std::to_string(kind), "is not a CommandKind");
+  check.Require(command.target_id() >= 0, "target_id", std::to_string(command.target_id()),
+                "is negative (0 means every agent)");
+  check.Stamp(command.stamp_ns());
+  return check.ok();
+}
+
+bool IsValid(const msg::IdClaim& claim, std::string* why) {
+  Check check("IdClaim", why);
+  check.PositiveId(claim.id());
+  check.Require(!claim.claimant().empty(), "claimant", "''", "is empty");
+  check.Require(claim.claimant().size() <= kMaxClaimantLength, "claimant",
+                "[" + std::to_string(claim.claimant().size()) + " characters]",
+                "is longer than " + std::to_string(kMaxClaimantLength));
+  check.Stamp(claim.stamp_ns());
+  return check.ok();
+}
+
+bool IsValid(const msg::Mission& mission, std::string* why) {
+  try {
+    (void)FromMessage(mission);
+    return true;
+  } catch (const std::invalid_argument& e) {
+    if (why != nullptr) *why = e.what();
+    return false;
+  }
+}
+
+std::int64_t NowNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+}  // namespace umbra::transport

@@ -1,0 +1,204 @@
+#include "participant_core.h"
+
+#include <fastdds/rtps/participant/ParticipantDiscoveryInfo.h>
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <filesystem>
+#include <iostream>
+#include <set>
+#include <sstream>
+
+// Last: its global `using namespace eprosima::fastrtps::types;` breaks
+// fastcdr/Cdr.h in C++20 if Cdr.h comes after it (idl/CMakeLists.txt).
+#include "umbra/idl/messagesTypeObject.h"
+
+namespace umbra::transport::internal {
+namespace {
+
+using eprosima::fastrtps::Duration_t;
+using eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
+using eprosima::fastrtps::types::ReturnCode_t;
+
+template <class T>
+std::string ToString(const T& value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+// Loads each profiles file once per process: Fast DDS refuses a second load of
+// the same profile names.
+void LoadProfilesOnce(const std::string& file) {
+  static std::mutex mutex;
+  static std::set<std::string> loaded;
+  std::error_code error;
+  const std::string key = std::filesystem::weakly_canonical(file, error).string();
+  std::lock_guard<std::mutex> lock(mutex);
+  if (loaded.count(key) != 0) return;
+  if (dds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(file) !=
+      ReturnCode_t::RETCODE_OK) {
+    throw std::runtime_error("cannot load the Fast DDS profiles file " + file);
+  }
+  loaded.insert(key);
+}
+
+// The TypeObjects must be registered before a ContentFilteredTopic is created
+// (the SQL filter resolves field names through them).
+void RegisterTypeObjectsOnce() {
+  static std::once_flag once;
+  std::call_once(once, [] { registermessagesTypes(); });
+}
+
+template <class Qos>
+void ApplyTopicQos(const TopicQos& topic, double lease_s, Qos& qos) {
+  qos.reliability().kind = topic.reliability == Reliability::kReliable
+                               ? dds::RELIABLE_RELIABILITY_QOS
+                               : dds::BEST_EFFORT_RELIABILITY_QOS;
+  qos.durability().kind = topic.durability == Durability::kTransientLocal
+                              ? dds::TRANSIENT_LOCAL_DURABILITY_QOS
+                              : dds::VOLATILE_DURABILITY_QOS;
+  qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+  qos.history().depth = topic.history_depth;
+  qos.resource_limits().max_instances = kMaxInstances;
+  qos.resource_limits().max_samples_per_instance = topic.history_depth;
+  qos.resource_limits().max_samples = kMaxInstances * topic.history_depth;
+  qos.resource_limits().allocated_samples = std::min(64, kMaxInstances * topic.history_depth);
+  if (topic.liveliness) {
+    qos.liveliness().kind = dds::AUTOMATIC_LIVELINESS_QOS;
+    qos.liveliness().lease_duration = Duration_t(lease_s);
+    qos.liveliness().announcement_period = Duration_t(lease_s / 3.0);
+  }
+  // Data sharing would add /dev/shm segments per writer for the plain types;
+  // the SHM transport already keeps local traffic off the network.
+  qos.data_sharing().off();
+}
+
+}  // namespace
+
+dds::DataWriterQos MakeWriterQos(const TopicQos& topic, double lease_s) {
+  dds::DataWriterQos qos = dds::DATAWRITER_QOS_DEFAULT;
+  ApplyTopicQos(topic, lease_s, qos);
+  return qos;
+}
+
+dds::DataReaderQos MakeReaderQos(const TopicQos& topic, double lease_s) {
+  dds::DataReaderQos qos = dds::DATAREADER_QOS_DEFAULT;
+  ApplyTopicQos(topic, lease_s, qos);
+  return qos;
+}
+
+ParticipantCore::ParticipantCore(const ParticipantOptions& options) : options_(options) {
+  options_.Validate();
+  RegisterTypeObjectsOnce();
+  LoadProfilesOnce(options_.profiles_file);
+  auto* factory = dds::DomainParticipantFactory::get_instance();
+  dds::DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile(options_.profile, qos) !=
+      ReturnCode_t::RETCODE_OK) {
+    throw std::runtime_error("no participant profile '" + options_.profile + "' in " +
+                             options_.profiles_file);
+  }
+  qos.name(options_.name);
+  participant_ =
+      Require(factory->create_participant(static_cast<dds::DomainId_t>(options_.domain_id), qos,
+                                          this, dds::StatusMask::none()),
+              "participant '" + options_.name + "' on domain " +
+                  std::to_string(options_.domain_id) + " with profile '" + options_.profile + "'");
+  try {
+    publisher_ = Require(participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT), "publisher");
+    subscriber_ =
+        Require(participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT), "subscriber");
+  } catch (...) {
+    DeleteEntities();
+    throw;
+  }
+}
+
+ParticipantCore::~ParticipantCore() { DeleteEntities(); }
+
+void ParticipantCore::DeleteEntities() {
+  if (participant_ == nullptr) return;
+  // Writers and readers are gone (they own a reference to this core); what
+  // remains are the publisher, subscriber and topics.
+  if (participant_->delete_contained_entities() != ReturnCode_t::RETCODE_OK) {
+    std::cerr << "umbra::transport: cannot delete the entities of participant "
+              << ToString(participant_->guid()) << "\n";
+  }
+  participant_->set_listener(nullptr);
+  if (dds::DomainParticipantFactory::get_instance()->delete_participant(participant_) !=
+      ReturnCode_t::RETCODE_OK) {
+    std::cerr << "umbra::transport: cannot delete participant " << options_.name << "\n";
+  }
+  participant_ = nullptr;
+}
+
+dds::Topic* ParticipantCore::GetTopic(const std::string& name, dds::TypeSupport type) {
+  std::lock_guard<std::mutex> lock(entities_mutex_);
+  if (auto it = topics_.find(name); it != topics_.end()) return it->second;
+  if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
+    throw std::runtime_error("cannot register type " + type.get_type_name());
+  }
+  dds::Topic* topic =
+      Require(participant_->create_topic(name, type.get_type_name(), dds::TOPIC_QOS_DEFAULT),
+              "topic " + name);
+  topics_.emplace(name, topic);
+  return topic;
+}
+
+dds::ContentFilteredTopic* ParticipantCore::CreateFilteredTopic(dds::Topic* topic,
+                                                                const ContentFilter& filter) {
+  std::lock_guard<std::mutex> lock(entities_mutex_);
+  const std::string name =
+      topic->get_name() + "_filtered_" + std::to_string(++filtered_topic_count_);
+  return Require(
+      participant_->create_contentfilteredtopic(name, topic, filter.expression, filter.parameters),
+      "content filtered topic " + name + " with filter \"" + filter.expression + "\" and " +
+          std::to_string(filter.parameters.size()) + " parameters");
+}
+
+void ParticipantCore::DeleteFilteredTopic(dds::ContentFilteredTopic* topic) {
+  std::lock_guard<std::mutex> lock(entities_mutex_);
+  if (participant_->delete_contentfilteredtopic(topic) != ReturnCode_t::RETCODE_OK) {
+    std::cerr << "umbra::transport: cannot delete content filtered topic " << topic->get_name()
+              << "\n";
+  }
+}
+
+std::vector<PeerInfo> ParticipantCore::peers() const {
+  std::lock_guard<std::mutex> lock(peers_mutex_);
+  std::vector<PeerInfo> out;
+  for (const auto& [guid, peer] : peers_) out.push_back(peer);
+  return out;
+}
+
+bool ParticipantCore::WaitForPeers(std::size_t count, std::chrono::milliseconds timeout) const {
+  std::unique_lock<std::mutex> lock(peers_mutex_);
+  return peers_changed_.wait_for(lock, timeout, [&] { return peers_.size() >= count; });
+}
+
+void ParticipantCore::on_participant_discovery(dds::DomainParticipant* /*participant*/,
+                                               ParticipantDiscoveryInfo&& info) {
+  const std::string guid = ToString(info.info.m_guid);
+  std::lock_guard<std::mutex> lock(peers_mutex_);
+  switch (info.status) {
+    case ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT:
+    case ParticipantDiscoveryInfo::CHANGED_QOS_PARTICIPANT: {
+      PeerInfo peer;
+      peer.guid = guid;
+      peer.name = info.info.m_participantName.to_string();
+      for (const auto* list : {&info.info.metatraffic_locators, &info.info.default_locators}) {
+        for (const auto& locator : list->unicast) peer.locators.push_back(ToString(locator));
+        for (const auto& locator : list->multicast) peer.locators.push_back(ToString(locator));
+      }
+      peers_[guid] = std::move(peer);
+      break;
+    }
+    case ParticipantDiscoveryInfo::REMOVED_PARTICIPANT:
+    case ParticipantDiscoveryInfo::DROPPED_PARTICIPANT:
+      peers_.erase(guid);
+      break;
+  }
+  peers_changed_.notify_all();
+}
+
+}  // namespace umbra::transport::internal

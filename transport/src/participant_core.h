@@ -1,0 +1,86 @@
+// The DDS entities one Participant owns, shared with its Writers and Readers
+// so that they can outlive the Participant object safely.
+#pragma once
+
+#include <chrono>
+#include <condition_variable>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <fastdds/dds/topic/ContentFilteredTopic.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <map>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "umbra/transport/endpoint.h"
+#include "umbra/transport/options.h"
+#include "umbra/transport/participant.h"
+#include "umbra/transport/topics.h"
+
+namespace umbra::transport::internal {
+
+namespace dds = eprosima::fastdds::dds;
+
+/// Keyed readers and writers hold up to this many robots (Fast DDS defaults to 10).
+inline constexpr int kMaxInstances = 4096;
+
+/// DataWriter/DataReader QoS for a topic (topics.h) and liveliness lease.
+dds::DataWriterQos MakeWriterQos(const TopicQos& topic, double lease_s);
+dds::DataReaderQos MakeReaderQos(const TopicQos& topic, double lease_s);
+
+class ParticipantCore : private dds::DomainParticipantListener {
+ public:
+  /// `options` must be resolved (profile and profiles file set) and valid.
+  explicit ParticipantCore(const ParticipantOptions& options);
+  ~ParticipantCore() override;
+  ParticipantCore(const ParticipantCore&) = delete;
+  ParticipantCore& operator=(const ParticipantCore&) = delete;
+
+  const ParticipantOptions& options() const { return options_; }
+  dds::DomainParticipant* participant() const { return participant_; }
+  dds::Publisher* publisher() const { return publisher_; }
+  dds::Subscriber* subscriber() const { return subscriber_; }
+
+  /// The topic `name` of `type`, created (and the type registered) on first use.
+  dds::Topic* GetTopic(const std::string& name, dds::TypeSupport type);
+  /// A new content filtered topic over `topic`. Throws std::runtime_error.
+  dds::ContentFilteredTopic* CreateFilteredTopic(dds::Topic* topic, const ContentFilter& filter);
+  void DeleteFilteredTopic(dds::ContentFilteredTopic* topic);
+
+  std::vector<PeerInfo> peers() const;
+  bool WaitForPeers(std::size_t count, std::chrono::milliseconds timeout) const;
+
+ private:
+  void on_participant_discovery(dds::DomainParticipant* participant,
+                                eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
+  void DeleteEntities();
+
+  ParticipantOptions options_;
+  dds::DomainParticipant* participant_ = nullptr;
+  dds::Publisher* publisher_ = nullptr;
+  dds::Subscriber* subscriber_ = nullptr;
+
+  std::mutex entities_mutex_;
+  std::map<std::string, dds::Topic*> topics_;
+  int filtered_topic_count_ = 0;
+
+  mutable std::mutex peers_mutex_;
+  mutable std::condition_variable peers_changed_;
+  std::map<std::string, PeerInfo> peers_;
+};
+
+/// "what: Fast DDS returned null" as a std::runtime_error, unless `entity` is set.
+template <class T>
+T* Require(T* entity, const std::string& what) {
+  if (entity == nullptr) throw std::runtime_error("cannot create " + what + " (Fast DDS failed)");
+  return entity;
+}
+
+}  // namespace umbra::transport::internal
