@@ -1,0 +1,122 @@
+// Helpers of the runtime integration tests: real processes on a private DDS
+// domain, loopback and shared memory only (the default "umbra_local" profile).
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <thread>
+#include <unistd.h>
+#include <vector>
+
+#include "umbra/core/scenario.h"
+#include "umbra/supervisor/child_process.h"
+#include "umbra/supervisor/supervision.h"
+#include "umbra/supervisor/team_monitor.h"
+
+namespace umbra::testing {
+
+inline std::filesystem::path BinDir() { return UMBRA_BIN_DIR; }
+inline std::filesystem::path SourceDir() { return UMBRA_SOURCE_DIR; }
+inline std::string ProfilesFile() { return (SourceDir() / "transport/profiles/umbra_profiles.xml").string(); }
+
+/// A fresh directory under the build tree for one test.
+inline std::filesystem::path TestDir(const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("umbra-it-" + name + "-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+/// Polls `condition` every 50 ms until it holds or `deadline` passes.
+inline bool WaitUntil(const std::function<bool()>& condition, std::chrono::seconds deadline) {
+  const auto end = std::chrono::steady_clock::now() + deadline;
+  while (std::chrono::steady_clock::now() < end) {
+    if (condition()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return condition();
+}
+
+inline std::vector<std::string> DdsArgs(int domain) {
+  return {"--domain", std::to_string(domain), "--transport", "local", "--profiles", ProfilesFile()};
+}
+
+/// A team started by hand (no launcher): bridge, agents and a monitor.
+class ManualTeam {
+ public:
+  ManualTeam(const Scenario& scenario, int domain, const std::filesystem::path& dir)
+      : scenario_(scenario), domain_(domain), dir_(dir) {
+    transport::ParticipantOptions options;
+    options.domain_id = domain;
+    options.name = "test-monitor";
+    options.profile = "umbra_local";
+    options.profiles_file = ProfilesFile();
+    monitor_ = std::make_unique<supervisor::TeamMonitor>(options);
+    version_ = 7;
+    monitor_->PublishMission(scenario, version_);
+    std::vector<std::string> sim{(BinDir() / "umbra-sim").string()};
+    for (const std::string& a : DdsArgs(domain)) sim.push_back(a);
+    sim_ = std::make_unique<supervisor::ChildProcess>(sim, dir / "sim.log");
+  }
+
+  void StartAgent(RobotId id) {
+    std::vector<std::string> args{(BinDir() / "umbra-agent").string(), "--id", id.ToString()};
+    for (const std::string& a : DdsArgs(domain_)) args.push_back(a);
+    agents_[id] = std::make_unique<supervisor::ChildProcess>(args, dir_ / ("agent-" + id.ToString() + ".log"));
+  }
+
+  /// Waits until every agent in `ids` has been heard at least once.
+  bool WaitHeard(const std::vector<RobotId>& ids) {
+    return umbra::testing::WaitUntil(
+        [&] {
+          const auto agents = monitor_->Agents();
+          for (RobotId id : ids)
+            if (!agents.count(id)) return false;
+          return true;
+        },
+        std::chrono::seconds(30));
+  }
+
+  supervisor::ChildProcess& agent(RobotId id) { return *agents_.at(id); }
+  supervisor::TeamMonitor& monitor() { return *monitor_; }
+
+  /// Waits until exactly the agents `live` are live and all converged.
+  bool WaitConverged(const std::vector<RobotId>& live, std::chrono::seconds deadline) {
+    return WaitUntil(
+        [&] {
+          const auto agents = monitor_->Agents();
+          const double now_s = monitor_->NowS();
+          for (RobotId id : live) {
+            const auto it = agents.find(id);
+            if (it == agents.end() || !it->second.alive || now_s - it->second.heard_s > 1.0) return false;
+          }
+          return supervisor::TeamConverged(agents, now_s, 1.0, version_, live.size());
+        },
+        deadline);
+  }
+
+  /// Latest positions (from the agents' states) of the given robots.
+  std::vector<Vec2> Positions(const std::vector<RobotId>& ids) {
+    const auto agents = monitor_->Agents();
+    std::vector<Vec2> out;
+    for (RobotId id : ids) out.push_back(agents.at(id).position);
+    return out;
+  }
+
+ private:
+  Scenario scenario_;
+  int domain_;
+  std::filesystem::path dir_;
+  std::uint32_t version_ = 0;
+  std::unique_ptr<supervisor::TeamMonitor> monitor_;
+  std::unique_ptr<supervisor::ChildProcess> sim_;
+  std::map<RobotId, std::unique_ptr<supervisor::ChildProcess>> agents_;
+};
+
+}  // namespace umbra::testing

@@ -1,0 +1,159 @@
+// The distributed runtime against the reference simulation, with real
+// processes: umbra launch, late joiners and agents that leave.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "runtime_support.h"
+#include "umbra/core/simulation.h"
+
+namespace umbra::testing {
+namespace {
+
+using namespace std::chrono_literals;
+
+// The acceptance bound: launch and simulate agree within 1e-3 of the diameter.
+constexpr double kAgreement = 1e-3;
+
+constexpr const char* kFourRobots = R"(
+name: four-robots
+region: [[0, 0], [6, 0], [6, 6], [0, 6]]
+k1: 1.0
+k2: 1.0
+interest:
+  - {mean: [1.5, 1.5], sigma2: 0.8}
+  - {mean: [4.5, 1.5], sigma2: 0.8}
+  - {mean: [4.5, 4.5], sigma2: 0.8}
+  - {mean: [1.5, 4.5], sigma2: 0.8}
+interest_floor: 0.01
+avoid:
+  - {mean: [3.0, 3.0], sigma2: 0.3, weight: 0.2}
+robots:
+  - {id: 1, start: [2.5, 2.8]}
+  - {id: 2, start: [3.5, 2.6]}
+  - {id: 3, start: [3.2, 3.6]}
+  - {id: 4, start: [2.6, 3.4]}
+controller: {gain: 2.0, rate_hz: 20, tolerance: 1.0e-4, max_time_s: 120}
+hardware: {max_speed_mps: 1.0, max_accel_mps2: 4.0}
+)";
+
+// Largest distance between matched robots, pairing the closest first: it tells
+// a relabelling of one configuration (small) from another optimum (large).
+double MatchedDistance(std::vector<Vec2> a, std::vector<Vec2> b) {
+  double worst = 0.0;
+  while (!a.empty()) {
+    std::size_t bi = 0, bj = 0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+      for (std::size_t j = 0; j < b.size(); ++j)
+        if ((a[i] - b[j]).norm() < (a[bi] - b[bj]).norm()) bi = i, bj = j;
+    worst = std::max(worst, (a[bi] - b[bj]).norm());
+    a.erase(a.begin() + bi);
+    b.erase(b.begin() + bj);
+  }
+  return worst;
+}
+
+// Every robot of the configuration at a KKT point, with `slack` times the tolerance.
+bool IsKktPoint(const Scenario& scenario, const std::vector<Vec2>& x, double slack) {
+  const CoverageProblem problem = MakeProblem(scenario);
+  const Evaluation e = Evaluate(problem, x);
+  ControllerOptions loose = scenario.controller;
+  loose.tolerance *= slack;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (!ComputeAgentControl(problem, e.agents[i], x[i], loose, 1.0).projection.kkt) return false;
+  }
+  return true;
+}
+
+std::vector<Vec2> Simulate(const Scenario& scenario) {
+  Simulation sim(scenario);
+  while (sim.time_s() < scenario.controller.max_time_s && sim.Step()) {}
+  EXPECT_TRUE(sim.converged());
+  return sim.positions();
+}
+
+TEST(Runtime, LaunchReachesTheConfigurationOfSimulate) {
+  const std::filesystem::path dir = TestDir("launch");
+  const std::string scenario_file = (SourceDir() / "scenarios/two-robots.yaml").string();
+  supervisor::ChildProcess launch({(BinDir() / "umbra").string(), "launch", scenario_file, "--out",
+                                   (dir / "run").string(), "--domain", "61", "--quiet",
+                                   "--profiles", ProfilesFile()},
+                                  dir / "launch.log");
+  const std::optional<int> status = launch.WaitFor(180s);
+  ASSERT_TRUE(status.has_value()) << "umbra launch did not finish";
+  ASSERT_EQ(*status, 0) << "see " << (dir / "launch.log");
+  nlohmann::json summary;
+  std::ifstream(dir / "run/summary.json") >> summary;
+  EXPECT_EQ(summary["mode"], "launch");
+  const Scenario scenario = LoadScenario(scenario_file);
+  std::vector<Vec2> launched;
+  for (const auto& agent : summary["agents"]) {
+    EXPECT_TRUE(agent["kkt"].get<bool>()) << agent.dump();
+    EXPECT_GT(agent["pid"].get<int>(), 0);
+    EXPECT_THAT(agent["guid"].get<std::string>(), ::testing::HasSubstr("|"));
+    launched.emplace_back(agent["final"][0].get<double>(), agent["final"][1].get<double>());
+  }
+  const std::vector<Vec2> simulated = Simulate(scenario);
+  const double diameter = scenario.region.Diameter();
+  const double labelled = MatchedDistance({launched[0]}, {simulated[0]});
+  const double matched = MatchedDistance(launched, simulated);
+  // Both ends are KKT points in every case; which case this is, is recorded.
+  EXPECT_TRUE(IsKktPoint(scenario, launched, 10.0));
+  EXPECT_TRUE(IsKktPoint(scenario, simulated, 1.0));
+  RecordProperty("case", matched <= kAgreement * diameter
+                             ? (labelled <= kAgreement * diameter ? "same optimum" : "same optimum, relabelled")
+                             : "another local optimum");
+  EXPECT_LE(matched, kAgreement * diameter) << "launch and simulate picked different optima";
+}
+
+TEST(Runtime, LateAgentJoinsAndTheTeamConvergesAgain) {
+  const Scenario scenario = ParseScenario(kFourRobots, "four-robots");
+  const std::filesystem::path dir = TestDir("late");
+  ManualTeam team(scenario, 62, dir);
+  const std::vector<RobotId> first{RobotId(1), RobotId(2), RobotId(3)};
+  for (RobotId id : first) team.StartAgent(id);
+  ASSERT_TRUE(team.WaitConverged(first, 90s)) << "three agents did not converge; logs in " << dir;
+  const std::vector<Vec2> before = team.Positions(first);
+  team.StartAgent(RobotId(4));
+  const std::vector<RobotId> all{RobotId(1), RobotId(2), RobotId(3), RobotId(4)};
+  ASSERT_TRUE(team.WaitHeard(all)) << "the late agent never reported";
+  ASSERT_TRUE(team.WaitConverged(all, 90s)) << "four agents did not converge; logs in " << dir;
+  const std::vector<Vec2> after = team.Positions(all);
+  EXPECT_TRUE(IsKktPoint(scenario, after, 10.0));
+  // The newcomer took a share: the old three moved.
+  EXPECT_GT(MatchedDistance(before, {after[0], after[1], after[2]}), 0.05);
+}
+
+TEST(Runtime, AgentStoppedWithSigtermLeavesAndNeighboursTakeOver) {
+  const Scenario scenario = ParseScenario(kFourRobots, "four-robots");
+  const std::filesystem::path dir = TestDir("leave");
+  ManualTeam team(scenario, 63, dir);
+  const std::vector<RobotId> all{RobotId(1), RobotId(2), RobotId(3), RobotId(4)};
+  for (RobotId id : all) team.StartAgent(id);
+  ASSERT_TRUE(team.WaitConverged(all, 90s)) << "logs in " << dir;
+  team.agent(RobotId(2)).Signal(SIGTERM);
+  ASSERT_EQ(team.agent(RobotId(2)).WaitFor(10s).value_or(-1), 0) << "agent 2 did not exit cleanly";
+  const std::vector<RobotId> rest{RobotId(1), RobotId(3), RobotId(4)};
+  ASSERT_TRUE(WaitUntil([&] { return !team.monitor().Agents().at(RobotId(2)).alive; }, 10s))
+      << "nobody noticed agent 2 leave";
+  const std::vector<Vec2> at_leave = team.Positions(rest);
+  ASSERT_TRUE(team.WaitConverged(rest, 90s)) << "logs in " << dir;
+  const std::vector<Vec2> after = team.Positions(rest);
+  EXPECT_TRUE(IsKktPoint(scenario, after, 10.0));
+  // The smaller team simulated from where it was when 2 left: with three robots
+  // for four peaks, asynchrony may pick another optimum; both must be KKT points.
+  Scenario smaller = scenario;
+  smaller.robots = {scenario.robots[0], scenario.robots[2], scenario.robots[3]};
+  for (std::size_t i = 0; i < 3; ++i) smaller.robots[i].start = at_leave[i];
+  const std::vector<Vec2> simulated = Simulate(smaller);
+  EXPECT_TRUE(IsKktPoint(smaller, simulated, 1.0));
+  RecordProperty("case", MatchedDistance(after, simulated) <= kAgreement * scenario.region.Diameter()
+                             ? "same optimum as simulate"
+                             : "another local optimum than simulate");
+  EXPECT_GT(MatchedDistance(at_leave, after), 0.05) << "the neighbours did not move into the gap";
+}
+
+}  // namespace
+}  // namespace umbra::testing
