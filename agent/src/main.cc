@@ -7,6 +7,7 @@
 #include <csignal>
 #include <fstream>
 #include <thread>
+#include <sys/resource.h>
 
 #include "umbra/agent/agent_app.h"
 #include "umbra/transport/options.h"
@@ -65,7 +66,15 @@ int main(int argc, char** argv) {
     std::thread(WaitForSignals, set).detach();
     app.Run();
     g_app = nullptr;
-    if (!stats_file.empty()) std::ofstream(stats_file) << app.stats().ToJson().dump(2) << '\n';
+    if (!stats_file.empty()) {
+      nlohmann::json stats = app.stats().ToJson();
+      rusage usage{};
+      getrusage(RUSAGE_SELF, &usage);
+      stats["cpu_s"] = usage.ru_utime.tv_sec + usage.ru_stime.tv_sec +
+                       1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+      stats["max_rss_kb"] = usage.ru_maxrss;
+      std::ofstream(stats_file) << stats.dump(2) << '\n';
+    }
   } catch (const std::exception& e) {
     g_app = nullptr;
     spdlog::error("{}", e.what());

@@ -69,6 +69,7 @@ constexpr NumberField<HardwareOptions> kHardwareFields[] = {
     {"pose_loss", Bound::kProbability, &HardwareOptions::pose_loss},
     {"cmd_timeout_s", Bound::kPositive, &HardwareOptions::cmd_timeout_s},
     {"rate_hz", Bound::kPositive, &HardwareOptions::rate_hz},
+    {"pose_rate_hz", Bound::kPositive, &HardwareOptions::pose_rate_hz},
 };
 
 // Top-level keys. A future `faults:` list (issue 5) is added here and read by
@@ -332,6 +333,10 @@ void HardwareOptions::Validate() const {
     if (auto why = CheckBound(this->*f.member, f.bound)) {
       throw std::invalid_argument(std::string("hardware.") + f.key + " " + *why);
     }
+  }
+  if (pose_rate_hz > rate_hz) {
+    throw std::invalid_argument("hardware.pose_rate_hz must be <= hardware.rate_hz (" +
+                                std::to_string(rate_hz) + "), got " + std::to_string(pose_rate_hz));
   }
 }
 

@@ -85,6 +85,7 @@ void SimApp::Run() {
   }
   auto next = std::chrono::steady_clock::now();
   double last_s = NowS();
+  double next_pose_s = last_s;
   while (!stop_) {
     double period_s = 0.01;
     {
@@ -93,7 +94,10 @@ void SimApp::Run() {
       const double now_s = NowS();
       model_->Step(now_s, now_s - last_s);
       last_s = now_s;
-      PublishPoses(now_s);
+      if (now_s >= next_pose_s) {
+        PublishPoses(now_s);
+        next_pose_s = std::max(next_pose_s + 1.0 / model_->scenario().hardware.pose_rate_hz, now_s);
+      }
     }
     next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(
         std::chrono::duration<double>(period_s));

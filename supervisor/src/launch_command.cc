@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -46,7 +47,8 @@ Children StartChildren(const Scenario& scenario, const transport::ParticipantOpt
   children.sim = std::make_unique<ChildProcess>(sim_args, logs / "sim.log");
   for (const RobotSpec& robot : scenario.robots) {
     std::vector<std::string> args{agent_bin, "--id", robot.id.ToString(), "--lease",
-                                  std::to_string(o.lease_s)};
+                                  std::to_string(o.lease_s), "--stats",
+                                  (logs / ("agent-" + robot.id.ToString() + ".stats.json")).string()};
     for (const std::string& a : CommonArgs(p, o)) args.push_back(a);
     children.agents[robot.id] = std::make_unique<ChildProcess>(
         args, logs / ("agent-" + robot.id.ToString() + ".log"));
@@ -62,6 +64,40 @@ void StopChildren(TeamMonitor& monitor, Children& children) {
     if (!agent->WaitFor(grace)) agent->Terminate(std::chrono::seconds(2));
   }
   if (!children.sim->WaitFor(grace)) children.sim->Terminate(std::chrono::seconds(2));
+}
+
+// The agents' loop statistics (written by each agent on exit), per agent and overall.
+nlohmann::json AggregateAgentStats(const std::filesystem::path& logs, const Scenario& scenario) {
+  nlohmann::json per_agent = nlohmann::json::object();
+  double worst_p99_ms = 0.0, sum_rate = 0.0, sum_cpu = 0.0, sum_rss = 0.0, sum_samples = 0.0;
+  double sum_p50 = 0.0;
+  std::uint64_t missed = 0;
+  int count = 0;
+  for (const RobotSpec& robot : scenario.robots) {
+    std::ifstream in(logs / ("agent-" + robot.id.ToString() + ".stats.json"));
+    if (!in) continue;
+    nlohmann::json s = nlohmann::json::parse(in, nullptr, false);
+    if (s.is_discarded()) continue;
+    per_agent[robot.id.ToString()] = s;
+    ++count;
+    sum_rate += s.value("rate_hz", 0.0);
+    sum_p50 += s.value("latency_p50_ms", 0.0);
+    worst_p99_ms = std::max(worst_p99_ms, s.value("latency_p99_ms", 0.0));
+    missed += s.value("missed_periods", 0);
+    sum_cpu += s.value("cpu_s", 0.0);
+    sum_rss += s.value("max_rss_kb", 0.0);
+    sum_samples += s.value("samples_per_s", 0.0);
+  }
+  if (count == 0) return {{"agents_reporting", 0}};
+  return {{"agents_reporting", count},
+          {"mean_rate_hz", sum_rate / count},
+          {"mean_latency_p50_ms", sum_p50 / count},
+          {"worst_latency_p99_ms", worst_p99_ms},
+          {"missed_periods", missed},
+          {"mean_cpu_s", sum_cpu / count},
+          {"mean_max_rss_kb", sum_rss / count},
+          {"mean_samples_per_s", sum_samples / count},
+          {"per_agent", per_agent}};
 }
 
 void WatchChildren(Children& children, std::map<RobotId, bool>& reported) {
@@ -98,6 +134,7 @@ int RunLaunch(const LaunchOptions& o) {
   for (const auto& [id, agent] : children.agents) pids[id] = agent->pid();
   nlohmann::json summary = RunSummary(scenario, "launch", result, pids);
   summary["domain"] = participant.domain_id;
+  summary["runtime"] = AggregateAgentStats(out / "logs", scenario);
   summary["sim_pid"] = children.sim->pid();
   WriteRunOutputs(run, scenario, result, summary);
   std::printf("%s: %s after %.1f s, H %.10g -> %.10g; wrote %s\n", scenario.name.c_str(),

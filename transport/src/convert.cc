@@ -140,6 +140,7 @@ msg::Mission ToMessage(const Scenario& scenario, std::uint32_t version) {
   out.hardware().pose_loss(scenario.hardware.pose_loss);
   out.hardware().cmd_timeout_s(scenario.hardware.cmd_timeout_s);
   out.hardware().rate_hz(scenario.hardware.rate_hz);
+  out.hardware().pose_rate_hz(scenario.hardware.pose_rate_hz);
   for (const RobotSpec& robot : scenario.robots) {
     msg::RobotEntry r;
     r.id(robot.id.value());
@@ -187,6 +188,7 @@ Scenario FromMessage(const msg::Mission& mission) {
   s.hardware.pose_loss = h.pose_loss();
   s.hardware.cmd_timeout_s = h.cmd_timeout_s();
   s.hardware.rate_hz = h.rate_hz();
+  s.hardware.pose_rate_hz = h.pose_rate_hz();
   Prefixed([&] { s.hardware.Validate(); });
 
   if (mission.robots().size() > kMaxRobots) {

@@ -29,6 +29,10 @@ struct HardwareOptions {
   double pose_loss = 0.0;        ///< probability in [0, 1)
   double cmd_timeout_s = 0.5;    ///< > 0; watchdog zeroes the velocity after this
   double rate_hz = 100.0;        ///< > 0; integration rate
+  /// > 0 and <= rate_hz; how often each robot's pose is published. Agents
+  /// control at controller.rate_hz, so a pose rate of about twice that keeps
+  /// them fed without flooding the bus.
+  double pose_rate_hz = 50.0;
 
   /// Throws std::invalid_argument naming the field and value.
   void Validate() const;

@@ -47,13 +47,16 @@ struct TopicTraits<msg::Mission> {
   static constexpr TopicQos kQos{Reliability::kReliable, Durability::kTransientLocal, 1, false};
 };
 
-/// Latest state per robot, delivered eventually (reliable) and replayed to
-/// late joiners (transient local); a dead agent is noticed by liveliness.
+/// Latest state per robot, sent every control period: a lost sample is
+/// superseded one period later, so best effort suffices, and it spares the
+/// N² heartbeats and acknowledgements a reliable all-to-all topic costs (at 25
+/// agents reliable states overloaded a 2-core host). A dead agent is noticed
+/// by liveliness.
 template <>
 struct TopicTraits<msg::AgentState> {
   static constexpr std::string_view kName = "umbra_agent_state";
   static constexpr bool kKeyed = true;
-  static constexpr TopicQos kQos{Reliability::kReliable, Durability::kTransientLocal, 1, true};
+  static constexpr TopicQos kQos{Reliability::kBestEffort, Durability::kVolatile, 1, true};
 };
 
 /// High-rate setpoints: a newer one supersedes a lost one.
