@@ -14,7 +14,9 @@ add_library(umbra_core
   src/gaussian_mixture.cc
   src/geometry.cc
   src/objective.cc
+  src/fault_schedule.cc
   src/scenario.cc
+  src/yaml_reader.cc
   src/simulation.cc
   $<TARGET_OBJECTS:umbra_core_cgal>
 )

@@ -7,7 +7,7 @@ add_library(umbra::sim ALIAS umbra_sim)
 target_include_directories(umbra_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(umbra_sim
   PUBLIC umbra::core umbra::transport
-  PRIVATE spdlog::spdlog)
+  PRIVATE spdlog::spdlog nlohmann_json::nlohmann_json)
 
 add_executable(umbra-sim src/main.cc)
 target_link_libraries(umbra-sim PRIVATE umbra::sim umbra::transport CLI11::CLI11 spdlog::spdlog)

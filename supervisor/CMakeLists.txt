@@ -2,6 +2,8 @@
 add_library(umbra_supervisor
   src/child_process.cc
   src/dds_flags.cc
+  src/fault_injector.cc
+  src/fleet.cc
   src/launch_command.cc
   src/monitor_commands.cc
   src/run_summary.cc
@@ -12,4 +14,4 @@ add_library(umbra::supervisor ALIAS umbra_supervisor)
 target_include_directories(umbra_supervisor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(umbra_supervisor
   PUBLIC umbra::core umbra::report umbra::transport CLI11::CLI11
-  PRIVATE spdlog::spdlog)
+  PRIVATE spdlog::spdlog nlohmann_json::nlohmann_json)

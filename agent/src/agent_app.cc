@@ -140,6 +140,7 @@ void AgentApp::OnSupervisor(const msg::SupervisorCommand& command) {
       stop_ = true;
       wake_.notify_all();
       break;
+    case msg::COMMAND_SET_LOSS: break;  // for the bridge
   }
 }
 

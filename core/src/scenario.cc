@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "yaml_reader.h"
+
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -12,46 +14,11 @@
 namespace umbra {
 namespace {
 
-// The range a number must lie in. NaN and ±inf break every bound.
-enum class Bound { kAny, kPositive, kNonNegative, kProbability, kOpenUnit };
-
-std::string Format(double value) {
-  std::ostringstream out;
-  out.precision(12);
-  out << value;
-  return out.str();
-}
-
-// Why `value` breaks `bound` ("must be > 0, got -1"), or nullopt.
-std::optional<std::string> CheckBound(double value, Bound bound) {
-  if (!std::isfinite(value)) return "must be a finite number, got " + Format(value);
-  const std::string got = ", got " + Format(value);
-  switch (bound) {
-    case Bound::kAny:
-      return std::nullopt;
-    case Bound::kPositive:
-      if (value > 0.0) return std::nullopt;
-      return "must be > 0" + got;
-    case Bound::kNonNegative:
-      if (value >= 0.0) return std::nullopt;
-      return "must be >= 0" + got;
-    case Bound::kProbability:
-      if (value >= 0.0 && value < 1.0) return std::nullopt;
-      return "must be a probability in [0, 1)" + got;
-    case Bound::kOpenUnit:
-      if (value > 0.0 && value < 1.0) return std::nullopt;
-      return "must be in (0, 1)" + got;
-  }
-  return std::nullopt;
-}
-
-// One numeric key of an option section: its YAML name, bound and struct member.
-template <typename T>
-struct NumberField {
-  const char* key;
-  Bound bound;
-  double T::*member;
-};
+using internal::Bound;
+using internal::CheckBound;
+using internal::Format;
+using internal::NumberField;
+using internal::Reader;
 
 // The YAML `controller:` keys. `gain` is ControllerOptions::gain_per_s.
 constexpr NumberField<ControllerOptions> kControllerFields[] = {
@@ -72,11 +39,13 @@ constexpr NumberField<HardwareOptions> kHardwareFields[] = {
     {"pose_rate_hz", Bound::kPositive, &HardwareOptions::pose_rate_hz},
 };
 
-// Top-level keys. A future `faults:` list (issue 5) is added here and read by
-// its own ReadFaults() in ParseRoot; until then it is an unknown key.
+// Top-level keys.
 const std::set<std::string> kTopLevelKeys = {"name",     "region",         "k1",      "k2",
                                              "interest", "interest_floor", "avoid",   "avoid_floor",
-                                             "robots",   "controller",     "hardware"};
+                                             "robots",   "controller",     "hardware", "faults"};
+const std::set<std::string> kFaultKeys = {"at_s", "kill", "restart", "pause", "for_s",
+                                          "loss", "kill_sim", "restart_sim"};
+const std::set<std::string> kLossKeys = {"cmd", "pose"};
 const std::set<std::string> kComponentKeys = {"mean", "sigma2", "cov", "weight"};
 const std::set<std::string> kRobotKeys = {"id", "start", "max_speed_mps"};
 
@@ -120,91 +89,6 @@ std::optional<RobotProblem> FindRobotProblem(const Scenario& s) {
 }
 
 bool IsZero(const GaussianMixture& m) { return m.components.empty() && m.floor <= 0.0; }
-
-// Reads typed values out of YAML nodes; every failure names the file, the
-// field path and the node's line.
-class Reader {
- public:
-  explicit Reader(std::string source) : source_(std::move(source)) {}
-
-  static int LineOf(const YAML::Node& node) {
-    if (!node.IsDefined()) return -1;
-    const int line = node.Mark().line;
-    return line >= 0 ? line + 1 : -1;
-  }
-
-  [[noreturn]] void Fail(const YAML::Node& node, const std::string& field,
-                         const std::string& problem) const {
-    throw ScenarioError(source_, field, LineOf(node), problem);
-  }
-
-  // The one place a number is read: a plain scalar, convertible, then bounded.
-  double Number(const YAML::Node& node, const std::string& field, Bound bound) const {
-    if (!node.IsScalar() || node.Tag() == "!") Fail(node, field, "expected a number");
-    double value = 0.0;
-    if (!YAML::convert<double>::decode(node, value)) {
-      Fail(node, field, "expected a number, got '" + node.Scalar() + "'");
-    }
-    if (auto why = CheckBound(value, bound)) Fail(node, field, *why);
-    return value;
-  }
-
-  // A decimal integer such as a robot id (yaml-cpp alone would read 010 as 8).
-  std::int32_t Integer(const YAML::Node& node, const std::string& field) const {
-    const std::string text = node.IsScalar() && node.Tag() != "!" ? node.Scalar() : "";
-    std::int32_t value = 0;
-    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (text.empty() || error != std::errc() || end != text.data() + text.size()) {
-      Fail(node, field, "expected an integer" + (text.empty() ? "" : ", got '" + text + "'"));
-    }
-    return value;
-  }
-
-  Vec2 Point(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsSequence() || node.size() != 2) Fail(node, field, "expected a point [x, y]");
-    return {Number(node[0], field + "[0]", Bound::kAny),
-            Number(node[1], field + "[1]", Bound::kAny)};
-  }
-
-  // A list, possibly empty.
-  void ExpectList(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsSequence()) Fail(node, field, "expected a list");
-  }
-
-  // A mapping whose keys are all in `allowed`, each once.
-  void ExpectMap(const YAML::Node& node, const std::string& field,
-                 const std::set<std::string>& allowed) const {
-    if (!node.IsMap()) Fail(node, field, "expected a mapping of keys to values");
-    std::set<std::string> seen;
-    for (const auto& entry : node) {
-      if (!entry.first.IsScalar()) {
-        Fail(entry.first, field.empty() ? "<document>" : field, "keys must be plain names");
-      }
-      const std::string key = entry.first.Scalar();
-      const std::string path = field.empty() ? key : field + "." + key;
-      if (!allowed.contains(key)) Fail(entry.first, path, "unknown key '" + key + "'");
-      if (!seen.insert(key).second) Fail(entry.first, path, "key given twice");
-    }
-  }
-
-  template <typename T, std::size_t N>
-  T Section(const YAML::Node& root, const std::string& name,
-            const NumberField<T> (&fields)[N]) const {
-    T options;
-    const YAML::Node node = root[name];
-    if (!node) return options;
-    std::set<std::string> keys;
-    for (const auto& f : fields) keys.insert(f.key);
-    ExpectMap(node, name, keys);
-    for (const auto& f : fields) {
-      if (node[f.key]) options.*f.member = Number(node[f.key], name + "." + f.key, f.bound);
-    }
-    return options;
-  }
-
- private:
-  std::string source_;
-};
 
 ConvexPolygon ReadRegion(const Reader& r, const YAML::Node& root) {
   const YAML::Node node = root["region"];
@@ -285,6 +169,57 @@ std::vector<RobotSpec> ReadRobots(const Reader& r, const YAML::Node& root) {
   return robots;
 }
 
+Fault ReadFault(const Reader& r, const YAML::Node& node, const std::string& field) {
+  r.ExpectMap(node, field, kFaultKeys);
+  if (!node["at_s"]) r.Fail(node, field + ".at_s", "is required");
+  Fault f;
+  f.at_s = r.Number(node["at_s"], field + ".at_s", Bound::kNonNegative);
+  int kinds = 0;
+  for (const auto& [key, kind] : {std::pair{"kill", FaultKind::kKill}, {"restart", FaultKind::kRestart},
+                                  {"pause", FaultKind::kPause}, {"loss", FaultKind::kLoss},
+                                  {"kill_sim", FaultKind::kKillSim}, {"restart_sim", FaultKind::kRestartSim}}) {
+    if (!node[key]) continue;
+    ++kinds;
+    f.kind = kind;
+  }
+  if (kinds != 1) r.Fail(node, field, "give exactly one of kill, restart, pause, loss, kill_sim, restart_sim");
+  const std::string key = ToString(f.kind);
+  const YAML::Node value = node[key];
+  if (f.kind == FaultKind::kKill || f.kind == FaultKind::kRestart || f.kind == FaultKind::kPause) {
+    f.robot = RobotId(r.Integer(value, field + "." + key));
+  } else if (f.kind == FaultKind::kLoss) {
+    r.ExpectMap(value, field + ".loss", kLossKeys);
+    if (value["cmd"]) f.cmd_loss = r.Number(value["cmd"], field + ".loss.cmd", Bound::kProbability);
+    if (value["pose"]) f.pose_loss = r.Number(value["pose"], field + ".loss.pose", Bound::kProbability);
+  } else if (!value.IsScalar() || value.Scalar() != "true") {
+    r.Fail(value, field + "." + key, "expected true");
+  }
+  if (node["for_s"]) {
+    if (f.kind != FaultKind::kPause) r.Fail(node["for_s"], field + ".for_s", "only a pause takes for_s");
+    f.for_s = r.Number(node["for_s"], field + ".for_s", Bound::kPositive);
+  }
+  return f;
+}
+
+std::vector<Fault> ReadFaults(const Reader& r, const YAML::Node& root, const std::vector<RobotSpec>& robots) {
+  std::vector<Fault> faults;
+  const YAML::Node list = root["faults"];
+  if (!list) return faults;
+  r.ExpectList(list, "faults");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    faults.push_back(ReadFault(r, list[i], "faults[" + std::to_string(i) + "]"));
+  }
+  try {
+    ValidateFaults(faults, robots);
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    const std::string field = what.substr(0, what.find(':'));
+    const std::size_t index = std::stoul(field.substr(7));
+    r.Fail(list[index], field, what.substr(what.find(':') + 2));
+  }
+  return faults;
+}
+
 std::string ReadName(const Reader& r, const YAML::Node& root) {
   const YAML::Node node = root["name"];
   if (!node) return Scenario{}.name;
@@ -315,6 +250,7 @@ Scenario ParseRoot(const Reader& r, const YAML::Node& root) {
   }
   s.controller = r.Section(root, "controller", kControllerFields);
   s.hardware = r.Section(root, "hardware", kHardwareFields);
+  s.faults = ReadFaults(r, root, s.robots);
   return s;
 }
 
@@ -364,6 +300,7 @@ void Scenario::Validate() const {
   }
   controller.Validate();
   hardware.Validate();
+  ValidateFaults(faults, robots);
 }
 
 Scenario ParseScenario(const std::string& yaml_text, const std::string& source) {

@@ -104,6 +104,16 @@ bool HardwareModel::DropPose() {
   return drop;
 }
 
+void HardwareModel::RestorePositions(const std::map<RobotId, Vec2>& positions) {
+  for (const auto& [id, position] : positions) {
+    SimRobot* robot = Find(id);
+    if (robot && position.allFinite() && scenario_.region.Contains(position, ActiveTolerance(scenario_.region))) {
+      robot->position = position;
+      robot->velocity = robot->setpoint = Vec2::Zero();
+    }
+  }
+}
+
 void HardwareModel::SetLoss(double cmd_loss, double pose_loss) {
   for (double p : {cmd_loss, pose_loss}) {
     if (!(p >= 0.0 && p < 1.0)) {

@@ -34,6 +34,8 @@ int main(int argc, char** argv) {
   cli.add_option("--transport", transport_flag, "local (default) or network, or a profile name");
   cli.add_option("--profiles", profiles, "Fast DDS XML profiles file");
   cli.add_option("--seed", seed, "Seed of the loss draws");
+  std::string state_file;
+  cli.add_option("--state-file", state_file, "Keep robot positions here across restarts");
   cli.add_option("--log-level", log_level)->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
   try {
     cli.parse(argc, argv);
@@ -55,6 +57,7 @@ int main(int argc, char** argv) {
     options.participant.profile = umbra::transport::ResolveProfile(transport_flag);
     options.participant.profiles_file = umbra::transport::ResolveProfilesFile(profiles).string();
     options.seed = seed;
+    options.state_file = state_file;
     umbra::sim::SimApp app(options);
     g_app = &app;
     std::thread signals(WaitForSignals, set);

@@ -2,13 +2,38 @@
 
 #include <spdlog/spdlog.h>
 
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <thread>
 
 #include "umbra/transport/convert.h"
 
 namespace umbra::sim {
 
+namespace {
+
+std::map<RobotId, Vec2> LoadState(const std::filesystem::path& file) {
+  std::map<RobotId, Vec2> positions;
+  std::ifstream in(file);
+  if (!in) return positions;
+  const nlohmann::json state = nlohmann::json::parse(in, nullptr, false);
+  if (!state.is_object() || !state.contains("positions") || !state["positions"].is_object()) {
+    spdlog::warn("ignoring unreadable state file {}", file.string());
+    return positions;
+  }
+  for (const auto& [id, xy] : state["positions"].items()) {
+    if (xy.is_array() && xy.size() == 2 && xy[0].is_number() && xy[1].is_number()) {
+      positions[RobotId(std::atoi(id.c_str()))] = Vec2(xy[0].get<double>(), xy[1].get<double>());
+    }
+  }
+  spdlog::info("resuming {} robots from {}", positions.size(), file.string());
+  return positions;
+}
+
+}  // namespace
+
 SimApp::SimApp(const SimOptions& options) : options_(options), participant_(options.participant) {
+  if (!options_.state_file.empty()) restored_ = LoadState(options_.state_file);
   pose_writer_ = participant_.CreateWriter<msg::Pose>();
   transport::ReaderCallbacks<msg::Mission> on_mission;
   on_mission.on_data = [this](const msg::Mission& m, const transport::SampleMeta&) { OnMission(m); };
@@ -43,6 +68,7 @@ void SimApp::OnMission(const msg::Mission& mission) {
     model_->ApplyMission(scenario);
   } else {
     model_.emplace(scenario, options_.seed);
+    model_->RestorePositions(restored_);
   }
   mission_version_ = mission.version();
   spdlog::info("mission '{}' version {}: {} robots", scenario.name, mission_version_,
@@ -59,6 +85,10 @@ void SimApp::OnSupervisor(const msg::SupervisorCommand& command) {
   if (command.kind() == msg::COMMAND_SHUTDOWN && command.target_id() == 0) {
     spdlog::info("shutdown requested by the supervisor");
     Stop();
+  } else if (command.kind() == msg::COMMAND_SET_LOSS) {
+    std::lock_guard lock(mutex_);
+    if (model_) model_->SetLoss(command.cmd_loss(), command.pose_loss());
+    spdlog::info("loss set to cmd {} pose {}", command.cmd_loss(), command.pose_loss());
   }
 }
 
@@ -78,6 +108,18 @@ void SimApp::PublishPoses(double now_s) {
   }
 }
 
+void SimApp::SaveState() const {
+  if (options_.state_file.empty()) return;
+  nlohmann::json positions = nlohmann::json::object();
+  for (const SimRobot& r : model_->robots()) {
+    positions[r.id.ToString()] = {r.position.x(), r.position.y()};
+  }
+  const std::filesystem::path temporary = options_.state_file.string() + ".tmp";
+  std::ofstream(temporary) << nlohmann::json{{"positions", positions}}.dump() << '\n';
+  std::error_code error;
+  std::filesystem::rename(temporary, options_.state_file, error);
+}
+
 void SimApp::Run() {
   {
     std::unique_lock lock(mutex_);
@@ -86,6 +128,9 @@ void SimApp::Run() {
   auto next = std::chrono::steady_clock::now();
   double last_s = NowS();
   double next_pose_s = last_s;
+  double next_save_s = last_s;
+  // Positions reach the state file this often, s.
+  constexpr double kSavePeriod_s = 0.2;
   while (!stop_) {
     double period_s = 0.01;
     {
@@ -94,6 +139,10 @@ void SimApp::Run() {
       const double now_s = NowS();
       model_->Step(now_s, now_s - last_s);
       last_s = now_s;
+      if (now_s >= next_save_s) {
+        SaveState();
+        next_save_s = now_s + kSavePeriod_s;
+      }
       if (now_s >= next_pose_s) {
         PublishPoses(now_s);
         next_pose_s = std::max(next_pose_s + 1.0 / model_->scenario().hardware.pose_rate_hz, now_s);

@@ -7,6 +7,8 @@
 #include <iostream>
 #include <memory>
 
+#include "fault_injector.h"
+#include "fleet.h"
 #include "run_summary.h"
 #include "umbra/report/exit_codes.h"
 #include "umbra/supervisor/child_process.h"
@@ -26,45 +28,6 @@ struct LaunchOptions {
   std::string child_log_level = "info";
   bool quiet = false;
 };
-
-struct Children {
-  std::unique_ptr<ChildProcess> sim;
-  std::map<RobotId, std::unique_ptr<ChildProcess>> agents;
-};
-
-std::vector<std::string> CommonArgs(const transport::ParticipantOptions& p, const LaunchOptions& o) {
-  return {"--domain", std::to_string(p.domain_id), "--transport", p.profile, "--profiles",
-          p.profiles_file, "--log-level", o.child_log_level};
-}
-
-Children StartChildren(const Scenario& scenario, const transport::ParticipantOptions& p,
-                       const LaunchOptions& o, const std::filesystem::path& logs) {
-  const std::string sim_bin = FindProgram("umbra-sim", "UMBRA_SIM_BIN").string();
-  const std::string agent_bin = FindProgram("umbra-agent", "UMBRA_AGENT_BIN").string();
-  Children children;
-  std::vector<std::string> sim_args{sim_bin};
-  for (const std::string& a : CommonArgs(p, o)) sim_args.push_back(a);
-  children.sim = std::make_unique<ChildProcess>(sim_args, logs / "sim.log");
-  for (const RobotSpec& robot : scenario.robots) {
-    std::vector<std::string> args{agent_bin, "--id", robot.id.ToString(), "--lease",
-                                  std::to_string(o.lease_s), "--stats",
-                                  (logs / ("agent-" + robot.id.ToString() + ".stats.json")).string()};
-    for (const std::string& a : CommonArgs(p, o)) args.push_back(a);
-    children.agents[robot.id] = std::make_unique<ChildProcess>(
-        args, logs / ("agent-" + robot.id.ToString() + ".log"));
-  }
-  return children;
-}
-
-// Asks every child to shut down over DDS, then signals the ones that linger.
-void StopChildren(TeamMonitor& monitor, Children& children) {
-  monitor.SendCommand(msg::COMMAND_SHUTDOWN, 0, std::chrono::seconds(2));
-  const auto grace = std::chrono::seconds(3);
-  for (auto& [id, agent] : children.agents) {
-    if (!agent->WaitFor(grace)) agent->Terminate(std::chrono::seconds(2));
-  }
-  if (!children.sim->WaitFor(grace)) children.sim->Terminate(std::chrono::seconds(2));
-}
 
 // The agents' loop statistics (written by each agent on exit), per agent and overall.
 nlohmann::json AggregateAgentStats(const std::filesystem::path& logs, const Scenario& scenario) {
@@ -100,11 +63,11 @@ nlohmann::json AggregateAgentStats(const std::filesystem::path& logs, const Scen
           {"per_agent", per_agent}};
 }
 
-void WatchChildren(Children& children, std::map<RobotId, bool>& reported) {
-  for (auto& [id, agent] : children.agents) {
+void WatchChildren(Fleet& fleet, std::map<pid_t, bool>& reported) {
+  for (const auto& [id, agent] : fleet.agents()) {
     const std::optional<int> status = agent->Poll();
-    if (status && !reported[id]) {
-      reported[id] = true;
+    if (status && !reported[agent->pid()]) {
+      reported[agent->pid()] = true;
       spdlog::warn("agent {} (pid {}) exited with status {}", id.value(), agent->pid(), *status);
     }
   }
@@ -114,28 +77,41 @@ int RunLaunch(const LaunchOptions& o) {
   const Scenario scenario = LoadScenario(o.scenario);
   const std::filesystem::path out = o.out.empty() ? "runs/" + scenario.name : o.out;
   report::RunDirectory run(out);
-  std::filesystem::create_directories(out / "logs");
+  const std::filesystem::path logs = out / "logs";
+  std::filesystem::create_directories(logs);
+  std::filesystem::remove(logs / "sim-state.json");
+  report::CsvLog events(out / "events.csv", "t,event,target,detail");
   std::atomic<bool> stop{false};
   StopOnSignals(&stop);
   const transport::ParticipantOptions participant = o.dds.Resolve("umbra-supervisor");
   TeamMonitor monitor(participant);
   const auto version = static_cast<std::uint32_t>(std::time(nullptr));
   monitor.PublishMission(scenario, version);
-  Children children = StartChildren(scenario, participant, o, out / "logs");
+  Fleet fleet({participant, logs, o.lease_s, o.child_log_level});
+  fleet.StartSim();
+  for (const RobotSpec& robot : scenario.robots) fleet.StartAgent(robot.id);
+  FaultInjector faults(scenario, fleet, monitor, events, o.hold_s);
   SupervisionOptions options;
   options.hold_s = o.hold_s;
   options.max_time_s = scenario.controller.max_time_s;
   options.progress = !o.quiet && ::isatty(STDERR_FILENO);
-  std::map<RobotId, bool> reported;
-  const SupervisionResult result = Supervise(scenario, version, monitor, &run, options, stop,
-                                             [&](double) { WatchChildren(children, reported); });
-  StopChildren(monitor, children);
-  std::map<RobotId, pid_t> pids;
-  for (const auto& [id, agent] : children.agents) pids[id] = agent->pid();
-  nlohmann::json summary = RunSummary(scenario, "launch", result, pids);
+  options.exact_expected = true;
+  options.expected_now = [&] { return faults.expected_agents(); };
+  options.may_finish = [&] { return faults.done(); };
+  SupervisionResult initial;
+  run.WriteSummary(RunSummary(scenario, "launch", initial, fleet.AgentPids()));
+  std::map<pid_t, bool> reported;
+  const SupervisionResult result =
+      Supervise(scenario, version, monitor, &run, options, stop, [&](const Tick& tick) {
+        WatchChildren(fleet, reported);
+        faults.OnTick(tick.t_s, tick.team_converged);
+      });
+  fleet.StopAll(monitor);
+  nlohmann::json summary = RunSummary(scenario, "launch", result, fleet.AgentPids());
   summary["domain"] = participant.domain_id;
-  summary["runtime"] = AggregateAgentStats(out / "logs", scenario);
-  summary["sim_pid"] = children.sim->pid();
+  summary["sim_pid"] = fleet.sim()->pid();
+  summary["faults"] = faults.Report();
+  summary["runtime"] = AggregateAgentStats(logs, scenario);
   WriteRunOutputs(run, scenario, result, summary);
   std::printf("%s: %s after %.1f s, H %.10g -> %.10g; wrote %s\n", scenario.name.c_str(),
               result.converged ? "converged" : (result.interrupted ? "interrupted" : "not converged"),

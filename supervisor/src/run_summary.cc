@@ -1,6 +1,7 @@
 #include "run_summary.h"
 
 #include "umbra/report/json_encoding.h"
+#include "umbra/report/replay_html.h"
 
 namespace umbra::supervisor {
 
@@ -46,6 +47,7 @@ void WriteRunOutputs(report::RunDirectory& run, const Scenario& scenario,
     if (!t.path.empty()) tracks.push_back(t);
   }
   run.WriteFileAtomically("figure.svg", report::RenderFigure(scenario, result.final_cells, tracks, figure));
+  report::WriteReplay(run, scenario);
 }
 
 }  // namespace umbra::supervisor

@@ -49,26 +49,26 @@ void Record(TeamMonitor& monitor, report::RunDirectory* run, SupervisionResult& 
 }  // namespace
 
 bool TeamConverged(const std::map<RobotId, AgentRecord>& agents, double now_s, double stale_s,
-                   std::uint32_t mission_version, std::size_t expected) {
+                   std::uint32_t mission_version, std::size_t expected, bool exact) {
   std::size_t live = 0;
   for (const auto& [id, r] : agents) {
     if (!Live(r, now_s, stale_s, mission_version)) continue;
     if (!r.converged) return false;
     ++live;
   }
-  return live > 0 && live >= expected;
+  return live > 0 && (exact ? live == expected : live >= expected);
 }
 
 SupervisionResult Supervise(const Scenario& scenario, std::uint32_t mission_version,
                             TeamMonitor& monitor, report::RunDirectory* run,
                             const SupervisionOptions& options, const std::atomic<bool>& stop,
-                            const std::function<void(double)>& on_tick) {
+                            const std::function<void(const Tick&)>& on_tick) {
   SupervisionResult result;
   const CoverageProblem problem = MakeProblem(scenario);
   std::vector<Vec2> starts;
   for (const RobotSpec& r : scenario.robots) starts.push_back(r.start);
   result.h_initial = result.h_final = Evaluate(problem, starts).H;
-  const std::size_t expected = options.expected_agents ? options.expected_agents : scenario.robots.size();
+  std::size_t expected = options.expected_agents ? options.expected_agents : scenario.robots.size();
   std::map<RobotId, std::size_t> track_index;
   const double start_s = monitor.NowS();
   double converged_since_s = -1.0;
@@ -76,7 +76,7 @@ SupervisionResult Supervise(const Scenario& scenario, std::uint32_t mission_vers
   while (!stop) {
     const double now_s = monitor.NowS();
     result.time_s = now_s - start_s;
-    if (on_tick) on_tick(result.time_s);
+    if (options.expected_now) expected = options.expected_now();
     Record(monitor, run, result, track_index);
     result.agents = monitor.Agents();
     std::vector<Vec2> positions;
@@ -105,7 +105,11 @@ SupervisionResult Supervise(const Scenario& scenario, std::uint32_t mission_vers
                    options.label.c_str(), result.time_s, live, expected, converged, result.h_final,
                    max_direction_m);
     }
-    if (TeamConverged(result.agents, now_s, options.stale_s, mission_version, expected)) {
+    const bool team_converged =
+        TeamConverged(result.agents, now_s, options.stale_s, mission_version, expected, options.exact_expected);
+    if (on_tick) on_tick({result.time_s, team_converged});
+    const bool may_finish = !options.may_finish || options.may_finish();
+    if (team_converged && may_finish) {
       if (converged_since_s < 0) converged_since_s = now_s;
       if (now_s - converged_since_s >= options.hold_s) {
         result.converged = true;

@@ -58,12 +58,18 @@ bool TeamMonitor::WaitForCommandReaders(std::size_t count, std::chrono::millisec
   return command_writer_->WaitForReaders(count, timeout);
 }
 
+void TeamMonitor::SendLoss(double cmd_loss, double pose_loss, std::chrono::milliseconds timeout) {
+  SendCommand(msg::COMMAND_SET_LOSS, 0, timeout, cmd_loss, pose_loss);
+}
+
 void TeamMonitor::SendCommand(msg::CommandKind kind, std::int32_t target_id,
-                              std::chrono::milliseconds timeout) {
+                              std::chrono::milliseconds timeout, double cmd_loss, double pose_loss) {
   msg::SupervisorCommand command;
   command.kind(kind);
   command.target_id(target_id);
   command.mission_version(0);
+  command.cmd_loss(cmd_loss);
+  command.pose_loss(pose_loss);
   command.seq(++command_seq_);
   command.stamp_ns(transport::NowNs());
   command_writer_->Write(command);

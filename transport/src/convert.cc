@@ -261,8 +261,11 @@ bool IsValid(const msg::VelocityCommand& command, std::string* why) {
 bool IsValid(const msg::SupervisorCommand& command, std::string* why) {
   Check check("SupervisorCommand", why);
   const auto kind = static_cast<std::uint32_t>(command.kind());
-  check.Require(kind <= static_cast<std::uint32_t>(msg::COMMAND_SHUTDOWN), "kind",
+  check.Require(kind <= static_cast<std::uint32_t>(msg::COMMAND_SET_LOSS), "kind",
                 std::to_string(kind), "is not a CommandKind");
+  for (const auto& [name, p] : {std::pair{"cmd_loss", command.cmd_loss()}, {"pose_loss", command.pose_loss()}}) {
+    check.Require(p >= 0.0 && p < 1.0, name, std::to_string(p), "is not a probability in [0, 1)");
+  }
   check.Require(command.target_id() >= 0, "target_id", std::to_string(command.target_id()),
                 "is negative (0 means every agent)");
   check.Stamp(command.stamp_ns());

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "umbra/core/controller.h"
+#include "umbra/core/fault_schedule.h"
 #include "umbra/core/gaussian_mixture.h"
 #include "umbra/core/geometry.h"
 #include "umbra/core/robot_id.h"
@@ -49,6 +50,7 @@ struct Scenario {
   std::vector<RobotSpec> robots;
   ControllerOptions controller;
   HardwareOptions hardware;
+  std::vector<Fault> faults;  ///< executed by `umbra launch`, in time order
 
   /// The speed limit of robot `index`: its own, else the hardware's. m/s.
   double MaxSpeedOf(std::size_t index) const;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <random>
 #include <vector>
@@ -53,6 +54,10 @@ class HardwareModel {
 
   /// Draws whether the next pose is lost (pose_loss).
   bool DropPose();
+
+  /// Moves robots to known positions (a restarted bridge resuming where the
+  /// robots stand). Positions outside the region are ignored.
+  void RestorePositions(const std::map<RobotId, Vec2>& positions);
 
   /// Overrides the loss probabilities (fault injection). Each in [0, 1).
   void SetLoss(double cmd_loss, double pose_loss);

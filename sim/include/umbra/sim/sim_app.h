@@ -4,6 +4,8 @@
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
+#include <filesystem>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -16,6 +18,9 @@ namespace umbra::sim {
 struct SimOptions {
   transport::ParticipantOptions participant;
   std::uint64_t seed = 1;  ///< fixes the loss draws
+  /// Where the robots' positions are kept across a bridge restart (the
+  /// physical robots do not move back to their starts). Empty: not kept.
+  std::filesystem::path state_file;
 };
 
 /// Owns the DDS entities: reads Mission, VelocityCommand and SupervisorCommand,
@@ -34,6 +39,7 @@ class SimApp {
   void OnCommand(const msg::VelocityCommand& command);
   void OnSupervisor(const msg::SupervisorCommand& command);
   void PublishPoses(double now_s);
+  void SaveState() const;
   double NowS() const;
 
   SimOptions options_;
@@ -47,6 +53,7 @@ class SimApp {
   std::condition_variable wake_;
   std::optional<HardwareModel> model_;
   std::uint32_t mission_version_ = 0;
+  std::map<RobotId, Vec2> restored_;  ///< positions read from the state file
   std::uint64_t pose_seq_ = 0;
   std::atomic<bool> stop_{false};
   const std::chrono::steady_clock::time_point epoch_ = std::chrono::steady_clock::now();

@@ -28,6 +28,21 @@ struct SupervisionOptions {
   std::size_t expected_agents = 0;
   bool progress = false;          ///< live progress line on stderr
   std::string label = "launch";   ///< progress line prefix
+  /// When set, overrides expected_agents at every tick (a fault schedule
+  /// changes how many agents should be live).
+  std::function<std::size_t()> expected_now;
+  /// Converged needs exactly the expected number of live agents (launch knows
+  /// its team; an agent that just died still looks live for a lease).
+  bool exact_expected = false;
+  /// When set, the run may end on convergence only while this returns true
+  /// (faults still to come keep it going).
+  std::function<bool()> may_finish;
+};
+
+/// What the loop passes to its per-tick hook.
+struct Tick {
+  double t_s = 0.0;          ///< since the start of supervision
+  bool team_converged = false;  ///< at this instant (before any hold)
 };
 
 struct SupervisionResult {
@@ -45,14 +60,14 @@ struct SupervisionResult {
 /// Whether a team is converged: every live agent (fresh, alive, on the
 /// current mission) reports converged, and at least `expected` are live.
 bool TeamConverged(const std::map<RobotId, AgentRecord>& agents, double now_s, double stale_s,
-                   std::uint32_t mission_version, std::size_t expected);
+                   std::uint32_t mission_version, std::size_t expected, bool exact = false);
 
 /// Runs until the team has been converged for hold_s, max_time_s passes, or
-/// `stop` is set. `on_tick(now_s)` runs every tick (the launcher polls its
-/// children and injects faults there). `run` may be null (nothing recorded).
+/// `stop` is set. `on_tick` runs every tick, after the convergence check (the
+/// launcher polls its children and injects faults there). `run` may be null.
 SupervisionResult Supervise(const Scenario& scenario, std::uint32_t mission_version,
                             TeamMonitor& monitor, report::RunDirectory* run,
                             const SupervisionOptions& options, const std::atomic<bool>& stop,
-                            const std::function<void(double)>& on_tick);
+                            const std::function<void(const Tick&)>& on_tick);
 
 }  // namespace umbra::supervisor

@@ -49,7 +49,11 @@ class TeamMonitor {
   void PublishMission(const Scenario& scenario, std::uint32_t version);
   /// Sends a lifecycle command to one robot (id 0: all) and waits up to
   /// `timeout` for the readers matched at that time to acknowledge it.
-  void SendCommand(msg::CommandKind kind, std::int32_t target_id, std::chrono::milliseconds timeout);
+  void SendCommand(msg::CommandKind kind, std::int32_t target_id, std::chrono::milliseconds timeout,
+                   double cmd_loss = 0.0, double pose_loss = 0.0);
+  /// Sets the bridge's loss rates (COMMAND_SET_LOSS), waiting up to `timeout`
+  /// for acknowledgment.
+  void SendLoss(double cmd_loss, double pose_loss, std::chrono::milliseconds timeout);
   /// Blocks until `count` command readers match or the timeout passes.
   bool WaitForCommandReaders(std::size_t count, std::chrono::milliseconds timeout) const;
 

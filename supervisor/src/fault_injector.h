@@ -1,0 +1,53 @@
+// Executes a scenario's fault schedule during `umbra launch` and measures how
+// long the team takes to converge again after each fault.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <set>
+#include <vector>
+
+#include "fleet.h"
+#include "umbra/core/fault_schedule.h"
+#include "umbra/report/run_directory.h"
+
+namespace umbra::supervisor {
+
+class FaultInjector {
+ public:
+  /// `events` receives one row per fault and per recovery: t,event,target,detail.
+  /// A fault counts as recovered once the team has stayed converged for hold_s.
+  FaultInjector(const Scenario& scenario, Fleet& fleet, TeamMonitor& monitor, report::CsvLog& events,
+                double hold_s);
+
+  /// Executes the faults due at t_s and records recoveries.
+  void OnTick(double t_s, bool team_converged);
+  /// Agents that should be live now: started, not killed, not paused.
+  std::size_t expected_agents() const;
+  /// True once every fault ran and every pause ended.
+  bool done() const;
+  /// [{at_s, kind, target, executed_at_s, recovered_at_s, recovery_s}]
+  nlohmann::json Report() const;
+
+ private:
+  void Execute(const Fault& fault, double t_s);
+  void Log(double t_s, const std::string& event, const std::string& target, const std::string& detail);
+
+  std::vector<Fault> faults_;
+  Fleet& fleet_;
+  TeamMonitor& monitor_;
+  report::CsvLog& events_;
+  double hold_s_;
+  double streak_start_s_ = -1.0;  ///< start of the current converged streak
+  std::size_t next_ = 0;
+  std::set<RobotId> running_;
+  std::vector<std::pair<double, RobotId>> resumes_;  ///< pending SIGCONTs
+  std::set<RobotId> paused_;
+  struct Outcome {
+    double executed_at_s = -1.0;
+    double settled_at_s = -1.0;    ///< when the fault's effect ends (pause: SIGCONT)
+    double recovered_at_s = -1.0;
+  };
+  std::vector<Outcome> outcomes_;
+};
+
+}  // namespace umbra::supervisor

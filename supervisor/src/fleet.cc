@@ -1,0 +1,60 @@
+#include "fleet.h"
+
+#include <signal.h>
+
+#include <chrono>
+
+namespace umbra::supervisor {
+
+Fleet::Fleet(FleetOptions options)
+    : options_(std::move(options)),
+      sim_bin_(FindProgram("umbra-sim", "UMBRA_SIM_BIN").string()),
+      agent_bin_(FindProgram("umbra-agent", "UMBRA_AGENT_BIN").string()) {}
+
+std::vector<std::string> Fleet::CommonArgs() const {
+  const transport::ParticipantOptions& p = options_.participant;
+  return {"--domain", std::to_string(p.domain_id), "--transport", p.profile, "--profiles",
+          p.profiles_file, "--log-level", options_.child_log_level};
+}
+
+void Fleet::StartSim() {
+  if (sim_) retired_.push_back(std::move(sim_));
+  std::vector<std::string> args{sim_bin_, "--state-file", (options_.logs / "sim-state.json").string()};
+  for (const std::string& a : CommonArgs()) args.push_back(a);
+  const std::string suffix = sim_starts_++ ? "-" + std::to_string(sim_starts_) : "";
+  sim_ = std::make_unique<ChildProcess>(args, options_.logs / ("sim" + suffix + ".log"));
+}
+
+void Fleet::StartAgent(RobotId id) {
+  if (auto it = agents_.find(id); it != agents_.end()) retired_.push_back(std::move(it->second));
+  const std::string name = "agent-" + id.ToString();
+  const int start = agent_starts_[id]++;
+  const std::string suffix = start ? "-" + std::to_string(start + 1) : "";
+  std::vector<std::string> args{agent_bin_, "--id", id.ToString(), "--lease", std::to_string(options_.lease_s),
+                                "--stats", (options_.logs / (name + suffix + ".stats.json")).string()};
+  for (const std::string& a : CommonArgs()) args.push_back(a);
+  agents_[id] = std::make_unique<ChildProcess>(args, options_.logs / (name + suffix + ".log"));
+}
+
+ChildProcess* Fleet::agent(RobotId id) {
+  const auto it = agents_.find(id);
+  return it == agents_.end() ? nullptr : it->second.get();
+}
+
+std::map<RobotId, pid_t> Fleet::AgentPids() const {
+  std::map<RobotId, pid_t> pids;
+  for (const auto& [id, child] : agents_) pids[id] = child->pid();
+  return pids;
+}
+
+void Fleet::StopAll(TeamMonitor& monitor) {
+  monitor.SendCommand(msg::COMMAND_SHUTDOWN, 0, std::chrono::seconds(2));
+  const auto grace = std::chrono::seconds(3);
+  for (auto& [id, agent] : agents_) {
+    agent->Signal(SIGCONT);  // a paused agent cannot hear the shutdown
+    if (!agent->WaitFor(grace)) agent->Terminate(std::chrono::seconds(2));
+  }
+  if (sim_ && !sim_->WaitFor(grace)) sim_->Terminate(std::chrono::seconds(2));
+}
+
+}  // namespace umbra::supervisor

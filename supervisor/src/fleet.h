@@ -1,0 +1,53 @@
+// The processes `umbra launch` runs: the bridge and one agent per robot.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "umbra/core/scenario.h"
+#include "umbra/supervisor/child_process.h"
+#include "umbra/supervisor/team_monitor.h"
+#include "umbra/transport/options.h"
+
+namespace umbra::supervisor {
+
+struct FleetOptions {
+  transport::ParticipantOptions participant;
+  std::filesystem::path logs;      ///< per-process logs, stats and the bridge's state file
+  double lease_s = 1.0;
+  std::string child_log_level = "info";
+};
+
+class Fleet {
+ public:
+  /// Finds umbra-sim and umbra-agent (see FindProgram). Throws std::runtime_error.
+  explicit Fleet(FleetOptions options);
+
+  void StartSim();
+  void StartAgent(RobotId id);
+  ChildProcess* sim() { return sim_.get(); }
+  ChildProcess* agent(RobotId id);
+  const std::map<RobotId, std::unique_ptr<ChildProcess>>& agents() const { return agents_; }
+  /// pids of the agents started last for each robot.
+  std::map<RobotId, pid_t> AgentPids() const;
+
+  /// SHUTDOWN over DDS, then SIGTERM and SIGKILL for children that linger.
+  void StopAll(TeamMonitor& monitor);
+
+ private:
+  std::vector<std::string> CommonArgs() const;
+
+  FleetOptions options_;
+  std::string sim_bin_;
+  std::string agent_bin_;
+  std::unique_ptr<ChildProcess> sim_;
+  std::map<RobotId, std::unique_ptr<ChildProcess>> agents_;
+  std::vector<std::unique_ptr<ChildProcess>> retired_;  ///< killed, kept for reaping
+  int sim_starts_ = 0;
+  std::map<RobotId, int> agent_starts_;
+};
+
+}  // namespace umbra::supervisor
