@@ -5,6 +5,7 @@ add_library(umbra_transport
   src/options.cc
   src/participant.cc
   src/participant_core.cc
+  src/shm_cleanup.cc
   src/writer_tracker.cc
 )
 add_library(umbra::transport ALIAS umbra_transport)

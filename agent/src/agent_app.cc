@@ -11,6 +11,8 @@ namespace {
 
 // Warnings about bad samples are logged at most this often, s.
 constexpr double kWarningInterval_s = 2.0;
+// Steps during which a duplicate id makes this agent yield (2 s at 20 Hz).
+constexpr std::uint64_t kStartupSteps = 40;
 
 template <class Msg>
 transport::ReaderCallbacks<Msg> Callbacks(std::function<void(const Msg&, const transport::SampleMeta&)> on_data,
@@ -114,8 +116,11 @@ void AgentApp::OnPeerState(const msg::AgentState& state, const transport::Sample
       core_.peers().Update(RobotId(state.id()), Vec2(state.x(), state.y()), state.seq(),
                            state.mission_version(), core_.mission_version(), state.converged(), NowS());
   if (rejection == PeerRejection::kOwnId && !FromParticipant(meta.writer_guid, participant_.guid())) {
-    // Two agents with one id: the one that has run longer (larger seq) keeps it.
-    if (state.seq() > seq_ || (state.seq() == seq_ && meta.writer_guid < participant_.guid())) {
+    // Two agents with one id: during our start-up, the one that has run longer
+    // (larger seq) keeps it. Once we have run a while, a foreign claim is
+    // ignored: it is a misbehaving peer or a newcomer that will yield.
+    const bool starting = seq_ <= kStartupSteps;
+    if (starting && (state.seq() > seq_ || (state.seq() == seq_ && meta.writer_guid < participant_.guid()))) {
       duplicate_writer_ = meta.writer_guid;
       wake_.notify_all();
     } else {

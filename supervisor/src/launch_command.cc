@@ -15,6 +15,7 @@
 #include "umbra/supervisor/commands.h"
 #include "umbra/supervisor/dds_flags.h"
 #include "umbra/supervisor/supervision.h"
+#include "umbra/transport/shm_cleanup.h"
 
 namespace umbra::supervisor {
 namespace {
@@ -83,6 +84,12 @@ int RunLaunch(const LaunchOptions& o) {
   report::CsvLog events(out / "events.csv", "t,event,target,detail");
   std::atomic<bool> stop{false};
   StopOnSignals(&stop);
+  // Killed runs leave Fast DDS segments in /dev/shm; clear the dead ones first.
+  const transport::ShmCleanReport cleaned = transport::CleanZombieShmFiles();
+  if (cleaned.segments_removed + cleaned.ports_removed > 0) {
+    spdlog::info("removed {} dead shared-memory segments and {} ports", cleaned.segments_removed,
+                 cleaned.ports_removed);
+  }
   const transport::ParticipantOptions participant = o.dds.Resolve("umbra-supervisor");
   TeamMonitor monitor(participant);
   const auto version = static_cast<std::uint32_t>(std::time(nullptr));

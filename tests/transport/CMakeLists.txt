@@ -29,3 +29,5 @@ add_dependencies(transport_liveliness_test transport_test_peer)
 # Reads the shipped XML without creating a participant: no DDS traffic.
 umbra_add_test(transport_profiles SOURCES profiles_test.cc LIBS umbra::transport
   ENV ${umbra_transport_test_env})
+
+umbra_add_test(transport_shm_cleanup SOURCES shm_cleanup_test.cc LIBS umbra::transport)
