@@ -3,3 +3,29 @@ umbra_add_test(runtime LIBS umbra::supervisor umbra::core LABELS integration)
 target_compile_definitions(runtime_test PRIVATE
   UMBRA_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   UMBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# umbra-agent without --id: ten agents claim ten ids, an eleventh exits (domain 101).
+umbra_add_test(id_claim LIBS umbra::supervisor umbra::core LABELS integration
+  ENV SKIP_DEFAULT_XML_FILE=1 UMBRA_TRANSPORT=local)
+target_compile_definitions(id_claim_test PRIVATE
+  UMBRA_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  UMBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(id_claim_test umbra-agent umbra-sim)
+umbra_add_test(faults LIBS umbra::supervisor umbra::core LABELS integration)
+target_compile_definitions(faults_test PRIVATE
+  UMBRA_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  UMBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Carpin's Fig. 3 analogues: simulate (in-process) and `umbra launch` (domains 93-95).
+umbra_add_test(paper LIBS umbra::supervisor umbra::core LABELS integration
+  ENV SKIP_DEFAULT_XML_FILE=1)
+target_compile_definitions(paper_test PRIVATE
+  UMBRA_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  UMBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(paper_test umbra umbra-agent umbra-sim)
+
+# replay.html in a real (headless) browser; skipped (77) only when chromium is absent.
+add_test(NAME replay_browser
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/replay_browser_test.sh $<TARGET_FILE:umbra>
+          ${PROJECT_SOURCE_DIR}/scenarios/paper-fig3a.yaml)
+set_tests_properties(replay_browser PROPERTIES LABELS integration SKIP_RETURN_CODE 77 TIMEOUT 300)

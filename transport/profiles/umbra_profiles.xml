@@ -2,13 +2,19 @@
 <!--
   Umbra's Fast DDS participant profiles (transport/README.md).
 
-  umbra_local   (default) Every process on this host, and nothing else: shared
-                memory plus UDPv4 restricted to 127.0.0.1. Discovery is unicast
-                to 127.0.0.1 only - no multicast, no other interface. Peers are
+  umbra_local   (default) Every process on this host, and nothing else:
+                UDPv4 restricted to 127.0.0.1. Discovery is unicast to
+                127.0.0.1 only - no multicast, no other interface. Peers are
                 found through the initial peers list, which probes the first
                 maxInitialPeersRange participant ports of the domain; 100
                 covers the ~100 participants the RTPS port formula allows on a
                 host.
+                No shared memory: a SIGKILLed process leaves its SHM port
+                behind, and a restarted process that reuses the port number
+                never received reliable data again (seen with a killed and
+                restarted agent); SHM segments also piled up in /dev/shm.
+                The umbra_shm descriptor stays defined for profiles that want
+                it on hosts without crash-restart.
   umbra_network UDPv4 on every interface with the standard multicast
                 discovery, for several hosts or containers.
                 Selected by UMBRA_TRANSPORT=network or a profile flag.
@@ -39,7 +45,6 @@
         <name>umbra</name>
         <useBuiltinTransports>false</useBuiltinTransports>
         <userTransports>
-          <transport_id>umbra_shm</transport_id>
           <transport_id>umbra_udp_loopback</transport_id>
         </userTransports>
         <builtin>

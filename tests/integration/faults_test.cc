@@ -1,0 +1,230 @@
+// Reliability with real processes: a fault schedule under umbra launch, a
+// killed supervisor, a duplicate id and a misbehaving peer.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "runtime_support.h"
+#include "umbra/transport/convert.h"
+#include "umbra/transport/participant.h"
+
+namespace umbra::testing {
+namespace {
+
+using namespace std::chrono_literals;
+using ::testing::HasSubstr;
+
+constexpr const char* kTeam = R"(
+name: faults
+region: [[0, 0], [6, 0], [6, 6], [0, 6]]
+k1: 1.0
+k2: 1.0
+interest:
+  - {mean: [1.5, 1.5], sigma2: 0.8}
+  - {mean: [4.5, 1.5], sigma2: 0.8}
+  - {mean: [4.5, 4.5], sigma2: 0.8}
+  - {mean: [1.5, 4.5], sigma2: 0.8}
+interest_floor: 0.01
+avoid:
+  - {mean: [3.0, 3.0], sigma2: 0.3, weight: 0.2}
+robots:
+  - {id: 1, start: [2.5, 2.8]}
+  - {id: 2, start: [3.5, 2.6]}
+  - {id: 3, start: [3.2, 3.6]}
+  - {id: 4, start: [2.6, 3.4]}
+controller: {gain: 2.0, rate_hz: 20, tolerance: 1.0e-4, max_time_s: 150}
+hardware: {max_speed_mps: 1.0, max_accel_mps2: 4.0}
+)";
+
+constexpr const char* kSchedule = R"(faults:
+  - {at_s: 2, loss: {cmd: 0.3, pose: 0.1}}
+  - {at_s: 3, pause: 2, for_s: 2}
+  - {at_s: 10, kill: 3}
+  - {at_s: 18, restart: 3}
+  - {at_s: 26, kill_sim: true}
+  - {at_s: 28, restart_sim: true}
+)";
+
+std::filesystem::path WriteFile(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string ReadText(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream all;
+  all << in.rdbuf();
+  return all.str();
+}
+
+TEST(Faults, LaunchExecutesTheScheduleAndTheTeamRecoversFromEachFault) {
+  const std::filesystem::path dir = TestDir("schedule");
+  const auto scenario_file = WriteFile(dir / "faults.yaml", std::string(kTeam) + kSchedule);
+  supervisor::ChildProcess launch({(BinDir() / "umbra").string(), "launch", scenario_file.string(),
+                                   "--out", (dir / "run").string(), "--domain", "64", "--quiet",
+                                   "--hold", "1.5", "--profiles", ProfilesFile()},
+                                  dir / "launch.log");
+  const std::optional<int> status = launch.WaitFor(240s);
+  ASSERT_TRUE(status.has_value());
+  ASSERT_EQ(*status, 0) << ReadText(dir / "launch.log");
+  nlohmann::json summary;
+  std::ifstream(dir / "run/summary.json") >> summary;
+  ASSERT_EQ(summary["faults"].size(), 6u);
+  for (const auto& fault : summary["faults"]) {
+    EXPECT_FALSE(fault["recovery_s"].is_null()) << fault.dump();
+  }
+  const std::string events = ReadText(dir / "run/events.csv");
+  for (const char* kind : {"loss", "pause", "kill robot 3", "restart robot 3", "kill_sim", "restart_sim"}) {
+    EXPECT_THAT(events, HasSubstr(kind));
+  }
+  // Robots stayed in E and nothing recorded is NaN.
+  const Scenario scenario = ParseScenario(kTeam, "faults");
+  std::ifstream trajectory(dir / "run/trajectory.csv");
+  std::string line;
+  std::getline(trajectory, line);
+  int rows = 0;
+  while (std::getline(trajectory, line)) {
+    double t, x, y;
+    int id;
+    char c;
+    std::istringstream(line) >> t >> c >> id >> c >> x >> c >> y;
+    ASSERT_TRUE(std::isfinite(x) && std::isfinite(y)) << line;
+    ASSERT_TRUE(scenario.region.Contains({x, y}, 1e-9)) << line;
+    ++rows;
+  }
+  EXPECT_GT(rows, 1000);
+  EXPECT_THAT(ReadText(dir / "run/states.csv"), ::testing::Not(HasSubstr("nan")));
+}
+
+// Starts the bridge and agents without a launcher (they outlive supervisors).
+struct Crew {
+  Crew(int domain, const std::filesystem::path& dir) : domain(domain), dir(dir) {
+    sim = Start("umbra-sim", {}, "sim");
+  }
+  std::unique_ptr<supervisor::ChildProcess> Start(const std::string& program, std::vector<std::string> args,
+                                                  const std::string& log) {
+    args.insert(args.begin(), (BinDir() / program).string());
+    for (const std::string& a : DdsArgs(domain)) args.push_back(a);
+    return std::make_unique<supervisor::ChildProcess>(args, dir / (log + ".log"));
+  }
+  int domain;
+  std::filesystem::path dir;
+  std::unique_ptr<supervisor::ChildProcess> sim;
+  std::vector<std::unique_ptr<supervisor::ChildProcess>> agents;
+};
+
+transport::ParticipantOptions Observer(int domain) {
+  transport::ParticipantOptions o;
+  o.domain_id = domain;
+  o.name = "test-observer";
+  o.profile = "umbra_local";
+  o.profiles_file = ProfilesFile();
+  return o;
+}
+
+TEST(Faults, KilledSupervisorLeavesTheTeamRunningAndANewSuperviseTakesOver) {
+  const std::filesystem::path dir = TestDir("supervisor");
+  const auto scenario_file = WriteFile(dir / "team.yaml", kTeam);
+  Crew crew(65, dir);
+  for (int id = 1; id <= 4; ++id) crew.agents.push_back(crew.Start("umbra-agent", {"--id", std::to_string(id)}, "agent-" + std::to_string(id)));
+  auto first = crew.Start("umbra", {"supervise", scenario_file.string(), "--quiet", "--hold", "1000"}, "supervise-1");
+  // The supervise args go before the DDS flags: CLI11 takes them in any order.
+  supervisor::TeamMonitor observer(Observer(65));
+  ASSERT_TRUE(WaitUntil([&] { return observer.Agents().size() == 4; }, 30s)) << "logs in " << dir;
+  first->Signal(SIGKILL);
+  ASSERT_TRUE(first->WaitFor(5s).has_value());
+  // Agents and bridge keep running on the last mission: their states keep coming.
+  std::map<RobotId, std::uint64_t> seq_at_kill;
+  for (const auto& [id, r] : observer.Agents()) seq_at_kill[id] = r.seq;
+  EXPECT_TRUE(WaitUntil([&] {
+    const auto agents = observer.Agents();
+    for (const auto& [id, seq] : seq_at_kill)
+      if (agents.at(id).seq < seq + 40) return false;
+    return true;
+  }, 20s)) << "the team stopped when its supervisor died";
+  auto second = crew.Start("umbra", {"supervise", scenario_file.string(), "--quiet", "--hold", "1",
+                                     "--out", (dir / "run").string()}, "supervise-2");
+  const std::optional<int> status = second->WaitFor(150s);
+  ASSERT_TRUE(status.has_value());
+  EXPECT_EQ(*status, 0) << ReadText(dir / "supervise-2.log");
+  nlohmann::json summary;
+  std::ifstream(dir / "run/summary.json") >> summary;
+  EXPECT_TRUE(summary["converged"].get<bool>());
+}
+
+TEST(Faults, SecondAgentWithTheSameIdRefusesToRun) {
+  const std::filesystem::path dir = TestDir("duplicate");
+  const Scenario scenario = ParseScenario(kTeam, "faults");
+  ManualTeam team(scenario, 66, dir);
+  team.StartAgent(RobotId(1));
+  ASSERT_TRUE(team.WaitHeard({RobotId(1)})) << "logs in " << dir;
+  ASSERT_TRUE(WaitUntil([&] { return team.monitor().Agents().at(RobotId(1)).seq > 60; }, 20s));
+  Crew crew(66, dir);
+  auto twin = crew.Start("umbra-agent", {"--id", "1"}, "twin");
+  const std::optional<int> status = twin->WaitFor(30s);
+  ASSERT_TRUE(status.has_value()) << "the twin kept running";
+  EXPECT_EQ(*status, 2);
+  EXPECT_THAT(ReadText(dir / "twin.log"), HasSubstr("already runs as robot 1"));
+  EXPECT_TRUE(team.agent(RobotId(1)).running());
+}
+
+TEST(Faults, MisbehavingPeerSamplesAreIgnoredWithoutCrashOrNaN) {
+  const std::filesystem::path dir = TestDir("hostile");
+  const Scenario scenario = ParseScenario(kTeam, "faults");
+  ManualTeam team(scenario, 67, dir);
+  const std::vector<RobotId> ids{RobotId(1), RobotId(2), RobotId(3), RobotId(4)};
+  for (RobotId id : ids) team.StartAgent(id);
+  ASSERT_TRUE(team.WaitConverged(ids, 90s)) << "logs in " << dir;
+  const std::vector<Vec2> before = team.Positions(ids);
+  transport::Participant rogue(Observer(67));
+  auto states = rogue.CreateWriter<msg::AgentState>();
+  auto missions = rogue.CreateWriter<msg::Mission>();
+  ASSERT_TRUE(states->WaitForReaders(4, 10000ms));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  struct Bad { std::int32_t id; double x, y; std::uint64_t seq; std::uint32_t version; };
+  const std::vector<Bad> bad{
+      {2, nan, 1.0, 1u << 30, 7},        // NaN position
+      {3, 1.0, std::numeric_limits<double>::infinity(), 1u << 30, 7},
+      {2, 5e7, 5e7, 1u << 30, 7},        // huge position
+      {1, 3.0, 3.0, 1u << 30, 7},        // claims agent 1's own id
+      {4, 3.0, 3.0, 1, 3},               // a mission version from the past
+      {3, 3.0, 3.0, 2, 7},               // an out-of-order sequence number
+  };
+  for (int round = 0; round < 20; ++round) {
+    for (const Bad& b : bad) {
+      msg::AgentState s;
+      s.id(b.id);
+      s.x(b.x);
+      s.y(b.y);
+      s.seq(b.seq);
+      s.mission_version(b.version);
+      s.stamp_ns(transport::NowNs());
+      states->Write(s);
+    }
+  }
+  missions->Write(transport::ToMessage(scenario, 3));  // older than the team's version 7
+  // Every agent keeps running, keeps its place and stays converged.
+  const std::map<RobotId, std::uint64_t> seq_then = [&] {
+    std::map<RobotId, std::uint64_t> m;
+    for (const auto& [id, r] : team.monitor().Agents()) m[id] = r.seq;
+    return m;
+  }();
+  ASSERT_TRUE(WaitUntil([&] {
+    const auto agents = team.monitor().Agents();
+    for (RobotId id : ids) if (agents.at(id).seq < seq_then.at(id) + 40) return false;
+    return true;
+  }, 20s));
+  for (RobotId id : ids) EXPECT_TRUE(team.agent(id).running()) << "agent " << id.value() << " died";
+  EXPECT_TRUE(team.WaitConverged(ids, 10s));
+  const std::vector<Vec2> after = team.Positions(ids);
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    EXPECT_TRUE(after[i].allFinite());
+    EXPECT_LT((after[i] - before[i]).norm(), 1e-2) << "agent " << ids[i].value() << " was moved";
+  }
+}
+
+}  // namespace
+}  // namespace umbra::testing
