@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# The main job: build, then run the bundled default scenario into runs/default.
+# The main job: build, then run the bundled default scenario distributed (one
+# process per robot plus the simulated hardware, on this host only) into runs/default.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/build.sh"
 cd "$root"
-exec "${UMBRA_BUILD_DIR:-$root/build}/bin/umbra" simulate scenarios/default.yaml --out runs/default "$@"
+exec "${UMBRA_BUILD_DIR:-$root/build}/bin/umbra" launch scenarios/default.yaml --out runs/default "$@"
