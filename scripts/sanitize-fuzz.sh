@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Hardening: builds a clang tree with AddressSanitizer + UBSan (and libFuzzer
+# coverage), runs the unit tests in it, then runs each fuzzer for a bounded
+# time on its corpus. Crashes are saved in fuzz/corpus/<target>/ as
+# regression cases (and fail this script).
+# UMBRA_FUZZ_SECONDS (default 60) bounds each fuzzer.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${UMBRA_SANITIZE_BUILD_DIR:-$root/build-sanitize}
+seconds=${UMBRA_FUZZ_SECONDS:-60}
+UMBRA_EXTRA_DEPS=1 "$root/scripts/install-deps.sh"
+generator=()
+if [[ ! -f "$build/CMakeCache.txt" ]] && command -v ninja >/dev/null; then generator=(-G Ninja); fi
+CC=clang CXX=clang++ cmake -S "$root" -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DUMBRA_BUILD_FUZZ=ON -DUMBRA_BUILD_BENCH=OFF >/dev/null
+cmake --build "$build" -j "$(nproc)"
+# Fast DDS 2.9's own RTPSWriter destructor trips new-delete-type-mismatch (not our code).
+export ASAN_OPTIONS=new_delete_type_mismatch=0:detect_leaks=1
+export UBSAN_OPTIONS=print_stacktrace=1
+(cd "$build" && ctest --output-on-failure -L unit -j "$(nproc)")
+for target in scenario samples; do
+  corpus="$root/fuzz/corpus/$target"
+  work=$(mktemp -d)
+  echo "fuzzing ${target} for ${seconds} s"
+  # Regression inputs first (every file of the corpus must pass), then new inputs.
+  "$build/bin/${target}_fuzzer" -runs=0 "$corpus"
+  "$build/bin/${target}_fuzzer" -max_total_time="$seconds" -max_len=4096 -timeout=10 \
+    -artifact_prefix="$corpus/crash-" "$work" "$corpus"
+  rm -rf "$work"
+done
