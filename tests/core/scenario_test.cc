@@ -106,6 +106,45 @@ TEST_P(ScenarioRejectsEdit, NamingTheFieldAndLine) {
 std::string EditName(const ::testing::TestParamInfo<BadEdit>& info) { return info.param.name; }
 
 INSTANTIATE_TEST_SUITE_P(
+    BadFaults, ScenarioRejectsEdit,
+    ::testing::Values(
+        BadEdit{"FaultUnknownRobot", "faults", "[{at_s: 1, kill: 9}]", "faults[0]",
+                "robot 9, which is not in the mission"},
+        BadEdit{"FaultNegativeTime", "faults", "[{at_s: -1, kill: 1}]", "faults[0].at_s", ">= 0"},
+        BadEdit{"FaultsOutOfOrder", "faults", "[{at_s: 5, kill: 1}, {at_s: 2, restart: 1}]",
+                "faults[1]", "comes before"},
+        BadEdit{"FaultRestartWithoutKill", "faults", "[{at_s: 1, restart: 2}]", "faults[0]",
+                "was not killed"},
+        BadEdit{"FaultPauseWithoutDuration", "faults", "[{at_s: 1, pause: 1}]", "faults[0]",
+                "for_s > 0"},
+        BadEdit{"FaultLossOutOfRange", "faults", "[{at_s: 1, loss: {cmd: 1.5}}]",
+                "faults[0].loss.cmd", "probability"},
+        BadEdit{"FaultTwoKinds", "faults", "[{at_s: 1, kill: 1, kill_sim: true}]", "faults[0]",
+                "exactly one of"},
+        BadEdit{"FaultUnknownKey", "faults", "[{at_s: 1, explode: 1}]", "faults[0].explode",
+                "unknown key"},
+        BadEdit{"FaultRestartSimWhileUp", "faults", "[{at_s: 1, restart_sim: true}]", "faults[0]",
+                "not killed before"}),
+    EditName);
+
+TEST(Scenario, ParsesAFaultSchedule) {
+  const Document doc = Build({{"faults",
+                               "[{at_s: 2, loss: {cmd: 0.3, pose: 0.1}}, {at_s: 4, pause: 2, for_s: 3},"
+                               " {at_s: 5, kill: 1}, {at_s: 9, restart: 1},"
+                               " {at_s: 10, kill_sim: true}, {at_s: 12, restart_sim: true}]"}});
+  const Scenario s = ParseScenario(doc.text, kSource);
+  ASSERT_EQ(s.faults.size(), 6u);
+  EXPECT_EQ(s.faults[0].kind, FaultKind::kLoss);
+  EXPECT_DOUBLE_EQ(s.faults[0].cmd_loss, 0.3);
+  EXPECT_DOUBLE_EQ(s.faults[0].pose_loss, 0.1);
+  EXPECT_EQ(s.faults[1].kind, FaultKind::kPause);
+  EXPECT_EQ(s.faults[1].robot, RobotId(2));
+  EXPECT_DOUBLE_EQ(s.faults[1].for_s, 3.0);
+  EXPECT_EQ(s.faults[3].kind, FaultKind::kRestart);
+  EXPECT_EQ(s.faults[5].kind, FaultKind::kRestartSim);
+}
+
+INSTANTIATE_TEST_SUITE_P(
     BadRegion, ScenarioRejectsEdit,
     ::testing::Values(
         BadEdit{"NonConvex", "region", "[[0, 0], [10, 0], [5, 2], [10, 10], [0, 10]]", "region",
@@ -168,8 +207,6 @@ INSTANTIATE_TEST_SUITE_P(
     UnknownKey, ScenarioRejectsEdit,
     ::testing::Values(
         BadEdit{"AtTopLevel", "colour", "red", "colour", "unknown key"},
-        // Faults are issue 5; until they are read, the key is unknown.
-        BadEdit{"FaultsNotYetSupported", "faults", "[]", "faults", "unknown key"},
         BadEdit{"InInterestComponent", "interest", "[{mean: [2, 7], sigma2: 0.5, sigma: 1}]",
                 "interest[0].sigma", "unknown key"},
         BadEdit{"InAvoidComponent", "avoid", "[{mean: [8, 8], sigma2: 0.1, height: 3}]",
