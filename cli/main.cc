@@ -26,6 +26,16 @@ int main(int argc, char** argv) {
   umbra::supervisor::AddStopCommand(app, &exit_code);
 #endif
   app.parse_complete_callback([&] { spdlog::set_level(spdlog::level::from_str(log_level)); });
+  std::string verbs;
+  bool known = false;
+  for (const CLI::App* sub : app.get_subcommands({})) {
+    verbs += " " + sub->get_name();
+    known = known || (argc > 1 && sub->get_name() == argv[1]);
+  }
+  if (argc > 1 && argv[1][0] != '-' && !known) {
+    std::cerr << "umbra: unknown verb '" << argv[1] << "'; the verbs are:" << verbs << '\n';
+    return umbra::cli::kBadInput;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {
