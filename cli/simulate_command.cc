@@ -10,6 +10,7 @@
 #include "umbra/core/scenario.h"
 #include "umbra/core/simulation.h"
 #include "umbra/report/json_encoding.h"
+#include "umbra/report/replay_html.h"
 #include "umbra/report/run_directory.h"
 #include "umbra/report/svg_figure.h"
 
@@ -95,6 +96,7 @@ int RunSimulate(const SimulateOptions& options) {
   figure.shading_cells = options.shading_cells;
   figure.title = scenario.name;
   run.WriteFileAtomically("figure.svg", report::RenderFigure(scenario, cells, tracks, figure));
+  report::WriteReplay(run, scenario);
   run.WriteSummary(Summary(scenario, sim, h_initial, wall_s(), g_interrupted != 0));
   std::printf("%s: %s after %d steps (%.2f s simulated, %.2f s wall), H %.10g -> %.10g; wrote %s\n",
               scenario.name.c_str(), sim.converged() ? "converged" : "not converged", sim.steps(),

@@ -1,6 +1,7 @@
-# umbra::report — run directories: CSV logs, atomic summary.json, figure.svg.
+# umbra::report — run directories: CSV logs, atomic summary.json, figure.svg, replay.html.
 add_library(umbra_report
   src/json_encoding.cc
+  src/replay_html.cc
   src/run_directory.cc
   src/svg_figure.cc
 )

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 namespace umbra::report {
@@ -9,17 +10,21 @@ namespace {
 
 // Longest polyline drawn per robot; longer paths are decimated evenly.
 constexpr std::size_t kMaxPathPoints = 1500;
+// Height of the caption band under the drawing, px.
+constexpr double kCaption_px = 18.0;
 
 class Canvas {
  public:
-  Canvas(const Box& box, int width_px) : box_(box) {
+  Canvas(const Box& box, int width_px, double caption_px) : box_(box) {
     const Vec2 size = box.hi - box.lo;
     scale_ = (width_px - 2.0 * kMargin) / size.x();
     width_ = width_px;
-    height_ = static_cast<int>(std::ceil(size.y() * scale_ + 2.0 * kMargin));
+    plot_height_ = size.y() * scale_ + 2.0 * kMargin;
+    height_ = static_cast<int>(std::ceil(plot_height_ + caption_px));
   }
   Vec2 Map(const Vec2& q) const {
-    return {kMargin + (q.x() - box_.lo.x()) * scale_, height_ - kMargin - (q.y() - box_.lo.y()) * scale_};
+    return {kMargin + (q.x() - box_.lo.x()) * scale_,
+            plot_height_ - kMargin - (q.y() - box_.lo.y()) * scale_};
   }
   std::string Points(const std::vector<Vec2>& ring) const {
     std::ostringstream out;
@@ -33,39 +38,73 @@ class Canvas {
   double scale() const { return scale_; }
   int width() const { return width_; }
   int height() const { return height_; }
+  /// Height of the drawing above the caption, px.
+  double plot_height() const { return plot_height_; }
 
  private:
-  static constexpr double kMargin = 24.0;
+  static constexpr double kMargin = 30.0;
   Box box_;
   double scale_ = 1.0;
+  double plot_height_ = 0.0;
   int width_ = 0;
   int height_ = 0;
 };
 
+// "#rrggbb" of `rgb` mixed with white: share 0 is white, 1 the colour.
+std::string Tint(const int (&rgb)[3], double share) {
+  char text[8];
+  int c[3];
+  for (int k = 0; k < 3; ++k)
+    c[k] = static_cast<int>(std::lround(255.0 - share * (255.0 - rgb[k])));
+  std::snprintf(text, sizeof text, "#%02x%02x%02x", c[0], c[1], c[2]);
+  return text;
+}
+
+// k1·φ1 - k2·φ2 on a cells × cells grid over the region's box: green where
+// coverage dominates, red where exposure does, in kTintLevels steps. Opaque
+// tints on whole pixels, so neighbouring cells neither overlap nor leave seams;
+// equal neighbours in a row are merged into one rectangle; clipped to the region.
 void DrawShading(const Scenario& s, const Canvas& canvas, const Box& box, int cells,
                  std::ostringstream& out) {
+  static constexpr int kGreen[3] = {46, 125, 50};
+  static constexpr int kRed[3] = {198, 40, 40};
+  constexpr double kStrongestTint = 0.45;
+  constexpr int kTintLevels = 32;
   const Vec2 step = (box.hi - box.lo) / cells;
   std::vector<double> values;
   double peak = 0.0;
   for (int iy = 0; iy < cells; ++iy) {
     for (int ix = 0; ix < cells; ++ix) {
       const Vec2 q = box.lo + Vec2((ix + 0.5) * step.x(), (iy + 0.5) * step.y());
-      const double v = s.region.Contains(q) ? s.k1 * s.interest.Evaluate(q) - s.k2 * s.avoid.Evaluate(q) : 0.0;
-      values.push_back(v);
-      peak = std::max(peak, std::abs(v));
+      values.push_back(s.k1 * s.interest.Evaluate(q) - s.k2 * s.avoid.Evaluate(q));
+      peak = std::max(peak, std::abs(values.back()));
     }
   }
   if (peak <= 0.0) return;
-  out << "<g id=\"shading\" shape-rendering=\"crispEdges\">\n";
+  // Signed tint level of each cell, in [-kTintLevels, kTintLevels].
+  std::vector<int> levels;
+  for (double v : values) levels.push_back(static_cast<int>(std::lround(v / peak * kTintLevels)));
+  out << "<clipPath id=\"region-clip\"><polygon points=\"" << canvas.Points(s.region.vertices())
+      << "\"/></clipPath>\n<g id=\"shading\" clip-path=\"url(#region-clip)\" "
+         "shape-rendering=\"crispEdges\">\n";
   for (int iy = 0; iy < cells; ++iy) {
-    for (int ix = 0; ix < cells; ++ix) {
-      const double v = values[iy * cells + ix] / peak;
-      if (std::abs(v) < 0.02) continue;
-      const Vec2 corner = canvas.Map(box.lo + Vec2(ix * step.x(), (iy + 1) * step.y()));
-      out << "<rect x=\"" << corner.x() << "\" y=\"" << corner.y() << "\" width=\""
-          << step.x() * canvas.scale() + 0.5 << "\" height=\"" << step.y() * canvas.scale() + 0.5
-          << "\" fill=\"" << (v > 0 ? "#2e7d32" : "#c62828") << "\" fill-opacity=\""
-          << 0.35 * std::abs(v) << "\"/>\n";
+    for (int ix = 0; ix < cells;) {
+      const int level = levels[iy * cells + ix];
+      int end = ix + 1;
+      while (end < cells && levels[iy * cells + end] == level) ++end;
+      if (level != 0) {
+        const Vec2 a = canvas.Map(box.lo + Vec2(ix * step.x(), (iy + 1) * step.y()));
+        const Vec2 b = canvas.Map(box.lo + Vec2(end * step.x(), iy * step.y()));
+        const long x0 = std::lround(a.x()), y0 = std::lround(a.y());
+        const long x1 = std::lround(b.x()), y1 = std::lround(b.y());
+        if (x1 > x0 && y1 > y0) {
+          out << "<rect x=\"" << x0 << "\" y=\"" << y0 << "\" width=\"" << x1 - x0 << "\" height=\""
+              << y1 - y0 << "\" fill=\""
+              << Tint(level > 0 ? kGreen : kRed, kStrongestTint * std::abs(level) / kTintLevels)
+              << "\"/>\n";
+        }
+      }
+      ix = end;
     }
   }
   out << "</g>\n";
@@ -104,12 +143,27 @@ std::vector<Vec2> Decimate(const std::vector<Vec2>& path) {
   return out;
 }
 
+// The path without points closer than kMinStep_px on screen to the last kept
+// one (a converging robot's many tiny steps); the final point is always kept.
+std::vector<Vec2> DropSubPixelSteps(const Canvas& canvas, const std::vector<Vec2>& path) {
+  constexpr double kMinStep_px = 0.5;
+  std::vector<Vec2> out;
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    const bool last = k + 1 == path.size();
+    if (out.empty() || last ||
+        (canvas.Map(path[k]) - canvas.Map(out.back())).norm() >= kMinStep_px) {
+      out.push_back(path[k]);
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string RenderFigure(const Scenario& scenario, const std::vector<ConvexPolygon>& final_cells,
                          const std::vector<RobotTrack>& tracks, const FigureOptions& options) {
   const Box box = scenario.region.BoundingBox();
-  const Canvas canvas(box, options.width_px);
+  const Canvas canvas(box, options.width_px, options.title.empty() ? 0.0 : kCaption_px);
   std::ostringstream out;
   out.precision(6);
   out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << canvas.width() << "\" height=\""
@@ -120,7 +174,10 @@ std::string RenderFigure(const Scenario& scenario, const std::vector<ConvexPolyg
          ".track{fill:none;stroke:#000;stroke-width:1.2}"
          ".interest{fill:none;stroke:#000;stroke-width:1.4}"
          ".avoid{fill:none;stroke:#000;stroke-width:1.4}"
-         ".label{font-size:13px;fill:#000}</style>\n";
+         ".start{fill:#fff;stroke:#000;stroke-width:1}"
+         ".label{font-size:13px;fill:#000;paint-order:stroke;stroke:#fff;stroke-width:3px}"
+         ".caption{font-size:12px;fill:#444}</style>\n"
+      << "<rect width=\"100%\" height=\"100%\" fill=\"#fff\"/>\n";
   if (!options.title.empty()) {
     out << "<title>" << EscapeXml(options.title) << "</title>\n";
   }
@@ -131,12 +188,30 @@ std::string RenderFigure(const Scenario& scenario, const std::vector<ConvexPolyg
   out << "<polygon class=\"region\" points=\"" << canvas.Points(scenario.region.vertices()) << "\"/>\n";
   for (const GaussianComponent& c : scenario.interest.components) DrawMarker(canvas, c.mean, true, out);
   for (const GaussianComponent& c : scenario.avoid.components) DrawMarker(canvas, c.mean, false, out);
+  const Vec2 centre = scenario.region.Centroid();
   for (const RobotTrack& track : tracks) {
-    out << "<polyline class=\"track\" points=\"" << canvas.Points(Decimate(track.path)) << "\"/>\n";
+    const Vec2 start = canvas.Map(track.path.front());
+    out << "<polyline class=\"track\" points=\""
+        << canvas.Points(DropSubPixelSteps(canvas, Decimate(track.path))) << "\"/>\n"
+        << "<circle class=\"start\" cx=\"" << start.x() << "\" cy=\"" << start.y()
+        << "\" r=\"2.5\"/>\n";
+  }
+  for (const RobotTrack& track : tracks) {
     const Vec2 end = canvas.Map(track.path.back());
+    // Screen y grows downwards; the label sits on the side away from the centre.
+    Vec2 away(track.path.back().x() - centre.x(), centre.y() - track.path.back().y());
+    away = away.norm() > 1e-12 ? Vec2(away / away.norm()) : Vec2(0.7071, -0.7071);
+    const Vec2 at = end + 11.0 * away;
+    const char* anchor = away.x() > 0.35 ? "start" : (away.x() < -0.35 ? "end" : "middle");
     out << "<circle cx=\"" << end.x() << "\" cy=\"" << end.y() << "\" r=\"3\" fill=\"#000\"/>\n"
-        << "<text class=\"label\" x=\"" << end.x() + 5 << "\" y=\"" << end.y() - 5 << "\">"
-        << track.id.value() << "</text>\n";
+        << "<text class=\"label\" x=\"" << at.x() << "\" y=\"" << at.y() + 4.5
+        << "\" text-anchor=\"" << anchor << "\">" << track.id.value() << "</text>\n";
+  }
+  if (!options.title.empty()) {
+    out << "<text class=\"caption\" x=\"" << canvas.width() / 2 << "\" y=\""
+        << canvas.plot_height() + 12 << "\" text-anchor=\"middle\">" << EscapeXml(options.title)
+        << "  (k1 = " << scenario.k1 << ", k2 = " << scenario.k2 << ", " << tracks.size()
+        << " robots)</text>\n";
   }
   out << "</svg>\n";
   return out.str();

@@ -1,0 +1,297 @@
+// The fixed parts of replay.html: style and script. Private to replay_html.cc.
+// Nothing here refers to anything outside the page: the Content-Security-Policy
+// forbids every fetch, so a page that tried would fail loudly, not silently.
+#pragma once
+
+#include <string_view>
+
+namespace umbra::report::detail {
+
+// Between <title> and the page's own heading. The first script catches every
+// later error (syntax errors of the main script included) into data-errors.
+inline constexpr std::string_view kReplayHead = R"html(
+<meta name="viewport" content="width=device-width, initial-scale=1">
+<meta http-equiv="Content-Security-Policy" content="default-src 'none'; script-src 'unsafe-inline'; style-src 'unsafe-inline'">
+<style>
+body { font-family: sans-serif; margin: 16px; color: #111; background: #fff; }
+h1 { font-size: 18px; margin: 0 0 6px 0; }
+.info { font-size: 13px; margin: 0 0 8px 0; }
+.controls { display: flex; align-items: center; gap: 8px; margin-bottom: 8px; width: 640px; }
+.controls input[type=range] { flex: 1; }
+canvas { display: block; border: 1px solid #ccc; margin-bottom: 8px; }
+</style>
+<script>
+window.onerror = function (message, source, line, column) {
+  var b = document.body || document.documentElement;
+  var prev = b.getAttribute('data-errors') || '';
+  var text = String(message) + ' (line ' + line + ':' + column + ')';
+  b.setAttribute('data-errors', prev ? prev + ' | ' + text : text);
+};
+window.addEventListener('unhandledrejection', function (e) { window.onerror(String(e.reason), '', 0, 0); });
+</script>
+)html";
+
+// After the embedded data (<script type="application/json" id="replay-data">).
+inline constexpr std::string_view kReplayScript = R"js(
+(function () {
+  'use strict';
+  var D = JSON.parse(document.getElementById('replay-data').textContent);
+  var n = D.ids.length, F = D.t.length;
+  var body = document.body;
+  document.getElementById('robot-count').textContent = String(n);
+  document.getElementById('frame-count').textContent = String(F);
+
+  var map = document.getElementById('map'), plot = document.getElementById('plot');
+  var slider = document.getElementById('slider'), button = document.getElementById('play');
+  var speed = document.getElementById('speed');
+  var timeLabel = document.getElementById('time-label'), hLabel = document.getElementById('h-label');
+  var ratio = window.devicePixelRatio || 1;
+
+  // World (metres) to canvas (CSS pixels): the region's box, y up.
+  var lo = [Infinity, Infinity], hi = [-Infinity, -Infinity];
+  D.region.forEach(function (p) {
+    lo[0] = Math.min(lo[0], p[0]); lo[1] = Math.min(lo[1], p[1]);
+    hi[0] = Math.max(hi[0], p[0]); hi[1] = Math.max(hi[1], p[1]);
+  });
+  var margin = 28, mapW = 640;
+  var scale = (mapW - 2 * margin) / Math.max(hi[0] - lo[0], 1e-9);
+  var mapH = Math.min(Math.ceil((hi[1] - lo[1]) * scale + 2 * margin), 900);
+  scale = Math.min(scale, (mapH - 2 * margin) / Math.max(hi[1] - lo[1], 1e-9));
+  function X(p) { return margin + (p[0] - lo[0]) * scale; }
+  function Y(p) { return mapH - margin - (p[1] - lo[1]) * scale; }
+
+  function setup(canvas, w, h) {
+    canvas.width = Math.round(w * ratio); canvas.height = Math.round(h * ratio);
+    canvas.style.width = w + 'px'; canvas.style.height = h + 'px';
+    var c = canvas.getContext('2d');
+    c.setTransform(ratio, 0, 0, ratio, 0, 0);
+    return c;
+  }
+  var ctx = setup(map, mapW, mapH);
+  var plotW = 640, plotH = 180;
+  var pctx = setup(plot, plotW, plotH);
+  var trail = document.createElement('canvas');
+  var tctx = setup(trail, mapW, mapH);
+  var plotBack = document.createElement('canvas');
+  var bctx = setup(plotBack, plotW, plotH);
+
+  function position(f, r) {
+    var row = D.frames[f];
+    return row[2 * r] === null ? null : [row[2 * r], row[2 * r + 1]];
+  }
+
+  // Voronoi cells: the region clipped by every bisector, O(n^2) half-planes.
+  function clip(poly, a, b, c) {  // keeps a*x + b*y <= c
+    var out = [];
+    for (var k = 0; k < poly.length; k++) {
+      var p = poly[k], q = poly[(k + 1) % poly.length];
+      var fp = a * p[0] + b * p[1] - c, fq = a * q[0] + b * q[1] - c;
+      if (fp <= 0) out.push(p);
+      if ((fp < 0 && fq > 0) || (fp > 0 && fq < 0)) {
+        var s = fp / (fp - fq);
+        out.push([p[0] + s * (q[0] - p[0]), p[1] + s * (q[1] - p[1])]);
+      }
+    }
+    return out;
+  }
+  function cellsOf(f) {
+    var cells = [];
+    for (var i = 0; i < n; i++) {
+      var xi = position(f, i);
+      if (!xi) continue;
+      var poly = D.region;
+      for (var j = 0; j < n && poly.length >= 3; j++) {
+        var xj = position(f, j);
+        if (j === i || !xj) continue;
+        poly = clip(poly, 2 * (xj[0] - xi[0]), 2 * (xj[1] - xi[1]),
+                    xj[0] * xj[0] + xj[1] * xj[1] - xi[0] * xi[0] - xi[1] * xi[1]);
+      }
+      if (poly.length >= 3) cells.push(poly);
+    }
+    return cells;
+  }
+
+  function pathOf(c, poly) {
+    c.beginPath();
+    poly.forEach(function (p, k) { if (k) c.lineTo(X(p), Y(p)); else c.moveTo(X(p), Y(p)); });
+    c.closePath();
+  }
+  function triangle(p, down) {
+    var x = X(p), y = Y(p), r = 7, d = down ? 1 : -1;
+    ctx.beginPath();
+    ctx.moveTo(x - r, y - d * r * 0.6); ctx.lineTo(x + r, y - d * r * 0.6); ctx.lineTo(x, y + d * r);
+    ctx.closePath(); ctx.stroke();
+  }
+
+  // Trajectories so far, drawn incrementally on an offscreen canvas. Every
+  // kSnapshot frames a copy is kept, so a seek backwards redraws at most
+  // kSnapshot frames instead of the whole run.
+  var kSnapshot = 100, snapshots = {}, trailFrame = -1;
+  function restoreTrails(f) {
+    var s = Math.floor(f / kSnapshot) * kSnapshot;
+    while (s > 0 && !snapshots[s]) s -= kSnapshot;
+    tctx.save(); tctx.setTransform(1, 0, 0, 1, 0, 0);
+    tctx.clearRect(0, 0, trail.width, trail.height);
+    if (snapshots[s]) tctx.drawImage(snapshots[s], 0, 0);
+    tctx.restore();
+    trailFrame = snapshots[s] ? s : 0;
+  }
+  function drawSegments(from, to) {
+    tctx.strokeStyle = '#000'; tctx.lineWidth = 1.2; tctx.lineJoin = 'round';
+    tctx.beginPath();
+    for (var r = 0; r < n; r++) {
+      var prev = position(from, r);
+      for (var g = from + 1; g <= to; g++) {
+        var p = position(g, r);
+        if (p && prev) { tctx.moveTo(X(prev), Y(prev)); tctx.lineTo(X(p), Y(p)); }
+        if (p) prev = p;
+      }
+    }
+    tctx.stroke();
+  }
+  function extendTrails(f) {
+    if (trailFrame < 0 || f < trailFrame) restoreTrails(f);
+    while (trailFrame < f) {
+      var next = Math.min(f, (Math.floor(trailFrame / kSnapshot) + 1) * kSnapshot);
+      drawSegments(trailFrame, next);
+      trailFrame = next;
+      if (next % kSnapshot === 0 && !snapshots[next]) {
+        var copy = document.createElement('canvas');
+        copy.width = trail.width; copy.height = trail.height;
+        copy.getContext('2d').drawImage(trail, 0, 0);
+        snapshots[next] = copy;
+      }
+    }
+  }
+
+  // H(t): the curve once, offscreen; a marker per frame.
+  var t0 = F ? D.t[0] : 0, t1 = F ? D.t[F - 1] : 1;
+  var hmin = Infinity, hmax = -Infinity;
+  D.H.forEach(function (h) { if (h !== null) { hmin = Math.min(hmin, h); hmax = Math.max(hmax, h); } });
+  if (!(hmax > hmin)) { hmin = (isFinite(hmin) ? hmin : 0) - 1; hmax = hmin + 2; }
+  var pl = 64, pr = 12, pt = 12, pb = 28;
+  function PX(t) { return pl + (t - t0) / Math.max(t1 - t0, 1e-12) * (plotW - pl - pr); }
+  function PY(h) { return plotH - pb - (h - hmin) / (hmax - hmin) * (plotH - pt - pb); }
+  function drawPlotBack() {
+    bctx.fillStyle = '#fff'; bctx.fillRect(0, 0, plotW, plotH);
+    bctx.strokeStyle = '#888'; bctx.lineWidth = 1;
+    bctx.strokeRect(pl, pt, plotW - pl - pr, plotH - pt - pb);
+    bctx.fillStyle = '#111'; bctx.font = '11px sans-serif';
+    bctx.textAlign = 'right';
+    bctx.fillText(hmax.toPrecision(5), pl - 4, pt + 9);
+    bctx.fillText(hmin.toPrecision(5), pl - 4, plotH - pb);
+    bctx.fillText('H', pl - 4, (plotH - pb + pt) / 2 + 4);
+    bctx.textAlign = 'left'; bctx.fillText(t0.toFixed(1) + ' s', pl, plotH - pb + 14);
+    bctx.textAlign = 'right'; bctx.fillText(t1.toFixed(1) + ' s', plotW - pr, plotH - pb + 14);
+    bctx.textAlign = 'center'; bctx.fillText('t', (pl + plotW - pr) / 2, plotH - pb + 14);
+    bctx.strokeStyle = '#1565c0'; bctx.lineWidth = 1.5;
+    bctx.beginPath();
+    var started = false;
+    for (var f = 0; f < F; f++) {
+      if (D.H[f] === null) continue;
+      if (started) bctx.lineTo(PX(D.t[f]), PY(D.H[f])); else bctx.moveTo(PX(D.t[f]), PY(D.H[f]));
+      started = true;
+    }
+    bctx.stroke();
+  }
+
+  var frame = 0, cachedFrame = -1, cachedCells = [];
+  function draw() {
+    ctx.fillStyle = '#fff'; ctx.fillRect(0, 0, mapW, mapH);
+    if (F) {
+      if (cachedFrame !== frame) { cachedCells = cellsOf(frame); cachedFrame = frame; }
+      ctx.strokeStyle = '#1565c0'; ctx.lineWidth = 1.2;
+      cachedCells.forEach(function (c) { pathOf(ctx, c); ctx.stroke(); });
+    }
+    ctx.strokeStyle = '#d32f2f'; ctx.lineWidth = 2;
+    pathOf(ctx, D.region); ctx.stroke();
+    ctx.strokeStyle = '#000'; ctx.lineWidth = 1.4;
+    D.interest.forEach(function (p) { triangle(p, true); });
+    D.avoid.forEach(function (p) { triangle(p, false); });
+    if (F) {
+      extendTrails(frame);
+      ctx.drawImage(trail, 0, 0, mapW, mapH);
+      ctx.fillStyle = '#000'; ctx.font = '13px sans-serif';
+      for (var r = 0; r < n; r++) {
+        var p = position(frame, r);
+        if (!p) continue;
+        ctx.beginPath(); ctx.arc(X(p), Y(p), 3.5, 0, 2 * Math.PI); ctx.fill();
+        ctx.fillText(String(D.ids[r]), X(p) + 5, Y(p) - 5);
+      }
+    }
+    pctx.drawImage(plotBack, 0, 0, plotW, plotH);
+    if (F) {
+      var x = PX(D.t[frame]);
+      pctx.strokeStyle = '#d32f2f'; pctx.lineWidth = 1;
+      pctx.beginPath(); pctx.moveTo(x, pt); pctx.lineTo(x, plotH - pb); pctx.stroke();
+      if (D.H[frame] !== null) {
+        pctx.fillStyle = '#d32f2f';
+        pctx.beginPath(); pctx.arc(x, PY(D.H[frame]), 4, 0, 2 * Math.PI); pctx.fill();
+      }
+      timeLabel.textContent = D.t[frame].toFixed(2);
+      hLabel.textContent = D.H[frame] === null ? '-' : D.H[frame].toPrecision(8);
+    }
+    slider.value = String(frame);
+    body.setAttribute('data-frame', String(frame));
+  }
+
+  // Playback runs the whole run in 20 s at speed 1, on requestAnimationFrame.
+  var playing = false, simTime = t0, lastStamp = null;
+  function frameAt(t) {
+    var a = 0, b = F - 1;
+    while (a < b) { var m = (a + b + 1) >> 1; if (D.t[m] <= t) a = m; else b = m - 1; }
+    return a;
+  }
+  function setPlaying(on) {
+    playing = on && F > 1;
+    button.textContent = playing ? 'Pause' : 'Play';
+    lastStamp = null;
+    if (playing) window.requestAnimationFrame(tick);
+  }
+  function tick(stamp) {
+    if (!playing) return;
+    if (lastStamp !== null) {
+      simTime += (stamp - lastStamp) / 1000 * (t1 - t0) / 20 * Number(speed.value);
+    }
+    lastStamp = stamp;
+    if (simTime >= t1) { simTime = t1; frame = F - 1; draw(); setPlaying(false); return; }
+    var f = frameAt(simTime);
+    if (f !== frame) { frame = f; draw(); }
+    window.requestAnimationFrame(tick);
+  }
+  function seekFraction(x) {
+    frame = Math.max(0, Math.min(F - 1, Math.round(x * (F - 1))));
+    simTime = F ? D.t[frame] : t0;
+    draw();
+  }
+  function hashFraction() {
+    var m = /(?:^#|&)t=([0-9]*\.?[0-9]+)/.exec(window.location.hash);
+    return m ? Math.max(0, Math.min(1, parseFloat(m[1]))) : null;
+  }
+
+  slider.min = '0'; slider.max = String(Math.max(F - 1, 0)); slider.step = '1';
+  slider.disabled = F < 2; button.disabled = F < 2;
+  slider.addEventListener('input', function () {
+    frame = Number(slider.value); simTime = D.t[frame]; draw();
+  });
+  button.addEventListener('click', function () {
+    if (!playing && frame >= F - 1) { frame = 0; simTime = t0; draw(); }
+    setPlaying(!playing);
+  });
+  document.addEventListener('keydown', function (e) {
+    if (e.key === ' ' && e.target === document.body) { e.preventDefault(); button.click(); }
+  });
+  window.addEventListener('hashchange', function () {
+    var x = hashFraction();
+    if (x !== null) { setPlaying(false); seekFraction(x); }
+  });
+
+  drawPlotBack();
+  var start = hashFraction();
+  seekFraction(start === null ? 0 : start);
+  body.setAttribute('data-ready', '1');
+  if (start === null) setPlaying(true);
+})();
+)js";
+
+}  // namespace umbra::report::detail
