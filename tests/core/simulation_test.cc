@@ -1,0 +1,168 @@
+#include "umbra/core/simulation.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+#include <string>
+
+#include "test_support.h"
+
+namespace umbra {
+namespace {
+
+// H may drop by this much per step (round-off of a sum of integrals), relative to max(1, |H|).
+constexpr double kHRoundoff = 1e-12;
+// Robots stay inside E to this fraction of its diameter.
+constexpr double kInsideTolerance = 1e-12;
+// The controller's convergence tolerance (|d̂| <= tolerance · diameter).
+constexpr double kControllerTolerance = 1e-4;
+
+GaussianComponent Isotropic(const Vec2& mean, double sigma2, double weight = 1.0) {
+  return {mean, sigma2 * Eigen::Matrix2d::Identity(), weight};
+}
+
+Scenario MakeScenario(std::string name, double k2, std::vector<GaussianComponent> interest,
+                      std::vector<GaussianComponent> avoid, const std::vector<Vec2>& starts) {
+  Scenario s;
+  s.name = std::move(name);
+  s.region = test::Square(10.0);
+  s.k1 = 1.0;
+  s.k2 = k2;
+  s.interest.components = std::move(interest);
+  s.avoid.components = std::move(avoid);
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    s.robots.push_back({RobotId(static_cast<std::int32_t>(i + 1)), starts[i], std::nullopt});
+  }
+  s.controller.gain_per_s = 2.0;
+  s.controller.rate_hz = 10.0;
+  s.controller.tolerance = kControllerTolerance;
+  s.controller.max_time_s = 400.0;
+  s.hardware.max_speed_mps = 2.0;
+  s.Validate();
+  return s;
+}
+
+// Runs to convergence, checking at every step that H does not decrease (by an
+// independent Evaluate) and that every robot is inside E.
+void RunChecked(const Scenario& scenario, Simulation& sim) {
+  const CoverageProblem problem = MakeProblem(scenario);
+  const double inside = kInsideTolerance * scenario.region.Diameter();
+  const int max_steps =
+      static_cast<int>(scenario.controller.max_time_s * scenario.controller.rate_hz);
+  double previous_h = Evaluate(problem, sim.positions()).H;
+  while (sim.steps() < max_steps && sim.Step()) {
+    const double h = Evaluate(problem, sim.positions()).H;
+    ASSERT_GE(h, previous_h - kHRoundoff * std::max(1.0, std::abs(previous_h)))
+        << "step " << sim.steps();
+    for (std::size_t i = 0; i < sim.positions().size(); ++i) {
+      ASSERT_TRUE(scenario.region.Contains(sim.positions()[i], inside))
+          << "robot " << i << " at " << sim.positions()[i].transpose() << ", step " << sim.steps();
+    }
+    previous_h = h;
+  }
+  EXPECT_TRUE(sim.converged()) << "after " << sim.steps() << " steps, max |d| "
+                               << sim.max_normalized_direction_m();
+}
+
+// Independent first-order optimality check of the final state: from a fresh
+// Evaluate, ∇_iH/scale must lie (within tolerance·diameter) in the normal cone
+// of the edges the robot touches — zero for an interior robot.
+void ExpectKkt(const Scenario& scenario, const Simulation& sim) {
+  const CoverageProblem problem = MakeProblem(scenario);
+  const Evaluation eval = Evaluate(problem, sim.positions());
+  const ConvexPolygon& region = scenario.region;
+  const double tol = kControllerTolerance * region.Diameter();
+  for (std::size_t i = 0; i < sim.positions().size(); ++i) {
+    const AgentControl& control = sim.controls()[i];
+    EXPECT_TRUE(control.projection.kkt) << "robot " << i;
+    ASSERT_GT(control.gradient_scale, 0.0) << "robot " << i << " has an empty cell";
+    for (double lambda : control.projection.multipliers) {
+      EXPECT_LE(lambda / control.gradient_scale, tol) << "robot " << i;
+    }
+    const AgentTerms& a = eval.agents[i];
+    const double scale = 2.0 * (problem.k1 * a.interest.mass + problem.k2 * a.avoid.mass);
+    const Vec2 g = a.gradient / scale;  // metres
+    std::vector<Vec2> normals;
+    for (std::size_t k = 0; k < region.size(); ++k) {
+      const HalfPlane h = region.EdgeHalfPlane(k);
+      if (h.Slack(sim.positions()[i]) <= 1e-9 * region.Diameter()) normals.push_back(h.normal);
+    }
+    if (normals.empty()) {
+      EXPECT_LE(g.norm(), tol) << "interior robot " << i;
+    } else if (normals.size() == 1) {
+      EXPECT_LE(std::abs(Cross(normals[0], g)), tol) << "edge robot " << i;  // no tangent part
+      EXPECT_GE(normals[0].dot(g), -tol) << "edge robot " << i;              // pushes outward
+    } else {
+      Eigen::Matrix2d n;
+      n << normals[0], normals[1];
+      EXPECT_GE((n.inverse() * g).minCoeff(), -tol) << "vertex robot " << i;
+    }
+  }
+}
+
+TEST(Simulation, CoverageRunRaisesHStaysInsideAndConvergesToAKktPoint) {
+  const Scenario s = MakeScenario(
+      "coverage", 0.5,
+      {Isotropic({2.5, 7.0}, 0.8, 2.0), Isotropic({7.5, 6.5}, 1.2), Isotropic({5.0, 2.0}, 1.5)},
+      {Isotropic({5.0, 5.0}, 0.3), Isotropic({8.0, 2.0}, 0.5)},
+      {{1.0, 1.0}, {2.0, 1.5}, {1.5, 3.0}, {3.0, 2.5}, {4.0, 1.0}});
+  Simulation sim(s);
+  RunChecked(s, sim);
+  ExpectKkt(s, sim);
+}
+
+TEST(Simulation, StrongAvoidanceDrivesARobotToAVertexWhereItStops) {
+  // One robot, φ1 and φ2 centred: with k2·A2 > k1·A1 the gradient points away
+  // from the centre, so the robot runs to the right edge, slides up and stops
+  // in the corner (the paper's Fig. 3(c), robot 1).
+  const Scenario s = MakeScenario("corner", 8.0, {Isotropic({5.0, 5.0}, 2.0)},
+                                  {Isotropic({5.0, 5.0}, 1.0)}, {{6.0, 5.5}});
+  Simulation sim(s);
+  RunChecked(s, sim);
+  ExpectKkt(s, sim);
+  const Projection& p = sim.controls()[0].projection;
+  EXPECT_EQ(p.active_edges, (std::vector<int>{1, 2}));
+  for (double lambda : p.multipliers) EXPECT_LT(lambda, 0.0);
+  EXPECT_LE((sim.positions()[0] - Vec2(10.0, 10.0)).norm(), kInsideTolerance * 10.0);
+}
+
+TEST(Simulation, RobotPushedNormallyAtAnEdgeStopsOnTheEdge) {
+  // On the symmetry line y = 5 the push is normal to the right edge: the
+  // projection vanishes there (the paper's Fig. 3(c), robot 2).
+  const Scenario s = MakeScenario("edge", 8.0, {Isotropic({5.0, 5.0}, 2.0)},
+                                  {Isotropic({5.0, 5.0}, 1.0)}, {{7.0, 5.0}});
+  Simulation sim(s);
+  RunChecked(s, sim);
+  ExpectKkt(s, sim);
+  const Projection& p = sim.controls()[0].projection;
+  EXPECT_EQ(p.active_edges, (std::vector<int>{1}));
+  ASSERT_EQ(p.multipliers.size(), 1u);
+  EXPECT_LT(p.multipliers[0], 0.0);
+  EXPECT_NEAR(sim.positions()[0].x(), 10.0, kInsideTolerance * 10.0);
+}
+
+TEST(Simulation, TeamUnderStrongAvoidanceEndsWithBoundaryRobotsAtKktPoints) {
+  // The avoid peak below the interest peaks pushes part of the team onto the top edge.
+  const Scenario s =
+      MakeScenario("team", 8.0, {Isotropic({2.5, 7.5}, 0.8, 3.0), Isotropic({7.5, 7.5}, 0.8, 3.0)},
+                   {Isotropic({5.0, 2.0}, 0.6, 0.3)}, {{2.0, 6.0}, {8.0, 6.0}, {5.5, 3.0}});
+  Simulation sim(s);
+  RunChecked(s, sim);
+  ExpectKkt(s, sim);
+  int on_boundary = 0;
+  for (const AgentControl& c : sim.controls()) {
+    if (c.projection.active_edges.empty()) continue;
+    ++on_boundary;
+    for (double lambda : c.projection.multipliers) EXPECT_LT(lambda, 0.0);
+  }
+  EXPECT_GE(on_boundary, 1);
+  EXPECT_LT(on_boundary, 3);
+  // The robots end apart (Eq. 1 does not keep configurations non-singular in general).
+  const std::vector<Vec2>& x = sim.positions();
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    for (std::size_t j = i + 1; j < x.size(); ++j) EXPECT_GT((x[i] - x[j]).norm(), 0.5);
+  }
+}
+
+}  // namespace
+}  // namespace umbra
