@@ -16,7 +16,7 @@ namespace umbra::supervisor {
 nlohmann::json RunSummary(const Scenario& scenario, const std::string& mode,
                           const SupervisionResult& result, const std::map<RobotId, pid_t>& pids);
 
-/// Writes summary.json (atomically) and figure.svg.
+/// Writes summary.json (atomically), figure.svg and replay.html.
 void WriteRunOutputs(report::RunDirectory& run, const Scenario& scenario,
                      const SupervisionResult& result, const nlohmann::json& summary);
 

@@ -12,18 +12,21 @@ bool Live(const AgentRecord& r, double now_s, double stale_s, std::uint32_t vers
   return r.alive && now_s - r.heard_s <= stale_s && r.mission_version == version;
 }
 
-// The positions H is evaluated at: robots whose agent is live, or every robot
-// heard before any agent reports.
-std::vector<std::pair<RobotId, Vec2>> TeamPositions(const std::map<RobotId, Vec2>& poses,
+// The positions H is evaluated at: every robot of the mission whose agent is
+// live, plus those whose agent has not reported yet (at their last pose, or
+// their start), so H covers the whole team from the first row; robots whose
+// agent died or went stale leave the team.
+std::vector<std::pair<RobotId, Vec2>> TeamPositions(const Scenario& scenario,
+                                                    const std::map<RobotId, Vec2>& poses,
                                                     const std::map<RobotId, AgentRecord>& agents,
                                                     double now_s, double stale_s,
                                                     std::uint32_t version) {
   std::vector<std::pair<RobotId, Vec2>> team;
-  for (const auto& [id, position] : poses) {
-    const auto agent = agents.find(id);
-    if (agents.empty() || (agent != agents.end() && Live(agent->second, now_s, stale_s, version))) {
-      team.emplace_back(id, position);
-    }
+  for (const RobotSpec& r : scenario.robots) {
+    const auto agent = agents.find(r.id);
+    if (agent != agents.end() && !Live(agent->second, now_s, stale_s, version)) continue;
+    const auto pose = poses.find(r.id);
+    team.emplace_back(r.id, pose != poses.end() ? pose->second : r.start);
   }
   return team;
 }
@@ -80,7 +83,7 @@ SupervisionResult Supervise(const Scenario& scenario, std::uint32_t mission_vers
     Record(monitor, run, result, track_index);
     result.agents = monitor.Agents();
     std::vector<Vec2> positions;
-    for (const auto& [id, x] : TeamPositions(monitor.LatestPoses(), result.agents, now_s,
+    for (const auto& [id, x] : TeamPositions(scenario, monitor.LatestPoses(), result.agents, now_s,
                                              options.stale_s, mission_version)) {
       positions.push_back(x);
     }
