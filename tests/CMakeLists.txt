@@ -1,5 +1,10 @@
-# Unit tests mirror the targets they test; integration suites carry their own labels.
-foreach(dir core report transport agent sim supervisor cli integration)
+# Unit tests mirror the targets they test; integration suites carry their own
+# labels (integration, netns, container).
+set(umbra_test_dirs core report)
+if(UMBRA_BUILD_DDS)
+  list(APPEND umbra_test_dirs transport agent sim supervisor cli integration netns container)
+endif()
+foreach(dir ${umbra_test_dirs})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

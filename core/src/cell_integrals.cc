@@ -108,10 +108,13 @@ StandardMoments IntegrateStandard(const Vec2* z, std::size_t n) {
       out.m0 += std::copysign(RightTriangleMass(abs_h, sb) - RightTriangleMass(abs_h, sa), h);
     }
     const double line_mass = std::exp(-0.5 * h * h) * kInvSqrtTwoPi * NormalInterval(sa, sb);
-    // (e^{-|a|²/2} - e^{-|b|²/2})/2π, written with expm1 so that short edges
-    // near the mean keep their digits.
+    // (e^{-|a|²/2} - e^{-|b|²/2})/2π, factored on the larger exponential with
+    // expm1 of the gap d = (|b|² - |a|²)/2: short edges near the mean keep
+    // their digits, and a far endpoint cannot overflow expm1 (0·inf = NaN).
+    const double gap = 0.5 * (b - a).dot(b + a);
     const double line_first =
-        -kInvTwoPi * exp_half_r2[k] * std::expm1(-0.5 * (b - a).dot(b + a));
+        kInvTwoPi * (gap >= 0.0 ? -exp_half_r2[k] * std::expm1(-gap)
+                                : exp_half_r2[(k + 1) % n] * std::expm1(gap));
     out.m1 -= line_mass * normal;
     boundary += (h * line_mass * normal + line_first * t) * normal.transpose();
   }
