@@ -179,6 +179,9 @@ TEST(Faults, MisbehavingPeerSamplesAreIgnoredWithoutCrashOrNaN) {
   for (RobotId id : ids) team.StartAgent(id);
   ASSERT_TRUE(team.WaitConverged(ids, 90s)) << "logs in " << dir;
   const std::vector<Vec2> before = team.Positions(ids);
+  // The agents' own writers and sequence numbers, before the rogue speaks.
+  std::map<RobotId, std::pair<std::string, std::uint64_t>> legit;
+  for (const auto& [id, r] : team.monitor().Agents()) legit[id] = {r.writer_guid, r.seq};
   transport::Participant rogue(Observer(67));
   auto states = rogue.CreateWriter<msg::AgentState>();
   auto missions = rogue.CreateWriter<msg::Mission>();
@@ -206,15 +209,14 @@ TEST(Faults, MisbehavingPeerSamplesAreIgnoredWithoutCrashOrNaN) {
     }
   }
   missions->Write(transport::ToMessage(scenario, 3));  // older than the team's version 7
-  // Every agent keeps running, keeps its place and stays converged.
-  const std::map<RobotId, std::uint64_t> seq_then = [&] {
-    std::map<RobotId, std::uint64_t> m;
-    for (const auto& [id, r] : team.monitor().Agents()) m[id] = r.seq;
-    return m;
-  }();
+  // Every agent keeps running (its own writer's sequence goes on), keeps its
+  // place and stays converged.
   ASSERT_TRUE(WaitUntil([&] {
     const auto agents = team.monitor().Agents();
-    for (RobotId id : ids) if (agents.at(id).seq < seq_then.at(id) + 40) return false;
+    for (RobotId id : ids) {
+      const auto& r = agents.at(id);
+      if (r.writer_guid != legit.at(id).first || r.seq < legit.at(id).second + 40) return false;
+    }
     return true;
   }, 20s));
   for (RobotId id : ids) EXPECT_TRUE(team.agent(id).running()) << "agent " << id.value() << " died";

@@ -47,15 +47,13 @@ class Profiles : public ::testing::Test {
   }
 };
 
-TEST_F(Profiles, LocalUsesOnlyShmAndLoopbackUdp) {
+// No shared memory: SHM ports of SIGKILLed processes broke restarted ones (transport/README.md).
+TEST_F(Profiles, LocalUsesOnlyLoopbackUdp) {
   const dds::DomainParticipantQos qos = Load(kLocalProfile);
   EXPECT_FALSE(qos.transport().use_builtin_transports);
-  ASSERT_EQ(qos.transport().user_transports.size(), 2u);
-  EXPECT_NE(
-      std::dynamic_pointer_cast<SharedMemTransportDescriptor>(qos.transport().user_transports[0]),
-      nullptr);
+  ASSERT_EQ(qos.transport().user_transports.size(), 1u);
   const auto udp =
-      std::dynamic_pointer_cast<UDPv4TransportDescriptor>(qos.transport().user_transports[1]);
+      std::dynamic_pointer_cast<UDPv4TransportDescriptor>(qos.transport().user_transports[0]);
   ASSERT_NE(udp, nullptr);
   EXPECT_THAT(udp->interfaceWhiteList, ElementsAre("127.0.0.1"));
   EXPECT_GE(udp->maxInitialPeersRange, 60u);

@@ -174,8 +174,12 @@ TEST(PubSub, DestroyedWriterIsReportedUnmatchedWithItsRobots) {
   {
     Participant agent(LocalOptions(45, "agent 5"));
     auto writer = agent.CreateWriter<msg::AgentState>();
-    ASSERT_TRUE(writer->Write(MakeState(5, 1, 1, 1)));  // reliable, transient local
-    ASSERT_TRUE(states.WaitUntil([](const auto& c) { return !c.samples().empty(); }));
+    ASSERT_TRUE(writer->WaitForReaders(1, kDeadline));
+    // Best effort, like the agents' periodic states: write until one arrives.
+    std::uint64_t seq = 0;
+    ASSERT_TRUE(WriteUntil(
+        *writer, states, [&] { return MakeState(5, 1, 1, ++seq); },
+        [](const auto& c) { return !c.samples().empty(); }));
     EXPECT_TRUE(states.LossesCopy().empty());
   }
   ASSERT_TRUE(states.WaitUntil([](const auto& c) { return !c.losses().empty(); }));
@@ -196,14 +200,19 @@ TEST(PubSub, ContentFilterDeliversOnlyStatesInsideTheBox) {
   auto writer = a.CreateWriter<msg::AgentState>();
   ASSERT_TRUE(writer->WaitForReaders(1, kDeadline));
 
-  // Reliable and in order: once robot 1 (inside) arrives, robot 2 (outside,
-  // written first) would have arrived before it had it passed the filter.
-  ASSERT_TRUE(writer->Write(MakeState(2, 20, 5, 1)));
-  ASSERT_TRUE(writer->Write(MakeState(1, 5, 5, 1)));
-  ASSERT_TRUE(states.WaitUntil([](const auto& c) { return !c.samples().empty(); }));
+  // Best effort, in order on one socket: robot 2 (outside) and robot 1
+  // (inside) are written in pairs until robot 1 arrives; robot 2 never may.
+  std::uint64_t pair = 0;
+  ASSERT_TRUE(WriteUntil(
+      *writer, states,
+      [&] {
+        writer->Write(MakeState(2, 20, 5, ++pair));
+        return MakeState(1, 5, 5, pair);
+      },
+      [](const auto& c) { return !c.samples().empty(); }));
   std::vector<msg::AgentState> got = states.SamplesCopy();
-  ASSERT_EQ(got.size(), 1u);
-  EXPECT_EQ(got[0].id(), 1);
+  ASSERT_FALSE(got.empty());
+  EXPECT_TRUE(std::all_of(got.begin(), got.end(), [](const auto& s) { return s.id() == 1; }));
 
   // Move the box onto robot 2. The writer may filter with the old box until
   // discovery tells it otherwise, so write until the new box lets robot 2 in.
@@ -212,8 +221,6 @@ TEST(PubSub, ContentFilterDeliversOnlyStatesInsideTheBox) {
   ASSERT_TRUE(WriteUntil(
       *writer, states, [&] { return MakeState(2, 20, 5, ++seq); },
       [](const auto& c) { return c.samples().back().id() == 2; }));
-  got = states.SamplesCopy();
-  EXPECT_EQ(std::count_if(got.begin(), got.end(), [](const auto& s) { return s.id() == 1; }), 1);
 }
 
 TEST(PubSub, MalformedFilterThrows) {
