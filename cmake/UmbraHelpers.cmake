@@ -13,6 +13,10 @@ function(umbra_add_test name)
   if(ARG_LABELS)
     set(labels ${ARG_LABELS})
   endif()
+  if("unit" IN_LIST labels)
+    # The `unit_tests` target builds these alone (the sanitizer stage uses it).
+    set_property(GLOBAL APPEND PROPERTY UMBRA_UNIT_TESTS ${name}_test)
+  endif()
   gtest_discover_tests(${name}_test
     TEST_LIST ${name}_TESTS
     PROPERTIES LABELS "${labels}"

@@ -13,7 +13,9 @@ generator=()
 if [[ ! -f "$build/CMakeCache.txt" ]] && command -v ninja >/dev/null; then generator=(-G Ninja); fi
 CC=clang CXX=clang++ cmake -S "$root" -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DUMBRA_BUILD_FUZZ=ON -DUMBRA_BUILD_BENCH=OFF >/dev/null
-cmake --build "$build" -j "$(nproc)"
+targets=(unit_tests)
+if grep -q "^UMBRA_BUILD_DDS:BOOL=ON" "$build/CMakeCache.txt"; then targets+=(scenario_fuzzer samples_fuzzer); fi
+cmake --build "$build" -j "$(nproc)" --target "${targets[@]}"
 # Fast DDS 2.9's own RTPSWriter destructor trips new-delete-type-mismatch (not our code).
 export ASAN_OPTIONS=new_delete_type_mismatch=0:detect_leaks=1
 export UBSAN_OPTIONS=print_stacktrace=1

@@ -9,3 +9,6 @@ foreach(dir ${umbra_test_dirs})
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+get_property(umbra_unit_tests GLOBAL PROPERTY UMBRA_UNIT_TESTS)
+add_custom_target(unit_tests DEPENDS ${umbra_unit_tests})
