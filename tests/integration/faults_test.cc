@@ -17,27 +17,7 @@ namespace {
 using namespace std::chrono_literals;
 using ::testing::HasSubstr;
 
-constexpr const char* kTeam = R"(
-name: faults
-region: [[0, 0], [6, 0], [6, 6], [0, 6]]
-k1: 1.0
-k2: 1.0
-interest:
-  - {mean: [1.5, 1.5], sigma2: 0.8}
-  - {mean: [4.5, 1.5], sigma2: 0.8}
-  - {mean: [4.5, 4.5], sigma2: 0.8}
-  - {mean: [1.5, 4.5], sigma2: 0.8}
-interest_floor: 0.01
-avoid:
-  - {mean: [3.0, 3.0], sigma2: 0.3, weight: 0.2}
-robots:
-  - {id: 1, start: [2.5, 2.8]}
-  - {id: 2, start: [3.5, 2.6]}
-  - {id: 3, start: [3.2, 3.6]}
-  - {id: 4, start: [2.6, 3.4]}
-controller: {gain: 2.0, rate_hz: 20, tolerance: 1.0e-4, max_time_s: 150}
-hardware: {max_speed_mps: 1.0, max_accel_mps2: 4.0}
-)";
+
 
 constexpr const char* kSchedule = R"(faults:
   - {at_s: 2, loss: {cmd: 0.3, pose: 0.1}}
@@ -62,7 +42,7 @@ std::string ReadText(const std::filesystem::path& path) {
 
 TEST(Faults, LaunchExecutesTheScheduleAndTheTeamRecoversFromEachFault) {
   const std::filesystem::path dir = TestDir("schedule");
-  const auto scenario_file = WriteFile(dir / "faults.yaml", std::string(kTeam) + kSchedule);
+  const auto scenario_file = WriteFile(dir / "faults.yaml", std::string(kFourRobots) + kSchedule);
   supervisor::ChildProcess launch({(BinDir() / "umbra").string(), "launch", scenario_file.string(),
                                    "--out", (dir / "run").string(), "--domain", "64", "--quiet",
                                    "--hold", "1.5", "--profiles", ProfilesFile()},
@@ -81,7 +61,7 @@ TEST(Faults, LaunchExecutesTheScheduleAndTheTeamRecoversFromEachFault) {
     EXPECT_THAT(events, HasSubstr(kind));
   }
   // Robots stayed in E and nothing recorded is NaN.
-  const Scenario scenario = ParseScenario(kTeam, "faults");
+  const Scenario scenario = ParseScenario(kFourRobots, "faults");
   std::ifstream trajectory(dir / "run/trajectory.csv");
   std::string line;
   std::getline(trajectory, line);
@@ -127,7 +107,7 @@ transport::ParticipantOptions Observer(int domain) {
 
 TEST(Faults, KilledSupervisorLeavesTheTeamRunningAndANewSuperviseTakesOver) {
   const std::filesystem::path dir = TestDir("supervisor");
-  const auto scenario_file = WriteFile(dir / "team.yaml", kTeam);
+  const auto scenario_file = WriteFile(dir / "team.yaml", kFourRobots);
   Crew crew(65, dir);
   for (int id = 1; id <= 4; ++id) crew.agents.push_back(crew.Start("umbra-agent", {"--id", std::to_string(id)}, "agent-" + std::to_string(id)));
   auto first = crew.Start("umbra", {"supervise", scenario_file.string(), "--quiet", "--hold", "1000"}, "supervise-1");
@@ -157,7 +137,7 @@ TEST(Faults, KilledSupervisorLeavesTheTeamRunningAndANewSuperviseTakesOver) {
 
 TEST(Faults, SecondAgentWithTheSameIdRefusesToRun) {
   const std::filesystem::path dir = TestDir("duplicate");
-  const Scenario scenario = ParseScenario(kTeam, "faults");
+  const Scenario scenario = ParseScenario(kFourRobots, "faults");
   ManualTeam team(scenario, 66, dir);
   team.StartAgent(RobotId(1));
   ASSERT_TRUE(team.WaitHeard({RobotId(1)})) << "logs in " << dir;
@@ -173,7 +153,7 @@ TEST(Faults, SecondAgentWithTheSameIdRefusesToRun) {
 
 TEST(Faults, MisbehavingPeerSamplesAreIgnoredWithoutCrashOrNaN) {
   const std::filesystem::path dir = TestDir("hostile");
-  const Scenario scenario = ParseScenario(kTeam, "faults");
+  const Scenario scenario = ParseScenario(kFourRobots, "faults");
   ManualTeam team(scenario, 67, dir);
   const std::vector<RobotId> ids{RobotId(1), RobotId(2), RobotId(3), RobotId(4)};
   for (RobotId id : ids) team.StartAgent(id);

@@ -171,21 +171,6 @@ std::size_t NearestComponent(const Vec2& x, const GaussianMixture& mixture) {
   return best;
 }
 
-// Largest distance between matched robots, pairing the closest first.
-double MatchedDistance(std::vector<Vec2> a, std::vector<Vec2> b) {
-  double worst = 0.0;
-  while (!a.empty()) {
-    std::size_t bi = 0, bj = 0;
-    for (std::size_t i = 0; i < a.size(); ++i)
-      for (std::size_t j = 0; j < b.size(); ++j)
-        if ((a[i] - b[j]).norm() < (a[bi] - b[bj]).norm()) bi = i, bj = j;
-    worst = std::max(worst, (a[bi] - b[bj]).norm());
-    a.erase(a.begin() + bi);
-    b.erase(b.begin() + bj);
-  }
-  return worst;
-}
-
 // Says (RecordProperty) whether a launched run ended where simulate did.
 void RecordCase(const std::string& key, const Scenario& scenario, const Outcome& launched,
                 const Outcome& simulated) {

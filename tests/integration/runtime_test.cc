@@ -17,43 +17,8 @@ using namespace std::chrono_literals;
 // The acceptance bound: launch and simulate agree within 1e-3 of the diameter.
 constexpr double kAgreement = 1e-3;
 
-constexpr const char* kFourRobots = R"(
-name: four-robots
-region: [[0, 0], [6, 0], [6, 6], [0, 6]]
-k1: 1.0
-k2: 1.0
-interest:
-  - {mean: [1.5, 1.5], sigma2: 0.8}
-  - {mean: [4.5, 1.5], sigma2: 0.8}
-  - {mean: [4.5, 4.5], sigma2: 0.8}
-  - {mean: [1.5, 4.5], sigma2: 0.8}
-interest_floor: 0.01
-avoid:
-  - {mean: [3.0, 3.0], sigma2: 0.3, weight: 0.2}
-robots:
-  - {id: 1, start: [2.5, 2.8]}
-  - {id: 2, start: [3.5, 2.6]}
-  - {id: 3, start: [3.2, 3.6]}
-  - {id: 4, start: [2.6, 3.4]}
-controller: {gain: 2.0, rate_hz: 20, tolerance: 1.0e-4, max_time_s: 120}
-hardware: {max_speed_mps: 1.0, max_accel_mps2: 4.0}
-)";
 
-// Largest distance between matched robots, pairing the closest first: it tells
-// a relabelling of one configuration (small) from another optimum (large).
-double MatchedDistance(std::vector<Vec2> a, std::vector<Vec2> b) {
-  double worst = 0.0;
-  while (!a.empty()) {
-    std::size_t bi = 0, bj = 0;
-    for (std::size_t i = 0; i < a.size(); ++i)
-      for (std::size_t j = 0; j < b.size(); ++j)
-        if ((a[i] - b[j]).norm() < (a[bi] - b[bj]).norm()) bi = i, bj = j;
-    worst = std::max(worst, (a[bi] - b[bj]).norm());
-    a.erase(a.begin() + bi);
-    b.erase(b.begin() + bj);
-  }
-  return worst;
-}
+
 
 // Every robot of the configuration at a KKT point, with `slack` times the tolerance.
 bool IsKktPoint(const Scenario& scenario, const std::vector<Vec2>& x, double slack) {
