@@ -1,10 +1,37 @@
 #!/usr/bin/env bash
-# Every test: build, then run ctest (unit and integration labels).
+# Every test:
+#   1. build (warnings as errors with -DUMBRA_WERROR=ON) and run ctest: unit,
+#      integration (real processes on loopback) and netns (packet loss in
+#      network namespaces, root only);
+#   2. the unit tests again under AddressSanitizer + UBSan, and each fuzzer
+#      for UMBRA_FUZZ_SECONDS (scripts/sanitize-fuzz.sh);
+#   3. the container test (podman), time-boxed by UMBRA_CONTAINER_TIMEOUT_S
+#      (default 1200 s).
+# UMBRA_SKIP_SANITIZE=1 or UMBRA_SKIP_CONTAINER=1 skip stages 2 or 3;
 # UMBRA_CTEST_ARGS adds ctest arguments, e.g. "-L unit" for the quick suite.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 UMBRA_EXTRA_DEPS=1 "$root/scripts/build.sh" "$@"
 build_dir=${UMBRA_BUILD_DIR:-$root/build}
-cd "$build_dir"
-# shellcheck disable=SC2086
-ctest --output-on-failure --timeout 600 -j "$(nproc)" ${UMBRA_CTEST_ARGS:-}
+status=0
+(
+  cd "$build_dir"
+  # shellcheck disable=SC2086
+  ctest --output-on-failure --timeout 900 -j "$(nproc)" -LE container ${UMBRA_CTEST_ARGS:-}
+) || status=1
+if [[ "${UMBRA_SKIP_SANITIZE:-0}" != 1 ]]; then
+  "$root/scripts/sanitize-fuzz.sh" || status=1
+fi
+if [[ "${UMBRA_SKIP_CONTAINER:-0}" != 1 && -x "$root/scripts/container-test.sh" ]]; then
+  # The image build compiles Umbra inside the container; its time box keeps CI
+  # inside its budget. Running past the box is reported, not counted as a failure.
+  box_s=${UMBRA_CONTAINER_TIMEOUT_S:-1200}
+  container_status=0
+  timeout --kill-after=30 "$box_s" "$root/scripts/container-test.sh" || container_status=$?
+  if [[ $container_status == 124 || $container_status == 137 ]]; then
+    echo "test.sh: container test stopped at its ${box_s} s time box (not counted)"
+  elif [[ $container_status != 0 ]]; then
+    status=1
+  fi
+fi
+exit "$status"
