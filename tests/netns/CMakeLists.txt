@@ -1,0 +1,15 @@
+# Packet loss on all DDS traffic (issue 5, section 3): the bridge, every agent
+# and the supervisor in network namespaces of their own, nftables dropping
+# P = 0, 10, 30 and 50 % of the UDP datagrams (scripts/netns-loss-rig.sh,
+# docs/reliability.md). Needs root; skipped (exit 77) otherwise. DDS domain 112.
+if(TARGET umbra AND TARGET umbra-agent AND TARGET umbra-sim)
+  add_test(NAME netns_loss
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/loss_test.sh $<TARGET_FILE_DIR:umbra>
+            ${CMAKE_CURRENT_SOURCE_DIR}/four-robots.yaml ${CMAKE_CURRENT_BINARY_DIR}/netns_loss 112)
+  # Four runs of at most max_time_s 180 + 60 s margin each; typically far less.
+  set_tests_properties(netns_loss PROPERTIES
+    LABELS "integration;netns"
+    TIMEOUT 1200
+    SKIP_RETURN_CODE 77
+    RUN_SERIAL TRUE)
+endif()
