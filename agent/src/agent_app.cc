@@ -48,7 +48,15 @@ AgentApp::AgentApp(const AgentOptions& options)
                participant_.guid());
 }
 
-AgentApp::~AgentApp() { Stop(); }
+AgentApp::~AgentApp() {
+  Stop();
+  // Readers first: their callbacks use the mutex and the core, which are
+  // members destroyed before the readers would be (a shutdown heap corruption).
+  supervisor_reader_.reset();
+  state_reader_.reset();
+  pose_reader_.reset();
+  mission_reader_.reset();
+}
 
 void AgentApp::CreateEndpoints() {
   command_writer_ = participant_.CreateWriter<msg::VelocityCommand>();
@@ -73,6 +81,14 @@ void AgentApp::CreateEndpoints() {
     }
   };
   state_reader_ = participant_.CreateReader<msg::AgentState>(std::move(state_callbacks));
+  if (!options_.claimant.empty()) {  // the won claim, handed over from IdClaimer
+    msg::IdClaim claim;
+    claim.id(options_.id.value());
+    claim.claimant(options_.claimant);
+    claim.stamp_ns(options_.claim_stamp_ns);
+    claim_writer_ = participant_.CreateWriter<msg::IdClaim>();
+    claim_writer_->Write(claim);
+  }
   supervisor_reader_ = participant_.CreateReader<msg::SupervisorCommand>(Callbacks<msg::SupervisorCommand>(
       [this](const msg::SupervisorCommand& c, const transport::SampleMeta&) { OnSupervisor(c); }, warn));
 }

@@ -54,7 +54,13 @@ SimApp::SimApp(const SimOptions& options) : options_(options), participant_(opti
   spdlog::info("umbra-sim on domain {} as {}", participant_.domain_id(), participant_.guid());
 }
 
-SimApp::~SimApp() { Stop(); }
+SimApp::~SimApp() {
+  Stop();
+  // Readers first: their callbacks use members destroyed before them.
+  supervisor_reader_.reset();
+  command_reader_.reset();
+  mission_reader_.reset();
+}
 
 double SimApp::NowS() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - epoch_).count();

@@ -48,6 +48,12 @@ TeamMonitor::TeamMonitor(const transport::ParticipantOptions& options) : partici
   state_reader_ = participant_.CreateReader<msg::AgentState>(std::move(on_state));
 }
 
+TeamMonitor::~TeamMonitor() {
+  // Readers first: their callbacks use the mutex and maps declared after them.
+  state_reader_.reset();
+  pose_reader_.reset();
+}
+
 void TeamMonitor::PublishMission(const Scenario& scenario, std::uint32_t version) {
   if (!mission_writer_->Write(transport::ToMessage(scenario, version))) {
     throw std::runtime_error("could not publish the mission");

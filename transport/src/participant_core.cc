@@ -78,6 +78,13 @@ void ApplyTopicQos(const TopicQos& topic, double lease_s, Qos& qos) {
 dds::DataWriterQos MakeWriterQos(const TopicQos& topic, double lease_s) {
   dds::DataWriterQos qos = dds::DATAWRITER_QOS_DEFAULT;
   ApplyTopicQos(topic, lease_s, qos);
+  if (topic.reliability == Reliability::kReliable) {
+    // A lost reliable sample (the mission, a command) is repaired one
+    // heartbeat later; the default 3 s made a late joiner wait 3 s per loss
+    // under packet loss (measured in the netns loss rig: 50 % loss, 4 robots,
+    // 34-134 s to converge with 3 s, 26-43 s with 0.25 s).
+    qos.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 250000000);
+  }
   return qos;
 }
 

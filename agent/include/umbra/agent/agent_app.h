@@ -21,6 +21,10 @@ struct AgentOptions {
   double peer_timeout_s = 1.0;
   /// Without a pose this recent the agent holds (commands nothing), s.
   double pose_timeout_s = 0.5;
+  /// An id claim won by IdClaimer (id_claim.h), kept published while the
+  /// agent runs; an empty claimant means none (the id came from --id).
+  std::string claimant;
+  std::int64_t claim_stamp_ns = 0;
   void Validate() const;
 };
 
@@ -56,6 +60,7 @@ class AgentApp {
   std::unique_ptr<transport::Reader<msg::Pose>> pose_reader_;
   std::unique_ptr<transport::Reader<msg::AgentState>> state_reader_;
   std::unique_ptr<transport::Reader<msg::SupervisorCommand>> supervisor_reader_;
+  std::unique_ptr<transport::Writer<msg::IdClaim>> claim_writer_;
 
   std::mutex mutex_;
   std::condition_variable wake_;

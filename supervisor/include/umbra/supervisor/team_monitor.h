@@ -44,6 +44,7 @@ class TeamMonitor {
  public:
   /// Throws std::runtime_error when a DDS entity cannot be created.
   explicit TeamMonitor(const transport::ParticipantOptions& options);
+  ~TeamMonitor();
 
   /// Publishes (and keeps, for late joiners) the mission.
   void PublishMission(const Scenario& scenario, std::uint32_t version);
