@@ -13,7 +13,13 @@ PACKAGES=(
 )
 # Extra packages for the optional suites: sanitizers/fuzzing, browser, netns.
 if [[ "${UMBRA_EXTRA_DEPS:-0}" == 1 ]]; then
-  PACKAGES+=(clang libclang-rt-14-dev chromium iproute2 nftables iputils-ping procps)
+  PACKAGES+=(clang libclang-rt-14-dev chromium iproute2 nftables iputils-ping procps python3 python3-yaml)
+fi
+# Container tools for the opt-in container test (scripts/container-test.sh,
+# docs/containers.md); dnsname lets containers on a podman network resolve
+# each other by name.
+if [[ "${UMBRA_CONTAINER_DEPS:-0}" == 1 ]]; then
+  PACKAGES+=(podman runc podman-compose debootstrap golang-github-containernetworking-plugin-dnsname)
 fi
 
 missing=()

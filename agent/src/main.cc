@@ -8,32 +8,45 @@
 #include <fstream>
 #include <thread>
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include "umbra/agent/agent_app.h"
+#include "umbra/agent/id_claim.h"
 #include "umbra/transport/options.h"
 
 namespace {
 
 std::atomic<umbra::agent::AgentApp*> g_app{nullptr};
+std::atomic<umbra::agent::IdClaimer*> g_claimer{nullptr};
+std::atomic<bool> g_stopping{false};
 
 void WaitForSignals(sigset_t set) {
   int signal = 0;
   sigwait(&set, &signal);
+  g_stopping = true;
+  if (auto* claimer = g_claimer.load()) claimer->Cancel();
   if (auto* app = g_app.load()) app->Stop();
+}
+
+std::string HostName() {
+  char name[256] = {};
+  return ::gethostname(name, sizeof(name) - 1) == 0 ? name : "?";
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App cli{"umbra-agent: one robot of an Umbra team"};
-  int id = 0;
+  std::optional<int> id;
+  double claim_window_s = 2.0;
   std::optional<int> domain;
   std::optional<std::string> transport_flag;
   std::optional<std::string> profiles;
   std::string stats_file;
   std::string log_level = "info";
   double lease_s = 1.0;
-  cli.add_option("--id", id, "Robot id from the mission's robot list")->required();
+  cli.add_option("--id", id, "Robot id from the mission's robot list (default: claim a free one)");
+  cli.add_option("--claim-window", claim_window_s, "Settle window of the id claim, s (about 2x discovery time)");
   cli.add_option("--domain", domain, "DDS domain id (default: env UMBRA_DOMAIN, else 0)");
   cli.add_option("--transport", transport_flag, "local (default) or network, or a profile name");
   cli.add_option("--profiles", profiles, "Fast DDS XML profiles file");
@@ -46,24 +59,53 @@ int main(int argc, char** argv) {
     return cli.exit(e) == 0 ? 0 : 2;
   }
   spdlog::set_level(spdlog::level::from_str(log_level));
-  spdlog::set_pattern("[%H:%M:%S.%e] [agent " + std::to_string(id) + "] [%l] %v");
+  spdlog::set_pattern("[%H:%M:%S.%e] [agent " + (id ? std::to_string(*id) : "?") + "] [%l] %v");
   sigset_t set;
   sigemptyset(&set);
   sigaddset(&set, SIGINT);
   sigaddset(&set, SIGTERM);
   pthread_sigmask(SIG_BLOCK, &set, nullptr);
+  std::thread(WaitForSignals, set).detach();
   try {
     umbra::agent::AgentOptions options;
-    options.id = umbra::RobotId(id);
     options.participant.domain_id = umbra::transport::ResolveDomainId(domain);
-    options.participant.name = "umbra-agent-" + std::to_string(id);
     options.participant.profile = umbra::transport::ResolveProfile(transport_flag);
     options.participant.profiles_file = umbra::transport::ResolveProfilesFile(profiles).string();
     options.participant.liveliness_lease_s = lease_s;
+    // Without --id, claim one. The claimer's participant goes before the
+    // agent's is made (one participant per process); the agent keeps the claim.
+    if (!id) {
+      umbra::agent::IdClaimerOptions claim_options;
+      claim_options.participant = options.participant;
+      claim_options.participant.name = "umbra-agent-claim";
+      claim_options.settle_s = claim_window_s;
+      umbra::agent::IdClaimResult claim;
+      {
+        umbra::agent::IdClaimer claimer(claim_options);
+        g_claimer = &claimer;
+        struct ClearClaimer {
+          ~ClearClaimer() { g_claimer = nullptr; }
+        } clear_claimer;
+        if (g_stopping) claimer.Cancel();
+        claim = claimer.Claim();
+      }
+      if (claim.status == umbra::agent::IdClaimResult::Status::kCancelled) return 0;
+      if (claim.status == umbra::agent::IdClaimResult::Status::kNoFreeId) {
+        spdlog::error("{}", claim.message);
+        return 2;
+      }
+      id = claim.id.value();
+      options.claimant = claim.claimant;
+      options.claim_stamp_ns = claim.stamp_ns;
+      spdlog::set_pattern("[%H:%M:%S.%e] [agent " + std::to_string(*id) + "] [%l] %v");
+      spdlog::info("{} on host {}", claim.message, HostName());
+    }
+    options.id = umbra::RobotId(*id);
+    options.participant.name = "umbra-agent-" + std::to_string(*id);
     options.Validate();
     umbra::agent::AgentApp app(options);
     g_app = &app;
-    std::thread(WaitForSignals, set).detach();
+    if (g_stopping) app.Stop();
     app.Run();
     g_app = nullptr;
     if (!stats_file.empty()) {

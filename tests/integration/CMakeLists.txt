@@ -4,7 +4,7 @@ target_compile_definitions(runtime_test PRIVATE
   UMBRA_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   UMBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# umbra-agent without --id: ten agents claim ten ids, an eleventh exits (domain 101).
+# umbra-agent without --id: ten agents claim ten ids, an eleventh exits (domains 101-102).
 umbra_add_test(id_claim LIBS umbra::supervisor umbra::core LABELS integration
   ENV SKIP_DEFAULT_XML_FILE=1 UMBRA_TRANSPORT=local)
 target_compile_definitions(id_claim_test PRIVATE

@@ -1,0 +1,2 @@
+# Tests of umbra::agent's pure logic (no DDS participant).
+umbra_add_test(agent_id_claim SOURCES id_claim_test.cc LIBS umbra::agent)
