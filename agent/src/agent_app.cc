@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "umbra/transport/convert.h"
@@ -183,8 +184,9 @@ void AgentApp::Publish(const StepOutput& out, std::uint32_t mission_version, boo
   state.y(out.position.y());
   state.vx(out.velocity_mps.x());
   state.vy(out.velocity_mps.y());
-  state.mass1(out.terms.interest.mass);
-  state.mass2(out.terms.avoid.mass);
+  // Exact integrals of a vanishing density can round to -1e-18: send them as 0.
+  state.mass1(std::max(0.0, out.terms.interest.mass));
+  state.mass2(std::max(0.0, out.terms.avoid.mass));
   const Vec2 c1 = out.terms.interest.Centroid().value_or(out.position);
   const Vec2 c2 = out.terms.avoid.Centroid().value_or(out.position);
   state.centroid1_x(c1.x());
