@@ -1,7 +1,6 @@
 # umbra::supervisor — the verbs launch, supervise, status and stop of `umbra`.
 add_library(umbra_supervisor
   src/child_process.cc
-  src/dds_flags.cc
   src/fault_injector.cc
   src/fleet.cc
   src/launch_command.cc

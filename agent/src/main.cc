@@ -12,7 +12,7 @@
 
 #include "umbra/agent/agent_app.h"
 #include "umbra/agent/id_claim.h"
-#include "umbra/transport/options.h"
+#include "umbra/transport/dds_flags.h"
 
 namespace {
 
@@ -39,17 +39,13 @@ int main(int argc, char** argv) {
   CLI::App cli{"umbra-agent: one robot of an Umbra team"};
   std::optional<int> id;
   double claim_window_s = 2.0;
-  std::optional<int> domain;
-  std::optional<std::string> transport_flag;
-  std::optional<std::string> profiles;
+  umbra::transport::DdsFlags dds;
   std::string stats_file;
   std::string log_level = "info";
   double lease_s = 1.0;
   cli.add_option("--id", id, "Robot id from the mission's robot list (default: claim a free one)");
   cli.add_option("--claim-window", claim_window_s, "Settle window of the id claim, s (about 2x discovery time)");
-  cli.add_option("--domain", domain, "DDS domain id (default: env UMBRA_DOMAIN, else 0)");
-  cli.add_option("--transport", transport_flag, "local (default) or network, or a profile name");
-  cli.add_option("--profiles", profiles, "Fast DDS XML profiles file");
+  dds.AddTo(cli);
   cli.add_option("--lease", lease_s, "Liveliness lease of this agent's state, s");
   cli.add_option("--stats", stats_file, "Write loop statistics (JSON) here on exit");
   cli.add_option("--log-level", log_level)->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
@@ -68,9 +64,7 @@ int main(int argc, char** argv) {
   std::thread(WaitForSignals, set).detach();
   try {
     umbra::agent::AgentOptions options;
-    options.participant.domain_id = umbra::transport::ResolveDomainId(domain);
-    options.participant.profile = umbra::transport::ResolveProfile(transport_flag);
-    options.participant.profiles_file = umbra::transport::ResolveProfilesFile(profiles).string();
+    options.participant = dds.Resolve("umbra-agent");
     options.participant.liveliness_lease_s = lease_s;
     // Without --id, claim one. The claimer's participant goes before the
     // agent's is made (one participant per process); the agent keeps the claim.

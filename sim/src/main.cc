@@ -8,7 +8,7 @@
 #include <thread>
 
 #include "umbra/sim/sim_app.h"
-#include "umbra/transport/options.h"
+#include "umbra/transport/dds_flags.h"
 
 namespace {
 
@@ -25,14 +25,10 @@ void WaitForSignals(sigset_t set) {
 
 int main(int argc, char** argv) {
   CLI::App cli{"umbra-sim: simulated hardware for every robot of the mission"};
-  std::optional<int> domain;
-  std::optional<std::string> transport_flag;
-  std::optional<std::string> profiles;
+  umbra::transport::DdsFlags dds;
   std::uint64_t seed = 1;
   std::string log_level = "info";
-  cli.add_option("--domain", domain, "DDS domain id (default: env UMBRA_DOMAIN, else 0)");
-  cli.add_option("--transport", transport_flag, "local (default) or network, or a profile name");
-  cli.add_option("--profiles", profiles, "Fast DDS XML profiles file");
+  dds.AddTo(cli);
   cli.add_option("--seed", seed, "Seed of the loss draws");
   std::string state_file;
   cli.add_option("--state-file", state_file, "Keep robot positions here across restarts");
@@ -52,10 +48,7 @@ int main(int argc, char** argv) {
   pthread_sigmask(SIG_BLOCK, &set, nullptr);
   try {
     umbra::sim::SimOptions options;
-    options.participant.domain_id = umbra::transport::ResolveDomainId(domain);
-    options.participant.name = "umbra-sim";
-    options.participant.profile = umbra::transport::ResolveProfile(transport_flag);
-    options.participant.profiles_file = umbra::transport::ResolveProfilesFile(profiles).string();
+    options.participant = dds.Resolve("umbra-sim");
     options.seed = seed;
     options.state_file = state_file;
     umbra::sim::SimApp app(options);

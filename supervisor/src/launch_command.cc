@@ -13,12 +13,15 @@
 #include "umbra/report/exit_codes.h"
 #include "umbra/supervisor/child_process.h"
 #include "umbra/supervisor/commands.h"
-#include "umbra/supervisor/dds_flags.h"
+#include "umbra/transport/dds_flags.h"
 #include "umbra/supervisor/supervision.h"
 #include "umbra/transport/shm_cleanup.h"
 
 namespace umbra::supervisor {
 namespace {
+
+using transport::DdsFlags;
+using transport::StopOnSignals;
 
 struct LaunchOptions {
   std::string scenario;

@@ -10,11 +10,14 @@
 #include "run_summary.h"
 #include "umbra/report/exit_codes.h"
 #include "umbra/supervisor/commands.h"
-#include "umbra/supervisor/dds_flags.h"
+#include "umbra/transport/dds_flags.h"
 #include "umbra/supervisor/supervision.h"
 
 namespace umbra::supervisor {
 namespace {
+
+using transport::DdsFlags;
+using transport::StopOnSignals;
 
 template <class Options, class Fn>
 void SetCallback(CLI::App* cmd, const char* verb, std::shared_ptr<Options> o, int* exit_code, Fn run) {

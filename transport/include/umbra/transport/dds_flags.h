@@ -2,12 +2,13 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <atomic>
 #include <optional>
 #include <string>
 
 #include "umbra/transport/options.h"
 
-namespace umbra::supervisor {
+namespace umbra::transport {
 
 struct DdsFlags {
   std::optional<int> domain;
@@ -26,4 +27,4 @@ struct DdsFlags {
 /// Call before creating any DDS entity so that no DDS thread takes them.
 void StopOnSignals(std::atomic<bool>* stop);
 
-}  // namespace umbra::supervisor
+}  // namespace umbra::transport

@@ -1,9 +1,9 @@
-#include "umbra/supervisor/dds_flags.h"
+#include "umbra/transport/dds_flags.h"
 
 #include <csignal>
 #include <thread>
 
-namespace umbra::supervisor {
+namespace umbra::transport {
 
 void DdsFlags::AddTo(CLI::App& command) {
   command.add_option("--domain", domain, "DDS domain id (default: env UMBRA_DOMAIN, else 0)");
@@ -12,12 +12,12 @@ void DdsFlags::AddTo(CLI::App& command) {
   command.add_option("--profiles", profiles, "Fast DDS XML profiles file");
 }
 
-transport::ParticipantOptions DdsFlags::Resolve(const std::string& participant_name) const {
-  transport::ParticipantOptions options;
-  options.domain_id = transport::ResolveDomainId(domain);
+ParticipantOptions DdsFlags::Resolve(const std::string& participant_name) const {
+  ParticipantOptions options;
+  options.domain_id = ResolveDomainId(domain);
   options.name = participant_name;
-  options.profile = transport::ResolveProfile(transport);
-  options.profiles_file = transport::ResolveProfilesFile(profiles).string();
+  options.profile = ResolveProfile(transport);
+  options.profiles_file = ResolveProfilesFile(profiles).string();
   return options;
 }
 
@@ -33,4 +33,4 @@ void StopOnSignals(std::atomic<bool>* stop) {
   }).detach();
 }
 
-}  // namespace umbra::supervisor
+}  // namespace umbra::transport
