@@ -5,6 +5,7 @@ add_library(umbra_agent
   src/id_claim.cc
   src/id_claimer.cc
   src/loop_stats.cc
+  src/neighbour_filter.cc
   src/peer_table.cc
 )
 add_library(umbra::agent ALIAS umbra_agent)

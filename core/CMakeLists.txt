@@ -13,6 +13,7 @@ add_library(umbra_core
   src/controller.cc
   src/gaussian_mixture.cc
   src/geometry.cc
+  src/neighbourhood.cc
   src/objective.cc
   src/fault_schedule.cc
   src/scenario.cc

@@ -42,7 +42,7 @@ void AgentOptions::Validate() const {
 }
 
 AgentApp::AgentApp(const AgentOptions& options)
-    : options_(options), participant_(options.participant), core_(options.id) {
+    : options_(options), participant_(options.participant), core_(options.id, options.neighbour_filter) {
   options_.Validate();
   CreateEndpoints();
   spdlog::info("umbra-agent {} on domain {} as {}", options_.id.value(), participant_.domain_id(),
@@ -81,7 +81,11 @@ void AgentApp::CreateEndpoints() {
                    loss.reason == transport::LossReason::kLivelinessLost ? "liveliness" : "unmatched");
     }
   };
-  state_reader_ = participant_.CreateReader<msg::AgentState>(std::move(state_callbacks));
+  // Neighbours only: wide open until the first cell says how far to listen.
+  const transport::ContentFilter neighbourhood{NeighbourFilter::kExpression,
+                                               NeighbourFilter::Parameters(UnboundedBox())};
+  state_reader_ = participant_.CreateReader<msg::AgentState>(std::move(state_callbacks),
+                                                            options_.neighbour_filter ? &neighbourhood : nullptr);
   if (!options_.claimant.empty()) {  // the won claim, handed over from IdClaimer
     msg::IdClaim claim;
     claim.id(options_.id.value());
@@ -108,7 +112,7 @@ void AgentApp::WarnRateLimited(const std::string& what) {
 void AgentApp::OnMission(const msg::Mission& mission) {
   const Scenario scenario = transport::FromMessage(mission);
   std::lock_guard lock(mutex_);
-  if (core_.SetMission(scenario, mission.version())) {
+  if (core_.SetMission(scenario, mission.version(), NowS())) {
     spdlog::info("mission '{}' version {}", scenario.name, mission.version());
   } else if (mission.version() > core_.mission_version()) {
     spdlog::warn("mission version {} does not list robot {}", mission.version(), options_.id.value());
@@ -129,6 +133,7 @@ void AgentApp::OnPose(const msg::Pose& pose, const transport::SampleMeta& meta) 
 void AgentApp::OnPeerState(const msg::AgentState& state, const transport::SampleMeta& meta) {
   std::lock_guard lock(mutex_);
   stats_.RecordSamplesReceived(1);
+  if (state.id() != options_.id.value()) stats_.RecordPeerStateReceived();
   const PeerRejection rejection =
       core_.peers().Update(RobotId(state.id()), Vec2(state.x(), state.y()), state.seq(),
                            state.mission_version(), core_.mission_version(), state.converged(), NowS());
@@ -197,11 +202,17 @@ void AgentApp::Publish(const StepOutput& out, std::uint32_t mission_version, boo
   state.direction_norm(out.control.normalized_direction_m);
   state.active_edges(std::vector<int32_t>(out.control.projection.active_edges.begin(),
                                           out.control.projection.active_edges.end()));
-  state.converged(out.control.projection.kkt && running);
+  state.converged(out.control.projection.kkt && out.certified && running);
   state.kkt(out.control.projection.kkt);
   state.seq(seq);
   state.stamp_ns(now_ns);
   state_writer_->Write(state);
+}
+
+void AgentApp::ApplyFilter(const Box& box) {
+  const std::vector<std::string> parameters = NeighbourFilter::Parameters(box);
+  state_reader_->SetFilterParameters(parameters);
+  spdlog::debug("listening to [{}, {}] x [{}, {}]", parameters[0], parameters[1], parameters[2], parameters[3]);
 }
 
 void AgentApp::Run() {
@@ -228,10 +239,14 @@ void AgentApp::Run() {
     const std::int64_t pose_stamp_ns = pose_received_ns_;
     const std::uint32_t mission_version = core_.mission_version();
     const bool running = core_.mode() == RunMode::kRunning;
+    const std::optional<Box> filter_change = core_.TakeFilterChange();
+    if (!out->certified) stats_.RecordUncertifiedStep();
     // DDS may deliver our own state to our own reader on this thread: unlock first.
     lock.unlock();
     Publish(*out, mission_version, running);
+    if (filter_change) ApplyFilter(*filter_change);
     lock.lock();
+    if (filter_change) stats_.RecordFilterChange();
     stats_.RecordStep(NowS(), 1e-9 * static_cast<double>(transport::NowNs() - pose_stamp_ns), period_s);
     // After a stall, do not try to catch up with a burst of steps.
     const auto now = std::chrono::steady_clock::now();

@@ -1,10 +1,25 @@
 #include "umbra/agent/agent_core.h"
 
+#include <algorithm>
+
 #include "umbra/core/voronoi.h"
 
 namespace umbra::agent {
 
-bool AgentCore::SetMission(const Scenario& scenario, std::uint32_t version) {
+NeighbourFilterOptions FilterOptionsFor(const Scenario& scenario) {
+  double top_speed_mps = 0.0;
+  for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
+    top_speed_mps = std::max(top_speed_mps, scenario.MaxSpeedOf(i));
+  }
+  const double period_s = scenario.controller.period_s();
+  NeighbourFilterOptions options;
+  options.top_speed_mps = top_speed_mps;
+  options.period_s = period_s;
+  options.settle_s = 2.0 * period_s + 0.05;
+  return options;
+}
+
+bool AgentCore::SetMission(const Scenario& scenario, std::uint32_t version, double now_s) {
   if (scenario_ && version <= mission_version_) return false;
   std::optional<std::size_t> index;
   for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
@@ -16,6 +31,14 @@ bool AgentCore::SetMission(const Scenario& scenario, std::uint32_t version) {
   mission_version_ = version;
   max_speed_mps_ = scenario.MaxSpeedOf(*index);
   peers_ = PeerTable(self_);
+  if (use_filter_) {
+    const Box subscribed = filter_ ? filter_->box() : UnboundedBox();
+    filter_.emplace(FilterOptionsFor(scenario));
+    if (!Contains(subscribed, UnboundedBox())) {
+      filter_->Restart(now_s, subscribed);
+      filter_change_ = filter_->box();
+    }
+  }
   return true;
 }
 
@@ -29,14 +52,29 @@ std::optional<StepOutput> AgentCore::Step(double now_s, double peer_timeout_s) {
   peers_.ExpireOlderThan(now_s, peer_timeout_s);
   StepOutput out;
   out.position = *pose_;
-  const std::vector<Vec2> others = peers_.Positions();
+  std::vector<Vec2> others;
+  for (const auto& [id, peer] : peers_.entries()) {
+    if (!filter_ || filter_->Trusts(now_s, peer.position, now_s - peer.heard_s)) others.push_back(peer.position);
+  }
   out.terms = EvaluateAgent(*problem_, out.position,
                             ComputeVoronoiCell(problem_->region, out.position, others));
   out.control = ComputeAgentControl(*problem_, out.terms, out.position, scenario_->controller,
                                     max_speed_mps_);
   out.h_i = problem_->k1 * out.terms.coverage() - problem_->k2 * out.terms.exposure();
-  out.velocity_mps = mode_ == RunMode::kRunning ? out.control.velocity_mps : Vec2::Zero();
+  if (filter_) {
+    const FilterDecision decision = filter_->Update(now_s, out.position, out.terms.cell);
+    out.certified = decision.certified;
+    if (decision.new_box) filter_change_ = decision.new_box;
+  }
+  const bool moving = mode_ == RunMode::kRunning && out.certified;
+  out.velocity_mps = moving ? out.control.velocity_mps : Vec2::Zero();
   return out;
+}
+
+std::optional<Box> AgentCore::TakeFilterChange() {
+  std::optional<Box> change;
+  change.swap(filter_change_);
+  return change;
 }
 
 }  // namespace umbra::agent

@@ -33,7 +33,11 @@ nlohmann::json LoopStats::ToJson() const {
           {"latency_p50_ms", 1e3 * Percentile(latencies_s_, 0.5)},
           {"latency_p99_ms", 1e3 * Percentile(latencies_s_, 0.99)},
           {"samples_received", samples_received_},
-          {"samples_per_s", span_s > 0 ? samples_received_ / span_s : 0.0}};
+          {"samples_per_s", span_s > 0 ? samples_received_ / span_s : 0.0},
+          {"peer_states_received", peer_states_received_},
+          {"peer_states_per_s", span_s > 0 ? peer_states_received_ / span_s : 0.0},
+          {"filter_changes", filter_changes_},
+          {"uncertified_steps", uncertified_steps_}};
 }
 
 }  // namespace umbra::agent

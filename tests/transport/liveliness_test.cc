@@ -55,8 +55,8 @@ class ChildProcess {
 TEST(Liveliness, StoppedPeerIsLostThenBackThenUnmatched) {
   setenv("SKIP_DEFAULT_XML_FILE", "1", 0);  // inherited by the child
   Participant observer(LocalOptions(kDomain, "observer"));
-  Collector<msg::AgentState> states;
-  auto reader = observer.CreateReader<msg::AgentState>(states.callbacks());
+  Collector<msg::VelocityCommand> states;
+  auto reader = observer.CreateReader<msg::VelocityCommand>(states.callbacks());
 
   ChildProcess peer({UMBRA_TRANSPORT_PEER, std::to_string(kDomain), std::to_string(kRobot)});
   ASSERT_GT(peer.pid(), 0) << "cannot start " << UMBRA_TRANSPORT_PEER;

@@ -1,4 +1,5 @@
-// A helper process for liveliness_test: publishes the AgentState of one robot
+// A helper process for liveliness_test: publishes the VelocityCommand of one robot
+// (a topic with liveliness)
 // every 50 ms on the loopback profile until SIGTERM or SIGINT.
 //   transport_test_peer DOMAIN_ID ROBOT_ID
 #include <csignal>
@@ -31,8 +32,8 @@ int main(int argc, char** argv) {
   options.name = std::string("peer ") + argv[2];
   options.profile = kLocalProfile;
   Participant participant(options);
-  auto writer = participant.CreateWriter<umbra::msg::AgentState>();
-  umbra::msg::AgentState state;
+  auto writer = participant.CreateWriter<umbra::msg::VelocityCommand>();
+  umbra::msg::VelocityCommand state;
   state.id(std::atoi(argv[2]));
   for (std::uint64_t seq = 1; !g_stop; ++seq) {
     state.seq(seq);

@@ -75,9 +75,15 @@ void ApplyTopicQos(const TopicQos& topic, double lease_s, Qos& qos) {
 
 }  // namespace
 
+// Readers a writer filters for; more are filtered by themselves only.
+constexpr std::size_t kMaxWriterSideFilters = 1024;
+
 dds::DataWriterQos MakeWriterQos(const TopicQos& topic, double lease_s) {
   dds::DataWriterQos qos = dds::DATAWRITER_QOS_DEFAULT;
   ApplyTopicQos(topic, lease_s, qos);
+  // Filter for every content-filtered reader on the writer (default: 32), so
+  // a filtered-out sample never goes on the wire.
+  qos.writer_resource_limits().reader_filters_allocation.maximum = kMaxWriterSideFilters;
   if (topic.reliability == Reliability::kReliable) {
     // A lost reliable sample (the mission, a command) is repaired one
     // heartbeat later; the default 3 s made a late joiner wait 3 s per loss

@@ -21,6 +21,9 @@ struct AgentOptions {
   double peer_timeout_s = 1.0;
   /// Without a pose this recent the agent holds (commands nothing), s.
   double pose_timeout_s = 0.5;
+  /// Hear only the AgentStates of robots that can change this robot's cell
+  /// (a content filter, updated as the robot moves). Off: hear every robot.
+  bool neighbour_filter = true;
   /// An id claim won by IdClaimer (id_claim.h), kept published while the
   /// agent runs; an empty claimant means none (the id came from --id).
   std::string claimant;
@@ -29,7 +32,8 @@ struct AgentOptions {
 };
 
 /// Owns the DDS entities: reads Mission, its own Pose (content-filtered),
-/// every AgentState and SupervisorCommand; writes VelocityCommand and
+/// its neighbours' AgentStates (content-filtered to a box, see
+/// neighbour_filter.h) and SupervisorCommand; writes VelocityCommand and
 /// AgentState. Run() controls at controller.rate_hz, each step triggered by
 /// the first fresh pose of the period, until Stop() or SHUTDOWN.
 class AgentApp {
@@ -49,6 +53,8 @@ class AgentApp {
   void OnSupervisor(const msg::SupervisorCommand& command);
   /// Writes the command and the state. Called without the lock held.
   void Publish(const StepOutput& out, std::uint32_t mission_version, bool running);
+  /// Moves the AgentState filter. Called without the lock held.
+  void ApplyFilter(const Box& box);
   double NowS() const;
   void WarnRateLimited(const std::string& what);
 

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <optional>
 
+#include "umbra/agent/neighbour_filter.h"
 #include "umbra/agent/peer_table.h"
 #include "umbra/core/control_law.h"
 #include "umbra/core/scenario.h"
@@ -18,20 +19,27 @@ struct StepOutput {
   AgentTerms terms;                  ///< cell, integrals, gradient
   AgentControl control;              ///< projection, KKT, scaled direction
   double h_i = 0.0;                  ///< this cell's share of H
+  /// Every robot able to cut the cell has been heard (always true without a
+  /// neighbour filter). An uncertified agent holds: it commands zero.
+  bool certified = true;
 };
 
 enum class RunMode { kRunning, kPaused, kStopped };
 
 class AgentCore {
  public:
-  explicit AgentCore(RobotId self) : self_(self), peers_(self) {}
+  /// With `neighbour_filter`, the agent hears only the AgentStates inside
+  /// filter_box() and certifies its cell from them (neighbour_filter.h).
+  explicit AgentCore(RobotId self, bool neighbour_filter = false)
+      : self_(self), peers_(self), use_filter_(neighbour_filter) {}
 
   RobotId id() const { return self_; }
 
   /// Takes a mission. Returns false (and keeps the current one) when its
   /// version is not newer or it does not list this robot. A new mission
-  /// restarts the controller from the current pose and clears the peers.
-  bool SetMission(const Scenario& scenario, std::uint32_t version);
+  /// restarts the controller from the current pose, clears the peers and
+  /// opens the neighbour filter wide (now_s: monotonic time, s).
+  bool SetMission(const Scenario& scenario, std::uint32_t version, double now_s);
   bool has_mission() const { return scenario_.has_value(); }
   std::uint32_t mission_version() const { return mission_version_; }
   const Scenario* scenario() const { return scenario_ ? &*scenario_ : nullptr; }
@@ -50,6 +58,12 @@ class AgentCore {
   /// agents command zero velocity but still report their cell.
   std::optional<StepOutput> Step(double now_s, double peer_timeout_s);
 
+  /// The box the AgentState filter should use, once after each change
+  /// (nullopt when unchanged or without a neighbour filter).
+  std::optional<Box> TakeFilterChange();
+  /// The neighbour filter, if any (for statistics).
+  const NeighbourFilter* filter() const { return filter_ ? &*filter_ : nullptr; }
+
  private:
   RobotId self_;
   PeerTable peers_;
@@ -60,6 +74,14 @@ class AgentCore {
   std::optional<Vec2> pose_;
   double pose_heard_s_ = 0.0;
   RunMode mode_ = RunMode::kRunning;
+  bool use_filter_ = false;
+  std::optional<NeighbourFilter> filter_;
+  std::optional<Box> filter_change_;
 };
+
+/// The neighbour filter's options for a mission: its fastest robot and
+/// control period; a new box counts as heard after 2 periods plus 50 ms for
+/// discovery to carry it to the writers.
+NeighbourFilterOptions FilterOptionsFor(const Scenario& scenario);
 
 }  // namespace umbra::agent

@@ -12,17 +12,24 @@ class LoopStats {
   /// One control step at time now_s (monotonic), `latency_s` after its pose arrived.
   void RecordStep(double now_s, double latency_s, double period_s);
   void RecordSamplesReceived(std::uint64_t count) { samples_received_ += count; }
+  /// AgentState samples from peers, the ones the neighbour filter cuts.
+  void RecordPeerStateReceived() { ++peer_states_received_; }
+  void RecordFilterChange() { ++filter_changes_; }
+  void RecordUncertifiedStep() { ++uncertified_steps_; }
 
   std::uint64_t steps() const { return steps_; }
   /// Steps that came more than 1.5 periods after the previous one.
   std::uint64_t missed_periods() const { return missed_; }
-  /// {steps, rate_hz, missed_periods, latency_p50_ms, latency_p99_ms, samples_received, ...}
+  /// {steps, rate_hz, missed_periods, latency_p50_ms, latency_p99_ms, samples_received, peer_states_per_s, filter_changes, ...}
   nlohmann::json ToJson() const;
 
  private:
   std::uint64_t steps_ = 0;
   std::uint64_t missed_ = 0;
   std::uint64_t samples_received_ = 0;
+  std::uint64_t peer_states_received_ = 0;
+  std::uint64_t filter_changes_ = 0;
+  std::uint64_t uncertified_steps_ = 0;
   double first_s_ = 0.0;
   double last_s_ = 0.0;
   std::vector<double> latencies_s_;

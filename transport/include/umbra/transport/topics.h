@@ -50,13 +50,15 @@ struct TopicTraits<msg::Mission> {
 /// Latest state per robot, sent every control period: a lost sample is
 /// superseded one period later, so best effort suffices, and it spares the
 /// N² heartbeats and acknowledgements a reliable all-to-all topic costs (at 25
-/// agents reliable states overloaded a 2-core host). A dead agent is noticed
-/// by liveliness.
+/// agents reliable states overloaded a 2-core host). Agents read it through a
+/// neighbourhood content filter, which Fast DDS 2.9 evaluates on the writer
+/// only for writers with an infinite liveliness lease: so no liveliness here;
+/// a dead agent is noticed by its silence (peer and staleness timeouts).
 template <>
 struct TopicTraits<msg::AgentState> {
   static constexpr std::string_view kName = "umbra_agent_state";
   static constexpr bool kKeyed = true;
-  static constexpr TopicQos kQos{Reliability::kBestEffort, Durability::kVolatile, 1, true};
+  static constexpr TopicQos kQos{Reliability::kBestEffort, Durability::kVolatile, 1, false};
 };
 
 /// High-rate setpoints: a newer one supersedes a lost one.
@@ -67,12 +69,14 @@ struct TopicTraits<msg::VelocityCommand> {
   static constexpr TopicQos kQos{Reliability::kBestEffort, Durability::kVolatile, 1, true};
 };
 
-/// High-rate measurements: a newer one supersedes a lost one.
+/// High-rate measurements: a newer one supersedes a lost one. Each agent
+/// filters on its own id; without liveliness the bridge's writer applies the
+/// filter, so a pose goes to its robot only (and to unfiltered monitors).
 template <>
 struct TopicTraits<msg::Pose> {
   static constexpr std::string_view kName = "umbra_pose";
   static constexpr bool kKeyed = true;
-  static constexpr TopicQos kQos{Reliability::kBestEffort, Durability::kVolatile, 1, true};
+  static constexpr TopicQos kQos{Reliability::kBestEffort, Durability::kVolatile, 1, false};
 };
 
 /// Edge-triggered commands: each one delivered, none replayed to late joiners.

@@ -1,0 +1,82 @@
+// The box of AgentState samples an agent subscribes to: its Voronoi
+// neighbourhood, so that its inbound traffic does not grow with the team.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "umbra/core/neighbourhood.h"
+
+namespace umbra::agent {
+
+struct NeighbourFilterOptions {
+  /// The fastest robot of the team, m/s (> 0).
+  double top_speed_mps = 1.0;
+  /// The control period, at which every agent publishes its state, s (> 0).
+  double period_s = 0.1;
+  /// How long after a change the wider box has surely been heard from: every
+  /// peer in it has published since (a few control periods), s.
+  double settle_s = 0.25;
+  /// A new box is this much wider than needed, so it is not reset every step.
+  double slack_fraction = 0.25;
+  /// A box wider than this many times what is needed is narrowed.
+  double shrink_ratio = 3.0;
+  void Validate() const;
+  /// How far the agent and a peer can close in on each other before the next
+  /// check: both at top speed for 1.5 periods, m.
+  double motion_margin_m() const { return 3.0 * top_speed_mps * period_s; }
+};
+
+/// What the agent should do after one step's cell.
+struct FilterDecision {
+  /// The cell is exact: every robot able to cut it is inside a box that has
+  /// been listened to long enough.
+  bool certified = false;
+  /// A new box to subscribe to, if the current one does not fit.
+  std::optional<Box> new_box;
+};
+
+/// Plans the content filter. Starts wide open (UnboundedBox). Not thread-safe.
+class NeighbourFilter {
+ public:
+  /// The DDS SQL expression on AgentState; parameters from Parameters().
+  static constexpr const char* kExpression = "x >= %0 AND x <= %1 AND y >= %2 AND y <= %3";
+  /// {lo.x, hi.x, lo.y, hi.y}, rounded outwards to the micrometre.
+  static std::vector<std::string> Parameters(const Box& box);
+
+  explicit NeighbourFilter(const NeighbourFilterOptions& options);
+
+  /// Opens the box wide again at now_s (a new mission) while DDS still
+  /// filters with `subscribed`: until the wide box settles, only `subscribed`
+  /// has been heard from.
+  void Restart(double now_s, const Box& subscribed);
+  /// Given the cell computed at `site` from the peers heard so far.
+  /// Precondition: Reset() or construction happened at or before now_s.
+  FilterDecision Update(double now_s, const Vec2& site, const ConvexPolygon& cell);
+
+  /// Whether a peer last heard at `position`, `age_s` ago, is still where it
+  /// was heard, as far as the filter can tell: a peer that could have left
+  /// the heard box since (it is within reach of its rim) may have moved on
+  /// unheard, so the agent leaves it out. Peers within reach of the rim are
+  /// beyond the certificate square whenever the box fits, so this never
+  /// changes a certified cell.
+  bool Trusts(double now_s, const Vec2& position, double age_s) const;
+
+  /// The box subscribed to now.
+  const Box& box() const { return box_; }
+  /// The part of it every peer has been heard from: box() once settled.
+  Box HeardBox(double now_s) const;
+  int changes() const { return changes_; }
+
+ private:
+  void SetBox(double now_s, const Box& box);
+
+  NeighbourFilterOptions options_;
+  Box box_ = UnboundedBox();
+  Box previous_ = UnboundedBox();
+  double changed_s_ = -1e300;
+  int changes_ = 0;
+};
+
+}  // namespace umbra::agent

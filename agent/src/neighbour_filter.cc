@@ -1,0 +1,84 @@
+#include "umbra/agent/neighbour_filter.h"
+
+#include <cmath>
+#include <algorithm>
+#include <cstdio>
+#include <stdexcept>
+
+#include "umbra/core/voronoi.h"
+
+namespace umbra::agent {
+namespace {
+
+std::string Micrometres(double value_m, bool round_up) {
+  const double um = round_up ? std::ceil(value_m * 1e6) : std::floor(value_m * 1e6);
+  char text[48];
+  std::snprintf(text, sizeof text, "%.6f", um * 1e-6);
+  return text;
+}
+
+double HalfWidth(const Box& box) { return 0.5 * std::max(box.hi.x() - box.lo.x(), box.hi.y() - box.lo.y()); }
+
+}  // namespace
+
+void NeighbourFilterOptions::Validate() const {
+  const auto fail = [](const std::string& what, double value) {
+    throw std::invalid_argument("NeighbourFilterOptions: " + what + ", got " + std::to_string(value));
+  };
+  if (!(top_speed_mps > 0.0) || !std::isfinite(top_speed_mps)) fail("top_speed_mps must be > 0", top_speed_mps);
+  if (!(period_s > 0.0) || !std::isfinite(period_s)) fail("period_s must be > 0", period_s);
+  if (!(settle_s >= 0.0) || !std::isfinite(settle_s)) fail("settle_s must be >= 0", settle_s);
+  if (!(slack_fraction >= 0.0) || !std::isfinite(slack_fraction)) fail("slack_fraction must be >= 0", slack_fraction);
+  if (!(shrink_ratio > 1.0 + slack_fraction)) fail("shrink_ratio must exceed 1 + slack_fraction", shrink_ratio);
+}
+
+std::vector<std::string> NeighbourFilter::Parameters(const Box& box) {
+  return {Micrometres(box.lo.x(), false), Micrometres(box.hi.x(), true), Micrometres(box.lo.y(), false),
+          Micrometres(box.hi.y(), true)};
+}
+
+NeighbourFilter::NeighbourFilter(const NeighbourFilterOptions& options) : options_(options) {
+  options_.Validate();
+}
+
+void NeighbourFilter::Restart(double now_s, const Box& subscribed) {
+  previous_ = subscribed;
+  SetBox(now_s, UnboundedBox());
+}
+
+Box NeighbourFilter::HeardBox(double now_s) const {
+  return now_s - changed_s_ >= options_.settle_s ? box_ : Intersection(box_, previous_);
+}
+
+void NeighbourFilter::SetBox(double now_s, const Box& box) {
+  box_ = box;
+  changed_s_ = now_s;
+  ++changes_;
+}
+
+bool NeighbourFilter::Trusts(double now_s, const Vec2& position, double age_s) const {
+  const Box heard = HeardBox(now_s);
+  const double reach_m = options_.top_speed_mps * (std::max(0.0, age_s) + options_.period_s);
+  const Vec2 inside_lo = position - heard.lo;
+  const Vec2 inside_hi = heard.hi - position;
+  return std::min(inside_lo.minCoeff(), inside_hi.minCoeff()) > reach_m;
+}
+
+FilterDecision NeighbourFilter::Update(double now_s, const Vec2& site, const ConvexPolygon& cell) {
+  FilterDecision decision;
+  const Box heard = HeardBox(now_s);
+  decision.certified = Contains(heard, CertificateBox(cell, site));
+  const double margin_m = options_.motion_margin_m();
+  const double needed_m = CertificateRadius(cell, site) + margin_m;
+  const double padded_m = needed_m * (1.0 + options_.slack_fraction) + margin_m;
+  const bool too_small = !Contains(box_, SquareAround(site, needed_m));
+  const bool too_large = decision.certified && HalfWidth(box_) > options_.shrink_ratio * padded_m;
+  if (too_small || too_large) {
+    previous_ = heard;  // what is known while the new box settles
+    SetBox(now_s, SquareAround(site, padded_m));
+    decision.new_box = box_;
+  }
+  return decision;
+}
+
+}  // namespace umbra::agent

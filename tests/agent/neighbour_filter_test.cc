@@ -1,0 +1,209 @@
+#include "umbra/agent/neighbour_filter.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "umbra/agent/agent_core.h"
+#include "umbra/core/voronoi.h"
+
+namespace umbra::agent {
+namespace {
+
+using ::testing::ElementsAre;
+using ::testing::HasSubstr;
+
+constexpr double kLengthTolerance = 1e-9;
+
+ConvexPolygon Square(double side) {
+  return ConvexPolygon::FromVertices({{0, 0}, {side, 0}, {side, side}, {0, side}});
+}
+
+NeighbourFilterOptions Options() {
+  NeighbourFilterOptions o;
+  o.top_speed_mps = 1.0;
+  o.period_s = 0.1;  // a margin of 0.3 m
+  o.settle_s = 0.25;
+  return o;
+}
+
+// Hausdorff distance between the vertex sets, m (clippers may keep or drop
+// a vertex within round-off of another, so sizes may differ).
+double OneWay(const ConvexPolygon& a, const ConvexPolygon& b) {
+  double worst = 0.0;
+  for (const Vec2& v : a.vertices()) {
+    double nearest = 1e9;
+    for (const Vec2& w : b.vertices()) nearest = std::min(nearest, (v - w).norm());
+    worst = std::max(worst, nearest);
+  }
+  return worst;
+}
+
+double MaxMismatch(const ConvexPolygon& a, const ConvexPolygon& b) {
+  if (a.empty() != b.empty()) return 1e9;
+  return std::max(OneWay(a, b), OneWay(b, a));
+}
+
+TEST(NeighbourFilter, StartsWideOpenAndNarrowsToTheCell) {
+  NeighbourFilter filter(Options());
+  EXPECT_TRUE(Contains(filter.box(), UnboundedBox()));
+  const Vec2 site(10.0, 10.0);
+  const ConvexPolygon cell = ComputeVoronoiCell(Square(40.0), site, std::vector<Vec2>{{12, 10}, {10, 12}, {8, 10}, {10, 8}});
+  const FilterDecision first = filter.Update(0.0, site, cell);
+  EXPECT_TRUE(first.certified);
+  ASSERT_TRUE(first.new_box.has_value());
+  // Twice the farthest vertex (a corner at sqrt 2 m) plus the margins, padded.
+  const double needed_m = CertificateRadius(cell, site) + 0.3;
+  EXPECT_NEAR(first.new_box->hi.x() - site.x(), needed_m * 1.25 + 0.3, 1e-12);
+  // Narrowing keeps what was heard: still certified, and no further change.
+  const FilterDecision second = filter.Update(0.05, site, cell);
+  EXPECT_TRUE(second.certified);
+  EXPECT_FALSE(second.new_box.has_value());
+  EXPECT_EQ(filter.changes(), 1);
+}
+
+TEST(NeighbourFilter, WidensWhenTheCellGrowsAndHoldsUntilTheWideBoxSettles) {
+  NeighbourFilter filter(Options());
+  const ConvexPolygon region = Square(40.0);
+  const Vec2 site(10.0, 10.0);
+  const std::vector<Vec2> ring = {{12, 10}, {10, 12}, {8, 10}, {10, 8}};
+  ASSERT_TRUE(filter.Update(0.0, site, ComputeVoronoiCell(region, site, ring)).new_box);
+  // The neighbour at (12, 10) is lost: the cell reaches out to x = 40.
+  const std::vector<Vec2> three(ring.begin() + 1, ring.end());
+  const ConvexPolygon grown = ComputeVoronoiCell(region, site, three);
+  const FilterDecision lost = filter.Update(1.0, site, grown);
+  EXPECT_FALSE(lost.certified);
+  ASSERT_TRUE(lost.new_box.has_value());
+  EXPECT_TRUE(Contains(*lost.new_box, CertificateBox(grown, site)));
+  // Until settle_s has passed only the old box has been heard from.
+  EXPECT_FALSE(filter.Update(1.2, site, grown).certified);
+  const FilterDecision settled = filter.Update(1.26, site, grown);
+  EXPECT_TRUE(settled.certified);
+  EXPECT_FALSE(settled.new_box.has_value());
+}
+
+TEST(NeighbourFilter, FollowsAMovingRobotWithoutLosingTheCertificate) {
+  NeighbourFilter filter(Options());
+  const ConvexPolygon region = Square(40.0);
+  std::vector<Vec2> ring = {{12, 10}, {10, 12}, {8, 10}, {10, 8}};
+  Vec2 site(10.0, 10.0);
+  int changes = 0;
+  for (int step = 0; step < 200; ++step) {
+    const ConvexPolygon cell = ComputeVoronoiCell(region, site, ring);
+    const FilterDecision d = filter.Update(0.1 * step, site, cell);
+    EXPECT_TRUE(d.certified) << "step " << step;
+    changes += d.new_box.has_value();
+    // The whole group drifts at 0.1 m per step (1 m/s at 10 Hz).
+    site += Vec2(0.1, 0.05);
+    for (Vec2& p : ring) p += Vec2(0.1, 0.05);
+  }
+  // Moved 20 m through boxes about 7 m wide: updated now and then, not every step.
+  EXPECT_GT(changes, 3);
+  EXPECT_LT(changes, 40);
+}
+
+TEST(NeighbourFilter, DistrustsStalePeersWithinReachOfTheRim) {
+  NeighbourFilter filter(Options());
+  const Vec2 site(10.0, 10.0);
+  const ConvexPolygon cell = ComputeVoronoiCell(Square(40.0), site, std::vector<Vec2>{{12, 10}, {10, 12}, {8, 10}, {10, 8}});
+  const Box box = *filter.Update(0.0, site, cell).new_box;
+  const Vec2 near_rim(box.hi.x() - 0.15, 10.0);
+  EXPECT_TRUE(filter.Trusts(1.0, near_rim, 0.0));    // fresh: one period of reach (0.1 m)
+  EXPECT_FALSE(filter.Trusts(1.0, near_rim, 0.1));   // missed one publication: could be out
+  EXPECT_TRUE(filter.Trusts(1.0, Vec2(12.0, 10.0), 0.5));  // deep inside: a lost sample
+  EXPECT_FALSE(filter.Trusts(1.0, Vec2(box.hi.x() + 1.0, 10.0), 0.0));  // outside
+}
+
+TEST(NeighbourFilter, ParametersRoundOutwardsToTheMicrometre) {
+  const Box box{Vec2(-1.0000004, 2.0000001), Vec2(3.1234561, 4.0)};
+  EXPECT_THAT(NeighbourFilter::Parameters(box), ElementsAre("-1.000001", "3.123457", "2.000000", "4.000000"));
+  EXPECT_THAT(NeighbourFilter::Parameters(UnboundedBox()),
+              ElementsAre("-1000000000.000000", "1000000000.000000", "-1000000000.000000", "1000000000.000000"));
+}
+
+TEST(NeighbourFilter, OptionsNameTheBadValue) {
+  NeighbourFilterOptions o = Options();
+  o.top_speed_mps = -1.0;
+  try {
+    NeighbourFilter filter(o);
+    FAIL() << "a negative speed was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("top_speed_mps"));
+    EXPECT_THAT(e.what(), HasSubstr("-1"));
+  }
+  o = Options();
+  o.shrink_ratio = 1.1;
+  EXPECT_THROW(NeighbourFilter{o}, std::invalid_argument);
+}
+
+// A team of AgentCores run in lock step, each hearing only the states its
+// filter lets through, with the filter applied one step late (as DDS would):
+// whenever an agent calls its cell certified, the cell equals the one
+// computed from every robot's published position.
+Scenario TeamScenario(int side) {
+  Scenario s;
+  s.name = "grid";
+  s.region = Square(4.0 * side);
+  s.interest.components.push_back({Vec2(1.0 * side, 1.5 * side), Eigen::Matrix2d::Identity() * side, 1.0});
+  s.interest.components.push_back({Vec2(3.0 * side, 2.5 * side), Eigen::Matrix2d::Identity() * side, 1.0});
+  s.avoid.components.push_back({Vec2(2.0 * side, 2.0 * side), Eigen::Matrix2d::Identity(), 0.2});
+  int id = 1;
+  for (int j = 0; j < side; ++j) {
+    for (int i = 0; i < side; ++i) {
+      s.robots.push_back({RobotId(id++), Vec2(1.0 + 2.0 * i + 0.1 * (j % 3), 1.0 + 1.5 * j + 0.07 * (i % 4)), {}});
+    }
+  }
+  s.controller.gain_per_s = 4.0;
+  s.controller.rate_hz = 10.0;
+  s.hardware.max_speed_mps = 1.0;
+  s.Validate();
+  return s;
+}
+
+TEST(NeighbourFilterTeam, CertifiedCellsEqualFullInformationCellsDuringARun) {
+  const Scenario scenario = TeamScenario(7);
+  const double dt_s = scenario.controller.period_s();
+  std::vector<AgentCore> agents;
+  std::vector<Vec2> published;
+  std::vector<Box> boxes;  // as DDS has them: last step's
+  for (const RobotSpec& r : scenario.robots) {
+    agents.emplace_back(r.id, true);
+    ASSERT_TRUE(agents.back().SetMission(scenario, 1, 0.0));
+    agents.back().SetPose(r.start, 0.0);
+    published.push_back(r.start);
+    boxes.push_back(UnboundedBox());
+  }
+  int certified = 0;
+  int heard = 0;
+  for (int step = 1; step <= 150; ++step) {
+    const double now_s = step * dt_s;
+    const std::vector<ConvexPolygon> full = ComputeVoronoiCells(scenario.region, published);
+    std::vector<Vec2> next = published;
+    for (std::size_t i = 0; i < agents.size(); ++i) {
+      for (std::size_t j = 0; j < agents.size(); ++j) {
+        if (j == i || !Contains(boxes[i], published[j])) continue;
+        agents[i].peers().Update(scenario.robots[j].id, published[j], step, 1, 1, false, now_s);
+        ++heard;
+      }
+      agents[i].SetPose(published[i], now_s);
+      const std::optional<StepOutput> out = agents[i].Step(now_s, 10.0);
+      ASSERT_TRUE(out.has_value());
+      if (out->certified) {
+        ++certified;
+        EXPECT_LE(MaxMismatch(out->terms.cell, full[i]), kLengthTolerance) << "robot " << i << " step " << step;
+      } else {
+        EXPECT_EQ(out->velocity_mps, Vec2::Zero());
+      }
+      if (const std::optional<Box> change = agents[i].TakeFilterChange()) boxes[i] = *change;
+      next[i] = published[i] + dt_s * out->velocity_mps;
+    }
+    published = next;
+  }
+  EXPECT_GT(certified, 49 * 140);
+  // Each agent heard a neighbourhood, not the team: far fewer than 48 a step.
+  EXPECT_LT(heard / (49.0 * 150.0), 30.0);
+}
+
+}  // namespace
+}  // namespace umbra::agent

@@ -1,0 +1,93 @@
+#include "umbra/core/neighbourhood.h"
+
+#include <gtest/gtest.h>
+
+#include "test_support.h"
+#include "umbra/core/voronoi.h"
+
+namespace umbra {
+namespace {
+
+constexpr double kLengthTolerance = 1e-9;
+
+std::vector<Vec2> Inside(const Box& box, const std::vector<Vec2>& sites, std::size_t skip) {
+  std::vector<Vec2> out;
+  for (std::size_t j = 0; j < sites.size(); ++j) {
+    if (j != skip && Contains(box, sites[j])) out.push_back(sites[j]);
+  }
+  return out;
+}
+
+// The agent's protocol: hear the robots in a box, compute the cell from them,
+// and trust it when the box holds the cell's certificate square. Whenever it
+// does, the cell is the one computed from every robot.
+TEST(Neighbourhood, CertifiedCellsFromABoxEqualCellsFromEveryRobot) {
+  test::Rng rng(2026);
+  const ConvexPolygon region = test::Hexagon(20.0);
+  const Box bounds = region.BoundingBox();
+  int certified = 0;
+  int uncertified = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const int n = 10 + 10 * (trial % 10);
+    std::vector<Vec2> sites;
+    while (static_cast<int>(sites.size()) < n) {
+      const Vec2 q = test::UniformIn(rng, bounds);
+      if (region.Contains(q)) sites.push_back(q);
+    }
+    const std::vector<ConvexPolygon> full = ComputeVoronoiCells(region, sites);
+    for (std::size_t i = 0; i < sites.size(); ++i) {
+      const Box box = SquareAround(sites[i], test::Uniform(rng, 0.5, 25.0));
+      const ConvexPolygon cell = ComputeVoronoiCell(region, sites[i], Inside(box, sites, i));
+      if (!Contains(box, CertificateBox(cell, sites[i]))) {
+        ++uncertified;
+        continue;
+      }
+      ++certified;
+      EXPECT_LE(test::PolygonMismatch(cell, full[i]), kLengthTolerance) << "trial " << trial << " site " << i;
+    }
+  }
+  // Both branches are exercised, so the check above is not vacuous.
+  EXPECT_GT(certified, 500);
+  EXPECT_GT(uncertified, 100);
+}
+
+TEST(Neighbourhood, TheCertificateSquareOfTheFullCellIsSmallForLargeTeams) {
+  // With 100 robots a cell's certificate square holds a handful of them, not
+  // the team: what makes the filter worth having.
+  test::Rng rng(5);
+  const ConvexPolygon region = test::Square(30.0);
+  std::vector<Vec2> sites;
+  for (int k = 0; k < 100; ++k) sites.push_back(test::UniformIn(rng, region.BoundingBox()));
+  const std::vector<ConvexPolygon> cells = ComputeVoronoiCells(region, sites);
+  double heard = 0.0;
+  for (std::size_t i = 0; i < sites.size(); ++i) {
+    heard += static_cast<double>(Inside(CertificateBox(cells[i], sites[i]), sites, i).size());
+  }
+  EXPECT_LT(heard / 100.0, 40.0);
+  EXPECT_GT(heard / 100.0, 3.0);
+}
+
+TEST(Neighbourhood, BoxesContainAndIntersect) {
+  const Box a = SquareAround(Vec2(0.0, 0.0), 2.0);
+  const Box b = SquareAround(Vec2(1.0, 1.0), 2.0);
+  EXPECT_TRUE(Contains(a, SquareAround(Vec2(0.5, -0.5), 1.0)));
+  EXPECT_FALSE(Contains(a, b));
+  const Box common = Intersection(a, b);
+  EXPECT_EQ(common.lo, Vec2(-1.0, -1.0));
+  EXPECT_EQ(common.hi, Vec2(2.0, 2.0));
+  const Box empty = Intersection(a, SquareAround(Vec2(10.0, 0.0), 1.0));
+  EXPECT_FALSE(Contains(empty, Vec2(9.5, 0.0)));
+  EXPECT_FALSE(Contains(empty, Vec2(1.5, 0.0)));
+  EXPECT_TRUE(Contains(UnboundedBox(), SquareAround(Vec2(1e6, -1e6), 1e3)));
+  EXPECT_TRUE(Contains(a, Vec2(2.0, -2.0)));
+  EXPECT_FALSE(Contains(a, Vec2(2.0 + 1e-12, 0.0)));
+}
+
+TEST(Neighbourhood, AnEmptyCellNeedsNobody) {
+  const Box box = CertificateBox(ConvexPolygon(), Vec2(3.0, 4.0));
+  EXPECT_EQ(box.lo, Vec2(3.0, 4.0));
+  EXPECT_EQ(box.hi, Vec2(3.0, 4.0));
+}
+
+}  // namespace
+}  // namespace umbra
