@@ -66,7 +66,7 @@ void AgentApp::CreateEndpoints() {
   mission_reader_ = participant_.CreateReader<msg::Mission>(Callbacks<msg::Mission>(
       [this](const msg::Mission& m, const transport::SampleMeta&) { OnMission(m); }, warn));
   // Only this robot's pose: the filter runs on the writer where it can.
-  const transport::ContentFilter own_pose{"id = %0", {options_.id.ToString()}};
+  const transport::ContentFilter own_pose{transport::kIdFilterExpression, {options_.id.ToString()}};
   pose_reader_ = participant_.CreateReader<msg::Pose>(
       Callbacks<msg::Pose>([this](const msg::Pose& p, const transport::SampleMeta& meta) { OnPose(p, meta); },
                            warn),

@@ -1,6 +1,7 @@
 #include "umbra/supervisor/child_process.h"
 
 #include <fcntl.h>
+#include <sched.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
@@ -22,20 +23,34 @@ int DecodeStatus(int status) {
 
 }  // namespace
 
-ChildProcess::ChildProcess(const std::vector<std::string>& argv,
-                           const std::filesystem::path& log_file) {
+ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::filesystem::path& log_file,
+                           const std::string& netns) {
   // Everything the child needs is prepared before fork: only async-signal-safe
   // calls may run between fork and exec in a multithreaded parent.
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
   const std::string log = log_file.string();
+  int netns_fd = -1;
+  if (!netns.empty()) {
+    const std::string path = "/run/netns/" + netns;
+    netns_fd = open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (netns_fd < 0) {
+      throw std::runtime_error("network namespace '" + netns + "': cannot open " + path + ": " +
+                               std::strerror(errno) + " (create it with `ip netns add`)");
+    }
+  }
   const pid_t parent = getpid();
   pid_ = fork();
-  if (pid_ < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
+  if (pid_ < 0) {
+    const int error = errno;
+    if (netns_fd >= 0) close(netns_fd);
+    throw std::runtime_error(std::string("fork failed: ") + std::strerror(error));
+  }
   if (pid_ == 0) {
     prctl(PR_SET_PDEATHSIG, SIGKILL);
     if (getppid() != parent) _exit(126);  // the parent died before prctl took effect
+    if (netns_fd >= 0 && setns(netns_fd, CLONE_NEWNET) != 0) _exit(125);
     const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
     if (fd >= 0) {
       dup2(fd, STDOUT_FILENO);
@@ -51,6 +66,7 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv,
     execv(args[0], args.data());
     _exit(127);
   }
+  if (netns_fd >= 0) close(netns_fd);
 }
 
 ChildProcess::~ChildProcess() {
@@ -96,15 +112,20 @@ std::filesystem::path ExecutableDir() {
   return error ? std::filesystem::current_path() : self.parent_path();
 }
 
-std::filesystem::path FindProgram(const std::string& name, const char* env_var) {
+std::filesystem::path FindProgram(const std::string& name, const char* env_var,
+                                  const std::vector<std::filesystem::path>& also_in) {
   if (const char* override_path = std::getenv(env_var); override_path && *override_path) {
     if (std::filesystem::exists(override_path)) return override_path;
     throw std::runtime_error(std::string(env_var) + "=" + override_path + " does not exist");
   }
   const std::filesystem::path sibling = ExecutableDir() / name;
   if (std::filesystem::exists(sibling)) return sibling;
-  throw std::runtime_error("cannot find " + name + ": tried " + sibling.string() + " (set " +
-                           env_var + ")");
+  std::string tried = sibling.string();
+  for (const std::filesystem::path& dir : also_in) {
+    if (std::filesystem::exists(dir / name)) return dir / name;
+    tried += ", " + (dir / name).string();
+  }
+  throw std::runtime_error("cannot find " + name + ": tried " + tried + " (set " + env_var + ")");
 }
 
 }  // namespace umbra::supervisor

@@ -32,8 +32,20 @@ void Fleet::StartAgent(RobotId id) {
   const std::string suffix = start ? "-" + std::to_string(start + 1) : "";
   std::vector<std::string> args{agent_bin_, "--id", id.ToString(), "--lease", std::to_string(options_.lease_s),
                                 "--stats", (options_.logs / (name + suffix + ".stats.json")).string()};
+  if (options_.all_states) args.push_back("--all-states");
   for (const std::string& a : CommonArgs()) args.push_back(a);
-  agents_[id] = std::make_unique<ChildProcess>(args, options_.logs / (name + suffix + ".log"));
+  if (!agent_host_.contains(id) && !options_.agent_hosts.empty()) {
+    agent_host_[id] = options_.agent_hosts[agent_host_.size() % options_.agent_hosts.size()];
+  }
+  const std::string host = agent_host_.contains(id) ? agent_host_[id] : "";
+  agents_[id] = std::make_unique<ChildProcess>(args, options_.logs / (name + suffix + ".log"), host);
+}
+
+void Fleet::StartDiscoveryServer(const std::string& address, int port) {
+  const std::filesystem::path server = FindProgram("fast-discovery-server", "UMBRA_DISCOVERY_SERVER_BIN", {"/usr/bin"});
+  discovery_server_ = std::make_unique<ChildProcess>(
+      std::vector<std::string>{server.string(), "-i", "0", "-l", address, "-p", std::to_string(port)},
+      options_.logs / "discovery-server.log");
 }
 
 ChildProcess* Fleet::agent(RobotId id) {
@@ -55,6 +67,7 @@ void Fleet::StopAll(TeamMonitor& monitor) {
     if (!agent->WaitFor(grace)) agent->Terminate(std::chrono::seconds(2));
   }
   if (sim_ && !sim_->WaitFor(grace)) sim_->Terminate(std::chrono::seconds(2));
+  if (discovery_server_) discovery_server_->Terminate(std::chrono::seconds(2));
 }
 
 }  // namespace umbra::supervisor

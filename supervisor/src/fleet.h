@@ -19,6 +19,11 @@ struct FleetOptions {
   std::filesystem::path logs;      ///< per-process logs, stats and the bridge's state file
   double lease_s = 1.0;
   std::string child_log_level = "info";
+  /// Network namespaces ("hosts") the agents are spread over, round robin in
+  /// robot order; empty: the launcher's own. The bridge runs beside the launcher.
+  std::vector<std::string> agent_hosts;
+  /// Agents hear every state rather than their neighbourhood (--all-states).
+  bool all_states = false;
 };
 
 class Fleet {
@@ -28,6 +33,9 @@ class Fleet {
 
   void StartSim();
   void StartAgent(RobotId id);
+  /// Starts `fast-discovery-server` listening on address:port (server 0 of
+  /// ROS_DISCOVERY_SERVER), beside the launcher. Throws if it is not installed.
+  void StartDiscoveryServer(const std::string& address, int port);
   ChildProcess* sim() { return sim_.get(); }
   ChildProcess* agent(RobotId id);
   const std::map<RobotId, std::unique_ptr<ChildProcess>>& agents() const { return agents_; }
@@ -44,6 +52,8 @@ class Fleet {
   std::string sim_bin_;
   std::string agent_bin_;
   std::unique_ptr<ChildProcess> sim_;
+  std::unique_ptr<ChildProcess> discovery_server_;
+  std::map<RobotId, std::string> agent_host_;
   std::map<RobotId, std::unique_ptr<ChildProcess>> agents_;
   std::vector<std::unique_ptr<ChildProcess>> retired_;  ///< killed, kept for reaping
   int sim_starts_ = 0;

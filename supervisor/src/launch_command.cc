@@ -31,7 +31,22 @@ struct LaunchOptions {
   double lease_s = 1.0;
   std::string child_log_level = "info";
   bool quiet = false;
+  std::vector<std::string> hosts;
+  std::string discovery_server;  ///< IP:PORT, empty: none
+  bool start_discovery_server = false;
+  bool all_states = false;
 };
+
+// "IP:PORT" of a Discovery Server, split; throws std::invalid_argument.
+std::pair<std::string, int> SplitServer(const std::string& text) {
+  const std::size_t colon = text.rfind(':');
+  int port = 0;
+  if (colon == std::string::npos || colon == 0 ||
+      std::sscanf(text.c_str() + colon + 1, "%d", &port) != 1 || port <= 0 || port > 65535) {
+    throw std::invalid_argument("--discovery-server must be IPV4:PORT (e.g. 10.0.0.1:11811), got '" + text + "'");
+  }
+  return {text.substr(0, colon), port};
+}
 
 // The agents' loop statistics (written by each agent on exit), per agent and overall.
 nlohmann::json AggregateAgentStats(const std::filesystem::path& logs, const Scenario& scenario) {
@@ -79,6 +94,12 @@ void WatchChildren(Fleet& fleet, std::map<pid_t, bool>& reported) {
 
 int RunLaunch(const LaunchOptions& o) {
   const Scenario scenario = LoadScenario(o.scenario);
+  for (const std::string& host : o.hosts) {
+    if (!std::filesystem::exists("/run/netns/" + host)) {
+      throw std::invalid_argument("--hosts: no network namespace '" + host + "' (/run/netns/" + host +
+                                  "; create it with `ip netns add`)");
+    }
+  }
   const std::filesystem::path out = o.out.empty() ? "runs/" + scenario.name : o.out;
   report::RunDirectory run(out);
   const std::filesystem::path logs = out / "logs";
@@ -94,10 +115,17 @@ int RunLaunch(const LaunchOptions& o) {
                  cleaned.ports_removed);
   }
   const transport::ParticipantOptions participant = o.dds.Resolve("umbra-supervisor");
+  Fleet fleet({participant, logs, o.lease_s, o.child_log_level, o.hosts, o.all_states});
+  if (!o.discovery_server.empty()) {
+    const auto [address, port] = SplitServer(o.discovery_server);
+    // Fast DDS turns every simple-discovery participant of this process and
+    // of the children (who inherit the variable) into a client of server 0.
+    setenv("ROS_DISCOVERY_SERVER", o.discovery_server.c_str(), 1);
+    if (o.start_discovery_server) fleet.StartDiscoveryServer(address, port);
+  }
   TeamMonitor monitor(participant);
   const auto version = static_cast<std::uint32_t>(std::time(nullptr));
   monitor.PublishMission(scenario, version);
-  Fleet fleet({participant, logs, o.lease_s, o.child_log_level});
   fleet.StartSim();
   for (const RobotSpec& robot : scenario.robots) fleet.StartAgent(robot.id);
   FaultInjector faults(scenario, fleet, monitor, events, o.hold_s);
@@ -119,6 +147,9 @@ int RunLaunch(const LaunchOptions& o) {
   fleet.StopAll(monitor);
   nlohmann::json summary = RunSummary(scenario, "launch", result, fleet.AgentPids());
   summary["domain"] = participant.domain_id;
+  summary["hosts"] = o.hosts;
+  summary["discovery_server"] = o.discovery_server;
+  summary["neighbour_filter"] = !o.all_states;
   summary["sim_pid"] = fleet.sim()->pid();
   summary["faults"] = faults.Report();
   summary["runtime"] = AggregateAgentStats(logs, scenario);
@@ -141,6 +172,15 @@ void AddLaunchCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--child-log-level", o->child_log_level, "Log level of the children")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
   cmd->add_flag("--quiet", o->quiet, "No live progress line");
+  cmd->add_option("--hosts", o->hosts,
+                  "Network namespaces (ip netns) to spread the agents over, round robin: one per host")
+      ->delimiter(',');
+  cmd->add_option("--discovery-server", o->discovery_server,
+                  "Discover through the Fast DDS Discovery Server at IPV4:PORT (sets ROS_DISCOVERY_SERVER)");
+  cmd->add_flag("--start-discovery-server", o->start_discovery_server,
+                "Run fast-discovery-server on the --discovery-server address, beside the launcher")
+      ->needs(cmd->get_option("--discovery-server"));
+  cmd->add_flag("--all-states", o->all_states, "Agents hear every state, not only their neighbours'");
   o->dds.AddTo(*cmd);
   cmd->callback([o, exit_code] {
     try {

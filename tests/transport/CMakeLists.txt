@@ -1,5 +1,5 @@
 # Tests of umbra::transport. The DDS tests use the loopback-only profile and
-# their own domain ids (40-50); see transport/README.md.
+# their own domain ids (40-59); see transport/README.md.
 # ASAN_OPTIONS: under UMBRA_SANITIZE, Fast DDS 2.9's own RTPSWriter destructor
 # trips AddressSanitizer's new-delete-type-mismatch check (not our code).
 set(umbra_transport_test_env
@@ -13,6 +13,10 @@ umbra_add_test(transport_options SOURCES options_test.cc LIBS umbra::transport
   ENV SKIP_DEFAULT_XML_FILE=1)
 umbra_add_test(transport_writer_tracker SOURCES writer_tracker_test.cc LIBS umbra::transport)
 target_include_directories(transport_writer_tracker_test
+  PRIVATE $<TARGET_PROPERTY:umbra_transport,SOURCE_DIR>/src)
+
+umbra_add_test(transport_field_filter SOURCES field_filter_test.cc LIBS umbra::transport)
+target_include_directories(transport_field_filter_test
   PRIVATE $<TARGET_PROPERTY:umbra_transport,SOURCE_DIR>/src)
 
 umbra_add_test(transport_pubsub SOURCES pubsub_test.cc LIBS umbra::transport

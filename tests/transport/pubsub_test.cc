@@ -6,11 +6,13 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <fstream>
 #include <numbers>
 #include <set>
 #include <sstream>
+#include <thread>
 
 #include "dds_test_util.h"
 #include "umbra/transport/convert.h"
@@ -191,10 +193,12 @@ TEST(PubSub, DestroyedWriterIsReportedUnmatchedWithItsRobots) {
   EXPECT_EQ(reader->matched_writers(), 0u);
 }
 
-TEST(PubSub, ContentFilterDeliversOnlyStatesInsideTheBox) {
-  Participant a(LocalOptions(46, "agents"));
-  Participant b(LocalOptions(46, "neighbour"));
-  const ContentFilter box{"x > %0 AND x < %1 AND y > %2 AND y < %3", {"0", "10", "0", "10"}};
+// Writes states of robot 2 (outside the box) and robot 1 (inside) and moves
+// the box onto robot 2, with the filter expression given.
+void CheckBoxFilter(int domain, const std::string& expression) {
+  Participant a(LocalOptions(domain, "agents"));
+  Participant b(LocalOptions(domain, "neighbour"));
+  const ContentFilter box{expression, {"0", "10", "0", "10"}};
   Collector<msg::AgentState> states;
   auto reader = b.CreateReader<msg::AgentState>(states.callbacks(), &box);
   auto writer = a.CreateWriter<msg::AgentState>();
@@ -221,6 +225,38 @@ TEST(PubSub, ContentFilterDeliversOnlyStatesInsideTheBox) {
   ASSERT_TRUE(WriteUntil(
       *writer, states, [&] { return MakeState(2, 20, 5, ++seq); },
       [](const auto& c) { return c.samples().back().id() == 2; }));
+}
+
+TEST(PubSub, SqlContentFilterDeliversOnlyStatesInsideTheBox) {
+  CheckBoxFilter(46, "x > %0 AND x < %1 AND y > %2 AND y < %3");
+}
+
+TEST(PubSub, UmbraBoxFilterDeliversOnlyStatesInsideTheBox) { CheckBoxFilter(51, kBoxFilterExpression); }
+
+// The agents move their box every few steps while states keep arriving; a
+// DDS-SQL filter re-parameterised that way crashed an agent (Fast DDS 2.9
+// replaces it in place, unguarded). Umbra's filter class must survive it.
+TEST(PubSub, UmbraBoxFilterMovesWhileStatesArrive) {
+  Participant a(LocalOptions(52, "agents"));
+  Participant b(LocalOptions(52, "neighbour"));
+  const ContentFilter box{kBoxFilterExpression, {"0", "10", "0", "10"}};
+  Collector<msg::AgentState> states;
+  auto reader = b.CreateReader<msg::AgentState>(states.callbacks(), &box);
+  auto writer = a.CreateWriter<msg::AgentState>();
+  ASSERT_TRUE(writer->WaitForReaders(1, kDeadline));
+  std::atomic<bool> done{false};
+  std::thread flood([&] {
+    for (std::uint64_t seq = 1; !done; ++seq) writer->Write(MakeState(1, 5, 5, seq));
+  });
+  for (int i = 0; i < 300; ++i) {
+    const std::string hi = std::to_string(10 + i % 5);
+    reader->SetFilterParameters({"0", hi, "0", hi});
+  }
+  // Still delivering after the moves.
+  const std::size_t before = states.SamplesCopy().size();
+  EXPECT_TRUE(states.WaitUntil([&](const auto& c) { return c.samples().size() > before + 10; }));
+  done = true;
+  flood.join();
 }
 
 TEST(PubSub, MalformedFilterThrows) {

@@ -8,6 +8,8 @@
 #include <set>
 #include <sstream>
 
+#include "field_filter.h"
+
 // Last: its global `using namespace eprosima::fastrtps::types;` breaks
 // fastcdr/Cdr.h in C++20 if Cdr.h comes after it (idl/CMakeLists.txt).
 #include "umbra/idl/messagesTypeObject.h"
@@ -118,6 +120,11 @@ ParticipantCore::ParticipantCore(const ParticipantOptions& options) : options_(o
               "participant '" + options_.name + "' on domain " +
                   std::to_string(options_.domain_id) + " with profile '" + options_.profile + "'");
   try {
+    // Before any endpoint exists, so every writer can filter for Umbra readers.
+    if (participant_->register_content_filter_factory(kFieldFilterClass, &FieldFilterFactory::Instance()) !=
+        ReturnCode_t::RETCODE_OK) {
+      throw std::runtime_error(std::string("cannot register the content filter class ") + kFieldFilterClass);
+    }
     publisher_ = Require(participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT), "publisher");
     subscriber_ =
         Require(participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT), "subscriber");
@@ -148,6 +155,11 @@ void ParticipantCore::DeleteEntities() {
 dds::Topic* ParticipantCore::GetTopic(const std::string& name, dds::TypeSupport type) {
   std::lock_guard<std::mutex> lock(entities_mutex_);
   if (auto it = topics_.find(name); it != topics_.end()) return it->second;
+  // Match by type name only; announcing TypeObjects crashes Debian's
+  // fast-discovery-server 2.9.1 (types with sequences of structs, Fast-DDS
+  // issue 3296). Content filters use the locally registered TypeObjects.
+  type->auto_fill_type_object(false);
+  type->auto_fill_type_information(false);
   if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
     throw std::runtime_error("cannot register type " + type.get_type_name());
   }
@@ -163,8 +175,10 @@ dds::ContentFilteredTopic* ParticipantCore::CreateFilteredTopic(dds::Topic* topi
   std::lock_guard<std::mutex> lock(entities_mutex_);
   const std::string name =
       topic->get_name() + "_filtered_" + std::to_string(++filtered_topic_count_);
+  const char* filter_class = IsFieldFilterExpression(filter.expression) ? kFieldFilterClass
+                                                                         : eprosima::fastdds::dds::sqlfilter_name;
   return Require(
-      participant_->create_contentfilteredtopic(name, topic, filter.expression, filter.parameters),
+      participant_->create_contentfilteredtopic(name, topic, filter.expression, filter.parameters, filter_class),
       "content filtered topic " + name + " with filter \"" + filter.expression + "\" and " +
           std::to_string(filter.parameters.size()) + " parameters");
 }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "umbra/core/neighbourhood.h"
+#include "umbra/transport/endpoint.h"
 
 namespace umbra::agent {
 
@@ -41,7 +42,7 @@ struct FilterDecision {
 class NeighbourFilter {
  public:
   /// The DDS SQL expression on AgentState; parameters from Parameters().
-  static constexpr const char* kExpression = "x >= %0 AND x <= %1 AND y >= %2 AND y <= %3";
+  static constexpr const char* kExpression = transport::kBoxFilterExpression;
   /// {lo.x, hi.x, lo.y, hi.y}, rounded outwards to the micrometre.
   static std::vector<std::string> Parameters(const Box& box);
 

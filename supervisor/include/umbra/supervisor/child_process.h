@@ -16,9 +16,12 @@ namespace umbra::supervisor {
 /// its stdout and stderr go to `log_file`.
 class ChildProcess {
  public:
-  /// fork + exec of argv[0] (a path). Throws std::runtime_error when the fork
-  /// fails; an exec failure shows as exit code 127.
-  ChildProcess(const std::vector<std::string>& argv, const std::filesystem::path& log_file);
+  /// fork + exec of argv[0] (a path). With `netns` (a name made by `ip netns
+  /// add`), the child runs in that network namespace: another "host". Throws
+  /// std::runtime_error when the fork fails or the namespace does not exist;
+  /// an exec failure shows as exit code 127, a failed setns as 125.
+  ChildProcess(const std::vector<std::string>& argv, const std::filesystem::path& log_file,
+               const std::string& netns = "");
   ~ChildProcess();  ///< Kills (SIGKILL) and reaps a child still running.
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;
@@ -43,8 +46,9 @@ class ChildProcess {
 /// The directory holding the running executable (from /proc/self/exe).
 std::filesystem::path ExecutableDir();
 
-/// Finds a sibling program: env `env_var` if set, else `name` next to this
-/// executable. Throws std::runtime_error listing what was tried.
-std::filesystem::path FindProgram(const std::string& name, const char* env_var);
+/// Finds a program: env `env_var` if set, else `name` next to this
+/// executable, else in `also_in`. Throws std::runtime_error listing what was tried.
+std::filesystem::path FindProgram(const std::string& name, const char* env_var,
+                                  const std::vector<std::filesystem::path>& also_in = {});
 
 }  // namespace umbra::supervisor

@@ -52,10 +52,19 @@ struct ReaderCallbacks {
 
 /// An optional SQL-like content filter (DDS ContentFilteredTopic), e.g.
 /// "x > %0 AND x < %1 AND y > %2 AND y < %3" with four parameters.
+/// The two expressions below are Umbra's own filter class, evaluated straight
+/// from the serialized sample (tens of nanoseconds, and safe to re-parameterise
+/// while samples arrive); any other expression goes to Fast DDS's DDS-SQL.
 struct ContentFilter {
   std::string expression;
   std::vector<std::string> parameters;
 };
+
+/// AgentState inside a box: parameters x_lo, x_hi, y_lo, y_hi (metres).
+inline constexpr const char* kBoxFilterExpression = "x >= %0 AND x <= %1 AND y >= %2 AND y <= %3";
+/// A keyed sample (AgentState, Pose, VelocityCommand, IdClaim) of one robot:
+/// parameter the robot id.
+inline constexpr const char* kIdFilterExpression = "id = %0";
 
 /// Publishes samples of one topic.
 template <class Msg>
