@@ -38,11 +38,12 @@ void AgentOptions::Validate() const {
   if (!id.valid()) throw std::invalid_argument("--id must be a positive integer, got " + id.ToString());
   if (!(peer_timeout_s > 0.0)) throw std::invalid_argument("peer timeout must be > 0");
   if (!(pose_timeout_s > 0.0)) throw std::invalid_argument("pose timeout must be > 0");
+  if (!(startup_wait_s >= 0.0)) throw std::invalid_argument("--startup-wait must be >= 0, got " + std::to_string(startup_wait_s));
   participant.Validate();
 }
 
 AgentApp::AgentApp(const AgentOptions& options)
-    : options_(options), participant_(options.participant), core_(options.id, options.neighbour_filter) {
+    : options_(options), participant_(options.participant), core_(options.id, options.neighbour_filter, options.startup_wait_s) {
   options_.Validate();
   CreateEndpoints();
   spdlog::info("umbra-agent {} on domain {} as {}", options_.id.value(), participant_.domain_id(),

@@ -31,6 +31,8 @@ bool AgentCore::SetMission(const Scenario& scenario, std::uint32_t version, doub
   mission_version_ = version;
   max_speed_mps_ = scenario.MaxSpeedOf(*index);
   peers_ = PeerTable(self_);
+  mission_s_ = now_s;
+  team_heard_ = false;
   if (use_filter_) {
     const Box subscribed = filter_ ? filter_->box() : UnboundedBox();
     filter_.emplace(FilterOptionsFor(scenario));
@@ -65,6 +67,10 @@ std::optional<StepOutput> AgentCore::Step(double now_s, double peer_timeout_s) {
     const FilterDecision decision = filter_->Update(now_s, out.position, out.terms.cell);
     out.certified = decision.certified;
     if (decision.new_box) filter_change_ = decision.new_box;
+  }
+  if (!team_heard_) {
+    team_heard_ = now_s - mission_s_ >= startup_wait_s_ || peers_.size() + 1 >= scenario_->robots.size();
+    out.certified = out.certified && team_heard_;
   }
   const bool moving = mode_ == RunMode::kRunning && out.certified;
   out.velocity_mps = moving ? out.control.velocity_mps : Vec2::Zero();

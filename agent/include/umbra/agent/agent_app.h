@@ -24,6 +24,8 @@ struct AgentOptions {
   /// Hear only the AgentStates of robots that can change this robot's cell
   /// (a content filter, updated as the robot moves). Off: hear every robot.
   bool neighbour_filter = true;
+  /// After a new mission, hold until every listed robot is heard, or this long, s.
+  double startup_wait_s = 10.0;
   /// An id claim won by IdClaimer (id_claim.h), kept published while the
   /// agent runs; an empty claimant means none (the id came from --id).
   std::string claimant;

@@ -30,8 +30,11 @@ class AgentCore {
  public:
   /// With `neighbour_filter`, the agent hears only the AgentStates inside
   /// filter_box() and certifies its cell from them (neighbour_filter.h).
-  explicit AgentCore(RobotId self, bool neighbour_filter = false)
-      : self_(self), peers_(self), use_filter_(neighbour_filter) {}
+  /// After a mission arrives the agent holds until it has heard every robot
+  /// the mission lists, or for `startup_wait_s` at most (a dead robot must
+  /// not keep the team waiting), so that no agent moves on a partial view.
+  explicit AgentCore(RobotId self, bool neighbour_filter = false, double startup_wait_s = 0.0)
+      : self_(self), peers_(self), use_filter_(neighbour_filter), startup_wait_s_(startup_wait_s) {}
 
   RobotId id() const { return self_; }
 
@@ -75,6 +78,9 @@ class AgentCore {
   double pose_heard_s_ = 0.0;
   RunMode mode_ = RunMode::kRunning;
   bool use_filter_ = false;
+  double startup_wait_s_ = 0.0;
+  double mission_s_ = 0.0;      ///< when the mission arrived
+  bool team_heard_ = false;     ///< every listed robot heard, or waited long enough
   std::optional<NeighbourFilter> filter_;
   std::optional<Box> filter_change_;
 };
