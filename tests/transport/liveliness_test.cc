@@ -55,8 +55,8 @@ class ChildProcess {
 TEST(Liveliness, StoppedPeerIsLostThenBackThenUnmatched) {
   setenv("SKIP_DEFAULT_XML_FILE", "1", 0);  // inherited by the child
   Participant observer(LocalOptions(kDomain, "observer"));
-  Collector<msg::VelocityCommand> states;
-  auto reader = observer.CreateReader<msg::VelocityCommand>(states.callbacks());
+  Collector<msg::IdClaim> states;
+  auto reader = observer.CreateReader<msg::IdClaim>(states.callbacks());
 
   ChildProcess peer({UMBRA_TRANSPORT_PEER, std::to_string(kDomain), std::to_string(kRobot)});
   ASSERT_GT(peer.pid(), 0) << "cannot start " << UMBRA_TRANSPORT_PEER;

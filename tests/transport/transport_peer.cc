@@ -1,5 +1,5 @@
-// A helper process for liveliness_test: publishes the VelocityCommand of one robot
-// (a topic with liveliness)
+// A helper process for liveliness_test: publishes the IdClaim of one robot
+// (the one topic with liveliness)
 // every 50 ms on the loopback profile until SIGTERM or SIGINT.
 //   transport_test_peer DOMAIN_ID ROBOT_ID
 #include <csignal>
@@ -32,11 +32,11 @@ int main(int argc, char** argv) {
   options.name = std::string("peer ") + argv[2];
   options.profile = kLocalProfile;
   Participant participant(options);
-  auto writer = participant.CreateWriter<umbra::msg::VelocityCommand>();
-  umbra::msg::VelocityCommand state;
+  auto writer = participant.CreateWriter<umbra::msg::IdClaim>();
+  umbra::msg::IdClaim state;
+  state.claimant("peer");
   state.id(std::atoi(argv[2]));
-  for (std::uint64_t seq = 1; !g_stop; ++seq) {
-    state.seq(seq);
+  while (!g_stop) {
     state.stamp_ns(NowNs());
     writer->Write(state);
     // The publishing rate, not synchronisation.

@@ -61,12 +61,15 @@ struct TopicTraits<msg::AgentState> {
   static constexpr TopicQos kQos{Reliability::kBestEffort, Durability::kVolatile, 1, false};
 };
 
-/// High-rate setpoints: a newer one supersedes a lost one.
+/// High-rate setpoints: a newer one supersedes a lost one. The bridge's
+/// command watchdog notices a silent agent, so no liveliness: with it, every
+/// agent's participant asserted liveliness to every other participant three
+/// times a lease (N² messages: 30 000 a second for 100 agents).
 template <>
 struct TopicTraits<msg::VelocityCommand> {
   static constexpr std::string_view kName = "umbra_velocity_command";
   static constexpr bool kKeyed = true;
-  static constexpr TopicQos kQos{Reliability::kBestEffort, Durability::kVolatile, 1, true};
+  static constexpr TopicQos kQos{Reliability::kBestEffort, Durability::kVolatile, 1, false};
 };
 
 /// High-rate measurements: a newer one supersedes a lost one. Each agent
