@@ -12,3 +12,4 @@ umbra_add_benchmark(bench_evaluate)
 umbra_add_benchmark(bench_grid_vs_exact
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/../tests/core/reference_quadrature.cc)
 target_include_directories(bench_grid_vs_exact PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../tests/core)
+umbra_add_benchmark(bench_simulate_step)

@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "umbra/transport/convert.h"
@@ -38,7 +39,7 @@ void AgentOptions::Validate() const {
   if (!id.valid()) throw std::invalid_argument("--id must be a positive integer, got " + id.ToString());
   if (!(peer_timeout_s > 0.0)) throw std::invalid_argument("peer timeout must be > 0");
   if (!(pose_timeout_s > 0.0)) throw std::invalid_argument("pose timeout must be > 0");
-  if (!(startup_wait_s >= 0.0)) throw std::invalid_argument("--startup-wait must be >= 0, got " + std::to_string(startup_wait_s));
+  if (std::isnan(startup_wait_s)) throw std::invalid_argument("--startup-wait must be a number");
   participant.Validate();
 }
 
@@ -235,6 +236,7 @@ void AgentApp::Run() {
     }
     next_due += period;
     if (stop_ || !fresh_pose_) continue;  // no new pose: hold, command nothing
+    core_.NoteStateWriters(state_reader_->matched_writers(), NowS());
     const std::optional<StepOutput> out = core_.Step(NowS(), options_.peer_timeout_s);
     if (!out) continue;
     const std::int64_t pose_stamp_ns = pose_received_ns_;
@@ -242,6 +244,11 @@ void AgentApp::Run() {
     const bool running = core_.mode() == RunMode::kRunning;
     const std::optional<Box> filter_change = core_.TakeFilterChange();
     if (!out->certified) stats_.RecordUncertifiedStep();
+    if (const auto heard_s = core_.team_heard_at_s(); heard_s && !team_heard_logged_) {
+      team_heard_logged_ = true;
+      stats_.RecordTeamHeard(*heard_s);
+      spdlog::info("discovered every robot of the mission {:.2f} s after start", *heard_s);
+    }
     // DDS may deliver our own state to our own reader on this thread: unlock first.
     lock.unlock();
     Publish(*out, mission_version, running);

@@ -33,6 +33,7 @@ bool AgentCore::SetMission(const Scenario& scenario, std::uint32_t version, doub
   peers_ = PeerTable(self_);
   mission_s_ = now_s;
   team_heard_ = false;
+  team_heard_at_s_.reset();
   if (use_filter_) {
     const Box subscribed = filter_ ? filter_->box() : UnboundedBox();
     filter_.emplace(FilterOptionsFor(scenario));
@@ -69,12 +70,18 @@ std::optional<StepOutput> AgentCore::Step(double now_s, double peer_timeout_s) {
     if (decision.new_box) filter_change_ = decision.new_box;
   }
   if (!team_heard_) {
-    team_heard_ = now_s - mission_s_ >= startup_wait_s_ || peers_.size() + 1 >= scenario_->robots.size();
+    const double settle_s = 2.0 * scenario_->controller.period_s();
+    const double wait_s = startup_wait_s_ >= 0.0 ? startup_wait_s_ : 10.0 + 0.3 * scenario_->robots.size();
+    team_heard_ = (team_heard_at_s_ && now_s - *team_heard_at_s_ >= settle_s) || now_s - mission_s_ >= wait_s;
     out.certified = out.certified && team_heard_;
   }
   const bool moving = mode_ == RunMode::kRunning && out.certified;
   out.velocity_mps = moving ? out.control.velocity_mps : Vec2::Zero();
   return out;
+}
+
+void AgentCore::NoteStateWriters(std::size_t count, double now_s) {
+  if (scenario_ && !team_heard_at_s_ && count >= scenario_->robots.size()) team_heard_at_s_ = now_s;
 }
 
 std::optional<Box> AgentCore::TakeFilterChange() {

@@ -37,7 +37,8 @@ nlohmann::json LoopStats::ToJson() const {
           {"peer_states_received", peer_states_received_},
           {"peer_states_per_s", span_s > 0 ? peer_states_received_ / span_s : 0.0},
           {"filter_changes", filter_changes_},
-          {"uncertified_steps", uncertified_steps_}};
+          {"uncertified_steps", uncertified_steps_},
+          {"team_heard_s", team_heard_s_ >= 0 ? nlohmann::json(team_heard_s_) : nlohmann::json(nullptr)}};
 }
 
 }  // namespace umbra::agent

@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
   std::string log_level = "info";
   double lease_s = 1.0;
   bool all_states = false;
-  double startup_wait_s = 10.0;
+  double startup_wait_s = -1.0;
   cli.add_option("--id", id, "Robot id from the mission's robot list (default: claim a free one)");
   cli.add_option("--claim-window", claim_window_s, "Settle window of the id claim, s (about 2x discovery time)");
   dds.AddTo(cli);
@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
   cli.add_flag("--all-states", all_states,
                "Hear every agent's state, not only the neighbours' (for comparisons; traffic grows with N)");
   cli.add_option("--startup-wait", startup_wait_s,
-                 "After a mission, hold until every listed robot is heard, or this long, s");
+                 "After a mission, hold until every listed robot is discovered, or this long, s (default: 10 + 0.3 per robot)");
   cli.add_option("--stats", stats_file, "Write loop statistics (JSON) here on exit");
   cli.add_option("--log-level", log_level)->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
   try {

@@ -24,8 +24,9 @@ struct AgentOptions {
   /// Hear only the AgentStates of robots that can change this robot's cell
   /// (a content filter, updated as the robot moves). Off: hear every robot.
   bool neighbour_filter = true;
-  /// After a new mission, hold until every listed robot is heard, or this long, s.
-  double startup_wait_s = 10.0;
+  /// After a new mission, hold until every listed robot is discovered, or
+  /// this long, s (negative: 10 s plus 0.3 s per robot).
+  double startup_wait_s = -1.0;
   /// An id claim won by IdClaimer (id_claim.h), kept published while the
   /// agent runs; an empty claimant means none (the id came from --id).
   std::string claimant;
@@ -76,6 +77,7 @@ class AgentApp {
   bool fresh_pose_ = false;
   std::int64_t pose_received_ns_ = 0;  ///< the fresh pose's source stamp
   std::string duplicate_writer_;       ///< another live writer of our id
+  bool team_heard_logged_ = false;
   std::atomic<std::uint64_t> seq_{0};
   std::atomic<bool> stop_{false};
   LoopStats stats_;

@@ -30,9 +30,11 @@ class AgentCore {
  public:
   /// With `neighbour_filter`, the agent hears only the AgentStates inside
   /// filter_box() and certifies its cell from them (neighbour_filter.h).
-  /// After a mission arrives the agent holds until it has heard every robot
-  /// the mission lists, or for `startup_wait_s` at most (a dead robot must
-  /// not keep the team waiting), so that no agent moves on a partial view.
+  /// After a mission arrives the agent holds until it has discovered the
+  /// state writer of every robot the mission lists (NoteStateWriters) and
+  /// then waited two periods for their states, or for `startup_wait_s` at
+  /// most (a dead robot must not keep the team waiting; negative: 10 s plus
+  /// 0.3 s per robot), so that no agent moves on a partial view.
   explicit AgentCore(RobotId self, bool neighbour_filter = false, double startup_wait_s = 0.0)
       : self_(self), peers_(self), use_filter_(neighbour_filter), startup_wait_s_(startup_wait_s) {}
 
@@ -64,6 +66,11 @@ class AgentCore {
   /// The box the AgentState filter should use, once after each change
   /// (nullopt when unchanged or without a neighbour filter).
   std::optional<Box> TakeFilterChange();
+  /// How many AgentState writers DDS has matched (this agent's included).
+  void NoteStateWriters(std::size_t count, double now_s);
+  /// When, since the mission arrived, a writer of every robot it lists had
+  /// been discovered (not just waited for); monotonic time, s.
+  std::optional<double> team_heard_at_s() const { return team_heard_at_s_; }
   /// The neighbour filter, if any (for statistics).
   const NeighbourFilter* filter() const { return filter_ ? &*filter_ : nullptr; }
 
@@ -81,6 +88,7 @@ class AgentCore {
   double startup_wait_s_ = 0.0;
   double mission_s_ = 0.0;      ///< when the mission arrived
   bool team_heard_ = false;     ///< every listed robot heard, or waited long enough
+  std::optional<double> team_heard_at_s_;
   std::optional<NeighbourFilter> filter_;
   std::optional<Box> filter_change_;
 };

@@ -16,6 +16,8 @@ class LoopStats {
   void RecordPeerStateReceived() { ++peer_states_received_; }
   void RecordFilterChange() { ++filter_changes_; }
   void RecordUncertifiedStep() { ++uncertified_steps_; }
+  /// When the agent had heard every robot of its mission, s since it started.
+  void RecordTeamHeard(double since_start_s) { team_heard_s_ = since_start_s; }
 
   std::uint64_t steps() const { return steps_; }
   /// Steps that came more than 1.5 periods after the previous one.
@@ -30,6 +32,7 @@ class LoopStats {
   std::uint64_t peer_states_received_ = 0;
   std::uint64_t filter_changes_ = 0;
   std::uint64_t uncertified_steps_ = 0;
+  double team_heard_s_ = -1.0;
   double first_s_ = 0.0;
   double last_s_ = 0.0;
   std::vector<double> latencies_s_;
