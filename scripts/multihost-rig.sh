@@ -95,7 +95,7 @@ ip netns exec "${HOSTS[0]}" env UMBRA_RIG_HOSTS="$hosts_csv" UMBRA_RIG_ADDR0=10.
 end_s=$(date +%s.%N)
 
 {
-  echo "{\"hosts\": $K, \"command_status\": $status, \"wall_s\": $(echo "$end_s - $start_s" | bc), \"per_host\": ["
+  echo "{\"hosts\": $K, \"command_status\": $status, \"wall_s\": $(awk -v a="$start_s" -v b="$end_s" 'BEGIN { printf "%.3f", b - a }'), \"per_host\": ["
   for ((k = 0; k < K; k++)); do
     ns=${HOSTS[k]}
     read -r e_rx0 e_tx0 e_rp0 e_tp0 <<<"${BEFORE[$ns.eth0]}"

@@ -13,3 +13,17 @@ if(TARGET umbra AND TARGET umbra-agent AND TARGET umbra-sim)
     SKIP_RETURN_CODE 77
     RUN_SERIAL TRUE)
 endif()
+
+# Multi-host (issue 7): sixteen agents over three namespaces, Discovery Server
+# started by `umbra launch`, neighbour filter on (tests/netns/multihost_test.sh).
+# DDS domain 113.
+if(TARGET umbra AND TARGET umbra-agent AND TARGET umbra-sim)
+  add_test(NAME netns_multihost
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/multihost_test.sh $<TARGET_FILE_DIR:umbra>
+            ${CMAKE_CURRENT_BINARY_DIR}/netns_multihost 113)
+  set_tests_properties(netns_multihost PROPERTIES
+    LABELS "integration;netns"
+    TIMEOUT 400
+    SKIP_RETURN_CODE 77
+    RUN_SERIAL TRUE)
+endif()

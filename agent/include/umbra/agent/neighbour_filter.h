@@ -21,8 +21,11 @@ struct NeighbourFilterOptions {
   double settle_s = 0.25;
   /// A new box is this much wider than needed, so it is not reset every step.
   double slack_fraction = 0.25;
-  /// A box wider than this many times what is needed is narrowed.
-  double shrink_ratio = 3.0;
+  /// A box wider than this many times the padded need is narrowed. A first
+  /// box comes from a cell computed before discovery has found every peer
+  /// (too large); with 3 such boxes stayed, and a 100-robot agent heard 38
+  /// peers a step instead of about 16.
+  double shrink_ratio = 1.6;
   void Validate() const;
   /// How far the agent and a peer can close in on each other before the next
   /// check: both at top speed for 1.5 periods, m.

@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# ctest driver of netns_multihost (issue 7): sixteen agents spread over three
+# hosts (scripts/multihost-rig.sh: network namespaces, UDP only between them),
+# discovering each other through the Fast DDS Discovery Server that
+# `umbra launch --start-discovery-server` runs on host 0. Fails unless
+#  - the run converged and matches `umbra simulate` within 1e-3 x diameter,
+#  - every host's eth0 carried traffic (the agents really were on three hosts),
+#  - the neighbour filter cut what an agent hears below 3/4 of the team, and
+#    each agent moved its filter at least once.
+# Exit 77 (skipped) when not root or `ip netns` is unavailable.
+#
+#   multihost_test.sh BIN_DIR [WORK_DIR] [DOMAIN]
+set -uo pipefail
+
+here=$(cd "$(dirname "$0")" && pwd)
+bin=${1:?usage: multihost_test.sh BIN_DIR [WORK_DIR] [DOMAIN]}
+work=${2:-$(mktemp -d /tmp/umbra-netns-multihost.XXXXXX)}
+domain=${3:-113}
+scenario=$here/sixteen-robots.yaml
+
+if (($(id -u) != 0)); then echo "netns_multihost: skipped: needs root"; exit 77; fi
+probe="umbra-probe$$"
+if ! command -v ip >/dev/null || ! ip netns add "$probe" 2>/dev/null; then
+  echo "netns_multihost: skipped: 'ip netns' is unavailable"
+  exit 77
+fi
+ip netns del "$probe"
+command -v fast-discovery-server >/dev/null || { echo "netns_multihost: fast-discovery-server is missing"; exit 1; }
+mkdir -p "$work"
+rm -rf "$work/launch" "$work/simulate"
+
+"$bin/umbra" simulate "$scenario" --out "$work/simulate" >/dev/null || { echo "simulate failed"; exit 1; }
+"$here/../../scripts/multihost-rig.sh" 3 "$work/launch" -- env PATH="$bin:$PATH" sh -c \
+  'umbra launch "$0" --out "$1" --domain "$2" --transport network --hosts "$UMBRA_RIG_HOSTS" \
+     --discovery-server "$UMBRA_RIG_ADDR0:11811" --start-discovery-server --quiet' \
+  "$scenario" "$work/launch" "$domain"
+status=$?
+if ((status != 0)); then echo "netns_multihost: launch exited $status (logs in $work/launch/logs)"; exit 1; fi
+python3 "$here/../../scripts/compare_runs.py" "$scenario" "$work/launch" "$work/simulate" || {
+  echo "netns_multihost: the launch does not match simulate"; exit 1; }
+python3 - "$work/launch" <<'PY'
+import json, sys
+run = sys.argv[1]
+traffic = json.load(open(f"{run}/traffic.json"))
+summary = json.load(open(f"{run}/summary.json"))
+errors = []
+for host in traffic["per_host"]:
+    if host["eth0_rx_bytes"] == 0 or host["eth0_tx_bytes"] == 0:
+        errors.append(f"no traffic on eth0 of {host['ns']}")
+agents = summary["runtime"]["per_agent"]
+if len(agents) != 16:
+    errors.append(f"{len(agents)} of 16 agents reported statistics")
+for rid, a in agents.items():
+    heard_share = a["peer_states_per_s"] / (15 * a["rate_hz"]) if a["rate_hz"] > 0 else 1.0
+    if heard_share >= 0.75:
+        errors.append(f"agent {rid} heard {heard_share:.0%} of the team's states")
+    if a["filter_changes"] < 1:
+        errors.append(f"agent {rid} never moved its filter")
+    if a.get("team_heard_s") is None:
+        errors.append(f"agent {rid} never discovered the whole team")
+print("netns_multihost:", "; ".join(errors) if errors else "ok",
+      f"(eth0 bytes per host: {[h['eth0_rx_bytes'] for h in traffic['per_host']]})")
+sys.exit(1 if errors else 0)
+PY
