@@ -115,7 +115,10 @@ void AgentApp::OnMission(const msg::Mission& mission) {
   const Scenario scenario = transport::FromMessage(mission);
   std::lock_guard lock(mutex_);
   if (core_.SetMission(scenario, mission.version(), NowS())) {
-    spdlog::info("mission '{}' version {}", scenario.name, mission.version());
+    const double start_in_s = mission.start_ns() > 0 ? 1e-9 * static_cast<double>(mission.start_ns() - transport::NowNs()) : 0.0;
+    core_.SetStartTime(NowS() + start_in_s);
+    spdlog::info("mission '{}' version {}{}", scenario.name, mission.version(),
+                 start_in_s > 0 ? fmt::format(", starting in {:.1f} s", start_in_s) : "");
   } else if (mission.version() > core_.mission_version()) {
     spdlog::warn("mission version {} does not list robot {}", mission.version(), options_.id.value());
   }

@@ -32,6 +32,7 @@ bool AgentCore::SetMission(const Scenario& scenario, std::uint32_t version, doub
   max_speed_mps_ = scenario.MaxSpeedOf(*index);
   peers_ = PeerTable(self_);
   mission_s_ = now_s;
+  start_s_ = -1e300;
   team_heard_ = false;
   team_heard_at_s_.reset();
   if (use_filter_) {
@@ -75,6 +76,7 @@ std::optional<StepOutput> AgentCore::Step(double now_s, double peer_timeout_s) {
     team_heard_ = (team_heard_at_s_ && now_s - *team_heard_at_s_ >= settle_s) || now_s - mission_s_ >= wait_s;
     out.certified = out.certified && team_heard_;
   }
+  out.certified = out.certified && now_s >= start_s_;
   const bool moving = mode_ == RunMode::kRunning && out.certified;
   out.velocity_mps = moving ? out.control.velocity_mps : Vec2::Zero();
   return out;

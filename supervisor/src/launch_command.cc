@@ -13,6 +13,7 @@
 #include "umbra/report/exit_codes.h"
 #include "umbra/supervisor/child_process.h"
 #include "umbra/supervisor/commands.h"
+#include "umbra/transport/convert.h"
 #include "umbra/transport/dds_flags.h"
 #include "umbra/supervisor/supervision.h"
 #include "umbra/transport/shm_cleanup.h"
@@ -35,6 +36,7 @@ struct LaunchOptions {
   std::string discovery_server;  ///< IP:PORT, empty: none
   bool start_discovery_server = false;
   bool all_states = false;
+  std::optional<double> start_delay_s;  ///< default: 3 s + 0.15 s per robot
 };
 
 // "IP:PORT" of a Discovery Server, split; throws std::invalid_argument.
@@ -125,7 +127,11 @@ int RunLaunch(const LaunchOptions& o) {
   }
   TeamMonitor monitor(participant);
   const auto version = static_cast<std::uint32_t>(std::time(nullptr));
-  monitor.PublishMission(scenario, version);
+  // The team starts together once discovery has (most likely) finished, so
+  // no agent runs ahead of the others (a 100-robot run that did ended in
+  // another optimum than simulate).
+  const double start_delay_s = o.start_delay_s.value_or(3.0 + 0.15 * static_cast<double>(scenario.robots.size()));
+  monitor.PublishMission(scenario, version, transport::NowNs() + static_cast<std::int64_t>(start_delay_s * 1e9));
   fleet.StartSim();
   for (const RobotSpec& robot : scenario.robots) fleet.StartAgent(robot.id);
   FaultInjector faults(scenario, fleet, monitor, events, o.hold_s);
@@ -181,6 +187,10 @@ void AddLaunchCommand(CLI::App& app, int* exit_code) {
                 "Run fast-discovery-server on the --discovery-server address, beside the launcher")
       ->needs(cmd->get_option("--discovery-server"));
   cmd->add_flag("--all-states", o->all_states, "Agents hear every state, not only their neighbours'");
+  cmd->add_option("--start-delay", o->start_delay_s,
+                  "The team starts moving together this long after the mission is published, s "
+                  "(default 3 + 0.15 per robot; agents also wait until they have discovered every robot)")
+      ->check(CLI::NonNegativeNumber);
   o->dds.AddTo(*cmd);
   cmd->callback([o, exit_code] {
     try {

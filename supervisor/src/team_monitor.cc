@@ -54,8 +54,8 @@ TeamMonitor::~TeamMonitor() {
   pose_reader_.reset();
 }
 
-void TeamMonitor::PublishMission(const Scenario& scenario, std::uint32_t version) {
-  if (!mission_writer_->Write(transport::ToMessage(scenario, version))) {
+void TeamMonitor::PublishMission(const Scenario& scenario, std::uint32_t version, std::int64_t start_ns) {
+  if (!mission_writer_->Write(transport::ToMessage(scenario, version, start_ns))) {
     throw std::runtime_error("could not publish the mission");
   }
 }

@@ -116,7 +116,7 @@ void Prefixed(F&& validate) {
 
 }  // namespace
 
-msg::Mission ToMessage(const Scenario& scenario, std::uint32_t version) {
+msg::Mission ToMessage(const Scenario& scenario, std::uint32_t version, std::int64_t start_ns) {
   msg::Mission out;
   out.version(version);
   out.name(scenario.name);
@@ -149,6 +149,7 @@ msg::Mission ToMessage(const Scenario& scenario, std::uint32_t version) {
     r.max_speed_mps(robot.max_speed_mps.value_or(0.0));
     out.robots().push_back(r);
   }
+  out.start_ns(start_ns);
   return out;
 }
 
@@ -284,6 +285,10 @@ bool IsValid(const msg::IdClaim& claim, std::string* why) {
 }
 
 bool IsValid(const msg::Mission& mission, std::string* why) {
+  if (mission.start_ns() < 0) {
+    if (why != nullptr) *why = "mission start_ns must be >= 0, got " + std::to_string(mission.start_ns());
+    return false;
+  }
   try {
     (void)FromMessage(mission);
     return true;

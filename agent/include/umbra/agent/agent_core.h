@@ -66,6 +66,9 @@ class AgentCore {
   /// The box the AgentState filter should use, once after each change
   /// (nullopt when unchanged or without a neighbour filter).
   std::optional<Box> TakeFilterChange();
+  /// The team starts moving at monotonic time start_s (from Mission.start_ns);
+  /// until then the agent holds. Call after SetMission.
+  void SetStartTime(double start_s) { start_s_ = start_s; }
   /// How many AgentState writers DDS has matched (this agent's included).
   void NoteStateWriters(std::size_t count, double now_s);
   /// When, since the mission arrived, a writer of every robot it lists had
@@ -89,6 +92,7 @@ class AgentCore {
   double mission_s_ = 0.0;      ///< when the mission arrived
   bool team_heard_ = false;     ///< every listed robot heard, or waited long enough
   std::optional<double> team_heard_at_s_;
+  double start_s_ = -1e300;
   std::optional<NeighbourFilter> filter_;
   std::optional<Box> filter_change_;
 };

@@ -47,7 +47,8 @@ class TeamMonitor {
   ~TeamMonitor();
 
   /// Publishes (and keeps, for late joiners) the mission.
-  void PublishMission(const Scenario& scenario, std::uint32_t version);
+  /// start_ns: wall clock at which agents start moving together (0: at once).
+  void PublishMission(const Scenario& scenario, std::uint32_t version, std::int64_t start_ns = 0);
   /// Sends a lifecycle command to one robot (id 0: all) and waits up to
   /// `timeout` for the readers matched at that time to acknowledge it.
   void SendCommand(msg::CommandKind kind, std::int32_t target_id, std::chrono::milliseconds timeout,

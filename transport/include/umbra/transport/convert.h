@@ -19,7 +19,7 @@ inline constexpr double kMaxAbsVelocity_mps = 1e3;
 
 /// The mission message for `scenario`, tagged with `version`. A robot without
 /// its own speed limit gets max_speed_mps = 0 ("use the hardware's").
-msg::Mission ToMessage(const Scenario& scenario, std::uint32_t version);
+msg::Mission ToMessage(const Scenario& scenario, std::uint32_t version, std::int64_t start_ns = 0);
 
 /// The scenario a mission describes, fully validated: the region with
 /// ConvexPolygon::FromVertices, the mixtures, controller and hardware options
