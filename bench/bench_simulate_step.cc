@@ -31,11 +31,20 @@ Scenario MakeScenario(int robots) {
   return s;
 }
 
+// Every iteration steps from the start configuration, so the figure is one
+// step's cost (Evaluate, controls, moves, one more Evaluate for the H check)
+// and not an average over a run's step halvings.
 void BM_SimulateStep(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
-  Simulation sim(MakeScenario(n));
+  const Scenario scenario = MakeScenario(n);
   for (auto _ : state) {
+    state.PauseTiming();
+    Simulation sim(scenario);
+    state.ResumeTiming();
     if (!sim.Step()) state.SkipWithError("converged");
+    state.PauseTiming();
+    if (sim.last_halvings() > 0) state.SkipWithError("the first step needed halvings");
+    state.ResumeTiming();
   }
   state.SetComplexityN(n);
   state.counters["per_robot"] = benchmark::Counter(
