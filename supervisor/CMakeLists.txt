@@ -2,6 +2,7 @@
 add_library(umbra_supervisor
   src/child_process.cc
   src/fault_injector.cc
+  src/silent_restart.cc
   src/fleet.cc
   src/launch_command.cc
   src/monitor_commands.cc

@@ -10,6 +10,7 @@
 #include "fault_injector.h"
 #include "fleet.h"
 #include "run_summary.h"
+#include "silent_restart.h"
 #include "umbra/report/exit_codes.h"
 #include "umbra/supervisor/child_process.h"
 #include "umbra/supervisor/commands.h"
@@ -37,6 +38,7 @@ struct LaunchOptions {
   bool start_discovery_server = false;
   bool all_states = false;
   std::optional<double> start_delay_s;  ///< default: 3 s + 0.15 s per robot
+  std::optional<double> restart_silent_after_s;  ///< default: start delay + 20 s
 };
 
 // "IP:PORT" of a Discovery Server, split; throws std::invalid_argument.
@@ -135,6 +137,7 @@ int RunLaunch(const LaunchOptions& o) {
   fleet.StartSim();
   for (const RobotSpec& robot : scenario.robots) fleet.StartAgent(robot.id);
   FaultInjector faults(scenario, fleet, monitor, events, o.hold_s);
+  SilentAgentRestarter silent(scenario, fleet, monitor, events, o.restart_silent_after_s.value_or(start_delay_s + 20.0));
   SupervisionOptions options;
   options.hold_s = o.hold_s;
   options.max_time_s = scenario.controller.max_time_s;
@@ -148,6 +151,7 @@ int RunLaunch(const LaunchOptions& o) {
   const SupervisionResult result =
       Supervise(scenario, version, monitor, &run, options, stop, [&](const Tick& tick) {
         WatchChildren(fleet, reported);
+        silent.OnTick(tick.t_s);
         faults.OnTick(tick.t_s, tick.team_converged);
       });
   fleet.StopAll(monitor);
@@ -191,6 +195,9 @@ void AddLaunchCommand(CLI::App& app, int* exit_code) {
                   "The team starts moving together this long after the mission is published, s "
                   "(default 3 + 0.15 per robot; agents also wait until they have discovered every robot)")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--restart-silent-after", o->restart_silent_after_s,
+                  "Restart an agent not heard this long after its start, s (default: start delay + 20; twice at most)")
+      ->check(CLI::PositiveNumber);
   o->dds.AddTo(*cmd);
   cmd->callback([o, exit_code] {
     try {

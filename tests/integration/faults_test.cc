@@ -105,6 +105,34 @@ transport::ParticipantOptions Observer(int domain) {
   return o;
 }
 
+// An agent process that comes up but is never heard (seen at 100 agents: the
+// participant discovered nothing) is replaced by the launcher.
+TEST(Faults, LaunchRestartsAnAgentThatIsNeverHeard) {
+  const std::filesystem::path dir = TestDir("silent");
+  const std::filesystem::path marker = dir / "robot-2-was-silent";
+  std::filesystem::remove(marker);
+  // Robot 2's first process only sleeps; its second one is the real agent.
+  const auto wrapper = WriteFile(dir / "agent.sh", "#!/bin/sh\n"
+                                 "if [ \"$2\" = 2 ] && [ ! -e '" + marker.string() + "' ]; then\n"
+                                 "  touch '" + marker.string() + "'; exec sleep 600\n"
+                                 "fi\n"
+                                 "exec '" + (BinDir() / "umbra-agent").string() + "' \"$@\"\n");
+  std::filesystem::permissions(wrapper, std::filesystem::perms::owner_all);
+  setenv("UMBRA_AGENT_BIN", wrapper.c_str(), 1);
+  const std::string scenario_file = (SourceDir() / "scenarios/two-robots.yaml").string();
+  supervisor::ChildProcess launch({(BinDir() / "umbra").string(), "launch", scenario_file, "--out",
+                                   (dir / "run").string(), "--domain", "68", "--quiet", "--start-delay", "0.5",
+                                   "--restart-silent-after", "3", "--profiles", ProfilesFile()},
+                                  dir / "launch.log");
+  const std::optional<int> status = launch.WaitFor(180s);
+  unsetenv("UMBRA_AGENT_BIN");
+  ASSERT_TRUE(status.has_value());
+  ASSERT_EQ(*status, 0) << ReadText(dir / "launch.log");
+  EXPECT_TRUE(std::filesystem::exists(marker)) << "the silent first start did not happen";
+  EXPECT_THAT(ReadText(dir / "run/events.csv"), HasSubstr(",restart_silent,2,"));
+  EXPECT_THAT(ReadText(dir / "run/events.csv"), ::testing::Not(HasSubstr(",restart_silent,1,")));
+}
+
 TEST(Faults, KilledSupervisorLeavesTheTeamRunningAndANewSuperviseTakesOver) {
   const std::filesystem::path dir = TestDir("supervisor");
   const auto scenario_file = WriteFile(dir / "team.yaml", kFourRobots);
