@@ -6,7 +6,10 @@
 #  - the run converged and matches `umbra simulate` within 1e-3 x diameter,
 #  - every host's eth0 carried traffic (the agents really were on three hosts),
 #  - the neighbour filter cut what an agent hears below 3/4 of the team, and
-#    each agent moved its filter at least once.
+#    each agent moved its filter at least once,
+#  - every agent's last reported cell masses (computed from the neighbours its
+#    filter let through) equal those of the full-information cells at the
+#    team's last reported positions (`umbra eval`), to 1e-4 relative.
 # Exit 77 (skipped) when not root or `ip netns` is unavailable.
 #
 #   multihost_test.sh BIN_DIR [WORK_DIR] [DOMAIN]
@@ -38,9 +41,25 @@ status=$?
 if ((status != 0)); then echo "netns_multihost: launch exited $status (logs in $work/launch/logs)"; exit 1; fi
 python3 "$here/../../scripts/compare_runs.py" "$scenario" "$work/launch" "$work/simulate" || {
   echo "netns_multihost: the launch does not match simulate"; exit 1; }
-python3 - "$work/launch" <<'PY'
-import json, sys
+python3 - "$work/launch/states.csv" "$work/positions.csv" <<'PY' || exit 1
+import csv, sys
+last = {}
+for row in csv.DictReader(open(sys.argv[1])):
+    last[int(row["id"])] = row
+with open(sys.argv[2], "w") as out:
+    out.write("id,x,y\n")
+    for rid, row in sorted(last.items()):
+        out.write(f"{rid},{row['x']},{row['y']}\n")
+PY
+"$bin/umbra" eval --mission "$scenario" --positions "$work/positions.csv" --json >"$work/full-information.json" || {
+  echo "netns_multihost: umbra eval failed"; exit 1; }
+python3 - "$work/launch" "$work/full-information.json" <<'PY'
+import csv, json, sys
 run = sys.argv[1]
+full = {a["id"]: a for a in json.load(open(sys.argv[2]))["agents"]}
+last = {}
+for row in csv.DictReader(open(f"{run}/states.csv")):
+    last[int(row["id"])] = row
 traffic = json.load(open(f"{run}/traffic.json"))
 summary = json.load(open(f"{run}/summary.json"))
 errors = []
@@ -58,6 +77,11 @@ for rid, a in agents.items():
         errors.append(f"agent {rid} never moved its filter")
     if a.get("team_heard_s") is None:
         errors.append(f"agent {rid} never discovered the whole team")
+for rid, row in last.items():
+    mass1, expected1 = float(row["mass1"]), full[rid]["mass1"]
+    if abs(mass1 - expected1) > 1e-4 * expected1 or abs(float(row["mass2"]) - full[rid]["mass2"]) > 1e-6:
+        errors.append(f"agent {rid}'s cell masses {mass1}, {row['mass2']} differ from the full-information "
+                      f"cell's {expected1}, {full[rid]['mass2']}")
 print("netns_multihost:", "; ".join(errors) if errors else "ok",
       f"(eth0 bytes per host: {[h['eth0_rx_bytes'] for h in traffic['per_host']]})")
 sys.exit(1 if errors else 0)
