@@ -220,6 +220,15 @@ void AgentApp::ApplyFilter(const Box& box) {
   spdlog::debug("listening to [{}, {}] x [{}, {}]", parameters[0], parameters[1], parameters[2], parameters[3]);
 }
 
+void AgentApp::RecordCertification(const StepOutput& out) {
+  if (!out.certified) stats_.RecordUncertifiedStep();
+  if (const auto heard_s = core_.team_heard_at_s(); heard_s && !team_heard_logged_) {
+    team_heard_logged_ = true;
+    stats_.RecordTeamHeard(*heard_s);
+    spdlog::info("discovered every robot of the mission {:.2f} s after start", *heard_s);
+  }
+}
+
 void AgentApp::Run() {
   auto next_due = std::chrono::steady_clock::now();
   while (!stop_) {
@@ -246,12 +255,7 @@ void AgentApp::Run() {
     const std::uint32_t mission_version = core_.mission_version();
     const bool running = core_.mode() == RunMode::kRunning;
     const std::optional<Box> filter_change = core_.TakeFilterChange();
-    if (!out->certified) stats_.RecordUncertifiedStep();
-    if (const auto heard_s = core_.team_heard_at_s(); heard_s && !team_heard_logged_) {
-      team_heard_logged_ = true;
-      stats_.RecordTeamHeard(*heard_s);
-      spdlog::info("discovered every robot of the mission {:.2f} s after start", *heard_s);
-    }
+    RecordCertification(*out);
     // DDS may deliver our own state to our own reader on this thread: unlock first.
     lock.unlock();
     Publish(*out, mission_version, running);

@@ -56,6 +56,8 @@ class AgentApp {
   void OnSupervisor(const msg::SupervisorCommand& command);
   /// Writes the command and the state. Called without the lock held.
   void Publish(const StepOutput& out, std::uint32_t mission_version, bool running);
+  /// Statistics of certification and discovery. Called with the lock held.
+  void RecordCertification(const StepOutput& out);
   /// Moves the AgentState filter. Called without the lock held.
   void ApplyFilter(const Box& box);
   double NowS() const;
