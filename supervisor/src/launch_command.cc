@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <thread>
 
 #include "fault_injector.h"
 #include "fleet.h"
@@ -37,8 +38,8 @@ struct LaunchOptions {
   std::string discovery_server;  ///< IP:PORT, empty: none
   bool start_discovery_server = false;
   bool all_states = false;
-  std::optional<double> start_delay_s;  ///< default: 3 s + 0.15 s per robot
-  std::optional<double> restart_silent_after_s;  ///< default: start delay + 20 s
+  std::optional<double> start_delay_s;  ///< default: 1 s + 0.02 s per robot
+  std::optional<double> restart_silent_after_s;  ///< default: 20 s
 };
 
 // "IP:PORT" of a Discovery Server, split; throws std::invalid_argument.
@@ -86,6 +87,33 @@ nlohmann::json AggregateAgentStats(const std::filesystem::path& logs, const Scen
           {"per_agent", per_agent}};
 }
 
+// Holds the team (mission `holding`, with a start an hour ahead) until every
+// agent is heard on it or `deadline_s` passes, then publishes the same mission
+// as version holding + 1, starting `delay_s` later: every agent starts at the
+// same instant however long discovery took. (A 100-robot team whose agents
+// each started when their own discovery finished took another path than
+// `umbra simulate` and ended in another optimum.) Returns the version to run.
+std::uint32_t StartTogether(const Scenario& scenario, TeamMonitor& monitor, SilentAgentRestarter& silent,
+                            std::uint32_t holding, double deadline_s, double delay_s, const std::atomic<bool>& stop) {
+  const auto begin = std::chrono::steady_clock::now();
+  const auto elapsed_s = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count(); };
+  std::size_t heard = 0;
+  while (!stop && elapsed_s() < deadline_s) {
+    heard = 0;
+    for (const auto& [id, r] : monitor.Agents()) heard += r.mission_version == holding;
+    if (heard >= scenario.robots.size()) break;
+    silent.OnTick(0.0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));  // polling interval, not synchronisation
+  }
+  if (heard < scenario.robots.size()) {
+    spdlog::warn("starting with {} of {} agents heard after {:.1f} s", heard, scenario.robots.size(), elapsed_s());
+  } else {
+    spdlog::info("all {} agents heard after {:.1f} s; starting in {:.1f} s", heard, elapsed_s(), delay_s);
+  }
+  monitor.PublishMission(scenario, holding + 1, transport::NowNs() + static_cast<std::int64_t>(delay_s * 1e9));
+  return holding + 1;
+}
+
 void WatchChildren(Fleet& fleet, std::map<pid_t, bool>& reported) {
   for (const auto& [id, agent] : fleet.agents()) {
     const std::optional<int> status = agent->Poll();
@@ -128,16 +156,16 @@ int RunLaunch(const LaunchOptions& o) {
     if (o.start_discovery_server) fleet.StartDiscoveryServer(address, port);
   }
   TeamMonitor monitor(participant);
-  const auto version = static_cast<std::uint32_t>(std::time(nullptr));
-  // The team starts together once discovery has (most likely) finished, so
-  // no agent runs ahead of the others (a 100-robot run that did ended in
-  // another optimum than simulate).
-  const double start_delay_s = o.start_delay_s.value_or(3.0 + 0.15 * static_cast<double>(scenario.robots.size()));
-  monitor.PublishMission(scenario, version, transport::NowNs() + static_cast<std::int64_t>(start_delay_s * 1e9));
+  const auto holding = static_cast<std::uint32_t>(std::time(nullptr));
+  constexpr double kHour_s = 3600.0;
+  monitor.PublishMission(scenario, holding, transport::NowNs() + static_cast<std::int64_t>(kHour_s * 1e9));
   fleet.StartSim();
   for (const RobotSpec& robot : scenario.robots) fleet.StartAgent(robot.id);
   FaultInjector faults(scenario, fleet, monitor, events, o.hold_s);
-  SilentAgentRestarter silent(scenario, fleet, monitor, events, o.restart_silent_after_s.value_or(start_delay_s + 20.0));
+  SilentAgentRestarter silent(scenario, fleet, monitor, events, o.restart_silent_after_s.value_or(20.0));
+  const double robots = static_cast<double>(scenario.robots.size());
+  const std::uint32_t version = StartTogether(scenario, monitor, silent, holding, 60.0 + 0.5 * robots,
+                                              o.start_delay_s.value_or(1.0 + 0.02 * robots), stop);
   SupervisionOptions options;
   options.hold_s = o.hold_s;
   options.max_time_s = scenario.controller.max_time_s;
@@ -192,11 +220,11 @@ void AddLaunchCommand(CLI::App& app, int* exit_code) {
       ->needs(cmd->get_option("--discovery-server"));
   cmd->add_flag("--all-states", o->all_states, "Agents hear every state, not only their neighbours'");
   cmd->add_option("--start-delay", o->start_delay_s,
-                  "The team starts moving together this long after the mission is published, s "
-                  "(default 3 + 0.15 per robot; agents also wait until they have discovered every robot)")
+                  "Once every agent is heard, the team starts moving together this much later, s "
+                  "(default 1 + 0.02 per robot)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--restart-silent-after", o->restart_silent_after_s,
-                  "Restart an agent not heard this long after its start, s (default: start delay + 20; twice at most)")
+                  "Restart an agent not heard this long after its start, s (default 20; twice at most)")
       ->check(CLI::PositiveNumber);
   o->dds.AddTo(*cmd);
   cmd->callback([o, exit_code] {

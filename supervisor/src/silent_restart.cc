@@ -19,6 +19,7 @@ SilentAgentRestarter::SilentAgentRestarter(const Scenario& scenario, Fleet& flee
 
 void SilentAgentRestarter::OnTick(double t_s) {
   if (watched_.empty()) return;
+  const double now_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - epoch_).count();
   const std::map<RobotId, AgentRecord> heard = monitor_.Agents();
   for (auto it = watched_.begin(); it != watched_.end();) {
     const RobotId id = *it;
@@ -26,9 +27,9 @@ void SilentAgentRestarter::OnTick(double t_s) {
       it = watched_.erase(it);  // heard once: from now on faults and staleness are the monitor's
       continue;
     }
-    if (t_s - started_s_[id] >= after_s_) {
+    if (now_s - started_s_[id] >= after_s_) {
       ++restarts_[id];
-      started_s_[id] = t_s;
+      started_s_[id] = now_s;
       spdlog::warn("agent {} not heard {:.0f} s after its start: restarting it ({} of {})", id.value(), after_s_,
                    restarts_[id], max_restarts_);
       events_.row() << t_s << ",restart_silent," << id.value() << ",not heard " << after_s_ << " s after start\n";

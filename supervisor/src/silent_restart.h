@@ -1,6 +1,7 @@
 // Restarts agents `umbra launch` started that are never heard from.
 #pragma once
 
+#include <chrono>
 #include <map>
 #include <set>
 
@@ -20,7 +21,9 @@ class SilentAgentRestarter {
   SilentAgentRestarter(const Scenario& scenario, Fleet& fleet, TeamMonitor& monitor, report::CsvLog& events,
                        double after_s, int max_restarts = 2);
 
-  /// t_s: seconds since supervision started.
+  /// Restarts the agents due. t_s (seconds since supervision started, 0
+  /// before) is only the time written to events.csv; ages come from a
+  /// monotonic clock started with this object.
   void OnTick(double t_s);
 
  private:
@@ -32,6 +35,7 @@ class SilentAgentRestarter {
   std::set<RobotId> watched_;
   std::map<RobotId, int> restarts_;
   std::map<RobotId, double> started_s_;  ///< when each watched agent was last (re)started
+  std::chrono::steady_clock::time_point epoch_ = std::chrono::steady_clock::now();
 };
 
 }  // namespace umbra::supervisor
