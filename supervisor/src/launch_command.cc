@@ -39,7 +39,7 @@ struct LaunchOptions {
   bool start_discovery_server = false;
   bool all_states = false;
   std::optional<double> start_delay_s;  ///< default: 1 s + 0.02 s per robot
-  std::optional<double> restart_silent_after_s;  ///< default: 20 s
+  std::optional<double> restart_silent_after_s;  ///< default: 20 s + 0.2 s per robot
 };
 
 // "IP:PORT" of a Discovery Server, split; throws std::invalid_argument.
@@ -162,8 +162,8 @@ int RunLaunch(const LaunchOptions& o) {
   fleet.StartSim();
   for (const RobotSpec& robot : scenario.robots) fleet.StartAgent(robot.id);
   FaultInjector faults(scenario, fleet, monitor, events, o.hold_s);
-  SilentAgentRestarter silent(scenario, fleet, monitor, events, o.restart_silent_after_s.value_or(20.0));
   const double robots = static_cast<double>(scenario.robots.size());
+  SilentAgentRestarter silent(scenario, fleet, monitor, events, o.restart_silent_after_s.value_or(20.0 + 0.2 * robots));
   const std::uint32_t version = StartTogether(scenario, monitor, silent, holding, 60.0 + 0.5 * robots,
                                               o.start_delay_s.value_or(1.0 + 0.02 * robots), stop);
   SupervisionOptions options;
@@ -224,7 +224,7 @@ void AddLaunchCommand(CLI::App& app, int* exit_code) {
                   "(default 1 + 0.02 per robot)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--restart-silent-after", o->restart_silent_after_s,
-                  "Restart an agent not heard this long after its start, s (default 20; twice at most)")
+                  "Restart an agent not heard this long after its start, s (default 20 + 0.2 per robot; twice at most)")
       ->check(CLI::PositiveNumber);
   o->dds.AddTo(*cmd);
   cmd->callback([o, exit_code] {

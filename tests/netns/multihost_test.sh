@@ -78,8 +78,11 @@ for rid, a in agents.items():
     if a.get("team_heard_s") is None:
         errors.append(f"agent {rid} never discovered the whole team")
 for rid, row in last.items():
+    # 1e-4 relative: the team still creeps by under a millimetre a period at
+    # convergence, and the states a cell was computed from are a period old.
     mass1, expected1 = float(row["mass1"]), full[rid]["mass1"]
-    if abs(mass1 - expected1) > 1e-4 * expected1 or abs(float(row["mass2"]) - full[rid]["mass2"]) > 1e-6:
+    mass2, expected2 = float(row["mass2"]), full[rid]["mass2"]
+    if abs(mass1 - expected1) > 1e-4 * expected1 or abs(mass2 - expected2) > 1e-4 * max(expected2, 1e-3):
         errors.append(f"agent {rid}'s cell masses {mass1}, {row['mass2']} differ from the full-information "
                       f"cell's {expected1}, {full[rid]['mass2']}")
 print("netns_multihost:", "; ".join(errors) if errors else "ok",
