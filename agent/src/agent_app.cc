@@ -225,7 +225,7 @@ void AgentApp::RecordCertification(const StepOutput& out) {
   if (const auto heard_s = core_.team_heard_at_s(); heard_s && !team_heard_logged_) {
     team_heard_logged_ = true;
     stats_.RecordTeamHeard(*heard_s);
-    spdlog::info("discovered every robot of the mission {:.2f} s after start", *heard_s);
+    spdlog::info("heard every robot of the mission {:.2f} s after start", *heard_s);
   }
 }
 
@@ -248,7 +248,6 @@ void AgentApp::Run() {
     }
     next_due += period;
     if (stop_ || !fresh_pose_) continue;  // no new pose: hold, command nothing
-    core_.NoteStateWriters(state_reader_->matched_writers(), NowS());
     const std::optional<StepOutput> out = core_.Step(NowS(), options_.peer_timeout_s);
     if (!out) continue;
     const std::int64_t pose_stamp_ns = pose_received_ns_;

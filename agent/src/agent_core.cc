@@ -65,7 +65,12 @@ std::optional<StepOutput> AgentCore::Step(double now_s, double peer_timeout_s) {
   out.control = ComputeAgentControl(*problem_, out.terms, out.position, scenario_->controller,
                                     max_speed_mps_);
   out.h_i = problem_->k1 * out.terms.coverage() - problem_->k2 * out.terms.exposure();
-  if (filter_) {
+  if (!team_heard_at_s_ && peers_.size() + 1 >= scenario_->robots.size()) team_heard_at_s_ = now_s;
+  // The box stays wide open until the whole team has been heard: only a
+  // sample proves that a peer's writer sends to this reader (discovery is
+  // matched separately on each side), and an agent whose peers had not yet
+  // matched it once moved as if alone.
+  if (filter_ && team_heard_) {
     const FilterDecision decision = filter_->Update(now_s, out.position, out.terms.cell);
     out.certified = decision.certified;
     if (decision.new_box) filter_change_ = decision.new_box;
@@ -80,10 +85,6 @@ std::optional<StepOutput> AgentCore::Step(double now_s, double peer_timeout_s) {
   const bool moving = mode_ == RunMode::kRunning && out.certified;
   out.velocity_mps = moving ? out.control.velocity_mps : Vec2::Zero();
   return out;
-}
-
-void AgentCore::NoteStateWriters(std::size_t count, double now_s) {
-  if (scenario_ && !team_heard_at_s_ && count >= scenario_->robots.size()) team_heard_at_s_ = now_s;
 }
 
 std::optional<Box> AgentCore::TakeFilterChange() {

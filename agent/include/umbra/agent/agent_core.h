@@ -30,11 +30,11 @@ class AgentCore {
  public:
   /// With `neighbour_filter`, the agent hears only the AgentStates inside
   /// filter_box() and certifies its cell from them (neighbour_filter.h).
-  /// After a mission arrives the agent holds until it has discovered the
-  /// state writer of every robot the mission lists (NoteStateWriters) and
-  /// then waited two periods for their states, or for `startup_wait_s` at
-  /// most (a dead robot must not keep the team waiting; negative: 10 s plus
-  /// 0.3 s per robot), so that no agent moves on a partial view.
+  /// After a mission arrives the agent holds, hearing every state (its
+  /// neighbour filter wide open), until it has heard every robot the mission
+  /// lists and two more periods have passed, or for `startup_wait_s` at most
+  /// (a dead robot must not keep the team waiting; negative: 10 s plus 0.3 s
+  /// per robot), so that no agent moves on a partial view.
   explicit AgentCore(RobotId self, bool neighbour_filter = false, double startup_wait_s = 0.0)
       : self_(self), peers_(self), use_filter_(neighbour_filter), startup_wait_s_(startup_wait_s) {}
 
@@ -69,10 +69,8 @@ class AgentCore {
   /// The team starts moving at monotonic time start_s (from Mission.start_ns);
   /// until then the agent holds. Call after SetMission.
   void SetStartTime(double start_s) { start_s_ = start_s; }
-  /// How many AgentState writers DDS has matched (this agent's included).
-  void NoteStateWriters(std::size_t count, double now_s);
-  /// When, since the mission arrived, a writer of every robot it lists had
-  /// been discovered (not just waited for); monotonic time, s.
+  /// When, since the mission arrived, a state of every robot it lists had
+  /// been heard (not just waited for); monotonic time, s.
   std::optional<double> team_heard_at_s() const { return team_heard_at_s_; }
   /// The neighbour filter, if any (for statistics).
   const NeighbourFilter* filter() const { return filter_ ? &*filter_ : nullptr; }
