@@ -56,12 +56,8 @@ std::optional<StepOutput> AgentCore::Step(double now_s, double peer_timeout_s) {
   peers_.ExpireOlderThan(now_s, peer_timeout_s);
   StepOutput out;
   out.position = *pose_;
-  std::vector<Vec2> others;
-  for (const auto& [id, peer] : peers_.entries()) {
-    if (!filter_ || filter_->Trusts(now_s, peer.position, now_s - peer.heard_s)) others.push_back(peer.position);
-  }
   out.terms = EvaluateAgent(*problem_, out.position,
-                            ComputeVoronoiCell(problem_->region, out.position, others));
+                            ComputeVoronoiCell(problem_->region, out.position, TrustedPeers(now_s)));
   out.control = ComputeAgentControl(*problem_, out.terms, out.position, scenario_->controller,
                                     max_speed_mps_);
   out.h_i = problem_->k1 * out.terms.coverage() - problem_->k2 * out.terms.exposure();
@@ -75,16 +71,27 @@ std::optional<StepOutput> AgentCore::Step(double now_s, double peer_timeout_s) {
     out.certified = decision.certified;
     if (decision.new_box) filter_change_ = decision.new_box;
   }
+  out.certified = out.certified && Released(now_s);
+  const bool moving = mode_ == RunMode::kRunning && out.certified;
+  out.velocity_mps = moving ? out.control.velocity_mps : Vec2::Zero();
+  return out;
+}
+
+std::vector<Vec2> AgentCore::TrustedPeers(double now_s) const {
+  std::vector<Vec2> others;
+  for (const auto& [id, peer] : peers_.entries()) {
+    if (!filter_ || filter_->Trusts(now_s, peer.position, now_s - peer.heard_s)) others.push_back(peer.position);
+  }
+  return others;
+}
+
+bool AgentCore::Released(double now_s) {
   if (!team_heard_) {
     const double settle_s = 2.0 * scenario_->controller.period_s();
     const double wait_s = startup_wait_s_ >= 0.0 ? startup_wait_s_ : 10.0 + 0.3 * scenario_->robots.size();
     team_heard_ = (team_heard_at_s_ && now_s - *team_heard_at_s_ >= settle_s) || now_s - mission_s_ >= wait_s;
-    out.certified = out.certified && team_heard_;
   }
-  out.certified = out.certified && now_s >= start_s_;
-  const bool moving = mode_ == RunMode::kRunning && out.certified;
-  out.velocity_mps = moving ? out.control.velocity_mps : Vec2::Zero();
-  return out;
+  return team_heard_ && now_s >= start_s_;
 }
 
 std::optional<Box> AgentCore::TakeFilterChange() {

@@ -76,6 +76,12 @@ class AgentCore {
   const NeighbourFilter* filter() const { return filter_ ? &*filter_ : nullptr; }
 
  private:
+  /// Positions of the peers the neighbour filter still trusts.
+  std::vector<Vec2> TrustedPeers(double now_s) const;
+  /// Whether the start-up hold is over: the team heard (or waited for) and
+  /// the mission's start time passed.
+  bool Released(double now_s);
+
   RobotId self_;
   PeerTable peers_;
   std::optional<Scenario> scenario_;
