@@ -30,11 +30,4 @@ std::vector<RobotId> PeerTable::ExpireOlderThan(double now_s, double timeout_s) 
   return expired;
 }
 
-std::vector<Vec2> PeerTable::Positions() const {
-  std::vector<Vec2> out;
-  out.reserve(peers_.size());
-  for (const auto& [id, entry] : peers_) out.push_back(entry.position);
-  return out;
-}
-
 }  // namespace umbra::agent

@@ -87,6 +87,25 @@ nlohmann::json AggregateAgentStats(const std::filesystem::path& logs, const Scen
           {"per_agent", per_agent}};
 }
 
+void CheckHosts(const std::vector<std::string>& hosts) {
+  for (const std::string& host : hosts) {
+    if (!std::filesystem::exists("/run/netns/" + host)) {
+      throw std::invalid_argument("--hosts: no network namespace '" + host + "' (/run/netns/" + host +
+                                  "; create it with `ip netns add`)");
+    }
+  }
+}
+
+// Before any participant of this process exists: Fast DDS turns every
+// simple-discovery participant of this process and of the children (who
+// inherit the variable) into a client of server 0.
+void UseDiscoveryServer(const LaunchOptions& o, Fleet& fleet) {
+  if (o.discovery_server.empty()) return;
+  const auto [address, port] = SplitServer(o.discovery_server);
+  setenv("ROS_DISCOVERY_SERVER", o.discovery_server.c_str(), 1);
+  if (o.start_discovery_server) fleet.StartDiscoveryServer(address, port);
+}
+
 // Holds the team (mission `holding`, with a start an hour ahead) until every
 // agent is heard on it or `deadline_s` passes, then publishes the same mission
 // as version holding + 1, starting `delay_s` later: every agent starts at the
@@ -126,12 +145,7 @@ void WatchChildren(Fleet& fleet, std::map<pid_t, bool>& reported) {
 
 int RunLaunch(const LaunchOptions& o) {
   const Scenario scenario = LoadScenario(o.scenario);
-  for (const std::string& host : o.hosts) {
-    if (!std::filesystem::exists("/run/netns/" + host)) {
-      throw std::invalid_argument("--hosts: no network namespace '" + host + "' (/run/netns/" + host +
-                                  "; create it with `ip netns add`)");
-    }
-  }
+  CheckHosts(o.hosts);
   const std::filesystem::path out = o.out.empty() ? "runs/" + scenario.name : o.out;
   report::RunDirectory run(out);
   const std::filesystem::path logs = out / "logs";
@@ -148,13 +162,7 @@ int RunLaunch(const LaunchOptions& o) {
   }
   const transport::ParticipantOptions participant = o.dds.Resolve("umbra-supervisor");
   Fleet fleet({participant, logs, o.lease_s, o.child_log_level, o.hosts, o.all_states});
-  if (!o.discovery_server.empty()) {
-    const auto [address, port] = SplitServer(o.discovery_server);
-    // Fast DDS turns every simple-discovery participant of this process and
-    // of the children (who inherit the variable) into a client of server 0.
-    setenv("ROS_DISCOVERY_SERVER", o.discovery_server.c_str(), 1);
-    if (o.start_discovery_server) fleet.StartDiscoveryServer(address, port);
-  }
+  UseDiscoveryServer(o, fleet);
   TeamMonitor monitor(participant);
   const auto holding = static_cast<std::uint32_t>(std::time(nullptr));
   constexpr double kHour_s = 3600.0;

@@ -72,8 +72,6 @@ class AgentCore {
   /// When, since the mission arrived, a state of every robot it lists had
   /// been heard (not just waited for); monotonic time, s.
   std::optional<double> team_heard_at_s() const { return team_heard_at_s_; }
-  /// The neighbour filter, if any (for statistics).
-  const NeighbourFilter* filter() const { return filter_ ? &*filter_ : nullptr; }
 
  private:
   /// Positions of the peers the neighbour filter still trusts.

@@ -40,8 +40,6 @@ class PeerTable {
   /// Forgets peers not heard for longer than timeout_s. Returns their ids.
   std::vector<RobotId> ExpireOlderThan(double now_s, double timeout_s);
 
-  /// Positions of every peer currently known.
-  std::vector<Vec2> Positions() const;
   std::size_t size() const { return peers_.size(); }
   const std::map<RobotId, PeerEntry>& entries() const { return peers_; }
 
