@@ -7,6 +7,7 @@ add_library(umbra_agent
   src/loop_stats.cc
   src/neighbour_filter.cc
   src/peer_table.cc
+  src/spatial_partitions.cc
 )
 add_library(umbra::agent ALIAS umbra_agent)
 target_include_directories(umbra_agent PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

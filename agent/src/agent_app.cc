@@ -63,7 +63,8 @@ AgentApp::~AgentApp() {
 
 void AgentApp::CreateEndpoints() {
   command_writer_ = participant_.CreateWriter<msg::VelocityCommand>();
-  state_writer_ = participant_.CreateWriter<msg::AgentState>();
+  // In its tile's partition once it knows where it is (spatial_partitions.h).
+  state_writer_ = participant_.CreateWriter<msg::AgentState>({SpatialPartitions::kUnplaced});
   const auto warn = [this](const std::string& why) { WarnRateLimited(why); };
   mission_reader_ = participant_.CreateReader<msg::Mission>(Callbacks<msg::Mission>(
       [this](const msg::Mission& m, const transport::SampleMeta&) { OnMission(m); }, warn));
@@ -86,8 +87,13 @@ void AgentApp::CreateEndpoints() {
   // Neighbours only: wide open until the first cell says how far to listen.
   const transport::ContentFilter neighbourhood{NeighbourFilter::kExpression,
                                                NeighbourFilter::Parameters(UnboundedBox())};
-  state_reader_ = participant_.CreateReader<msg::AgentState>(std::move(state_callbacks),
-                                                            options_.neighbour_filter ? &neighbourhood : nullptr);
+  if (options_.neighbour_filter) {
+    reader_partitions_ = {"", SpatialPartitions::kEveryTile};
+    state_reader_ = participant_.CreateReader<msg::AgentState>(std::move(state_callbacks), &neighbourhood,
+                                                              reader_partitions_);
+  } else {
+    state_reader_ = participant_.CreateReader<msg::AgentState>(std::move(state_callbacks));
+  }
   if (!options_.claimant.empty()) {  // the won claim, handed over from IdClaimer
     msg::IdClaim claim;
     claim.id(options_.id.value());
@@ -214,7 +220,13 @@ void AgentApp::Publish(const StepOutput& out, std::uint32_t mission_version, boo
   state_writer_->Write(state);
 }
 
-void AgentApp::ApplyFilter(const Box& box) {
+void AgentApp::ApplyFilter(const Box& box, const transport::Partitions& partitions) {
+  // Partitions first: a writer newly matched filters with the old box, which
+  // the new one is heard through until it settles.
+  if (partitions != reader_partitions_) {
+    state_reader_->SetPartitions(partitions);
+    reader_partitions_ = partitions;
+  }
   const std::vector<std::string> parameters = NeighbourFilter::Parameters(box);
   state_reader_->SetFilterParameters(parameters);
   spdlog::debug("listening to [{}, {}] x [{}, {}]", parameters[0], parameters[1], parameters[2], parameters[3]);
@@ -254,11 +266,15 @@ void AgentApp::Run() {
     const std::uint32_t mission_version = core_.mission_version();
     const bool running = core_.mode() == RunMode::kRunning;
     const std::optional<Box> filter_change = core_.TakeFilterChange();
+    const transport::Partitions reader_partitions =
+        filter_change ? core_.ReaderPartitions(*filter_change) : transport::Partitions{};
+    const std::optional<std::string> writer_partition = core_.TakeWriterPartition();
     RecordCertification(*out);
     // DDS may deliver our own state to our own reader on this thread: unlock first.
     lock.unlock();
+    if (writer_partition) state_writer_->SetPartitions({*writer_partition});
     Publish(*out, mission_version, running);
-    if (filter_change) ApplyFilter(*filter_change);
+    if (filter_change) ApplyFilter(*filter_change, reader_partitions);
     lock.lock();
     if (filter_change) stats_.RecordFilterChange();
     stats_.RecordStep(NowS(), 1e-9 * static_cast<double>(transport::NowNs() - pose_stamp_ns), period_s);

@@ -35,6 +35,8 @@ bool AgentCore::SetMission(const Scenario& scenario, std::uint32_t version, doub
   start_s_ = -1e300;
   team_heard_ = false;
   team_heard_at_s_.reset();
+  partitions_.emplace(TileGrid::For(scenario.region, scenario.robots.size()), version,
+                      FilterOptionsFor(scenario).top_speed_mps);
   if (use_filter_) {
     const Box subscribed = filter_ ? filter_->box() : UnboundedBox();
     filter_.emplace(FilterOptionsFor(scenario));
@@ -56,6 +58,7 @@ std::optional<StepOutput> AgentCore::Step(double now_s, double peer_timeout_s) {
   peers_.ExpireOlderThan(now_s, peer_timeout_s);
   StepOutput out;
   out.position = *pose_;
+  if (auto partition = partitions_->MoveWriter(out.position)) writer_partition_change_ = std::move(partition);
   out.terms = EvaluateAgent(*problem_, out.position,
                             ComputeVoronoiCell(problem_->region, out.position, TrustedPeers(now_s)));
   out.control = ComputeAgentControl(*problem_, out.terms, out.position, scenario_->controller,
@@ -98,6 +101,16 @@ std::optional<Box> AgentCore::TakeFilterChange() {
   std::optional<Box> change;
   change.swap(filter_change_);
   return change;
+}
+
+std::optional<std::string> AgentCore::TakeWriterPartition() {
+  std::optional<std::string> change;
+  change.swap(writer_partition_change_);
+  return change;
+}
+
+std::vector<std::string> AgentCore::ReaderPartitions(const Box& box) const {
+  return partitions_->ReaderPartitions(box);
 }
 
 }  // namespace umbra::agent

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <stdexcept>
+
 #include "test_support.h"
 #include "umbra/core/voronoi.h"
 
@@ -87,6 +90,46 @@ TEST(Neighbourhood, AnEmptyCellNeedsNobody) {
   const Box box = CertificateBox(ConvexPolygon(), Vec2(3.0, 4.0));
   EXPECT_EQ(box.lo, Vec2(3.0, 4.0));
   EXPECT_EQ(box.hi, Vec2(3.0, 4.0));
+}
+
+TEST(TileGrid, HasAboutOneCellPerTileFromTheRegionCorner) {
+  const ConvexPolygon region = ConvexPolygon::FromVertices({{2, 1}, {42, 1}, {42, 37}, {2, 37}});
+  const TileGrid grid = TileGrid::For(region, 90);
+  EXPECT_NEAR(grid.side_m, 4.0, kLengthTolerance);  // 40 x 36 m over 90 robots
+  EXPECT_NEAR((grid.origin - Vec2(2, 1)).norm(), 0.0, kLengthTolerance);
+  EXPECT_THROW(TileGrid::For(region, 0), std::invalid_argument);
+}
+
+TEST(TileGrid, EveryPointLiesInItsTileAndTilesMeetingABoxCoverIt) {
+  const TileGrid grid{Vec2(-3.0, 2.0), 2.5};
+  test::Rng rng(7);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Vec2 q(test::Uniform(rng, -30.0, 30.0), test::Uniform(rng, -30.0, 30.0));
+    const Box bounds = grid.Bounds(grid.TileOf(q));
+    EXPECT_TRUE(Contains(bounds, q)) << q.transpose();
+    const Box box = SquareAround(q, test::Uniform(rng, 0.0, 9.0));
+    const auto tiles = grid.TilesMeeting(box, 1000);
+    ASSERT_TRUE(tiles.has_value());
+    // Every point of the box is in a listed tile, and every listed tile meets the box.
+    for (int k = 0; k < 20; ++k) {
+      const Vec2 p = test::UniformIn(rng, box);
+      const Tile t = grid.TileOf(p);
+      EXPECT_NE(std::find(tiles->begin(), tiles->end(), t), tiles->end()) << p.transpose();
+    }
+    for (const Tile& t : *tiles) {
+      const Box common = Intersection(grid.Bounds(t), box);
+      EXPECT_TRUE(common.lo.x() <= common.hi.x() && common.lo.y() <= common.hi.y());
+    }
+  }
+}
+
+TEST(TileGrid, AnUnboundedBoxMeetsTooManyTiles) {
+  const TileGrid grid{Vec2::Zero(), 1.0};
+  EXPECT_FALSE(grid.TilesMeeting(UnboundedBox(), 256).has_value());
+  const auto one = grid.TilesMeeting(Box{Vec2(0.2, 0.2), Vec2(0.8, 0.8)}, 1);
+  ASSERT_TRUE(one.has_value());
+  EXPECT_EQ(one->size(), 1u);
+  EXPECT_FALSE(grid.TilesMeeting(Box{Vec2(0.2, 0.2), Vec2(1.8, 0.8)}, 1).has_value());
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 // Two participants in one process exchange samples over the loopback profile.
-// Every test uses its own DDS domain (41-49) so that parallel runs never meet.
+// Every test uses its own DDS domain (40-59) so that parallel runs never meet.
 #include <dirent.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -257,6 +257,61 @@ TEST(PubSub, UmbraBoxFilterMovesWhileStatesArrive) {
   EXPECT_TRUE(states.WaitUntil([&](const auto& c) { return c.samples().size() > before + 10; }));
   done = true;
   flood.join();
+}
+
+// Spatial partitions (agent/spatial_partitions.h): a reader of tile "b" does
+// not hear a writer in tile "a" until the writer moves to "b"; a reader
+// without partitions hears it wherever it is; and a reader that moves to "a"
+// hears it again. The box filter keeps working across the moves.
+TEST(PubSub, PartitionsSelectWritersAndMoveAtRunTime) {
+  Participant a(LocalOptions(53, "agent"));
+  Participant b(LocalOptions(53, "neighbour"));
+  Participant c(LocalOptions(53, "monitor"));
+  const ContentFilter box{kBoxFilterExpression, {"0", "10", "0", "10"}};
+  Collector<msg::AgentState> near;
+  Collector<msg::AgentState> all;
+  auto tile_reader = b.CreateReader<msg::AgentState>(near.callbacks(), &box, {"", "tile_b"});
+  auto monitor = c.CreateReader<msg::AgentState>(all.callbacks());
+  auto writer = a.CreateWriter<msg::AgentState>({"tile_a"});
+  ASSERT_TRUE(writer->WaitForReaders(1, kDeadline));
+  ASSERT_TRUE(monitor->WaitForWriters(1, kDeadline));
+  // Robot 1 in tile a: the monitor hears it, the tile-b reader must not.
+  std::uint64_t seq = 0;
+  ASSERT_TRUE(WriteUntil(*writer, all, [&] { return MakeState(1, 5, 5, ++seq); },
+                         [](const auto& got) { return got.samples().size() >= 3; }));
+  EXPECT_EQ(tile_reader->matched_writers(), 0u);
+  EXPECT_TRUE(near.SamplesCopy().empty());
+
+  writer->SetPartitions({"tile_b"});
+  ASSERT_TRUE(tile_reader->WaitForWriters(1, kDeadline));
+  ASSERT_TRUE(WriteUntil(*writer, near, [&] { return MakeState(1, 5, 5, ++seq); },
+                         [](const auto& got) { return !got.samples().empty(); }));
+  const std::size_t monitor_before = all.SamplesCopy().size();
+  EXPECT_TRUE(WriteUntil(*writer, all, [&] { return MakeState(1, 5, 5, ++seq); },
+                         [&](const auto& got) { return got.samples().size() > monitor_before; }))
+      << "the monitor lost the writer when it changed partition";
+
+  // The reader leaves tile b for a wildcard of a tiles; the writer goes back.
+  tile_reader->SetPartitions({"", "tile_?"});
+  writer->SetPartitions({"tile_a"});
+  const std::size_t near_before = near.SamplesCopy().size();
+  ASSERT_TRUE(WriteUntil(*writer, near, [&] { return MakeState(1, 5, 5, ++seq); },
+                         [&](const auto& got) { return got.samples().size() > near_before; }));
+  tile_reader->SetPartitions({"", "tile_b"});
+  ASSERT_TRUE(near.WaitUntil([](const auto& got) { return !got.losses().empty(); }))
+      << "a reader that left the writer's partition still matches it";
+  EXPECT_EQ(near.LossesCopy().back().reason, LossReason::kUnmatched);
+  EXPECT_THAT(near.LossesCopy().back().ids, ElementsAre(RobotId(1)));
+  EXPECT_EQ(tile_reader->matched_writers(), 0u);
+}
+
+TEST(PubSub, EndpointsWithoutPartitionsRefuseToMove) {
+  Participant a(LocalOptions(54, "plain"));
+  Collector<msg::AgentState> states;
+  auto reader = a.CreateReader<msg::AgentState>(states.callbacks());
+  auto writer = a.CreateWriter<msg::AgentState>();
+  EXPECT_THROW(reader->SetPartitions({"tile"}), std::logic_error);
+  EXPECT_THROW(writer->SetPartitions({"tile"}), std::logic_error);
 }
 
 TEST(PubSub, MalformedFilterThrows) {

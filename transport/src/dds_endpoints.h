@@ -93,17 +93,26 @@ class MatchCounter {
 template <class Msg>
 class DdsWriter final : public Writer<Msg>, private dds::DataWriterListener {
  public:
-  explicit DdsWriter(std::shared_ptr<ParticipantCore> core) : core_(std::move(core)) {
+  DdsWriter(std::shared_ptr<ParticipantCore> core, const Partitions& partitions) : core_(std::move(core)) {
     dds::Topic* topic = TopicOf<Msg>(*core_);
-    writer_ = Require(
-        core_->publisher()->create_datawriter(
-            topic, MakeWriterQos(TopicTraits<Msg>::kQos, core_->options().liveliness_lease_s), this,
-            dds::StatusMask::publication_matched()),
-        "data writer on " + std::string(TopicTraits<Msg>::kName));
+    if (!partitions.empty()) own_publisher_ = core_->CreatePublisher(partitions);
+    writer_ = publisher()->create_datawriter(
+        topic, MakeWriterQos(TopicTraits<Msg>::kQos, core_->options().liveliness_lease_s), this,
+        dds::StatusMask::publication_matched());
+    if (writer_ == nullptr) {
+      if (own_publisher_ != nullptr) core_->DeletePublisher(own_publisher_);
+      Require(writer_, "data writer on " + std::string(TopicTraits<Msg>::kName));
+    }
   }
   ~DdsWriter() override {
     writer_->set_listener(nullptr);
-    core_->publisher()->delete_datawriter(writer_);
+    publisher()->delete_datawriter(writer_);
+    if (own_publisher_ != nullptr) core_->DeletePublisher(own_publisher_);
+  }
+
+  void SetPartitions(const Partitions& names) override {
+    if (own_publisher_ == nullptr) Writer<Msg>::SetPartitions(names);
+    internal::SetPartitions(own_publisher_, names);
   }
 
   bool Write(const Msg& sample) override {
@@ -127,7 +136,10 @@ class DdsWriter final : public Writer<Msg>, private dds::DataWriterListener {
     matched_.Set(info.current_count);
   }
 
+  dds::Publisher* publisher() const { return own_publisher_ != nullptr ? own_publisher_ : core_->publisher(); }
+
   std::shared_ptr<ParticipantCore> core_;
+  dds::Publisher* own_publisher_ = nullptr;
   dds::DataWriter* writer_ = nullptr;
   MatchCounter matched_;
 };
@@ -136,7 +148,7 @@ template <class Msg>
 class DdsReader final : public Reader<Msg>, private dds::DataReaderListener {
  public:
   DdsReader(std::shared_ptr<ParticipantCore> core, ReaderCallbacks<Msg> callbacks,
-            const ContentFilter* filter)
+            const ContentFilter* filter, const Partitions& partitions)
       : core_(std::move(core)), callbacks_(std::move(callbacks)) {
     dds::Topic* topic = TopicOf<Msg>(*core_);
     dds::TopicDescription* description = topic;
@@ -144,10 +156,12 @@ class DdsReader final : public Reader<Msg>, private dds::DataReaderListener {
       filtered_ = core_->CreateFilteredTopic(topic, *filter);
       description = filtered_;
     }
-    reader_ = core_->subscriber()->create_datareader(
+    if (!partitions.empty()) own_subscriber_ = core_->CreateSubscriber(partitions);
+    reader_ = subscriber()->create_datareader(
         description, MakeReaderQos(TopicTraits<Msg>::kQos, core_->options().liveliness_lease_s),
         this, dds::StatusMask::all());
     if (reader_ == nullptr) {
+      if (own_subscriber_ != nullptr) core_->DeleteSubscriber(own_subscriber_);
       if (filtered_ != nullptr) core_->DeleteFilteredTopic(filtered_);
       Require(reader_, "data reader on " + std::string(TopicTraits<Msg>::kName));
     }
@@ -158,8 +172,14 @@ class DdsReader final : public Reader<Msg>, private dds::DataReaderListener {
       closing_ = true;
     }
     reader_->set_listener(nullptr);
-    core_->subscriber()->delete_datareader(reader_);
+    subscriber()->delete_datareader(reader_);
+    if (own_subscriber_ != nullptr) core_->DeleteSubscriber(own_subscriber_);
     if (filtered_ != nullptr) core_->DeleteFilteredTopic(filtered_);
+  }
+
+  void SetPartitions(const Partitions& names) override {
+    if (own_subscriber_ == nullptr) Reader<Msg>::SetPartitions(names);
+    internal::SetPartitions(own_subscriber_, names);
   }
 
   std::size_t matched_writers() const override { return matched_.count(); }
@@ -233,9 +253,14 @@ class DdsReader final : public Reader<Msg>, private dds::DataReaderListener {
     if (loss && callbacks_.on_writer_lost) callbacks_.on_writer_lost(*loss);
   }
 
+  dds::Subscriber* subscriber() const {
+    return own_subscriber_ != nullptr ? own_subscriber_ : core_->subscriber();
+  }
+
   std::shared_ptr<ParticipantCore> core_;
   ReaderCallbacks<Msg> callbacks_;
   dds::ContentFilteredTopic* filtered_ = nullptr;
+  dds::Subscriber* own_subscriber_ = nullptr;
   dds::DataReader* reader_ = nullptr;
 
   std::mutex callback_mutex_;  // serialises callbacks; guards the members below

@@ -45,20 +45,22 @@ bool Participant::WaitForPeers(std::size_t count, std::chrono::milliseconds time
 }
 
 template <class Msg>
-std::unique_ptr<Writer<Msg>> Participant::CreateWriter() {
-  return std::make_unique<internal::DdsWriter<Msg>>(core_);
+std::unique_ptr<Writer<Msg>> Participant::CreateWriter(const Partitions& partitions) {
+  return std::make_unique<internal::DdsWriter<Msg>>(core_, partitions);
 }
 
 template <class Msg>
 std::unique_ptr<Reader<Msg>> Participant::CreateReader(ReaderCallbacks<Msg> callbacks,
-                                                       const ContentFilter* filter) {
-  return std::make_unique<internal::DdsReader<Msg>>(core_, std::move(callbacks), filter);
+                                                       const ContentFilter* filter,
+                                                       const Partitions& partitions) {
+  return std::make_unique<internal::DdsReader<Msg>>(core_, std::move(callbacks), filter, partitions);
 }
 
 #define UMBRA_TRANSPORT_DEFINE_ENDPOINTS(Msg)                                                \
-  template std::unique_ptr<Writer<Msg>> Participant::CreateWriter<Msg>();                    \
+  template std::unique_ptr<Writer<Msg>> Participant::CreateWriter<Msg>(const Partitions&);   \
   template std::unique_ptr<Reader<Msg>> Participant::CreateReader<Msg>(ReaderCallbacks<Msg>, \
-                                                                       const ContentFilter*);
+                                                                       const ContentFilter*, \
+                                                                       const Partitions&);
 UMBRA_TRANSPORT_DEFINE_ENDPOINTS(msg::Mission)
 UMBRA_TRANSPORT_DEFINE_ENDPOINTS(msg::AgentState)
 UMBRA_TRANSPORT_DEFINE_ENDPOINTS(msg::VelocityCommand)

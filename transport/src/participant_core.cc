@@ -75,7 +75,35 @@ void ApplyTopicQos(const TopicQos& topic, double lease_s, Qos& qos) {
   qos.data_sharing().off();
 }
 
+template <class Qos>
+Qos WithPartitions(Qos qos, const Partitions& partitions) {
+  qos.partition().clear();
+  for (const std::string& name : partitions) qos.partition().push_back(name.c_str());
+  return qos;
+}
+
+std::string Joined(const Partitions& partitions) {
+  std::string out;
+  for (const std::string& name : partitions) out += (out.empty() ? "\"" : ", \"") + name + "\"";
+  return "[" + out + "]";
+}
+
+template <class Entity>
+void SetEntityPartitions(Entity* entity, const Partitions& partitions) {
+  if (entity->set_qos(WithPartitions(entity->get_qos(), partitions)) != ReturnCode_t::RETCODE_OK) {
+    throw std::invalid_argument("Fast DDS refused the partitions " + Joined(partitions));
+  }
+}
+
 }  // namespace
+
+void SetPartitions(dds::Publisher* publisher, const Partitions& partitions) {
+  SetEntityPartitions(publisher, partitions);
+}
+
+void SetPartitions(dds::Subscriber* subscriber, const Partitions& partitions) {
+  SetEntityPartitions(subscriber, partitions);
+}
 
 // Readers a writer filters for; more are filtered by themselves only.
 constexpr std::size_t kMaxWriterSideFilters = 1024;
@@ -126,8 +154,10 @@ ParticipantCore::ParticipantCore(const ParticipantOptions& options) : options_(o
       throw std::runtime_error(std::string("cannot register the content filter class ") + kFieldFilterClass);
     }
     publisher_ = Require(participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT), "publisher");
-    subscriber_ =
-        Require(participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT), "subscriber");
+    // Readers without partitions of their own hear every writer: those of the
+    // default partition ("") and those in any other ("*").
+    subscriber_ = Require(participant_->create_subscriber(WithPartitions(dds::SUBSCRIBER_QOS_DEFAULT, {"", "*"})),
+                          "subscriber");
   } catch (...) {
     DeleteEntities();
     throw;
@@ -150,6 +180,28 @@ void ParticipantCore::DeleteEntities() {
     std::cerr << "umbra::transport: cannot delete participant " << options_.name << "\n";
   }
   participant_ = nullptr;
+}
+
+dds::Publisher* ParticipantCore::CreatePublisher(const Partitions& partitions) {
+  return Require(participant_->create_publisher(WithPartitions(dds::PUBLISHER_QOS_DEFAULT, partitions)),
+                 "publisher in partitions " + Joined(partitions));
+}
+
+dds::Subscriber* ParticipantCore::CreateSubscriber(const Partitions& partitions) {
+  return Require(participant_->create_subscriber(WithPartitions(dds::SUBSCRIBER_QOS_DEFAULT, partitions)),
+                 "subscriber in partitions " + Joined(partitions));
+}
+
+void ParticipantCore::DeletePublisher(dds::Publisher* publisher) {
+  if (participant_->delete_publisher(publisher) != ReturnCode_t::RETCODE_OK) {
+    std::cerr << "umbra::transport: cannot delete a publisher of participant " << options_.name << "\n";
+  }
+}
+
+void ParticipantCore::DeleteSubscriber(dds::Subscriber* subscriber) {
+  if (participant_->delete_subscriber(subscriber) != ReturnCode_t::RETCODE_OK) {
+    std::cerr << "umbra::transport: cannot delete a subscriber of participant " << options_.name << "\n";
+  }
 }
 
 dds::Topic* ParticipantCore::GetTopic(const std::string& name, dds::TypeSupport type) {

@@ -48,6 +48,13 @@ class ParticipantCore : private dds::DomainParticipantListener {
   dds::Publisher* publisher() const { return publisher_; }
   dds::Subscriber* subscriber() const { return subscriber_; }
 
+  /// A publisher or subscriber of its own for one endpoint, in `partitions`
+  /// (not empty). Throws std::runtime_error.
+  dds::Publisher* CreatePublisher(const Partitions& partitions);
+  dds::Subscriber* CreateSubscriber(const Partitions& partitions);
+  void DeletePublisher(dds::Publisher* publisher);
+  void DeleteSubscriber(dds::Subscriber* subscriber);
+
   /// The topic `name` of `type`, created (and the type registered) on first use.
   dds::Topic* GetTopic(const std::string& name, dds::TypeSupport type);
   /// A new content filtered topic over `topic`. Throws std::runtime_error.
@@ -75,6 +82,11 @@ class ParticipantCore : private dds::DomainParticipantListener {
   mutable std::condition_variable peers_changed_;
   std::map<std::string, PeerInfo> peers_;
 };
+
+/// Moves a publisher or subscriber to `partitions`. Throws
+/// std::invalid_argument when Fast DDS refuses them.
+void SetPartitions(dds::Publisher* publisher, const Partitions& partitions);
+void SetPartitions(dds::Subscriber* subscriber, const Partitions& partitions);
 
 /// "what: Fast DDS returned null" as a std::runtime_error, unless `entity` is set.
 template <class T>

@@ -58,8 +58,9 @@ class AgentApp {
   void Publish(const StepOutput& out, std::uint32_t mission_version, bool running);
   /// Statistics of certification and discovery. Called with the lock held.
   void RecordCertification(const StepOutput& out);
-  /// Moves the AgentState filter. Called without the lock held.
-  void ApplyFilter(const Box& box);
+  /// Moves the AgentState filter and its partitions. Called without the lock
+  /// held, from Run() only.
+  void ApplyFilter(const Box& box, const transport::Partitions& partitions);
   double NowS() const;
   void WarnRateLimited(const std::string& what);
 
@@ -70,6 +71,7 @@ class AgentApp {
   std::unique_ptr<transport::Reader<msg::Mission>> mission_reader_;
   std::unique_ptr<transport::Reader<msg::Pose>> pose_reader_;
   std::unique_ptr<transport::Reader<msg::AgentState>> state_reader_;
+  transport::Partitions reader_partitions_;  ///< state_reader_'s, touched by Run() only
   std::unique_ptr<transport::Reader<msg::SupervisorCommand>> supervisor_reader_;
   std::unique_ptr<transport::Writer<msg::IdClaim>> claim_writer_;
 

@@ -6,6 +6,7 @@
 
 #include "umbra/agent/neighbour_filter.h"
 #include "umbra/agent/peer_table.h"
+#include "umbra/agent/spatial_partitions.h"
 #include "umbra/core/control_law.h"
 #include "umbra/core/scenario.h"
 #include "umbra/core/simulation.h"
@@ -66,6 +67,11 @@ class AgentCore {
   /// The box the AgentState filter should use, once after each change
   /// (nullopt when unchanged or without a neighbour filter).
   std::optional<Box> TakeFilterChange();
+  /// The AgentState writer's partition (its tile), once after each change.
+  std::optional<std::string> TakeWriterPartition();
+  /// The partitions a reader of the AgentStates in `box` subscribes to.
+  /// Precondition: has_mission().
+  std::vector<std::string> ReaderPartitions(const Box& box) const;
   /// The team starts moving at monotonic time start_s (from Mission.start_ns);
   /// until then the agent holds. Call after SetMission.
   void SetStartTime(double start_s) { start_s_ = start_s; }
@@ -97,6 +103,8 @@ class AgentCore {
   double start_s_ = -1e300;
   std::optional<NeighbourFilter> filter_;
   std::optional<Box> filter_change_;
+  std::optional<SpatialPartitions> partitions_;
+  std::optional<std::string> writer_partition_change_;
 };
 
 /// The neighbour filter's options for a mission: its fastest robot and

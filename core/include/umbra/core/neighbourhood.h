@@ -1,7 +1,10 @@
 // Which other robots an agent must hear to know its Voronoi cell exactly.
 #pragma once
 
+#include <cstddef>
 #include <limits>
+#include <optional>
+#include <vector>
 
 #include "umbra/core/geometry.h"
 
@@ -29,5 +32,36 @@ Box Intersection(const Box& a, const Box& b);
 /// a robot outside the disk of radius CertificateRadius(cell, site) cannot cut
 /// it, so hearing every robot in this square certifies that the cell is exact.
 Box CertificateBox(const ConvexPolygon& cell, const Vec2& site);
+
+/// `box` grown by `margin_m` on every side. Precondition: margin_m >= 0.
+Box Grown(const Box& box, double margin_m);
+
+/// One square of a TileGrid: it covers [ix, ix + 1) x [iy, iy + 1) tile sides
+/// from the grid's origin.
+struct Tile {
+  long long ix = 0;
+  long long iy = 0;
+  friend bool operator==(const Tile&, const Tile&) = default;
+};
+
+/// Square tiles over the plane, to sort robots by place (spatial DDS
+/// partitions: a robot publishes in its tile, a reader listens to the tiles
+/// its box meets).
+struct TileGrid {
+  Vec2 origin = Vec2::Zero();
+  double side_m = 1.0;  ///< > 0
+
+  /// About one Voronoi cell per tile: side sqrt(area / robots), origin at the
+  /// region's lower-left corner. Every agent of a mission derives the same
+  /// grid. Preconditions: region not empty, robots >= 1.
+  static TileGrid For(const ConvexPolygon& region, std::size_t robots);
+  /// The tile that holds `point`.
+  Tile TileOf(const Vec2& point) const;
+  /// The area a tile covers.
+  Box Bounds(const Tile& tile) const;
+  /// The tiles that meet `box`, row by row, or nullopt when there are more
+  /// than `max_tiles` (a box that is practically unbounded).
+  std::optional<std::vector<Tile>> TilesMeeting(const Box& box, std::size_t max_tiles) const;
+};
 
 }  // namespace umbra

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -60,6 +61,10 @@ struct ContentFilter {
   std::vector<std::string> parameters;
 };
 
+/// DDS partition names; writers and readers match when a name of one matches
+/// a name of the other (`*` and `?` are wildcards). Empty: the default.
+using Partitions = std::vector<std::string>;
+
 /// AgentState inside a box: parameters x_lo, x_hi, y_lo, y_hi (metres).
 inline constexpr const char* kBoxFilterExpression = "x >= %0 AND x <= %1 AND y >= %2 AND y <= %3";
 /// A keyed sample (AgentState, Pose, VelocityCommand, IdClaim) of one robot:
@@ -82,6 +87,13 @@ class Writer {
   /// or `timeout` passes. Returns whether they all did; a writer that cannot
   /// tell (a test double) returns false.
   virtual bool WaitForAcknowledgments(std::chrono::milliseconds /*timeout*/) { return false; }
+  /// Moves the writer to other DDS partitions (a discovery round: readers
+  /// match or unmatch it once they hear of it). Only for a writer created
+  /// with partitions; throws std::logic_error otherwise, std::invalid_argument
+  /// if DDS rejects the names.
+  virtual void SetPartitions(const std::vector<std::string>& /*names*/) {
+    throw std::logic_error("SetPartitions: this writer was created without partitions");
+  }
 };
 
 /// Receives samples of one topic through ReaderCallbacks.
@@ -96,6 +108,10 @@ class Reader {
   /// Replaces the filter's parameters (e.g. a new bounding box). Throws
   /// std::logic_error without a filter, std::invalid_argument if DDS rejects them.
   virtual void SetFilterParameters(const std::vector<std::string>& parameters) = 0;
+  /// As Writer::SetPartitions, for a reader created with partitions.
+  virtual void SetPartitions(const std::vector<std::string>& /*names*/) {
+    throw std::logic_error("SetPartitions: this reader was created without partitions");
+  }
 };
 
 }  // namespace umbra::transport

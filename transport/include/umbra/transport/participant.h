@@ -54,17 +54,22 @@ class Participant {
   /// Blocks until at least `count` peers are known or `timeout` passes.
   bool WaitForPeers(std::size_t count, std::chrono::milliseconds timeout) const;
 
-  /// A writer on TopicTraits<Msg>::kName with TopicTraits<Msg>::kQos. Throws
-  /// std::runtime_error when DDS fails.
+  /// A writer on TopicTraits<Msg>::kName with TopicTraits<Msg>::kQos. With
+  /// `partitions`, it gets a publisher of its own in those DDS partitions
+  /// (Writer::SetPartitions moves it); without, it is in the default
+  /// partition. Throws std::runtime_error when DDS fails.
   template <class Msg>
-  std::unique_ptr<Writer<Msg>> CreateWriter();
+  std::unique_ptr<Writer<Msg>> CreateWriter(const Partitions& partitions = {});
 
   /// A reader on TopicTraits<Msg>::kName; with `filter`, through a content
-  /// filtered topic. Callbacks may fire before this returns. Throws
-  /// std::runtime_error when DDS fails (e.g. a malformed filter expression).
+  /// filtered topic. With `partitions`, it gets a subscriber of its own in
+  /// those; without, it matches writers of every partition. Callbacks may
+  /// fire before this returns. Throws std::runtime_error when DDS fails (e.g.
+  /// a malformed filter expression).
   template <class Msg>
   std::unique_ptr<Reader<Msg>> CreateReader(ReaderCallbacks<Msg> callbacks,
-                                            const ContentFilter* filter = nullptr);
+                                            const ContentFilter* filter = nullptr,
+                                            const Partitions& partitions = {});
 
  private:
   std::shared_ptr<internal::ParticipantCore> core_;
@@ -72,9 +77,9 @@ class Participant {
 
 // Defined in participant.cc for every type of messages.idl.
 #define UMBRA_TRANSPORT_DECLARE_ENDPOINTS(Msg)                                   \
-  extern template std::unique_ptr<Writer<Msg>> Participant::CreateWriter<Msg>(); \
-  extern template std::unique_ptr<Reader<Msg>> Participant::CreateReader<Msg>(   \
-      ReaderCallbacks<Msg>, const ContentFilter*);
+  extern template std::unique_ptr<Writer<Msg>> Participant::CreateWriter<Msg>(const Partitions&); \
+  extern template std::unique_ptr<Reader<Msg>> Participant::CreateReader<Msg>(                   \
+      ReaderCallbacks<Msg>, const ContentFilter*, const Partitions&);
 UMBRA_TRANSPORT_DECLARE_ENDPOINTS(msg::Mission)
 UMBRA_TRANSPORT_DECLARE_ENDPOINTS(msg::AgentState)
 UMBRA_TRANSPORT_DECLARE_ENDPOINTS(msg::VelocityCommand)

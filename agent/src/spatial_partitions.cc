@@ -1,0 +1,62 @@
+#include "umbra/agent/spatial_partitions.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace umbra::agent {
+
+void SpatialPartitionsOptions::Validate() const {
+  if (!(match_latency_s >= 0.0) || !std::isfinite(match_latency_s)) {
+    throw std::invalid_argument("SpatialPartitionsOptions: match_latency_s must be >= 0, got " +
+                                std::to_string(match_latency_s));
+  }
+  if (!(hysteresis_fraction >= 0.0 && hysteresis_fraction <= 0.5)) {
+    throw std::invalid_argument("SpatialPartitionsOptions: hysteresis_fraction must be in [0, 0.5], got " +
+                                std::to_string(hysteresis_fraction));
+  }
+  if (max_tiles == 0) throw std::invalid_argument("SpatialPartitionsOptions: max_tiles must be >= 1, got 0");
+}
+
+SpatialPartitions::SpatialPartitions(const TileGrid& grid, std::uint32_t mission_version, double top_speed_mps,
+                                     const SpatialPartitionsOptions& options)
+    : grid_(grid), mission_version_(mission_version), top_speed_mps_(top_speed_mps), options_(options) {
+  options_.Validate();
+  if (!(grid_.side_m > 0.0) || !std::isfinite(grid_.side_m)) {
+    throw std::invalid_argument("SpatialPartitions: tile side must be > 0 m, got " + std::to_string(grid_.side_m));
+  }
+  if (!(top_speed_mps_ > 0.0) || !std::isfinite(top_speed_mps_)) {
+    throw std::invalid_argument("SpatialPartitions: top speed must be > 0 m/s, got " +
+                                std::to_string(top_speed_mps_));
+  }
+}
+
+std::string SpatialPartitions::Name(const Tile& tile) const {
+  // The mission version keeps grids of different missions apart.
+  return "umbra_v" + std::to_string(mission_version_) + "_" + std::to_string(tile.ix) + "_" +
+         std::to_string(tile.iy);
+}
+
+double SpatialPartitions::reader_margin_m() const {
+  // A writer announces a tile it may have left by the hysteresis, and moves
+  // on for a match latency before every reader has heard where it went.
+  return options_.hysteresis_fraction * grid_.side_m + top_speed_mps_ * options_.match_latency_s;
+}
+
+std::optional<std::string> SpatialPartitions::MoveWriter(const Vec2& position) {
+  if (writer_tile_ &&
+      Contains(Grown(grid_.Bounds(*writer_tile_), options_.hysteresis_fraction * grid_.side_m), position)) {
+    return std::nullopt;
+  }
+  writer_tile_ = grid_.TileOf(position);
+  return Name(*writer_tile_);
+}
+
+std::vector<std::string> SpatialPartitions::ReaderPartitions(const Box& box) const {
+  const auto tiles = grid_.TilesMeeting(Grown(box, reader_margin_m()), options_.max_tiles);
+  if (!tiles) return {"", kEveryTile};
+  std::vector<std::string> names{""};
+  for (const Tile& tile : *tiles) names.push_back(Name(tile));
+  return names;
+}
+
+}  // namespace umbra::agent
