@@ -5,7 +5,7 @@
 # --all-states, at constant robot density (a lattice of sites 3.67 m x 3 m
 # apart, as scenarios/hundred-robots.yaml), each held converged for 15 s.
 #
-#   bench/scale_bench.sh BUILD_BIN_DIR OUT_DIR ["N1 N2 ..."]
+#   [UMBRA_BENCH_MODES="filter all"] bench/scale_bench.sh BUILD_BIN_DIR OUT_DIR ["N1 N2 ..."]
 #
 # Per run it reports, from the agents' statistics and the rig's counters:
 #   peer_states_per_s  AgentState samples an agent receives per second (mean)
@@ -23,6 +23,7 @@ die() { echo "scale_bench: $*" >&2; exit 2; }
 BIN=$(cd "$1" && pwd) || die "no such bin dir: $1"
 mkdir -p "$2" && OUT=$(cd "$2" && pwd)
 SIZES=${3:-"10 25 50 100"}
+MODES=${UMBRA_BENCH_MODES:-"filter all"}  # "filter" alone re-measures the filter only
 HERE=$(cd "$(dirname "$0")" && pwd)
 RIG=$HERE/../scripts/multihost-rig.sh
 : >"$OUT/results.jsonl"
@@ -52,7 +53,7 @@ EOF
 
 for n in $SIZES; do
   scenario "$n" "$OUT/bench-$n.yaml"
-  for mode in filter all; do
+  for mode in $MODES; do
     run=$OUT/n$n-$mode
     rm -rf "$run"
     extra=$([[ $mode == all ]] && echo --all-states || true)
