@@ -23,7 +23,8 @@ die() { echo "scale_bench: $*" >&2; exit 2; }
 BIN=$(cd "$1" && pwd) || die "no such bin dir: $1"
 mkdir -p "$2" && OUT=$(cd "$2" && pwd)
 SIZES=${3:-"10 25 50 100"}
-MODES=${UMBRA_BENCH_MODES:-"filter all"}  # "filter" alone re-measures the filter only
+MODES=${UMBRA_BENCH_MODES:-"filter all"}
+HOLD_S=15  # converged this long before a run ends
 HERE=$(cd "$(dirname "$0")" && pwd)
 RIG=$HERE/../scripts/multihost-rig.sh
 : >"$OUT/results.jsonl"
@@ -60,22 +61,39 @@ for n in $SIZES; do
     status=0
     "$RIG" 4 "$run" -- env PATH="$BIN:$PATH" sh -c \
       'umbra launch "$0" --out "$1" --domain 135 --transport network --hosts "$UMBRA_RIG_HOSTS" \
-         --discovery-server "$UMBRA_RIG_ADDR0:11811" --start-discovery-server --hold 15 --quiet $2' \
-      "$OUT/bench-$n.yaml" "$run" "$extra" >"$run.txt" 2>&1 || status=$?
-    python3 - "$run" "$n" "$mode" "$status" >>"$OUT/results.jsonl" <<'EOF'
-import json, statistics, sys
-run, n, mode, status = sys.argv[1], int(sys.argv[2]), sys.argv[3], int(sys.argv[4])
+         --discovery-server "$UMBRA_RIG_ADDR0:11811" --start-discovery-server --hold "$3" --quiet $2' \
+      "$OUT/bench-$n.yaml" "$run" "$extra" "$HOLD_S" >"$run.txt" 2>&1 || status=$?
+    python3 - "$run" "$n" "$mode" "$status" "$HOLD_S" >>"$OUT/results.jsonl" <<'EOF'
+import csv, json, statistics, sys
+run, n, mode, status, hold = sys.argv[1], int(sys.argv[2]), sys.argv[3], int(sys.argv[4]), float(sys.argv[5])
 summary = json.load(open(f"{run}/summary.json"))
 traffic = json.load(open(f"{run}/traffic.json"))
 agents = list(summary["runtime"]["per_agent"].values())
 wall = traffic["wall_s"]
 wire = sum(h["eth0_rx_bytes"] for h in traffic["per_host"])
+
+def wire_rate(t0, t1):
+    """eth0 bytes received by all hosts per agent per second between unix times t0 and t1."""
+    rows = list(csv.DictReader(open(f"{run}/traffic-timeline.csv")))
+    def total_at(t):  # the first sample at or after t, summed over hosts
+        times = sorted({float(r["unix_s"]) for r in rows if float(r["unix_s"]) >= t})
+        at = [r for r in rows if times and float(r["unix_s"]) == times[0]]
+        return (times[0], sum(int(r["eth0_rx_bytes"]) for r in at)) if times else None
+    a, b = total_at(t0), total_at(t1)
+    return None if a is None or b is None or b[0] <= a[0] else (b[1] - a[1]) / n / (b[0] - a[0])
+
+started, finished = summary.get("started_unix_s"), summary.get("finished_unix_s")
+running = wire_rate(started, finished - 1.0) if started and finished else None
+converged = wire_rate(finished - hold + 1.0, finished - 1.0) if finished and summary["converged"] else None
 heard = sorted(a["team_heard_s"] for a in agents if a.get("team_heard_s") is not None)
 print(json.dumps({
     "n": n, "mode": mode, "status": status, "converged": summary["converged"], "time_s": summary["time_s"],
     "rate_hz": statistics.mean(a["rate_hz"] for a in agents),
     "peer_states_per_s": statistics.mean(a["peer_states_per_s"] for a in agents),
+    "peer_states_per_s_running": statistics.mean(a.get("peer_states_per_s_running", 0.0) for a in agents),
     "wire_bytes_per_agent_s": wire / n / wall,
+    "wire_bytes_per_agent_s_running": running, "wire_bytes_per_agent_s_converged": converged,
+    "partition_changes": statistics.mean(a.get("partition_changes", 0) for a in agents),
     "discovery_median_s": statistics.median(heard) if heard else None,
     "discovery_max_s": heard[-1] if heard else None, "discovered": len(heard),
     "cpu_pct": 100 * statistics.mean(a["cpu_s"] for a in agents) / wall,
@@ -89,11 +107,15 @@ done
 python3 - "$OUT/results.jsonl" <<'EOF'
 import json, sys
 rows = [json.loads(line) for line in open(sys.argv[1])]
-print("| N | filter | states in /agent/s | wire kB/agent/s | discovery median / max s | CPU %/agent | rate Hz | converged (s) |")
+kb = lambda v: f"{v / 1e3:.1f}" if v is not None else "-"
+print("| N | filter | states in /agent/s (running / whole run) | wire kB/agent/s (converged / running / whole run) "
+      "| discovery median / max s | CPU %/agent | rate Hz | converged (s) |")
 print("|---|---|---|---|---|---|---|---|")
 for r in rows:
     d = f"{r['discovery_median_s']:.1f} / {r['discovery_max_s']:.1f}" if r["discovery_median_s"] else "-"
     c = f"yes ({r['time_s']:.0f})" if r["converged"] else f"no ({r['time_s']:.0f})"
-    print(f"| {r['n']} | {'on' if r['mode'] == 'filter' else 'off'} | {r['peer_states_per_s']:.0f} | "
-          f"{r['wire_bytes_per_agent_s'] / 1e3:.1f} | {d} | {r['cpu_pct']:.1f} | {r['rate_hz']:.2f} | {c} |")
+    print(f"| {r['n']} | {'on' if r['mode'] == 'filter' else 'off'} | "
+          f"{r['peer_states_per_s_running']:.0f} / {r['peer_states_per_s']:.0f} | "
+          f"{kb(r['wire_bytes_per_agent_s_converged'])} / {kb(r['wire_bytes_per_agent_s_running'])} / "
+          f"{kb(r['wire_bytes_per_agent_s'])} | {d} | {r['cpu_pct']:.1f} | {r['rate_hz']:.2f} | {c} |")
 EOF

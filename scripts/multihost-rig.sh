@@ -12,7 +12,9 @@
 # Host k has eth0 = 10.79.0.(10+k)/24 and a multicast route, so the
 # umbra_network profile (multicast discovery) and a Discovery Server both work.
 # On exit the rig writes OUT_DIR/traffic.json: per host, eth0 and lo byte and
-# packet counters; eth0 counts exactly what crossed the "wire". The rig exits
+# packet counters; eth0 counts exactly what crossed the "wire"; and
+# OUT_DIR/traffic-timeline.csv, each host's eth0 byte counters every 0.5 s
+# (unix time, absolute counter values). The rig exits
 # with COMMAND's status (2 on a usage or setup error). Needs root and iproute2.
 #
 # Example (4 hosts, 100 agents, Discovery Server on host 0):
@@ -39,6 +41,7 @@ HOSTS=()
 
 teardown() {  # kill what still runs in our namespaces (we started it), delete them
   local ns pids=()
+  [[ -z ${SAMPLER:-} ]] || kill "$SAMPLER" 2>/dev/null || true
   for ns in "${CREATED[@]}"; do
     mapfile -t pids < <(ip netns pids "$ns" 2>/dev/null)
     ((${#pids[@]} == 0)) || kill -KILL "${pids[@]}" 2>/dev/null || true
@@ -88,11 +91,29 @@ counters() {  # counters NS DEV: "rx_bytes tx_bytes rx_packets tx_packets"
 declare -A BEFORE=()
 for ns in "${HOSTS[@]}"; do BEFORE[$ns.eth0]=$(counters "$ns" eth0); BEFORE[$ns.lo]=$(counters "$ns" lo); done
 
+# A timeline of the eth0 counters, to cut them to part of a run (bench/scale_bench.sh).
+sample_timeline() {
+  echo "unix_s,ns,eth0_rx_bytes,eth0_tx_bytes"
+  while :; do
+    local now
+    now=$(date +%s.%N)
+    for ns in "${HOSTS[@]}"; do
+      read -r rx tx _ <<<"$(counters "$ns" eth0)"
+      echo "$now,$ns,$rx,$tx"
+    done
+    sleep 0.5  # sampling interval
+  done
+}
+sample_timeline >"$OUT/traffic-timeline.csv" 2>/dev/null &
+SAMPLER=$!
+
 hosts_csv=$(IFS=,; echo "${HOSTS[*]}")
 start_s=$(date +%s.%N)
 status=0
 ip netns exec "${HOSTS[0]}" env UMBRA_RIG_HOSTS="$hosts_csv" UMBRA_RIG_ADDR0=10.79.0.10 "$@" || status=$?
 end_s=$(date +%s.%N)
+kill "$SAMPLER" 2>/dev/null || true
+wait "$SAMPLER" 2>/dev/null || true
 
 {
   echo "{\"hosts\": $K, \"command_status\": $status, \"wall_s\": $(awk -v a="$start_s" -v b="$end_s" 'BEGIN { printf "%.3f", b - a }'), \"per_host\": ["

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "umbra/transport/convert.h"
+#include "umbra/transport/topics.h"
 
 namespace umbra::agent {
 namespace {
@@ -68,12 +69,13 @@ void AgentApp::CreateEndpoints() {
   const auto warn = [this](const std::string& why) { WarnRateLimited(why); };
   mission_reader_ = participant_.CreateReader<msg::Mission>(Callbacks<msg::Mission>(
       [this](const msg::Mission& m, const transport::SampleMeta&) { OnMission(m); }, warn));
-  // Only this robot's pose: the filter runs on the writer where it can.
+  // Only this robot's pose: its own partition at the bridge, and a filter
+  // that runs on the writer where it can (for bridges without partitions).
   const transport::ContentFilter own_pose{transport::kIdFilterExpression, {options_.id.ToString()}};
   pose_reader_ = participant_.CreateReader<msg::Pose>(
       Callbacks<msg::Pose>([this](const msg::Pose& p, const transport::SampleMeta& meta) { OnPose(p, meta); },
                            warn),
-      &own_pose);
+      &own_pose, {"", transport::PosePartition(options_.id)});
   auto state_callbacks = Callbacks<msg::AgentState>(
       [this](const msg::AgentState& s, const transport::SampleMeta& meta) { OnPeerState(s, meta); }, warn);
   state_callbacks.on_writer_lost = [this](const transport::WriterLoss& loss) {
@@ -220,20 +222,24 @@ void AgentApp::Publish(const StepOutput& out, std::uint32_t mission_version, boo
   state_writer_->Write(state);
 }
 
-void AgentApp::ApplyFilter(const Box& box, const transport::Partitions& partitions) {
+bool AgentApp::ApplyFilter(const Box& box, const transport::Partitions& partitions) {
   // Partitions first: a writer newly matched filters with the old box, which
   // the new one is heard through until it settles.
-  if (partitions != reader_partitions_) {
+  const bool moved = partitions != reader_partitions_;
+  if (moved) {
     state_reader_->SetPartitions(partitions);
     reader_partitions_ = partitions;
   }
   const std::vector<std::string> parameters = NeighbourFilter::Parameters(box);
   state_reader_->SetFilterParameters(parameters);
-  spdlog::debug("listening to [{}, {}] x [{}, {}]", parameters[0], parameters[1], parameters[2], parameters[3]);
+  spdlog::debug("listening to [{}, {}] x [{}, {}] in {} partitions", parameters[0], parameters[1], parameters[2],
+                parameters[3], reader_partitions_.size());
+  return moved;
 }
 
 void AgentApp::RecordCertification(const StepOutput& out) {
   if (!out.certified) stats_.RecordUncertifiedStep();
+  if (out.released) stats_.RecordReleased(NowS());
   if (const auto heard_s = core_.team_heard_at_s(); heard_s && !team_heard_logged_) {
     team_heard_logged_ = true;
     stats_.RecordTeamHeard(*heard_s);
@@ -274,9 +280,11 @@ void AgentApp::Run() {
     lock.unlock();
     if (writer_partition) state_writer_->SetPartitions({*writer_partition});
     Publish(*out, mission_version, running);
-    if (filter_change) ApplyFilter(*filter_change, reader_partitions);
+    const bool reader_moved = filter_change && ApplyFilter(*filter_change, reader_partitions);
     lock.lock();
     if (filter_change) stats_.RecordFilterChange();
+    if (writer_partition) stats_.RecordPartitionChange();
+    if (reader_moved) stats_.RecordPartitionChange();
     stats_.RecordStep(NowS(), 1e-9 * static_cast<double>(transport::NowNs() - pose_stamp_ns), period_s);
     // After a stall, do not try to catch up with a burst of steps.
     const auto now = std::chrono::steady_clock::now();

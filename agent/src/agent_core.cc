@@ -74,7 +74,8 @@ std::optional<StepOutput> AgentCore::Step(double now_s, double peer_timeout_s) {
     out.certified = decision.certified;
     if (decision.new_box) filter_change_ = decision.new_box;
   }
-  out.certified = out.certified && Released(now_s);
+  out.released = Released(now_s);
+  out.certified = out.certified && out.released;
   const bool moving = mode_ == RunMode::kRunning && out.certified;
   out.velocity_mps = moving ? out.control.velocity_mps : Vec2::Zero();
   return out;

@@ -25,8 +25,15 @@ void LoopStats::RecordStep(double now_s, double latency_s, double period_s) {
   if (latencies_s_.size() < kMaxLatencySamples) latencies_s_.push_back(latency_s);
 }
 
+void LoopStats::RecordReleased(double now_s) {
+  if (released_s_ >= 0.0) return;
+  released_s_ = now_s;
+  peer_states_at_release_ = peer_states_received_;
+}
+
 nlohmann::json LoopStats::ToJson() const {
   const double span_s = last_s_ - first_s_;
+  const double running_s = released_s_ >= 0.0 ? last_s_ - released_s_ : 0.0;
   return {{"steps", steps_},
           {"rate_hz", span_s > 0 ? (steps_ - 1) / span_s : 0.0},
           {"missed_periods", missed_},
@@ -36,7 +43,10 @@ nlohmann::json LoopStats::ToJson() const {
           {"samples_per_s", span_s > 0 ? samples_received_ / span_s : 0.0},
           {"peer_states_received", peer_states_received_},
           {"peer_states_per_s", span_s > 0 ? peer_states_received_ / span_s : 0.0},
+          {"peer_states_per_s_running",
+           running_s > 0 ? (peer_states_received_ - peer_states_at_release_) / running_s : 0.0},
           {"filter_changes", filter_changes_},
+          {"partition_changes", partition_changes_},
           {"uncertified_steps", uncertified_steps_},
           {"team_heard_s", team_heard_s_ >= 0 ? nlohmann::json(team_heard_s_) : nlohmann::json(nullptr)}};
 }

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "umbra/transport/convert.h"
+#include "umbra/transport/topics.h"
 
 namespace umbra::sim {
 
@@ -34,7 +35,6 @@ std::map<RobotId, Vec2> LoadState(const std::filesystem::path& file) {
 
 SimApp::SimApp(const SimOptions& options) : options_(options), participant_(options.participant) {
   if (!options_.state_file.empty()) restored_ = LoadState(options_.state_file);
-  pose_writer_ = participant_.CreateWriter<msg::Pose>();
   transport::ReaderCallbacks<msg::Mission> on_mission;
   on_mission.on_data = [this](const msg::Mission& m, const transport::SampleMeta&) { OnMission(m); };
   on_mission.on_rejected = [](const std::string& why, const transport::SampleMeta&) {
@@ -98,6 +98,21 @@ void SimApp::OnSupervisor(const msg::SupervisorCommand& command) {
   }
 }
 
+void SimApp::EnsurePoseWriters() {
+  std::vector<RobotId> missing;
+  {
+    std::lock_guard lock(mutex_);
+    for (const SimRobot& robot : model_->robots()) {
+      if (pose_writers_.count(robot.id) == 0) missing.push_back(robot.id);
+    }
+  }
+  if (missing.empty()) return;
+  std::map<RobotId, std::unique_ptr<transport::Writer<msg::Pose>>> made;
+  for (RobotId id : missing) made[id] = participant_.CreateWriter<msg::Pose>({transport::PosePartition(id)});
+  std::lock_guard lock(mutex_);
+  pose_writers_.merge(made);
+}
+
 void SimApp::PublishPoses(double now_s) {
   (void)now_s;
   const std::int64_t stamp = transport::NowNs();
@@ -110,7 +125,7 @@ void SimApp::PublishPoses(double now_s) {
     pose.y(robot.position.y());
     pose.seq(pose_seq_);
     pose.stamp_ns(stamp);
-    pose_writer_->Write(pose);
+    if (auto it = pose_writers_.find(robot.id); it != pose_writers_.end()) it->second->Write(pose);
   }
 }
 
@@ -139,6 +154,7 @@ void SimApp::Run() {
   constexpr double kSavePeriod_s = 0.2;
   while (!stop_) {
     double period_s = 0.01;
+    EnsurePoseWriters();
     {
       std::lock_guard lock(mutex_);
       period_s = 1.0 / model_->scenario().hardware.rate_hz;

@@ -111,8 +111,12 @@ void UseDiscoveryServer(const LaunchOptions& o, Fleet& fleet) {
 // as version holding + 1, starting `delay_s` later: every agent starts at the
 // same instant however long discovery took. (A 100-robot team whose agents
 // each started when their own discovery finished took another path than
-// `umbra simulate` and ended in another optimum.) Returns the version to run.
-std::uint32_t StartTogether(const Scenario& scenario, TeamMonitor& monitor, SilentAgentRestarter& silent,
+// `umbra simulate` and ended in another optimum.)
+struct TeamStart {
+  std::uint32_t version = 0;  ///< the mission version to run
+  std::int64_t start_ns = 0;  ///< when the team starts, ns since the epoch
+};
+TeamStart StartTogether(const Scenario& scenario, TeamMonitor& monitor, SilentAgentRestarter& silent,
                             std::uint32_t holding, double deadline_s, double delay_s, const std::atomic<bool>& stop) {
   const auto begin = std::chrono::steady_clock::now();
   const auto elapsed_s = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count(); };
@@ -129,8 +133,9 @@ std::uint32_t StartTogether(const Scenario& scenario, TeamMonitor& monitor, Sile
   } else {
     spdlog::info("all {} agents heard after {:.1f} s; starting in {:.1f} s", heard, elapsed_s(), delay_s);
   }
-  monitor.PublishMission(scenario, holding + 1, transport::NowNs() + static_cast<std::int64_t>(delay_s * 1e9));
-  return holding + 1;
+  const TeamStart start{holding + 1, transport::NowNs() + static_cast<std::int64_t>(delay_s * 1e9)};
+  monitor.PublishMission(scenario, start.version, start.start_ns);
+  return start;
 }
 
 void WatchChildren(Fleet& fleet, std::map<pid_t, bool>& reported) {
@@ -172,8 +177,8 @@ int RunLaunch(const LaunchOptions& o) {
   FaultInjector faults(scenario, fleet, monitor, events, o.hold_s);
   const double robots = static_cast<double>(scenario.robots.size());
   SilentAgentRestarter silent(scenario, fleet, monitor, events, o.restart_silent_after_s.value_or(20.0 + 0.2 * robots));
-  const std::uint32_t version = StartTogether(scenario, monitor, silent, holding, 60.0 + 0.5 * robots,
-                                              o.start_delay_s.value_or(1.0 + 0.02 * robots), stop);
+  const TeamStart start = StartTogether(scenario, monitor, silent, holding, 60.0 + 0.5 * robots,
+                                        o.start_delay_s.value_or(1.0 + 0.02 * robots), stop);
   SupervisionOptions options;
   options.hold_s = o.hold_s;
   options.max_time_s = scenario.controller.max_time_s;
@@ -185,13 +190,17 @@ int RunLaunch(const LaunchOptions& o) {
   run.WriteSummary(RunSummary(scenario, "launch", initial, fleet.AgentPids()));
   std::map<pid_t, bool> reported;
   const SupervisionResult result =
-      Supervise(scenario, version, monitor, &run, options, stop, [&](const Tick& tick) {
+      Supervise(scenario, start.version, monitor, &run, options, stop, [&](const Tick& tick) {
         WatchChildren(fleet, reported);
         silent.OnTick(tick.t_s);
         faults.OnTick(tick.t_s, tick.team_converged);
       });
+  const std::int64_t finished_ns = transport::NowNs();
   fleet.StopAll(monitor);
   nlohmann::json summary = RunSummary(scenario, "launch", result, fleet.AgentPids());
+  // Wall-clock bounds of the run proper, to cut traffic counters to it.
+  summary["started_unix_s"] = 1e-9 * static_cast<double>(start.start_ns);
+  summary["finished_unix_s"] = 1e-9 * static_cast<double>(finished_ns);
   summary["domain"] = participant.domain_id;
   summary["hosts"] = o.hosts;
   summary["discovery_server"] = o.discovery_server;

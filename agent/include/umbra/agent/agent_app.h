@@ -58,9 +58,9 @@ class AgentApp {
   void Publish(const StepOutput& out, std::uint32_t mission_version, bool running);
   /// Statistics of certification and discovery. Called with the lock held.
   void RecordCertification(const StepOutput& out);
-  /// Moves the AgentState filter and its partitions. Called without the lock
-  /// held, from Run() only.
-  void ApplyFilter(const Box& box, const transport::Partitions& partitions);
+  /// Moves the AgentState filter and its partitions; returns whether the
+  /// partitions changed. Called without the lock held, from Run() only.
+  bool ApplyFilter(const Box& box, const transport::Partitions& partitions);
   double NowS() const;
   void WarnRateLimited(const std::string& what);
 

@@ -23,6 +23,8 @@ struct StepOutput {
   /// Every robot able to cut the cell has been heard (always true without a
   /// neighbour filter). An uncertified agent holds: it commands zero.
   bool certified = true;
+  /// The start-up hold is over (the team was heard and the start time passed).
+  bool released = false;
 };
 
 enum class RunMode { kRunning, kPaused, kStopped };

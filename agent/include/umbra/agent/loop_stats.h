@@ -15,14 +15,22 @@ class LoopStats {
   /// AgentState samples from peers, the ones the neighbour filter cuts.
   void RecordPeerStateReceived() { ++peer_states_received_; }
   void RecordFilterChange() { ++filter_changes_; }
+  /// The AgentState writer moved to another tile, or the reader to other tiles.
+  void RecordPartitionChange() { ++partition_changes_; }
   void RecordUncertifiedStep() { ++uncertified_steps_; }
   /// When the agent had heard every robot of its mission, s since it started.
   void RecordTeamHeard(double since_start_s) { team_heard_s_ = since_start_s; }
+  /// The start-up hold ended at now_s (monotonic): the team runs. Later calls
+  /// are ignored. Rates "_running" count from here, without the start-up,
+  /// during which every agent hears the whole team.
+  void RecordReleased(double now_s);
 
   std::uint64_t steps() const { return steps_; }
   /// Steps that came more than 1.5 periods after the previous one.
   std::uint64_t missed_periods() const { return missed_; }
-  /// {steps, rate_hz, missed_periods, latency_p50_ms, latency_p99_ms, samples_received, peer_states_per_s, filter_changes, ...}
+  /// {steps, rate_hz, missed_periods, latency_p50_ms, latency_p99_ms,
+  /// samples_received, peer_states_per_s, peer_states_per_s_running,
+  /// filter_changes, partition_changes, ...}
   nlohmann::json ToJson() const;
 
  private:
@@ -31,8 +39,11 @@ class LoopStats {
   std::uint64_t samples_received_ = 0;
   std::uint64_t peer_states_received_ = 0;
   std::uint64_t filter_changes_ = 0;
+  std::uint64_t partition_changes_ = 0;
   std::uint64_t uncertified_steps_ = 0;
   double team_heard_s_ = -1.0;
+  double released_s_ = -1.0;
+  std::uint64_t peer_states_at_release_ = 0;
   double first_s_ = 0.0;
   double last_s_ = 0.0;
   std::vector<double> latencies_s_;

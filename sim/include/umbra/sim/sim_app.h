@@ -38,13 +38,18 @@ class SimApp {
   void OnMission(const msg::Mission& mission);
   void OnCommand(const msg::VelocityCommand& command);
   void OnSupervisor(const msg::SupervisorCommand& command);
+  /// Creates a pose writer for each robot of the mission that has none.
+  /// Called from Run() without the lock held: DDS entities are not created
+  /// under a lock that DDS callbacks take.
+  void EnsurePoseWriters();
   void PublishPoses(double now_s);
   void SaveState() const;
   double NowS() const;
 
   SimOptions options_;
   transport::Participant participant_;
-  std::unique_ptr<transport::Writer<msg::Pose>> pose_writer_;
+  /// One per robot, in transport::PosePartition(id). Guarded by mutex_.
+  std::map<RobotId, std::unique_ptr<transport::Writer<msg::Pose>>> pose_writers_;
   std::unique_ptr<transport::Reader<msg::Mission>> mission_reader_;
   std::unique_ptr<transport::Reader<msg::VelocityCommand>> command_reader_;
   std::unique_ptr<transport::Reader<msg::SupervisorCommand>> supervisor_reader_;

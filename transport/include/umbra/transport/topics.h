@@ -2,6 +2,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <string_view>
 
 #include "umbra/core/robot_id.h"
@@ -75,6 +76,9 @@ struct TopicTraits<msg::VelocityCommand> {
 /// High-rate measurements: a newer one supersedes a lost one. Each agent
 /// filters on its own id; without liveliness the bridge's writer applies the
 /// filter, so a pose goes to its robot only (and to unfiltered monitors).
+/// The bridge writes each robot's poses in the partition PosePartition(id),
+/// where that robot's agent listens (besides the default partition): a writer
+/// shared by N filtering readers would carry N filter signatures per sample.
 template <>
 struct TopicTraits<msg::Pose> {
   static constexpr std::string_view kName = "umbra_pose";
@@ -97,5 +101,8 @@ struct TopicTraits<msg::IdClaim> {
   static constexpr bool kKeyed = true;
   static constexpr TopicQos kQos{Reliability::kReliable, Durability::kTransientLocal, 1, true};
 };
+
+/// The DDS partition of one robot's poses.
+inline std::string PosePartition(RobotId id) { return "umbra_pose_" + id.ToString(); }
 
 }  // namespace umbra::transport
