@@ -14,6 +14,8 @@ namespace {
 
 // Warnings about bad samples are logged at most this often, s.
 constexpr double kWarningInterval_s = 2.0;
+// How often an agent held at start says whom it still waits for, s.
+constexpr double kWaitingLogInterval_s = 5.0;
 // Steps during which a duplicate id makes this agent yield (2 s at 20 Hz).
 constexpr std::uint64_t kStartupSteps = 40;
 
@@ -244,6 +246,15 @@ void AgentApp::RecordCertification(const StepOutput& out) {
     team_heard_logged_ = true;
     stats_.RecordTeamHeard(*heard_s);
     spdlog::info("heard every robot of the mission {:.2f} s after start", *heard_s);
+  }
+  if (!out.released && NowS() - last_waiting_log_s_ >= kWaitingLogInterval_s) {
+    last_waiting_log_s_ = NowS();
+    std::string missing;
+    for (const RobotSpec& robot : core_.scenario()->robots) {
+      if (robot.id != options_.id && !core_.peers().Has(robot.id)) missing += " " + robot.id.ToString();
+    }
+    spdlog::info("waiting for the team: {} peers heard{}{}", core_.peers().size(),
+                 missing.empty() ? "" : "; not heard:", missing.substr(0, 200));
   }
 }
 

@@ -105,15 +105,19 @@ void SetPartitions(dds::Subscriber* subscriber, const Partitions& partitions) {
   SetEntityPartitions(subscriber, partitions);
 }
 
-// Readers a writer filters for; more are filtered by themselves only.
-constexpr std::size_t kMaxWriterSideFilters = 1024;
 
 dds::DataWriterQos MakeWriterQos(const TopicQos& topic, double lease_s) {
   dds::DataWriterQos qos = dds::DATAWRITER_QOS_DEFAULT;
   ApplyTopicQos(topic, lease_s, qos);
-  // Filter for every content-filtered reader on the writer (default: 32), so
-  // a filtered-out sample never goes on the wire.
-  qos.writer_resource_limits().reader_filters_allocation.maximum = kMaxWriterSideFilters;
+  // No writer-side content filtering: readers filter what they receive, and
+  // DDS partitions keep far writers off the wire (agent/spatial_partitions.h).
+  // Fast DDS 2.9 writes into every sample the 16-byte signature of every
+  // filtering reader the writer ever matched (a best-effort writer never
+  // forgets one: 1.6 kB a sample in a team of 100), and adds a new reader's
+  // filter to the list without a lock while write() walks it (an agent
+  // crashed in ContentFilterInfo::cdr_serialize).
+  qos.writer_resource_limits().reader_filters_allocation.initial = 0;
+  qos.writer_resource_limits().reader_filters_allocation.maximum = 0;
   if (topic.reliability == Reliability::kReliable) {
     // A lost reliable sample (the mission, a command) is repaired one
     // heartbeat later; the default 3 s made a late joiner wait 3 s per loss

@@ -86,6 +86,7 @@ class AgentApp {
   std::atomic<bool> stop_{false};
   LoopStats stats_;
   double last_warning_s_ = -1e9;
+  double last_waiting_log_s_ = -1e9;
   const std::chrono::steady_clock::time_point epoch_ = std::chrono::steady_clock::now();
 };
 

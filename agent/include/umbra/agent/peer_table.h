@@ -41,6 +41,7 @@ class PeerTable {
   std::vector<RobotId> ExpireOlderThan(double now_s, double timeout_s);
 
   std::size_t size() const { return peers_.size(); }
+  bool Has(RobotId id) const { return peers_.count(id) != 0; }
   const std::map<RobotId, PeerEntry>& entries() const { return peers_; }
 
  private:
