@@ -52,9 +52,9 @@ struct TopicTraits<msg::Mission> {
 /// superseded one period later, so best effort suffices, and it spares the
 /// N² heartbeats and acknowledgements a reliable all-to-all topic costs (at 25
 /// agents reliable states overloaded a 2-core host). Agents read it through a
-/// neighbourhood content filter, which Fast DDS 2.9 evaluates on the writer
-/// only for writers with an infinite liveliness lease: so no liveliness here;
-/// a dead agent is noticed by its silence (peer and staleness timeouts).
+/// neighbourhood content filter, in the tiles' partitions around them. No
+/// liveliness (N² assertions, as below): a dead agent is noticed by its
+/// silence (peer and staleness timeouts).
 template <>
 struct TopicTraits<msg::AgentState> {
   static constexpr std::string_view kName = "umbra_agent_state";
@@ -73,12 +73,10 @@ struct TopicTraits<msg::VelocityCommand> {
   static constexpr TopicQos kQos{Reliability::kBestEffort, Durability::kVolatile, 1, false};
 };
 
-/// High-rate measurements: a newer one supersedes a lost one. Each agent
-/// filters on its own id; without liveliness the bridge's writer applies the
-/// filter, so a pose goes to its robot only (and to unfiltered monitors).
-/// The bridge writes each robot's poses in the partition PosePartition(id),
-/// where that robot's agent listens (besides the default partition): a writer
-/// shared by N filtering readers would carry N filter signatures per sample.
+/// High-rate measurements: a newer one supersedes a lost one. The bridge
+/// writes each robot's poses in the partition PosePartition(id), where only
+/// that robot's agent listens (besides the default partition, for bridges
+/// without partitions); the agent also filters on its own id.
 template <>
 struct TopicTraits<msg::Pose> {
   static constexpr std::string_view kName = "umbra_pose";
