@@ -289,12 +289,16 @@ void AgentApp::Run() {
     RecordCertification(*out);
     // DDS may deliver our own state to our own reader on this thread: unlock first.
     lock.unlock();
-    if (writer_partition) state_writer_->SetPartitions({*writer_partition});
+    const bool writer_moved = writer_partition && *writer_partition != writer_partition_;
+    if (writer_moved) {  // a new mission with the same grid keeps the name
+      state_writer_->SetPartitions({*writer_partition});
+      writer_partition_ = *writer_partition;
+    }
     Publish(*out, mission_version, running);
     const bool reader_moved = filter_change && ApplyFilter(*filter_change, reader_partitions);
     lock.lock();
     if (filter_change) stats_.RecordFilterChange();
-    if (writer_partition) stats_.RecordPartitionChange();
+    if (writer_moved) stats_.RecordPartitionChange();
     if (reader_moved) stats_.RecordPartitionChange();
     stats_.RecordStep(NowS(), 1e-9 * static_cast<double>(transport::NowNs() - pose_stamp_ns), period_s);
     // After a stall, do not try to catch up with a burst of steps.

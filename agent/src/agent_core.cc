@@ -35,8 +35,7 @@ bool AgentCore::SetMission(const Scenario& scenario, std::uint32_t version, doub
   start_s_ = -1e300;
   team_heard_ = false;
   team_heard_at_s_.reset();
-  partitions_.emplace(TileGrid::For(scenario.region, scenario.robots.size()), version,
-                      FilterOptionsFor(scenario).top_speed_mps);
+  partitions_.emplace(TileGrid::For(scenario.region, scenario.robots.size()), FilterOptionsFor(scenario).top_speed_mps);
   if (use_filter_) {
     const Box subscribed = filter_ ? filter_->box() : UnboundedBox();
     filter_.emplace(FilterOptionsFor(scenario));

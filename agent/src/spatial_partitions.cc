@@ -17,9 +17,8 @@ void SpatialPartitionsOptions::Validate() const {
   if (max_tiles == 0) throw std::invalid_argument("SpatialPartitionsOptions: max_tiles must be >= 1, got 0");
 }
 
-SpatialPartitions::SpatialPartitions(const TileGrid& grid, std::uint32_t mission_version, double top_speed_mps,
-                                     const SpatialPartitionsOptions& options)
-    : grid_(grid), mission_version_(mission_version), top_speed_mps_(top_speed_mps), options_(options) {
+SpatialPartitions::SpatialPartitions(const TileGrid& grid, double top_speed_mps, const SpatialPartitionsOptions& options)
+    : grid_(grid), top_speed_mps_(top_speed_mps), options_(options) {
   options_.Validate();
   if (!(grid_.side_m > 0.0) || !std::isfinite(grid_.side_m)) {
     throw std::invalid_argument("SpatialPartitions: tile side must be > 0 m, got " + std::to_string(grid_.side_m));
@@ -28,12 +27,13 @@ SpatialPartitions::SpatialPartitions(const TileGrid& grid, std::uint32_t mission
     throw std::invalid_argument("SpatialPartitions: top speed must be > 0 m/s, got " +
                                 std::to_string(top_speed_mps_));
   }
+  const auto mm = [](double m) { return std::to_string(std::llround(1e3 * m)); };
+  prefix_ = "umbra_tile_" + mm(grid_.side_m) + "_" + mm(grid_.origin.x()) + "_" + mm(grid_.origin.y()) + "_";
 }
 
 std::string SpatialPartitions::Name(const Tile& tile) const {
-  // The mission version keeps grids of different missions apart.
-  return "umbra_v" + std::to_string(mission_version_) + "_" + std::to_string(tile.ix) + "_" +
-         std::to_string(tile.iy);
+  // The grid in the name keeps missions with other grids apart.
+  return prefix_ + std::to_string(tile.ix) + "_" + std::to_string(tile.iy);
 }
 
 double SpatialPartitions::reader_margin_m() const {

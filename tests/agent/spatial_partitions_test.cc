@@ -24,20 +24,20 @@ double DistanceOutside(const Box& box, const Vec2& p) {
 TEST(SpatialPartitions, AWriterKeepsItsTileWithinTheHysteresis) {
   SpatialPartitionsOptions options;
   options.hysteresis_fraction = 0.1;
-  SpatialPartitions partitions(TileGrid{Vec2::Zero(), 2.0}, 3, kTopSpeed_mps, options);
-  EXPECT_EQ(partitions.MoveWriter(Vec2(1.9, 1.0)), "umbra_v3_0_0");
+  SpatialPartitions partitions(TileGrid{Vec2(0.0, -0.0004), 2.0}, kTopSpeed_mps, options);
+  EXPECT_EQ(partitions.MoveWriter(Vec2(1.9, 1.0)), "umbra_tile_2000_0_0_0_0");
   EXPECT_EQ(partitions.MoveWriter(Vec2(2.1, 1.0)), std::nullopt);  // 0.1 m past the border: stays
-  EXPECT_EQ(partitions.MoveWriter(Vec2(2.3, 1.0)), "umbra_v3_1_0");
+  EXPECT_EQ(partitions.MoveWriter(Vec2(2.3, 1.0)), "umbra_tile_2000_0_0_1_0");
   EXPECT_EQ(partitions.MoveWriter(Vec2(1.8, -0.1)), std::nullopt);
-  EXPECT_EQ(partitions.MoveWriter(Vec2(-0.5, -0.5)), "umbra_v3_-1_-1");
+  EXPECT_EQ(partitions.MoveWriter(Vec2(-0.5, -0.5)), "umbra_tile_2000_0_0_-1_-1");
 }
 
 TEST(SpatialPartitions, AnUnboundedBoxListensToEveryTile) {
-  SpatialPartitions partitions(TileGrid{Vec2::Zero(), 2.0}, 1, kTopSpeed_mps);
+  SpatialPartitions partitions(TileGrid{Vec2(1.0, 0.5), 2.0}, kTopSpeed_mps);
   EXPECT_THAT(partitions.ReaderPartitions(UnboundedBox()), ElementsAre("", SpatialPartitions::kEveryTile));
   const auto near = partitions.ReaderPartitions(Box{Vec2(3.0, 3.0), Vec2(3.5, 3.5)});
   EXPECT_EQ(near.front(), "");
-  EXPECT_THAT(near, Contains("umbra_v1_1_1"));
+  EXPECT_THAT(near, Contains("umbra_tile_2000_1000_500_1_1"));
 }
 
 // The property the agent relies on: a writer whose announced tile a reader
@@ -52,7 +52,7 @@ TEST(SpatialPartitions, AWriterOutsideTheReadersTilesCannotReachItsBoxWithinTheL
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   int excluded = 0;
   for (int walk = 0; walk < 40; ++walk) {
-    SpatialPartitions partitions(grid, 1, kTopSpeed_mps, options);
+    SpatialPartitions partitions(grid, kTopSpeed_mps, options);
     Vec2 p(30.0 * unit(rng), 30.0 * unit(rng));
     std::string announced = *partitions.MoveWriter(p);
     for (int step = 0; step < 200; ++step) {
@@ -75,13 +75,13 @@ TEST(SpatialPartitions, BadOptionsAreRejectedWithTheValue) {
   SpatialPartitionsOptions options;
   options.hysteresis_fraction = 0.7;
   try {
-    SpatialPartitions(TileGrid{Vec2::Zero(), 1.0}, 1, kTopSpeed_mps, options);
+    SpatialPartitions(TileGrid{Vec2::Zero(), 1.0}, kTopSpeed_mps, options);
     FAIL() << "accepted a hysteresis of 0.7";
   } catch (const std::invalid_argument& e) {
     EXPECT_THAT(e.what(), HasSubstr("hysteresis_fraction must be in [0, 0.5], got 0.7"));
   }
-  EXPECT_THROW(SpatialPartitions(TileGrid{Vec2::Zero(), 0.0}, 1, kTopSpeed_mps), std::invalid_argument);
-  EXPECT_THROW(SpatialPartitions(TileGrid{Vec2::Zero(), 1.0}, 1, 0.0), std::invalid_argument);
+  EXPECT_THROW(SpatialPartitions(TileGrid{Vec2::Zero(), 0.0}, kTopSpeed_mps), std::invalid_argument);
+  EXPECT_THROW(SpatialPartitions(TileGrid{Vec2::Zero(), 1.0}, 0.0), std::invalid_argument);
 }
 
 }  // namespace

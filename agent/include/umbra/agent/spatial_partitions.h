@@ -7,7 +7,6 @@
 #pragma once
 
 #include <cstddef>
-#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -37,9 +36,10 @@ class SpatialPartitions {
   static constexpr const char* kUnplaced = "umbra_unplaced";
   static constexpr const char* kEveryTile = "*";
 
-  /// `top_speed_mps` (> 0) is the fastest robot of the mission.
-  SpatialPartitions(const TileGrid& grid, std::uint32_t mission_version, double top_speed_mps,
-                    const SpatialPartitionsOptions& options = {});
+  /// `top_speed_mps` (> 0) is the fastest robot of the mission. Names carry
+  /// the grid (side and origin, mm), not the mission version: a new version
+  /// of the same mission keeps every name, so nothing is rediscovered.
+  SpatialPartitions(const TileGrid& grid, double top_speed_mps, const SpatialPartitionsOptions& options = {});
 
   /// The partition of a writer now at `position`: a new name when it left its
   /// tile (by more than the hysteresis), nullopt when it stays.
@@ -57,7 +57,7 @@ class SpatialPartitions {
   std::string Name(const Tile& tile) const;
 
   TileGrid grid_;
-  std::uint32_t mission_version_;
+  std::string prefix_;  ///< "umbra_tile_<side>_<x0>_<y0>_", mm
   double top_speed_mps_;
   SpatialPartitionsOptions options_;
   std::optional<Tile> writer_tile_;
