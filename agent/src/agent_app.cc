@@ -129,9 +129,17 @@ void AgentApp::OnMission(const msg::Mission& mission) {
     core_.SetStartTime(NowS() + start_in_s);
     spdlog::info("mission '{}' version {}{}", scenario.name, mission.version(),
                  start_in_s > 0 ? fmt::format(", starting in {:.1f} s", start_in_s) : "");
+  } else if (core_.has_mission() && mission.version() == core_.mission_version() &&
+             mission.start_ns() != mission_start_ns_) {
+    // The same mission with a new start time (umbra launch starts the team
+    // together once every agent is heard): keep the peers and the box.
+    const double start_in_s = mission.start_ns() > 0 ? 1e-9 * static_cast<double>(mission.start_ns() - transport::NowNs()) : 0.0;
+    core_.SetStartTime(NowS() + start_in_s);
+    spdlog::info("mission version {} now starts in {:.1f} s", mission.version(), start_in_s);
   } else if (mission.version() > core_.mission_version()) {
     spdlog::warn("mission version {} does not list robot {}", mission.version(), options_.id.value());
   }
+  mission_start_ns_ = core_.mission_version() == mission.version() ? mission.start_ns() : mission_start_ns_;
   wake_.notify_all();
 }
 

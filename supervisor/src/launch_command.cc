@@ -108,10 +108,11 @@ void UseDiscoveryServer(const LaunchOptions& o, Fleet& fleet) {
 
 // Holds the team (mission `holding`, with a start an hour ahead) until every
 // agent is heard on it or `deadline_s` passes, then publishes the same mission
-// as version holding + 1, starting `delay_s` later: every agent starts at the
-// same instant however long discovery took. (A 100-robot team whose agents
-// each started when their own discovery finished took another path than
-// `umbra simulate` and ended in another optimum.)
+// and version again, starting `delay_s` later: every agent starts at the same
+// instant however long discovery took. (A 100-robot team whose agents each
+// started when their own discovery finished took another path than `umbra
+// simulate` and ended in another optimum. A new version instead made every
+// agent hear the whole team again, which took one agent past the start.)
 struct TeamStart {
   std::uint32_t version = 0;  ///< the mission version to run
   std::int64_t start_ns = 0;  ///< when the team starts, ns since the epoch
@@ -133,7 +134,7 @@ TeamStart StartTogether(const Scenario& scenario, TeamMonitor& monitor, SilentAg
   } else {
     spdlog::info("all {} agents heard after {:.1f} s; starting in {:.1f} s", heard, elapsed_s(), delay_s);
   }
-  const TeamStart start{holding + 1, transport::NowNs() + static_cast<std::int64_t>(delay_s * 1e9)};
+  const TeamStart start{holding, transport::NowNs() + static_cast<std::int64_t>(delay_s * 1e9)};
   monitor.PublishMission(scenario, start.version, start.start_ns);
   return start;
 }

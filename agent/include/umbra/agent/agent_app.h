@@ -81,6 +81,7 @@ class AgentApp {
   AgentCore core_;
   bool fresh_pose_ = false;
   std::int64_t pose_received_ns_ = 0;  ///< the fresh pose's source stamp
+  std::int64_t mission_start_ns_ = 0;  ///< Mission.start_ns of the current version
   std::string duplicate_writer_;       ///< another live writer of our id
   bool team_heard_logged_ = false;
   std::atomic<std::uint64_t> seq_{0};
