@@ -23,7 +23,7 @@ die() { echo "scale_bench: $*" >&2; exit 2; }
 BIN=$(cd "$1" && pwd) || die "no such bin dir: $1"
 mkdir -p "$2" && OUT=$(cd "$2" && pwd)
 SIZES=${3:-"10 25 50 100"}
-MODES=${UMBRA_BENCH_MODES:-"filter all"}
+MODES=${UMBRA_BENCH_MODES:-"filter all"}  # also "tiles": the filter with --tile-partitions
 HOLD_S=15  # converged this long before a run ends
 HERE=$(cd "$(dirname "$0")" && pwd)
 RIG=$HERE/../scripts/multihost-rig.sh
@@ -57,7 +57,7 @@ for n in $SIZES; do
   for mode in $MODES; do
     run=$OUT/n$n-$mode
     rm -rf "$run"
-    extra=$([[ $mode == all ]] && echo --all-states || true)
+    case $mode in all) extra=--all-states ;; tiles) extra=--tile-partitions ;; *) extra= ;; esac
     status=0
     "$RIG" 4 "$run" -- env PATH="$BIN:$PATH" sh -c \
       'umbra launch "$0" --out "$1" --domain 135 --transport network --hosts "$UMBRA_RIG_HOSTS" \
@@ -114,7 +114,7 @@ print("|---|---|---|---|---|---|---|---|")
 for r in rows:
     d = f"{r['discovery_median_s']:.1f} / {r['discovery_max_s']:.1f}" if r["discovery_median_s"] else "-"
     c = f"yes ({r['time_s']:.0f})" if r["converged"] else f"no ({r['time_s']:.0f})"
-    print(f"| {r['n']} | {'on' if r['mode'] == 'filter' else 'off'} | "
+    print(f"| {r['n']} | {dict(filter='on', all='off', tiles='on, tiles')[r['mode']]} | "
           f"{r['peer_states_per_s_running']:.0f} / {r['peer_states_per_s']:.0f} | "
           f"{kb(r['wire_bytes_per_agent_s_converged'])} / {kb(r['wire_bytes_per_agent_s_running'])} / "
           f"{kb(r['wire_bytes_per_agent_s'])} | {d} | {r['cpu_pct']:.1f} | {r['rate_hz']:.2f} | {c} |")

@@ -43,6 +43,7 @@ void AgentOptions::Validate() const {
   if (!(peer_timeout_s > 0.0)) throw std::invalid_argument("peer timeout must be > 0");
   if (!(pose_timeout_s > 0.0)) throw std::invalid_argument("pose timeout must be > 0");
   if (std::isnan(startup_wait_s)) throw std::invalid_argument("--startup-wait must be a number");
+  if (tile_partitions && !neighbour_filter) throw std::invalid_argument("--tile-partitions needs the neighbour filter");
   participant.Validate();
 }
 
@@ -66,8 +67,12 @@ AgentApp::~AgentApp() {
 
 void AgentApp::CreateEndpoints() {
   command_writer_ = participant_.CreateWriter<msg::VelocityCommand>();
-  // In its tile's partition once it knows where it is (spatial_partitions.h).
-  state_writer_ = participant_.CreateWriter<msg::AgentState>({SpatialPartitions::kUnplaced});
+  // With tile partitions, in its tile's once it knows where it is
+  // (spatial_partitions.h); without, in the default partition, where the
+  // writer filters for the readers itself.
+  state_writer_ = options_.tile_partitions
+                      ? participant_.CreateWriter<msg::AgentState>({SpatialPartitions::kUnplaced})
+                      : participant_.CreateWriter<msg::AgentState>();
   const auto warn = [this](const std::string& why) { WarnRateLimited(why); };
   mission_reader_ = participant_.CreateReader<msg::Mission>(Callbacks<msg::Mission>(
       [this](const msg::Mission& m, const transport::SampleMeta&) { OnMission(m); }, warn));
@@ -92,7 +97,7 @@ void AgentApp::CreateEndpoints() {
   const transport::ContentFilter neighbourhood{NeighbourFilter::kExpression,
                                                NeighbourFilter::Parameters(UnboundedBox())};
   if (options_.neighbour_filter) {
-    reader_partitions_ = {"", SpatialPartitions::kEveryTile};
+    if (options_.tile_partitions) reader_partitions_ = {"", SpatialPartitions::kEveryTile};
     state_reader_ = participant_.CreateReader<msg::AgentState>(std::move(state_callbacks), &neighbourhood,
                                                               reader_partitions_);
   } else {
@@ -235,7 +240,7 @@ void AgentApp::Publish(const StepOutput& out, std::uint32_t mission_version, boo
 bool AgentApp::ApplyFilter(const Box& box, const transport::Partitions& partitions) {
   // Partitions first: a writer newly matched filters with the old box, which
   // the new one is heard through until it settles.
-  const bool moved = partitions != reader_partitions_;
+  const bool moved = options_.tile_partitions && partitions != reader_partitions_;
   if (moved) {
     state_reader_->SetPartitions(partitions);
     reader_partitions_ = partitions;
@@ -297,7 +302,7 @@ void AgentApp::Run() {
     RecordCertification(*out);
     // DDS may deliver our own state to our own reader on this thread: unlock first.
     lock.unlock();
-    const bool writer_moved = writer_partition && *writer_partition != writer_partition_;
+    const bool writer_moved = options_.tile_partitions && writer_partition && *writer_partition != writer_partition_;
     if (writer_moved) {  // a new mission with the same grid keeps the name
       state_writer_->SetPartitions({*writer_partition});
       writer_partition_ = *writer_partition;

@@ -44,6 +44,7 @@ int main(int argc, char** argv) {
   std::string log_level = "info";
   double lease_s = 1.0;
   bool all_states = false;
+  bool tile_partitions = false;
   double startup_wait_s = -1.0;
   cli.add_option("--id", id, "Robot id from the mission's robot list (default: claim a free one)");
   cli.add_option("--claim-window", claim_window_s, "Settle window of the id claim, s (about 2x discovery time)");
@@ -51,6 +52,9 @@ int main(int argc, char** argv) {
   cli.add_option("--lease", lease_s, "Liveliness lease of this agent's state, s");
   cli.add_flag("--all-states", all_states,
                "Hear every agent's state, not only the neighbours' (for comparisons; traffic grows with N)");
+  cli.add_flag("--tile-partitions", tile_partitions,
+               "Experimental: sort states into DDS partitions by tile, so far states stay off the wire "
+               "(docs/multihost.md)")->excludes("--all-states");
   cli.add_option("--startup-wait", startup_wait_s,
                  "After a mission, hold until every listed robot is discovered, or this long, s (default: 10 + 0.3 per robot)");
   cli.add_option("--stats", stats_file, "Write loop statistics (JSON) here on exit");
@@ -73,6 +77,7 @@ int main(int argc, char** argv) {
     options.participant = dds.Resolve("umbra-agent");
     options.participant.liveliness_lease_s = lease_s;
     options.neighbour_filter = !all_states;
+    options.tile_partitions = tile_partitions;
     options.startup_wait_s = startup_wait_s;
     // Without --id, claim one. The claimer's participant goes before the
     // agent's is made (one participant per process); the agent keeps the claim.

@@ -24,6 +24,8 @@ struct FleetOptions {
   std::vector<std::string> agent_hosts;
   /// Agents hear every state rather than their neighbourhood (--all-states).
   bool all_states = false;
+  /// Agents sort states into tile partitions (--tile-partitions, experimental).
+  bool tile_partitions = false;
 };
 
 class Fleet {

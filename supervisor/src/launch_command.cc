@@ -38,6 +38,7 @@ struct LaunchOptions {
   std::string discovery_server;  ///< IP:PORT, empty: none
   bool start_discovery_server = false;
   bool all_states = false;
+  bool tile_partitions = false;
   std::optional<double> start_delay_s;  ///< default: 1 s + 0.02 s per robot
   std::optional<double> restart_silent_after_s;  ///< default: 20 s + 0.2 s per robot
 };
@@ -167,7 +168,7 @@ int RunLaunch(const LaunchOptions& o) {
                  cleaned.ports_removed);
   }
   const transport::ParticipantOptions participant = o.dds.Resolve("umbra-supervisor");
-  Fleet fleet({participant, logs, o.lease_s, o.child_log_level, o.hosts, o.all_states});
+  Fleet fleet({participant, logs, o.lease_s, o.child_log_level, o.hosts, o.all_states, o.tile_partitions});
   UseDiscoveryServer(o, fleet);
   TeamMonitor monitor(participant);
   const auto holding = static_cast<std::uint32_t>(std::time(nullptr));
@@ -206,6 +207,7 @@ int RunLaunch(const LaunchOptions& o) {
   summary["hosts"] = o.hosts;
   summary["discovery_server"] = o.discovery_server;
   summary["neighbour_filter"] = !o.all_states;
+  summary["tile_partitions"] = o.tile_partitions;
   summary["sim_pid"] = fleet.sim()->pid();
   summary["faults"] = faults.Report();
   summary["runtime"] = AggregateAgentStats(logs, scenario);
@@ -236,7 +238,10 @@ void AddLaunchCommand(CLI::App& app, int* exit_code) {
   cmd->add_flag("--start-discovery-server", o->start_discovery_server,
                 "Run fast-discovery-server on the --discovery-server address, beside the launcher")
       ->needs(cmd->get_option("--discovery-server"));
-  cmd->add_flag("--all-states", o->all_states, "Agents hear every state, not only their neighbours'");
+  auto* all_states = cmd->add_flag("--all-states", o->all_states, "Agents hear every state, not only their neighbours'");
+  cmd->add_flag("--tile-partitions", o->tile_partitions,
+                "Experimental: agents sort states into DDS partitions by tile (docs/multihost.md)")
+      ->excludes(all_states);
   cmd->add_option("--start-delay", o->start_delay_s,
                   "Once every agent is heard, the team starts moving together this much later, s "
                   "(default 1 + 0.02 per robot)")

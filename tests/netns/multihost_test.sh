@@ -75,9 +75,6 @@ for rid, a in agents.items():
         errors.append(f"agent {rid} heard {heard_share:.0%} of the team's states")
     if a["filter_changes"] < 1:
         errors.append(f"agent {rid} never moved its filter")
-    # Its writer entered its tile, and its reader left "every tile" for the tiles its box meets.
-    if a.get("partition_changes", 0) < 2:
-        errors.append(f"agent {rid} changed partitions {a.get('partition_changes', 0)} times (expected >= 2)")
     if a.get("team_heard_s") is None:
         errors.append(f"agent {rid} never discovered the whole team")
 for rid, row in last.items():

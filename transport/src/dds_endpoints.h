@@ -97,7 +97,7 @@ class DdsWriter final : public Writer<Msg>, private dds::DataWriterListener {
     dds::Topic* topic = TopicOf<Msg>(*core_);
     if (!partitions.empty()) own_publisher_ = core_->CreatePublisher(partitions);
     writer_ = publisher()->create_datawriter(
-        topic, MakeWriterQos(TopicTraits<Msg>::kQos, core_->options().liveliness_lease_s), this,
+        topic, MakeWriterQos(TopicTraits<Msg>::kQos, core_->options().liveliness_lease_s, partitions.empty()), this,
         dds::StatusMask::publication_matched());
     if (writer_ == nullptr) {
       if (own_publisher_ != nullptr) core_->DeletePublisher(own_publisher_);

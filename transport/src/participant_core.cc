@@ -106,18 +106,22 @@ void SetPartitions(dds::Subscriber* subscriber, const Partitions& partitions) {
 }
 
 
-dds::DataWriterQos MakeWriterQos(const TopicQos& topic, double lease_s) {
+// Readers a writer filters for; more are filtered by themselves only.
+constexpr std::size_t kMaxWriterSideFilters = 1024;
+
+dds::DataWriterQos MakeWriterQos(const TopicQos& topic, double lease_s, bool writer_side_filters) {
   dds::DataWriterQos qos = dds::DATAWRITER_QOS_DEFAULT;
   ApplyTopicQos(topic, lease_s, qos);
-  // No writer-side content filtering: readers filter what they receive, and
-  // DDS partitions keep far writers off the wire (agent/spatial_partitions.h).
-  // Fast DDS 2.9 writes into every sample the 16-byte signature of every
-  // filtering reader the writer ever matched (a best-effort writer never
-  // forgets one: 1.6 kB a sample in a team of 100), and adds a new reader's
-  // filter to the list without a lock while write() walks it (an agent
-  // crashed in ContentFilterInfo::cdr_serialize).
+  // Writer-side filtering sends a filtered-out sample to nobody, but Fast DDS
+  // 2.9 writes into every sample the 16-byte signature of every filtering
+  // reader the writer ever matched (a best-effort writer never forgets one:
+  // 1.6 kB a sample in a team of 100), and adds a new reader's filter to the
+  // list without a lock while write() walks it (an agent crashed in
+  // ContentFilterInfo::cdr_serialize when readers matched mid-run). A writer
+  // in partitions of its own lets the partitions do the cutting and its
+  // readers filter; others filter for up to 1024 readers (default 32).
   qos.writer_resource_limits().reader_filters_allocation.initial = 0;
-  qos.writer_resource_limits().reader_filters_allocation.maximum = 0;
+  qos.writer_resource_limits().reader_filters_allocation.maximum = writer_side_filters ? kMaxWriterSideFilters : 0;
   if (topic.reliability == Reliability::kReliable) {
     // A lost reliable sample (the mission, a command) is repaired one
     // heartbeat later; the default 3 s made a late joiner wait 3 s per loss

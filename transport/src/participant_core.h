@@ -31,8 +31,9 @@ namespace dds = eprosima::fastdds::dds;
 /// Keyed readers and writers hold up to this many robots (Fast DDS defaults to 10).
 inline constexpr int kMaxInstances = 4096;
 
-/// DataWriter/DataReader QoS for a topic (topics.h) and liveliness lease.
-dds::DataWriterQos MakeWriterQos(const TopicQos& topic, double lease_s);
+/// DataWriter/DataReader QoS for a topic (topics.h) and liveliness lease;
+/// `writer_side_filters`: the writer evaluates its readers' content filters.
+dds::DataWriterQos MakeWriterQos(const TopicQos& topic, double lease_s, bool writer_side_filters = true);
 dds::DataReaderQos MakeReaderQos(const TopicQos& topic, double lease_s);
 
 class ParticipantCore : private dds::DomainParticipantListener {

@@ -24,6 +24,10 @@ struct AgentOptions {
   /// Hear only the AgentStates of robots that can change this robot's cell
   /// (a content filter, updated as the robot moves). Off: hear every robot.
   bool neighbour_filter = true;
+  /// Experimental (docs/multihost.md): the AgentState writer announces its
+  /// tile as a DDS partition and the filtered reader subscribes to the tiles
+  /// around its box, so far states stay off the wire. Needs neighbour_filter.
+  bool tile_partitions = false;
   /// After a new mission, hold until every listed robot is discovered, or
   /// this long, s (negative: 10 s plus 0.3 s per robot).
   double startup_wait_s = -1.0;
