@@ -12,13 +12,17 @@
 #    team's last reported positions (`umbra eval`), to 1e-4 relative.
 # Exit 77 (skipped) when not root or `ip netns` is unavailable.
 #
-#   multihost_test.sh BIN_DIR [WORK_DIR] [DOMAIN]
+#   multihost_test.sh BIN_DIR [WORK_DIR] [DOMAIN] [LAUNCH_FLAG...]
+# LAUNCH_FLAGs go to `umbra launch` (netns_multihost_tiles: --tile-partitions,
+# which also requires every agent to have moved its partitions).
 set -uo pipefail
 
 here=$(cd "$(dirname "$0")" && pwd)
 bin=${1:?usage: multihost_test.sh BIN_DIR [WORK_DIR] [DOMAIN]}
 work=${2:-$(mktemp -d /tmp/umbra-netns-multihost.XXXXXX)}
 domain=${3:-113}
+shift $(($# < 3 ? $# : 3))
+flags=("$@")
 scenario=$here/sixteen-robots.yaml
 
 if (($(id -u) != 0)); then echo "netns_multihost: skipped: needs root"; exit 77; fi
@@ -34,9 +38,10 @@ rm -rf "$work/launch" "$work/simulate"
 
 "$bin/umbra" simulate "$scenario" --out "$work/simulate" >/dev/null || { echo "simulate failed"; exit 1; }
 "$here/../../scripts/multihost-rig.sh" 3 "$work/launch" -- env PATH="$bin:$PATH" sh -c \
-  'umbra launch "$0" --out "$1" --domain "$2" --transport network --hosts "$UMBRA_RIG_HOSTS" \
-     --discovery-server "$UMBRA_RIG_ADDR0:11811" --start-discovery-server --quiet' \
-  "$scenario" "$work/launch" "$domain"
+  'out=$1 domain=$2; shift 2
+   umbra launch "$0" --out "$out" --domain "$domain" --transport network --hosts "$UMBRA_RIG_HOSTS" \
+     --discovery-server "$UMBRA_RIG_ADDR0:11811" --start-discovery-server --quiet "$@"' \
+  "$scenario" "$work/launch" "$domain" "${flags[@]}"
 status=$?
 if ((status != 0)); then echo "netns_multihost: launch exited $status (logs in $work/launch/logs)"; exit 1; fi
 python3 "$here/../../scripts/compare_runs.py" "$scenario" "$work/launch" "$work/simulate" || {
@@ -53,9 +58,10 @@ with open(sys.argv[2], "w") as out:
 PY
 "$bin/umbra" eval --mission "$scenario" --positions "$work/positions.csv" --json >"$work/full-information.json" || {
   echo "netns_multihost: umbra eval failed"; exit 1; }
-python3 - "$work/launch" "$work/full-information.json" <<'PY'
+python3 - "$work/launch" "$work/full-information.json" "${flags[*]:-}" <<'PY'
 import csv, json, sys
 run = sys.argv[1]
+tiles = "--tile-partitions" in sys.argv[3]
 full = {a["id"]: a for a in json.load(open(sys.argv[2]))["agents"]}
 last = {}
 for row in csv.DictReader(open(f"{run}/states.csv")):
@@ -75,6 +81,9 @@ for rid, a in agents.items():
         errors.append(f"agent {rid} heard {heard_share:.0%} of the team's states")
     if a["filter_changes"] < 1:
         errors.append(f"agent {rid} never moved its filter")
+    # With tiles: its writer entered its tile, its reader left "every tile" for those its box meets.
+    if tiles and a.get("partition_changes", 0) < 2:
+        errors.append(f"agent {rid} changed partitions {a.get('partition_changes', 0)} times (expected >= 2)")
     if a.get("team_heard_s") is None:
         errors.append(f"agent {rid} never discovered the whole team")
 for rid, row in last.items():

@@ -305,6 +305,27 @@ TEST(PubSub, PartitionsSelectWritersAndMoveAtRunTime) {
   EXPECT_EQ(tile_reader->matched_writers(), 0u);
 }
 
+// A reader that changes its partitions must judge a writer by the partition
+// the writer is in now, not by the one it was discovered in.
+TEST(PubSub, AReaderThatMovesJudgesAMovedWriterByItsCurrentPartition) {
+  Participant a(LocalOptions(55, "agent"));
+  Participant b(LocalOptions(55, "neighbour"));
+  const ContentFilter box{kBoxFilterExpression, {"0", "10", "0", "10"}};
+  Collector<msg::AgentState> near;
+  auto reader = b.CreateReader<msg::AgentState>(near.callbacks(), &box, {"tile_2"});
+  auto writer = a.CreateWriter<msg::AgentState>({"tile_1"});
+  writer->SetPartitions({"tile_2"});
+  ASSERT_TRUE(reader->WaitForWriters(1, kDeadline));
+  std::uint64_t seq = 0;
+  ASSERT_TRUE(WriteUntil(*writer, near, [&] { return MakeState(1, 5, 5, ++seq); },
+                         [](const auto& got) { return !got.samples().empty(); }));
+  reader->SetPartitions({"tile_2", "tile_3"});
+  const std::size_t before = near.SamplesCopy().size();
+  ASSERT_TRUE(WriteUntil(*writer, near, [&] { return MakeState(1, 5, 5, ++seq); },
+                         [&](const auto& got) { return got.samples().size() > before + 3; }));
+  EXPECT_TRUE(near.LossesCopy().empty()) << "the reader unmatched a writer still in its partitions";
+}
+
 TEST(PubSub, EndpointsWithoutPartitionsRefuseToMove) {
   Participant a(LocalOptions(54, "plain"));
   Collector<msg::AgentState> states;
