@@ -52,7 +52,8 @@ struct TopicTraits<msg::Mission> {
 /// superseded one period later, so best effort suffices, and it spares the
 /// N² heartbeats and acknowledgements a reliable all-to-all topic costs (at 25
 /// agents reliable states overloaded a 2-core host). Agents read it through a
-/// neighbourhood content filter, in the tiles' partitions around them. No
+/// neighbourhood content filter (with --tile-partitions, in the partitions of
+/// the tiles around them). No
 /// liveliness (N² assertions, as below): a dead agent is noticed by its
 /// silence (peer and staleness timeouts).
 template <>
