@@ -14,6 +14,9 @@ namespace {
 
 // Warnings about bad samples are logged at most this often, s.
 constexpr double kWarningInterval_s = 2.0;
+// With tile partitions, how long a box reopened by a peer unmatched inside it
+// stays wide, s.
+constexpr double kWideHold_s = 5.0;
 // How often an agent held at start says whom it still waits for, s.
 constexpr double kWaitingLogInterval_s = 5.0;
 // Steps during which a duplicate id makes this agent yield (2 s at 20 Hz).
@@ -88,9 +91,15 @@ void AgentApp::CreateEndpoints() {
   state_callbacks.on_writer_lost = [this](const transport::WriterLoss& loss) {
     std::lock_guard lock(mutex_);
     for (RobotId id : loss.ids) {
+      const bool unmatched = loss.reason == transport::LossReason::kUnmatched;
+      if (options_.tile_partitions && unmatched && core_.OnPeerUnmatched(id, NowS(), kWideHold_s)) {
+        spdlog::warn("peer {} unmatched inside the box: listening to every tile for {:.0f} s", id.value(),
+                     kWideHold_s);
+        stats_.RecordSpuriousUnmatch();
+        continue;
+      }
       core_.peers().Remove(id);
-      spdlog::info("peer {} lost ({})", id.value(),
-                   loss.reason == transport::LossReason::kLivelinessLost ? "liveliness" : "unmatched");
+      spdlog::info("peer {} lost ({})", id.value(), unmatched ? "unmatched" : "liveliness");
     }
   };
   // Neighbours only: wide open until the first cell says how far to listen.

@@ -103,6 +103,19 @@ std::optional<Box> AgentCore::TakeFilterChange() {
   return change;
 }
 
+bool AgentCore::OnPeerUnmatched(RobotId id, double now_s, double hold_wide_s) {
+  const auto it = peers_.entries().find(id);
+  const bool inside = it != peers_.entries().end() && filter_ && team_heard_ &&
+                      !Contains(filter_->box(), UnboundedBox()) && Contains(filter_->box(), it->second.position);
+  if (!inside) {
+    peers_.Remove(id);
+    return false;
+  }
+  filter_->Reopen(now_s, hold_wide_s);
+  filter_change_ = filter_->box();
+  return true;
+}
+
 std::optional<std::string> AgentCore::TakeWriterPartition() {
   std::optional<std::string> change;
   change.swap(writer_partition_change_);

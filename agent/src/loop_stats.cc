@@ -47,6 +47,7 @@ nlohmann::json LoopStats::ToJson() const {
            running_s > 0 ? (peer_states_received_ - peer_states_at_release_) / running_s : 0.0},
           {"filter_changes", filter_changes_},
           {"partition_changes", partition_changes_},
+          {"spurious_unmatches", spurious_unmatches_},
           {"uncertified_steps", uncertified_steps_},
           {"team_heard_s", team_heard_s_ >= 0 ? nlohmann::json(team_heard_s_) : nlohmann::json(nullptr)}};
 }

@@ -46,6 +46,12 @@ void NeighbourFilter::Restart(double now_s, const Box& subscribed) {
   SetBox(now_s, UnboundedBox());
 }
 
+void NeighbourFilter::Reopen(double now_s, double hold_wide_s) {
+  previous_ = HeardBox(now_s);
+  SetBox(now_s, UnboundedBox());
+  wide_until_s_ = now_s + hold_wide_s;
+}
+
 Box NeighbourFilter::HeardBox(double now_s) const {
   return now_s - changed_s_ >= options_.settle_s ? box_ : Intersection(box_, previous_);
 }
@@ -72,7 +78,8 @@ FilterDecision NeighbourFilter::Update(double now_s, const Vec2& site, const Con
   const double needed_m = CertificateRadius(cell, site) + margin_m;
   const double padded_m = needed_m * (1.0 + options_.slack_fraction) + margin_m;
   const bool too_small = !Contains(box_, SquareAround(site, needed_m));
-  const bool too_large = decision.certified && HalfWidth(box_) > options_.shrink_ratio * padded_m;
+  const bool too_large =
+      decision.certified && now_s >= wide_until_s_ && HalfWidth(box_) > options_.shrink_ratio * padded_m;
   if (too_small || too_large) {
     previous_ = heard;  // what is known while the new box settles
     SetBox(now_s, SquareAround(site, padded_m));

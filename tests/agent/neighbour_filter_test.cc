@@ -63,6 +63,61 @@ TEST(NeighbourFilter, StartsWideOpenAndNarrowsToTheCell) {
   EXPECT_EQ(filter.changes(), 1);
 }
 
+TEST(NeighbourFilter, AReopenedBoxStaysWideForTheHoldThenNarrows) {
+  NeighbourFilter filter(Options());
+  const Vec2 site(10.0, 10.0);
+  const ConvexPolygon cell = ComputeVoronoiCell(Square(40.0), site, std::vector<Vec2>{{12, 10}, {10, 12}, {8, 10}, {10, 8}});
+  ASSERT_TRUE(filter.Update(0.0, site, cell).new_box.has_value());
+  const Box narrow = filter.box();
+  filter.Reopen(1.0, 5.0);
+  EXPECT_TRUE(Contains(filter.box(), UnboundedBox()));
+  // While it settles, what was heard is the narrow box; it still certifies the cell.
+  EXPECT_TRUE(Contains(narrow, filter.HeardBox(1.1)));
+  for (double t = 1.1; t < 5.95; t += 0.1) {
+    const FilterDecision d = filter.Update(t, site, cell);
+    EXPECT_TRUE(d.certified) << "at " << t << " s";
+    EXPECT_FALSE(d.new_box.has_value()) << "narrowed during the hold, at " << t << " s";
+  }
+  const FilterDecision after = filter.Update(6.05, site, cell);
+  ASSERT_TRUE(after.new_box.has_value());
+  EXPECT_NEAR(after.new_box->hi.x(), narrow.hi.x(), 1e-12);
+}
+
+TEST(AgentCoreUnmatch, APeerUnmatchedInsideTheBoxReopensItAndIsKept) {
+  const std::map<int, Vec2> at = {{1, {10, 10}}, {3, {14, 10}}, {4, {12, 12}}, {5, {12, 8}}, {6, {80, 80}}};
+  Scenario scenario;
+  scenario.name = "unmatch";
+  scenario.region = Square(100.0);
+  scenario.interest.components.push_back({Vec2(50, 50), Eigen::Matrix2d::Identity() * 100.0, 1.0});
+  scenario.avoid.components.push_back({Vec2(5, 5), Eigen::Matrix2d::Identity(), 0.1});
+  scenario.robots.push_back({RobotId(2), Vec2(12, 10), {}});
+  for (const auto& [id, p] : at) scenario.robots.push_back({RobotId(id), p, {}});
+  scenario.hardware.max_speed_mps = 1.0;
+  scenario.Validate();
+  AgentCore core(RobotId(2), /*neighbour_filter=*/true, /*startup_wait_s=*/0.0);
+  ASSERT_TRUE(core.SetMission(scenario, 1, 0.0));
+  std::optional<Box> box;
+  double t = 0.0;
+  for (std::uint64_t seq = 1; seq <= 10; ++seq, t += 0.1) {
+    for (const auto& [id, p] : at) core.peers().Update(RobotId(id), p, seq, 1, 1, false, t);
+    core.SetPose(Vec2(12, 10), t);
+    ASSERT_TRUE(core.Step(t, 1.0).has_value());
+    if (auto change = core.TakeFilterChange()) box = change;
+  }
+  ASSERT_TRUE(box.has_value());
+  ASSERT_TRUE(Contains(*box, at.at(1)));
+  ASSERT_FALSE(Contains(*box, at.at(6)));
+  // Robot 1 (2 m away, inside the box) unmatched: a lost match, not a departure.
+  EXPECT_TRUE(core.OnPeerUnmatched(RobotId(1), t, 5.0));
+  EXPECT_TRUE(core.peers().Has(RobotId(1)));
+  const std::optional<Box> reopened = core.TakeFilterChange();
+  ASSERT_TRUE(reopened.has_value());
+  EXPECT_TRUE(Contains(*reopened, UnboundedBox()));
+  // Robot 6 (far outside the box) unmatched: it left the tiles around it.
+  EXPECT_FALSE(core.OnPeerUnmatched(RobotId(6), t, 5.0));
+  EXPECT_FALSE(core.peers().Has(RobotId(6)));
+}
+
 TEST(NeighbourFilter, WidensWhenTheCellGrowsAndHoldsUntilTheWideBoxSettles) {
   NeighbourFilter filter(Options());
   const ConvexPolygon region = Square(40.0);

@@ -17,6 +17,8 @@ class LoopStats {
   void RecordFilterChange() { ++filter_changes_; }
   /// The AgentState writer moved to another tile, or the reader to other tiles.
   void RecordPartitionChange() { ++partition_changes_; }
+  /// A peer inside the box was unmatched (tile partitions): the box reopened.
+  void RecordSpuriousUnmatch() { ++spurious_unmatches_; }
   void RecordUncertifiedStep() { ++uncertified_steps_; }
   /// When the agent had heard every robot of its mission, s since it started.
   void RecordTeamHeard(double since_start_s) { team_heard_s_ = since_start_s; }
@@ -40,6 +42,7 @@ class LoopStats {
   std::uint64_t peer_states_received_ = 0;
   std::uint64_t filter_changes_ = 0;
   std::uint64_t partition_changes_ = 0;
+  std::uint64_t spurious_unmatches_ = 0;
   std::uint64_t uncertified_steps_ = 0;
   double team_heard_s_ = -1.0;
   double released_s_ = -1.0;

@@ -55,6 +55,9 @@ class NeighbourFilter {
   /// filters with `subscribed`: until the wide box settles, only `subscribed`
   /// has been heard from.
   void Restart(double now_s, const Box& subscribed);
+  /// Opens the box wide at now_s and keeps it open for `hold_wide_s` (it is
+  /// not narrowed before): for when the agent cannot trust what it matched.
+  void Reopen(double now_s, double hold_wide_s);
   /// Given the cell computed at `site` from the peers heard so far.
   /// Precondition: Reset() or construction happened at or before now_s.
   FilterDecision Update(double now_s, const Vec2& site, const ConvexPolygon& cell);
@@ -80,6 +83,7 @@ class NeighbourFilter {
   Box box_ = UnboundedBox();
   Box previous_ = UnboundedBox();
   double changed_s_ = -1e300;
+  double wide_until_s_ = -1e300;
   int changes_ = 0;
 };
 
