@@ -33,6 +33,11 @@ transport::ReaderCallbacks<Msg> Callbacks(std::function<void(const Msg&, const t
   return callbacks;
 }
 
+// Seconds from now until `start_ns` (ns since the epoch; 0: no start time).
+double SecondsUntil(std::int64_t start_ns) {
+  return start_ns > 0 ? 1e-9 * static_cast<double>(start_ns - transport::NowNs()) : 0.0;
+}
+
 // A writer GUID "prefix|entity" belongs to the participant "prefix|...".
 bool FromParticipant(const std::string& writer_guid, const std::string& participant_guid) {
   return writer_guid.substr(0, writer_guid.find('|')) ==
@@ -139,7 +144,7 @@ void AgentApp::OnMission(const msg::Mission& mission) {
   const Scenario scenario = transport::FromMessage(mission);
   std::lock_guard lock(mutex_);
   if (core_.SetMission(scenario, mission.version(), NowS())) {
-    const double start_in_s = mission.start_ns() > 0 ? 1e-9 * static_cast<double>(mission.start_ns() - transport::NowNs()) : 0.0;
+    const double start_in_s = SecondsUntil(mission.start_ns());
     core_.SetStartTime(NowS() + start_in_s);
     spdlog::info("mission '{}' version {}{}", scenario.name, mission.version(),
                  start_in_s > 0 ? fmt::format(", starting in {:.1f} s", start_in_s) : "");
@@ -147,7 +152,7 @@ void AgentApp::OnMission(const msg::Mission& mission) {
              mission.start_ns() != mission_start_ns_) {
     // The same mission with a new start time (umbra launch starts the team
     // together once every agent is heard): keep the peers and the box.
-    const double start_in_s = mission.start_ns() > 0 ? 1e-9 * static_cast<double>(mission.start_ns() - transport::NowNs()) : 0.0;
+    const double start_in_s = SecondsUntil(mission.start_ns());
     core_.SetStartTime(NowS() + start_in_s);
     spdlog::info("mission version {} now starts in {:.1f} s", mission.version(), start_in_s);
   } else if (mission.version() > core_.mission_version()) {
@@ -311,11 +316,8 @@ void AgentApp::Run() {
     RecordCertification(*out);
     // DDS may deliver our own state to our own reader on this thread: unlock first.
     lock.unlock();
-    const bool writer_moved = options_.tile_partitions && writer_partition && *writer_partition != writer_partition_;
-    if (writer_moved) {  // a new mission with the same grid keeps the name
-      state_writer_->SetPartitions({*writer_partition});
-      writer_partition_ = *writer_partition;
-    }
+    const bool writer_moved = options_.tile_partitions && writer_partition;
+    if (writer_moved) state_writer_->SetPartitions({*writer_partition});
     Publish(*out, mission_version, running);
     const bool reader_moved = filter_change && ApplyFilter(*filter_change, reader_partitions);
     lock.lock();

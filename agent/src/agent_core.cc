@@ -57,7 +57,11 @@ std::optional<StepOutput> AgentCore::Step(double now_s, double peer_timeout_s) {
   peers_.ExpireOlderThan(now_s, peer_timeout_s);
   StepOutput out;
   out.position = *pose_;
-  if (auto partition = partitions_->MoveWriter(out.position)) writer_partition_change_ = std::move(partition);
+  // A new mission with the same grid keeps the name: no change to announce.
+  if (auto partition = partitions_->MoveWriter(out.position); partition && *partition != writer_partition_) {
+    writer_partition_ = *partition;
+    writer_partition_change_ = std::move(partition);
+  }
   out.terms = EvaluateAgent(*problem_, out.position,
                             ComputeVoronoiCell(problem_->region, out.position, TrustedPeers(now_s)));
   out.control = ComputeAgentControl(*problem_, out.terms, out.position, scenario_->controller,

@@ -100,17 +100,20 @@ void SimApp::OnSupervisor(const msg::SupervisorCommand& command) {
 
 void SimApp::EnsurePoseWriters() {
   std::vector<RobotId> missing;
+  std::uint32_t version = 0;
   {
     std::lock_guard lock(mutex_);
+    if (pose_writers_version_ == mission_version_) return;  // robots change only with the mission
+    version = mission_version_;
     for (const SimRobot& robot : model_->robots()) {
       if (pose_writers_.count(robot.id) == 0) missing.push_back(robot.id);
     }
   }
-  if (missing.empty()) return;
   std::map<RobotId, std::unique_ptr<transport::Writer<msg::Pose>>> made;
   for (RobotId id : missing) made[id] = participant_.CreateWriter<msg::Pose>({transport::PosePartition(id)});
   std::lock_guard lock(mutex_);
   pose_writers_.merge(made);
+  pose_writers_version_ = version;
 }
 
 void SimApp::PublishPoses(double now_s) {

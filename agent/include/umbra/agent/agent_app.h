@@ -76,7 +76,6 @@ class AgentApp {
   std::unique_ptr<transport::Reader<msg::Pose>> pose_reader_;
   std::unique_ptr<transport::Reader<msg::AgentState>> state_reader_;
   transport::Partitions reader_partitions_;  ///< state_reader_'s, touched by Run() only
-  std::string writer_partition_;             ///< state_writer_'s, touched by Run() only
   std::unique_ptr<transport::Reader<msg::SupervisorCommand>> supervisor_reader_;
   std::unique_ptr<transport::Writer<msg::IdClaim>> claim_writer_;
 

@@ -113,6 +113,7 @@ class AgentCore {
   std::optional<NeighbourFilter> filter_;
   std::optional<Box> filter_change_;
   std::optional<SpatialPartitions> partitions_;
+  std::string writer_partition_;  ///< the last one announced
   std::optional<std::string> writer_partition_change_;
 };
 

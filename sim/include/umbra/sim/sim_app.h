@@ -58,6 +58,7 @@ class SimApp {
   std::condition_variable wake_;
   std::optional<HardwareModel> model_;
   std::uint32_t mission_version_ = 0;
+  std::uint32_t pose_writers_version_ = 0;  ///< the mission pose_writers_ were made for
   std::map<RobotId, Vec2> restored_;  ///< positions read from the state file
   std::uint64_t pose_seq_ = 0;
   std::atomic<bool> stop_{false};
