@@ -98,8 +98,10 @@ void AgentApp::CreateEndpoints() {
     for (RobotId id : loss.ids) {
       const bool unmatched = loss.reason == transport::LossReason::kUnmatched;
       if (options_.tile_partitions && unmatched && core_.OnPeerUnmatched(id, NowS(), kWideHold_s)) {
-        spdlog::warn("peer {} unmatched inside the box: listening to every tile for {:.0f} s", id.value(),
-                     kWideHold_s);
+        const auto known = participant_.RemoteWriterPartitions(loss.writer_guid);
+        spdlog::warn("peer {} unmatched inside the box (discovery has its writer in {}): listening to every tile "
+                     "for {:.0f} s",
+                     id.value(), known ? fmt::format("[{}]", fmt::join(*known, ", ")) : "no partition", kWideHold_s);
         stats_.RecordSpuriousUnmatch();
         continue;
       }
@@ -179,6 +181,9 @@ void AgentApp::OnPeerState(const msg::AgentState& state, const transport::Sample
   const PeerRejection rejection =
       core_.peers().Update(RobotId(state.id()), Vec2(state.x(), state.y()), state.seq(),
                            state.mission_version(), core_.mission_version(), state.converged(), NowS());
+  if (rejection == PeerRejection::kNone && options_.tile_partitions) {
+    peer_writers_[RobotId(state.id())] = meta.writer_guid;
+  }
   if (rejection == PeerRejection::kOwnId && !FromParticipant(meta.writer_guid, participant_.guid())) {
     // Two agents with one id: during our start-up, the one that has run longer
     // (larger seq) keeps it. Once we have run a while, a foreign claim is
@@ -251,6 +256,14 @@ void AgentApp::Publish(const StepOutput& out, std::uint32_t mission_version, boo
   state_writer_->Write(state);
 }
 
+std::map<RobotId, transport::Partitions> AgentApp::DiscoveredPartitions() const {
+  std::map<RobotId, transport::Partitions> discovered;
+  for (const auto& [id, guid] : peer_writers_) {
+    if (auto names = participant_.RemoteWriterPartitions(guid)) discovered.emplace(id, std::move(*names));
+  }
+  return discovered;
+}
+
 bool AgentApp::ApplyFilter(const Box& box, const transport::Partitions& partitions) {
   // Partitions first: a writer newly matched filters with the old box, which
   // the new one is heard through until it settles.
@@ -311,13 +324,15 @@ void AgentApp::Run() {
     const bool running = core_.mode() == RunMode::kRunning;
     const std::optional<Box> filter_change = core_.TakeFilterChange();
     const transport::Partitions reader_partitions =
-        filter_change ? core_.ReaderPartitions(*filter_change) : transport::Partitions{};
-    const std::optional<std::string> writer_partition = core_.TakeWriterPartition();
+        filter_change && options_.tile_partitions ? core_.ReaderPartitions(*filter_change, DiscoveredPartitions())
+                                                  : transport::Partitions{};
+    const std::optional<transport::Partitions> writer_partitions = core_.TakeWriterPartitions();
     RecordCertification(*out);
     // DDS may deliver our own state to our own reader on this thread: unlock first.
     lock.unlock();
-    const bool writer_moved = options_.tile_partitions && writer_partition;
-    if (writer_moved) state_writer_->SetPartitions({*writer_partition});
+    const bool writer_moved = options_.tile_partitions && writer_partitions;
+    if (writer_moved) state_writer_->SetPartitions(*writer_partitions);
+    if (writer_moved) spdlog::debug("AgentState writer in [{}]", fmt::join(*writer_partitions, ", "));
     Publish(*out, mission_version, running);
     const bool reader_moved = filter_change && ApplyFilter(*filter_change, reader_partitions);
     lock.lock();

@@ -58,10 +58,7 @@ std::optional<StepOutput> AgentCore::Step(double now_s, double peer_timeout_s) {
   StepOutput out;
   out.position = *pose_;
   // A new mission with the same grid keeps the name: no change to announce.
-  if (auto partition = partitions_->MoveWriter(out.position); partition && *partition != writer_partition_) {
-    writer_partition_ = *partition;
-    writer_partition_change_ = std::move(partition);
-  }
+  AnnounceWriterTile(now_s, out.position);
   out.terms = EvaluateAgent(*problem_, out.position,
                             ComputeVoronoiCell(problem_->region, out.position, TrustedPeers(now_s)));
   out.control = ComputeAgentControl(*problem_, out.terms, out.position, scenario_->controller,
@@ -120,14 +117,46 @@ bool AgentCore::OnPeerUnmatched(RobotId id, double now_s, double hold_wide_s) {
   return true;
 }
 
-std::optional<std::string> AgentCore::TakeWriterPartition() {
-  std::optional<std::string> change;
-  change.swap(writer_partition_change_);
+void AgentCore::AnnounceWriterTile(double now_s, const Vec2& position) {
+  const double hold_s = partitions_->options().writer_hold_s;
+  if (auto tile = partitions_->MoveWriter(position); tile && *tile != writer_tile_) {
+    // Leaving "unplaced" needs no hold: every reader starts on every tile, and
+    // a hold would end, with a burst of unmatches team-wide, near the start.
+    const bool hold = hold_s > 0.0 && writer_tile_ != SpatialPartitions::kUnplaced;
+    writer_left_ = hold ? writer_tile_ : std::string();
+    writer_tile_ = *tile;
+    left_until_s_ = now_s + hold_s;
+  } else if (!writer_left_.empty() && now_s >= left_until_s_) {
+    writer_left_.clear();
+  } else {
+    return;  // nothing new to announce
+  }
+  std::vector<std::string> names{writer_tile_};
+  if (!writer_left_.empty()) names.push_back(writer_left_);
+  writer_partitions_change_ = std::move(names);
+}
+
+std::optional<std::vector<std::string>> AgentCore::TakeWriterPartitions() {
+  std::optional<std::vector<std::string>> change;
+  change.swap(writer_partitions_change_);
   return change;
 }
 
-std::vector<std::string> AgentCore::ReaderPartitions(const Box& box) const {
-  return partitions_->ReaderPartitions(box);
+std::vector<std::string> AgentCore::ReaderPartitions(
+    const Box& box, const std::map<RobotId, std::vector<std::string>>& discovered) const {
+  std::vector<std::string> names = partitions_->ReaderPartitions(box);
+  if (std::find(names.begin(), names.end(), SpatialPartitions::kEveryTile) != names.end()) return names;
+  const auto listed = [&names](const std::string& name) {
+    return std::find(names.begin(), names.end(), name) != names.end();
+  };
+  for (const auto& [id, known] : discovered) {
+    const auto peer = peers_.entries().find(id);
+    if (peer == peers_.entries().end() || !Contains(box, peer->second.position)) continue;
+    // The first is the writer's newest tile (the one it left comes second).
+    if (known.empty() || std::any_of(known.begin(), known.end(), listed)) continue;
+    names.push_back(known.front());
+  }
+  return names;
 }
 
 }  // namespace umbra::agent

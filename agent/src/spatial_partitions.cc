@@ -14,6 +14,10 @@ void SpatialPartitionsOptions::Validate() const {
     throw std::invalid_argument("SpatialPartitionsOptions: hysteresis_fraction must be in [0, 0.5], got " +
                                 std::to_string(hysteresis_fraction));
   }
+  if (!(writer_hold_s >= 0.0) || !std::isfinite(writer_hold_s)) {
+    throw std::invalid_argument("SpatialPartitionsOptions: writer_hold_s must be >= 0, got " +
+                                std::to_string(writer_hold_s));
+  }
   if (max_tiles == 0) throw std::invalid_argument("SpatialPartitionsOptions: max_tiles must be >= 1, got 0");
 }
 

@@ -66,6 +66,10 @@ class Collector {
     std::lock_guard<std::mutex> lock(mutex_);
     return samples_;
   }
+  std::vector<SampleMeta> MetasCopy() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return metas_;
+  }
   std::vector<WriterLoss> LossesCopy() const {
     std::lock_guard<std::mutex> lock(mutex_);
     return losses_;

@@ -62,6 +62,16 @@ bool WriteUntil(Writer<Msg>& writer, Collector<Msg>& collector, Make make, Done 
   return false;
 }
 
+// Polls state that no callback reports until `condition` holds, for at most kDeadline.
+bool Eventually(const std::function<bool()>& condition) {
+  const auto deadline = std::chrono::steady_clock::now() + kDeadline;
+  while (!condition()) {
+    if (std::chrono::steady_clock::now() >= deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
+}
+
 TEST(PubSub, PoseReachesAReaderInAnotherParticipant) {
   Participant a(LocalOptions(41, "writer"));
   Participant b(LocalOptions(41, "reader"));
@@ -324,6 +334,30 @@ TEST(PubSub, AReaderThatMovesJudgesAMovedWriterByItsCurrentPartition) {
   ASSERT_TRUE(WriteUntil(*writer, near, [&] { return MakeState(1, 5, 5, ++seq); },
                          [&](const auto& got) { return got.samples().size() > before + 3; }));
   EXPECT_TRUE(near.LossesCopy().empty()) << "the reader unmatched a writer still in its partitions";
+}
+
+// A participant's discovery knows which partitions each remote writer is in
+// (what its matching uses, agent/agent_core.h): it follows the writer's moves
+// and forgets the writer with it.
+TEST(PubSub, RemoteWriterPartitionsFollowTheWriter) {
+  Participant a(LocalOptions(56, "agent"));
+  Participant b(LocalOptions(56, "neighbour"));
+  Collector<msg::AgentState> all;
+  auto reader = b.CreateReader<msg::AgentState>(all.callbacks());
+  auto writer = a.CreateWriter<msg::AgentState>({"tile_1"});
+  std::uint64_t seq = 0;
+  ASSERT_TRUE(WriteUntil(*writer, all, [&] { return MakeState(1, 5, 5, ++seq); },
+                         [](const auto& got) { return !got.samples().empty(); }));
+  const std::string guid = all.MetasCopy().front().writer_guid;
+  EXPECT_EQ(b.RemoteWriterPartitions(guid), Partitions{"tile_1"});
+  EXPECT_EQ(b.RemoteWriterPartitions("01.02.03.04.05.06.07.08.09.0a.0b.0c|0.0.1.2"), std::nullopt);
+  writer->SetPartitions({"tile_2", "tile_1"});
+  EXPECT_TRUE(WriteUntil(*writer, all, [&] { return MakeState(1, 5, 5, ++seq); }, [&](const auto&) {
+    return b.RemoteWriterPartitions(guid) == Partitions{"tile_2", "tile_1"};
+  })) << "discovery did not follow the writer's move";
+  writer.reset();
+  EXPECT_TRUE(Eventually([&] { return !b.RemoteWriterPartitions(guid).has_value(); }))
+      << "a deleted writer is still known";
 }
 
 TEST(PubSub, EndpointsWithoutPartitionsRefuseToMove) {

@@ -44,6 +44,10 @@ bool Participant::WaitForPeers(std::size_t count, std::chrono::milliseconds time
   return core_->WaitForPeers(count, timeout);
 }
 
+std::optional<Partitions> Participant::RemoteWriterPartitions(const std::string& writer_guid) const {
+  return core_->RemoteWriterPartitions(writer_guid);
+}
+
 template <class Msg>
 std::unique_ptr<Writer<Msg>> Participant::CreateWriter(const Partitions& partitions) {
   return std::make_unique<internal::DdsWriter<Msg>>(core_, partitions);

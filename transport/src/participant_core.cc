@@ -19,6 +19,7 @@ namespace {
 
 using eprosima::fastrtps::Duration_t;
 using eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
+using eprosima::fastrtps::rtps::WriterDiscoveryInfo;
 using eprosima::fastrtps::types::ReturnCode_t;
 
 template <class T>
@@ -286,6 +287,26 @@ void ParticipantCore::on_participant_discovery(dds::DomainParticipant* /*partici
       break;
   }
   peers_changed_.notify_all();
+}
+
+void ParticipantCore::on_publisher_discovery(dds::DomainParticipant* /*participant*/,
+                                             WriterDiscoveryInfo&& info) {
+  const std::string guid = ToString(info.info.guid());
+  std::lock_guard<std::mutex> lock(writers_mutex_);
+  if (info.status == WriterDiscoveryInfo::REMOVED_WRITER) {
+    writer_partitions_.erase(guid);
+    return;
+  }
+  Partitions names;
+  for (const auto& name : info.info.m_qos.m_partition.names()) names.push_back(name);
+  writer_partitions_[guid] = std::move(names);
+}
+
+std::optional<Partitions> ParticipantCore::RemoteWriterPartitions(const std::string& writer_guid) const {
+  std::lock_guard<std::mutex> lock(writers_mutex_);
+  const auto it = writer_partitions_.find(writer_guid);
+  if (it == writer_partitions_.end()) return std::nullopt;
+  return it->second;
 }
 
 }  // namespace umbra::transport::internal

@@ -6,6 +6,7 @@
 #include <condition_variable>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/rtps/writer/WriterDiscoveryInfo.h>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
@@ -15,6 +16,7 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -63,12 +65,18 @@ class ParticipantCore : private dds::DomainParticipantListener {
   void DeleteFilteredTopic(dds::ContentFilteredTopic* topic);
 
   std::vector<PeerInfo> peers() const;
+  std::optional<Partitions> RemoteWriterPartitions(const std::string& writer_guid) const;
   bool WaitForPeers(std::size_t count, std::chrono::milliseconds timeout) const;
 
  private:
   void on_participant_discovery(dds::DomainParticipant* participant,
                                 eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
   void DeleteEntities();
+  void on_publisher_discovery(dds::DomainParticipant* participant,
+                              eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override;
+
+  mutable std::mutex writers_mutex_;
+  std::map<std::string, Partitions> writer_partitions_;  // by remote writer GUID
 
   ParticipantOptions options_;
   dds::DomainParticipant* participant_ = nullptr;

@@ -3,6 +3,7 @@
 
 #include <atomic>
 #include <condition_variable>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -65,6 +66,9 @@ class AgentApp {
   /// Moves the AgentState filter and its partitions; returns whether the
   /// partitions changed. Called without the lock held, from Run() only.
   bool ApplyFilter(const Box& box, const transport::Partitions& partitions);
+  /// With tile partitions: each peer's AgentState partitions as this
+  /// participant's discovery last heard them. Called with the lock held.
+  std::map<RobotId, transport::Partitions> DiscoveredPartitions() const;
   double NowS() const;
   void WarnRateLimited(const std::string& what);
 
@@ -86,6 +90,7 @@ class AgentApp {
   std::int64_t pose_received_ns_ = 0;  ///< the fresh pose's source stamp
   std::int64_t mission_start_ns_ = 0;  ///< Mission.start_ns of the current version
   std::string duplicate_writer_;       ///< another live writer of our id
+  std::map<RobotId, std::string> peer_writers_;  ///< with tile partitions: each peer's writer GUID
   bool team_heard_logged_ = false;
   std::atomic<std::uint64_t> seq_{0};
   std::atomic<bool> stop_{false};

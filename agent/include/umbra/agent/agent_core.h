@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <optional>
 
 #include "umbra/agent/neighbour_filter.h"
@@ -76,11 +77,19 @@ class AgentCore {
   /// The box the AgentState filter should use, once after each change
   /// (nullopt when unchanged or without a neighbour filter).
   std::optional<Box> TakeFilterChange();
-  /// The AgentState writer's partition (its tile), once after each change.
-  std::optional<std::string> TakeWriterPartition();
-  /// The partitions a reader of the AgentStates in `box` subscribes to.
-  /// Precondition: has_mission().
-  std::vector<std::string> ReaderPartitions(const Box& box) const;
+  /// The AgentState writer's partitions, once after each change: its tile and,
+  /// for SpatialPartitionsOptions::writer_hold_s after a move from one tile to
+  /// another, the tile it left (make before break: a reader whose partitions
+  /// the writer's participant knows only from before still matches).
+  std::optional<std::vector<std::string>> TakeWriterPartitions();
+  /// The partitions a reader of the AgentStates in `box` subscribes to: the
+  /// tiles around it, plus the partitions this participant's discovery last
+  /// heard for each peer inside the box (`discovered`, by robot), when none
+  /// of them is among the tiles: discovery data can lag seconds behind a
+  /// writer, and a reader that drops the partition it still knows a
+  /// neighbour by is unmatched from it. Precondition: has_mission().
+  std::vector<std::string> ReaderPartitions(
+      const Box& box, const std::map<RobotId, std::vector<std::string>>& discovered = {}) const;
   /// The team starts moving at monotonic time start_s (from Mission.start_ns);
   /// until then the agent holds. Call after SetMission.
   void SetStartTime(double start_s) { start_s_ = start_s; }
@@ -94,6 +103,8 @@ class AgentCore {
   /// Whether the start-up hold is over: the team heard (or waited for) and
   /// the mission's start time passed.
   bool Released(double now_s);
+  /// Moves the writer's tile with the robot; keeps the one left for the hold.
+  void AnnounceWriterTile(double now_s, const Vec2& position);
 
   RobotId self_;
   PeerTable peers_;
@@ -113,8 +124,10 @@ class AgentCore {
   std::optional<NeighbourFilter> filter_;
   std::optional<Box> filter_change_;
   std::optional<SpatialPartitions> partitions_;
-  std::string writer_partition_;  ///< the last one announced
-  std::optional<std::string> writer_partition_change_;
+  std::string writer_tile_ = SpatialPartitions::kUnplaced;  ///< the last one announced
+  std::string writer_left_;  ///< the tile left, announced until left_until_s_
+  double left_until_s_ = 0.0;
+  std::optional<std::vector<std::string>> writer_partitions_change_;
 };
 
 /// The neighbour filter's options for a mission: its fastest robot and

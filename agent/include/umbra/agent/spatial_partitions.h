@@ -22,6 +22,11 @@ struct SpatialPartitionsOptions {
   /// A writer keeps its tile until it is this far outside it (so a robot on a
   /// tile border does not flip partitions every step), in tile sides [0, 0.5].
   double hysteresis_fraction = 0.1;
+  /// A writer that moves on keeps announcing the tile it left this long, s
+  /// (>= 0): discovery can take seconds to tell the other participants
+  /// (measured: up to 6 s at a 100-agent start through a Discovery Server),
+  /// and until then a reader's partitions are known only from before.
+  double writer_hold_s = 10.0;
   /// A box that meets more tiles than this listens to every tile.
   std::size_t max_tiles = 256;
   void Validate() const;
@@ -52,6 +57,7 @@ class SpatialPartitions {
   /// How far outside a reader's box its tiles reach at least, m.
   double reader_margin_m() const;
   const TileGrid& grid() const { return grid_; }
+  const SpatialPartitionsOptions& options() const { return options_; }
 
  private:
   std::string Name(const Tile& tile) const;

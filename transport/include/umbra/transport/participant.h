@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,12 @@ class Participant {
   std::vector<PeerInfo> peers() const;
   /// Blocks until at least `count` peers are known or `timeout` passes.
   bool WaitForPeers(std::size_t count, std::chrono::milliseconds timeout) const;
+
+  /// The partitions of remote writer `writer_guid` (SampleMeta::writer_guid)
+  /// as this participant last heard them in discovery: what its matching uses,
+  /// which can lag behind the writer's own by seconds. nullopt for a writer
+  /// not (or no longer) discovered.
+  std::optional<Partitions> RemoteWriterPartitions(const std::string& writer_guid) const;
 
   /// A writer on TopicTraits<Msg>::kName with TopicTraits<Msg>::kQos. With
   /// `partitions`, it gets a publisher of its own in those DDS partitions

@@ -1,0 +1,89 @@
+// AgentCore with tile partitions (agent/agent_core.h): what its AgentState
+// writer announces as the robot moves, and what its reader subscribes to.
+#include "umbra/agent/agent_core.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace umbra::agent {
+namespace {
+
+using ::testing::Contains;
+using ::testing::ElementsAre;
+using ::testing::Not;
+
+using Names = std::vector<std::string>;
+
+constexpr double kPeriod_s = 0.1;
+
+// A 100 m square with 4 robots: tiles of 50 m from the origin.
+Scenario FourRobots() {
+  Scenario scenario;
+  scenario.name = "tiles";
+  scenario.region = ConvexPolygon::FromVertices({{0, 0}, {100, 0}, {100, 100}, {0, 100}});
+  scenario.interest.components.push_back({Vec2(50, 50), Eigen::Matrix2d::Identity() * 100.0, 1.0});
+  scenario.avoid.components.push_back({Vec2(5, 5), Eigen::Matrix2d::Identity(), 0.1});
+  scenario.robots.push_back({RobotId(1), Vec2(10, 10), {}});
+  scenario.robots.push_back({RobotId(2), Vec2(90, 10), {}});
+  scenario.robots.push_back({RobotId(3), Vec2(10, 90), {}});
+  scenario.robots.push_back({RobotId(4), Vec2(90, 90), {}});
+  scenario.hardware.max_speed_mps = 1.0;
+  scenario.Validate();
+  return scenario;
+}
+
+std::string TileName(int ix, int iy) { return "umbra_tile_50000_0_0_" + std::to_string(ix) + "_" + std::to_string(iy); }
+
+// Steps robot 1 at `position` at time `t` and returns what its writer announces.
+std::optional<Names> StepAt(AgentCore& core, const Vec2& position, double t) {
+  core.SetPose(position, t);
+  EXPECT_TRUE(core.Step(t, 1.0).has_value());
+  return core.TakeWriterPartitions();
+}
+
+TEST(AgentCoreTiles, AWriterThatMovesOnKeepsTheTileItLeftForTheHold) {
+  AgentCore core(RobotId(1), /*neighbour_filter=*/true, /*startup_wait_s=*/0.0);
+  ASSERT_TRUE(core.SetMission(FourRobots(), 1, 0.0));
+  const double hold_s = SpatialPartitionsOptions{}.writer_hold_s;
+  // Placed: its tile only (every reader starts on every tile).
+  EXPECT_EQ(StepAt(core, Vec2(10, 10), 0.0), (Names{TileName(0, 0)}));
+  EXPECT_EQ(StepAt(core, Vec2(11, 10), kPeriod_s), std::nullopt);
+  EXPECT_EQ(StepAt(core, Vec2(11, 10), hold_s), std::nullopt);
+  // Into the next tile (past the 5 m hysteresis): both until the hold ends.
+  const double moved_s = hold_s + 1.0;
+  EXPECT_EQ(StepAt(core, Vec2(56, 10), moved_s), (Names{TileName(1, 0), TileName(0, 0)}));
+  EXPECT_EQ(StepAt(core, Vec2(57, 10), moved_s + 0.5 * hold_s), std::nullopt);
+  // And on again before it ends: the newest tile and the one just left.
+  EXPECT_EQ(StepAt(core, Vec2(56, 56), moved_s + 0.6 * hold_s), (Names{TileName(1, 1), TileName(1, 0)}));
+  EXPECT_EQ(StepAt(core, Vec2(56, 56), moved_s + 1.7 * hold_s), (Names{TileName(1, 1)}));
+}
+
+TEST(AgentCoreTiles, AReaderKeepsThePartitionItsDiscoveryKnowsANeighbourBy) {
+  AgentCore core(RobotId(1), /*neighbour_filter=*/true, /*startup_wait_s=*/0.0);
+  ASSERT_TRUE(core.SetMission(FourRobots(), 1, 0.0));
+  core.peers().Update(RobotId(2), Vec2(20, 10), 1, 1, 1, false, 0.0);  // near, in tile (0, 0)
+  core.peers().Update(RobotId(4), Vec2(90, 90), 1, 1, 1, false, 0.0);  // far
+  const Box box{Vec2(0, 0), Vec2(30, 30)};
+  const Names tiles = core.ReaderPartitions(box);
+  ASSERT_THAT(tiles, Contains(TileName(0, 0)));
+  ASSERT_THAT(tiles, Not(Contains(TileName(1, 1))));
+  // Discovery still knows robot 2 as unplaced (its move has not reached us):
+  // dropping that partition would unmatch a neighbour.
+  std::map<RobotId, Names> discovered{{RobotId(2), {SpatialPartitions::kUnplaced}},
+                                      {RobotId(4), {TileName(1, 1)}}};
+  Names expected = tiles;
+  expected.push_back(SpatialPartitions::kUnplaced);
+  EXPECT_EQ(core.ReaderPartitions(box, discovered), expected) << "robot 4 is outside the box: not its tile";
+  // Once discovery knows robot 2's tile (one of the box's), nothing is added.
+  discovered[RobotId(2)] = {TileName(0, 0), SpatialPartitions::kUnplaced};
+  EXPECT_EQ(core.ReaderPartitions(box, discovered), tiles);
+  // A box listening to every tile needs nothing more.
+  EXPECT_THAT(core.ReaderPartitions(UnboundedBox(), discovered), ElementsAre("", SpatialPartitions::kEveryTile));
+}
+
+}  // namespace
+}  // namespace umbra::agent
