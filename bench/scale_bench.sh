@@ -57,7 +57,7 @@ for n in $SIZES; do
   for mode in $MODES; do
     run=$OUT/n$n-$mode
     rm -rf "$run"
-    case $mode in all) extra=--all-states ;; tiles) extra=--tile-partitions ;; *) extra= ;; esac
+    case $mode in all) extra=--all-states ;; tiles) extra=--tile-partitions ;; *) extra=--no-tile-partitions ;; esac
     status=0
     "$RIG" 4 "$run" -- env PATH="$BIN:$PATH" sh -c \
       'umbra launch "$0" --out "$1" --domain 135 --transport network --hosts "$UMBRA_RIG_HOSTS" \

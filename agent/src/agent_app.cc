@@ -95,13 +95,17 @@ void AgentApp::CreateEndpoints() {
       [this](const msg::AgentState& s, const transport::SampleMeta& meta) { OnPeerState(s, meta); }, warn);
   state_callbacks.on_writer_lost = [this](const transport::WriterLoss& loss) {
     std::lock_guard lock(mutex_);
+    const bool unmatched = loss.reason == transport::LossReason::kUnmatched;
+    // Unmatched by partitions (not deleted): discovery still has the writer,
+    // in partitions this reader no longer lists.
+    const auto known = options_.tile_partitions && unmatched ? participant_.RemoteWriterPartitions(loss.writer_guid)
+                                                             : std::nullopt;
+    const bool by_partitions = known && !SpatialPartitions::Meet(reader_partitions_, *known);
     for (RobotId id : loss.ids) {
-      const bool unmatched = loss.reason == transport::LossReason::kUnmatched;
-      if (options_.tile_partitions && unmatched && core_.OnPeerUnmatched(id, NowS(), kWideHold_s)) {
-        const auto known = participant_.RemoteWriterPartitions(loss.writer_guid);
-        spdlog::warn("peer {} unmatched inside the box (discovery has its writer in {}): listening to every tile "
+      if (by_partitions && core_.OnPeerUnmatched(id, NowS(), kWideHold_s)) {
+        spdlog::warn("peer {} unmatched inside the box (discovery has its writer in [{}]): listening to every tile "
                      "for {:.0f} s",
-                     id.value(), known ? fmt::format("[{}]", fmt::join(*known, ", ")) : "no partition", kWideHold_s);
+                     id.value(), fmt::join(*known, ", "), kWideHold_s);
         stats_.RecordSpuriousUnmatch();
         continue;
       }
@@ -269,8 +273,11 @@ bool AgentApp::ApplyFilter(const Box& box, const transport::Partitions& partitio
   // the new one is heard through until it settles.
   const bool moved = options_.tile_partitions && partitions != reader_partitions_;
   if (moved) {
+    {  // before the move: the unmatches it makes are judged by the new partitions
+      std::lock_guard lock(mutex_);
+      reader_partitions_ = partitions;
+    }
     state_reader_->SetPartitions(partitions);
-    reader_partitions_ = partitions;
   }
   const std::vector<std::string> parameters = NeighbourFilter::Parameters(box);
   state_reader_->SetFilterParameters(parameters);

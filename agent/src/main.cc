@@ -6,6 +6,7 @@
 #include <atomic>
 #include <csignal>
 #include <fstream>
+#include <iostream>
 #include <thread>
 #include <sys/resource.h>
 #include <unistd.h>
@@ -44,7 +45,7 @@ int main(int argc, char** argv) {
   std::string log_level = "info";
   double lease_s = 1.0;
   bool all_states = false;
-  bool tile_partitions = false;
+  bool tile_partitions = true;
   double startup_wait_s = -1.0;
   cli.add_option("--id", id, "Robot id from the mission's robot list (default: claim a free one)");
   cli.add_option("--claim-window", claim_window_s, "Settle window of the id claim, s (about 2x discovery time)");
@@ -52,9 +53,9 @@ int main(int argc, char** argv) {
   cli.add_option("--lease", lease_s, "Liveliness lease of this agent's state, s");
   cli.add_flag("--all-states", all_states,
                "Hear every agent's state, not only the neighbours' (for comparisons; traffic grows with N)");
-  cli.add_flag("--tile-partitions", tile_partitions,
-               "Experimental: sort states into DDS partitions by tile, so far states stay off the wire "
-               "(docs/multihost.md)")->excludes("--all-states");
+  auto* tiles = cli.add_flag("--tile-partitions,!--no-tile-partitions", tile_partitions,
+                             "Sort states into DDS partitions by tile, so far states stay off the wire (default; "
+                             "--no-tile-partitions: the content filter alone; docs/multihost.md)");
   cli.add_option("--startup-wait", startup_wait_s,
                  "After a mission, hold until every listed robot is discovered, or this long, s (default: 10 + 0.3 per robot)");
   cli.add_option("--stats", stats_file, "Write loop statistics (JSON) here on exit");
@@ -63,6 +64,10 @@ int main(int argc, char** argv) {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return cli.exit(e) == 0 ? 0 : 2;
+  }
+  if (all_states && tiles->count() > 0 && tile_partitions) {
+    std::cerr << "umbra-agent: --tile-partitions needs the neighbour filter, which --all-states turns off\n";
+    return 2;
   }
   spdlog::set_level(spdlog::level::from_str(log_level));
   spdlog::set_pattern("[%H:%M:%S.%e] [agent " + (id ? std::to_string(*id) : "?") + "] [%l] %v");
@@ -77,7 +82,7 @@ int main(int argc, char** argv) {
     options.participant = dds.Resolve("umbra-agent");
     options.participant.liveliness_lease_s = lease_s;
     options.neighbour_filter = !all_states;
-    options.tile_partitions = tile_partitions;
+    options.tile_partitions = tile_partitions && !all_states;
     options.startup_wait_s = startup_wait_s;
     // Without --id, claim one. The claimer's participant goes before the
     // agent's is made (one participant per process); the agent keeps the claim.

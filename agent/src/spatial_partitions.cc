@@ -1,5 +1,6 @@
 #include "umbra/agent/spatial_partitions.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -53,6 +54,15 @@ std::optional<std::string> SpatialPartitions::MoveWriter(const Vec2& position) {
   }
   writer_tile_ = grid_.TileOf(position);
   return Name(*writer_tile_);
+}
+
+bool SpatialPartitions::Meet(const std::vector<std::string>& reader, const std::vector<std::string>& writer) {
+  const auto listed = [&reader](const std::string& name) {
+    return std::any_of(reader.begin(), reader.end(), [&name](const std::string& r) {
+      return r == name || (r == kEveryTile && !name.empty());
+    });
+  };
+  return writer.empty() ? listed("") : std::any_of(writer.begin(), writer.end(), listed);
 }
 
 std::vector<std::string> SpatialPartitions::ReaderPartitions(const Box& box) const {

@@ -33,7 +33,7 @@ void Fleet::StartAgent(RobotId id) {
   std::vector<std::string> args{agent_bin_, "--id", id.ToString(), "--lease", std::to_string(options_.lease_s),
                                 "--stats", (options_.logs / (name + suffix + ".stats.json")).string()};
   if (options_.all_states) args.push_back("--all-states");
-  if (options_.tile_partitions) args.push_back("--tile-partitions");
+  else args.push_back(options_.tile_partitions ? "--tile-partitions" : "--no-tile-partitions");
   for (const std::string& a : CommonArgs()) args.push_back(a);
   if (!agent_host_.contains(id) && !options_.agent_hosts.empty()) {
     agent_host_[id] = options_.agent_hosts[agent_host_.size() % options_.agent_hosts.size()];

@@ -24,8 +24,9 @@ struct FleetOptions {
   std::vector<std::string> agent_hosts;
   /// Agents hear every state rather than their neighbourhood (--all-states).
   bool all_states = false;
-  /// Agents sort states into tile partitions (--tile-partitions, experimental).
-  bool tile_partitions = false;
+  /// Agents sort states into tile partitions (--tile-partitions); ignored
+  /// with all_states.
+  bool tile_partitions = true;
 };
 
 class Fleet {

@@ -38,7 +38,7 @@ struct LaunchOptions {
   std::string discovery_server;  ///< IP:PORT, empty: none
   bool start_discovery_server = false;
   bool all_states = false;
-  bool tile_partitions = false;
+  bool tile_partitions = true;
   std::optional<double> start_delay_s;  ///< default: 1 s + 0.02 s per robot
   std::optional<double> restart_silent_after_s;  ///< default: 20 s + 0.2 s per robot
 };
@@ -168,7 +168,8 @@ int RunLaunch(const LaunchOptions& o) {
                  cleaned.ports_removed);
   }
   const transport::ParticipantOptions participant = o.dds.Resolve("umbra-supervisor");
-  Fleet fleet({participant, logs, o.lease_s, o.child_log_level, o.hosts, o.all_states, o.tile_partitions});
+  Fleet fleet({participant, logs, o.lease_s, o.child_log_level, o.hosts, o.all_states,
+               o.tile_partitions && !o.all_states});
   UseDiscoveryServer(o, fleet);
   TeamMonitor monitor(participant);
   const auto holding = static_cast<std::uint32_t>(std::time(nullptr));
@@ -207,7 +208,7 @@ int RunLaunch(const LaunchOptions& o) {
   summary["hosts"] = o.hosts;
   summary["discovery_server"] = o.discovery_server;
   summary["neighbour_filter"] = !o.all_states;
-  summary["tile_partitions"] = o.tile_partitions;
+  summary["tile_partitions"] = o.tile_partitions && !o.all_states;
   summary["sim_pid"] = fleet.sim()->pid();
   summary["faults"] = faults.Report();
   summary["runtime"] = AggregateAgentStats(logs, scenario);
@@ -238,10 +239,11 @@ void AddLaunchCommand(CLI::App& app, int* exit_code) {
   cmd->add_flag("--start-discovery-server", o->start_discovery_server,
                 "Run fast-discovery-server on the --discovery-server address, beside the launcher")
       ->needs(cmd->get_option("--discovery-server"));
-  auto* all_states = cmd->add_flag("--all-states", o->all_states, "Agents hear every state, not only their neighbours'");
-  cmd->add_flag("--tile-partitions", o->tile_partitions,
-                "Experimental: agents sort states into DDS partitions by tile (docs/multihost.md)")
-      ->excludes(all_states);
+  cmd->add_flag("--all-states", o->all_states, "Agents hear every state, not only their neighbours'");
+  auto* tiles = cmd->add_flag("--tile-partitions,!--no-tile-partitions", o->tile_partitions,
+                              "Agents sort states into DDS partitions by tile (default; --no-tile-partitions: "
+                              "the content filter alone; docs/multihost.md)");
+
   cmd->add_option("--start-delay", o->start_delay_s,
                   "Once every agent is heard, the team starts moving together this much later, s "
                   "(default 1 + 0.02 per robot)")
@@ -250,7 +252,12 @@ void AddLaunchCommand(CLI::App& app, int* exit_code) {
                   "Restart an agent not heard this long after its start, s (default 20 + 0.2 per robot; twice at most)")
       ->check(CLI::PositiveNumber);
   o->dds.AddTo(*cmd);
-  cmd->callback([o, exit_code] {
+  cmd->callback([o, exit_code, tiles] {
+    if (o->all_states && tiles->count() > 0 && o->tile_partitions) {
+      std::cerr << "umbra launch: error: --tile-partitions needs the neighbour filter, which --all-states turns off\n";
+      *exit_code = report::kBadInput;
+      return;
+    }
     try {
       *exit_code = RunLaunch(*o);
     } catch (const std::exception& e) {

@@ -32,6 +32,19 @@ TEST(SpatialPartitions, AWriterKeepsItsTileWithinTheHysteresis) {
   EXPECT_EQ(partitions.MoveWriter(Vec2(-0.5, -0.5)), "umbra_tile_2000_0_0_-1_-1");
 }
 
+TEST(SpatialPartitions, MeetLikeDdsPartitions) {
+  const std::vector<std::string> tiles{"", "umbra_tile_1_0_0_0_0", "umbra_tile_1_0_0_1_0"};
+  EXPECT_TRUE(SpatialPartitions::Meet(tiles, {"umbra_tile_1_0_0_1_0"}));
+  EXPECT_TRUE(SpatialPartitions::Meet(tiles, {"umbra_tile_1_0_0_5_5", "umbra_tile_1_0_0_0_0"}));
+  EXPECT_FALSE(SpatialPartitions::Meet(tiles, {"umbra_tile_1_0_0_5_5"}));
+  EXPECT_FALSE(SpatialPartitions::Meet(tiles, {SpatialPartitions::kUnplaced}));
+  EXPECT_TRUE(SpatialPartitions::Meet(tiles, {}));  // the default partition
+  const std::vector<std::string> every{"", SpatialPartitions::kEveryTile};
+  EXPECT_TRUE(SpatialPartitions::Meet(every, {SpatialPartitions::kUnplaced}));
+  EXPECT_TRUE(SpatialPartitions::Meet(every, {}));
+  EXPECT_FALSE(SpatialPartitions::Meet({SpatialPartitions::kEveryTile}, {}));
+}
+
 TEST(SpatialPartitions, AnUnboundedBoxListensToEveryTile) {
   SpatialPartitions partitions(TileGrid{Vec2(1.0, 0.5), 2.0}, kTopSpeed_mps);
   EXPECT_THAT(partitions.ReaderPartitions(UnboundedBox()), ElementsAre("", SpatialPartitions::kEveryTile));

@@ -86,7 +86,11 @@ INSTANTIATE_TEST_SUITE_P(
         Misuse{"LaunchUnwritableOut", "umbra", {"launch", kDefault, "--out", "/proc/umbra/out"},
                "cannot create output directory"},
         Misuse{"LaunchMissingScenario", "umbra", {"launch", "/nonexistent.yaml"}, "/nonexistent.yaml"},
+        Misuse{"LaunchTilesWithoutFilter", "umbra", {"launch", kDefault, "--all-states", "--tile-partitions"},
+               "--tile-partitions needs the neighbour filter"},
         Misuse{"AgentBadId", "umbra-agent", {"--id", "-3"}, "--id"},
+        Misuse{"AgentTilesWithoutFilter", "umbra-agent", {"--id", "1", "--tile-partitions", "--all-states"},
+               "--tile-partitions needs the neighbour filter"},
         Misuse{"AgentUnknownFlag", "umbra-agent", {"--id", "1", "--fast"}, "fast"},
         Misuse{"SimBadDomain", "umbra-sim", {"--domain", "999"}, "999"}),
     [](const auto& info) { return std::string(info.param.name); });

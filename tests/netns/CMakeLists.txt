@@ -20,13 +20,14 @@ endif()
 if(TARGET umbra AND TARGET umbra-agent AND TARGET umbra-sim)
   add_test(NAME netns_multihost
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/multihost_test.sh $<TARGET_FILE_DIR:umbra>
-            ${CMAKE_CURRENT_BINARY_DIR}/netns_multihost 113)
+            ${CMAKE_CURRENT_BINARY_DIR}/netns_multihost 113 --no-tile-partitions)
   set_tests_properties(netns_multihost PROPERTIES
     LABELS "integration;netns"
     TIMEOUT 400
     SKIP_RETURN_CODE 77
     RUN_SERIAL TRUE)
-  # The same with the experimental tile partitions (agent/spatial_partitions.h). Domain 114.
+  # netns_multihost has the content filter alone; this one the default, tile
+  # partitions too (agent/spatial_partitions.h). Domain 114.
   add_test(NAME netns_multihost_tiles
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/multihost_test.sh $<TARGET_FILE_DIR:umbra>
             ${CMAKE_CURRENT_BINARY_DIR}/netns_multihost_tiles 114 --tile-partitions)

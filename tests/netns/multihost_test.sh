@@ -13,8 +13,9 @@
 # Exit 77 (skipped) when not root or `ip netns` is unavailable.
 #
 #   multihost_test.sh BIN_DIR [WORK_DIR] [DOMAIN] [LAUNCH_FLAG...]
-# LAUNCH_FLAGs go to `umbra launch` (netns_multihost_tiles: --tile-partitions,
-# which also requires every agent to have moved its partitions).
+# LAUNCH_FLAGs go to `umbra launch` (netns_multihost: --no-tile-partitions). With
+# tile partitions (the default) the test
+# also requires every agent to have moved its partitions.
 set -uo pipefail
 
 here=$(cd "$(dirname "$0")" && pwd)
@@ -61,7 +62,7 @@ PY
 python3 - "$work/launch" "$work/full-information.json" "${flags[*]:-}" <<'PY'
 import csv, json, sys
 run = sys.argv[1]
-tiles = "--tile-partitions" in sys.argv[3]
+tiles = not any(flag in sys.argv[3] for flag in ("--no-tile-partitions", "--all-states"))
 full = {a["id"]: a for a in json.load(open(sys.argv[2]))["agents"]}
 last = {}
 for row in csv.DictReader(open(f"{run}/states.csv")):

@@ -25,10 +25,10 @@ struct AgentOptions {
   /// Hear only the AgentStates of robots that can change this robot's cell
   /// (a content filter, updated as the robot moves). Off: hear every robot.
   bool neighbour_filter = true;
-  /// Experimental (docs/multihost.md): the AgentState writer announces its
-  /// tile as a DDS partition and the filtered reader subscribes to the tiles
-  /// around its box, so far states stay off the wire. Needs neighbour_filter.
-  bool tile_partitions = false;
+  /// The AgentState writer announces its tile as a DDS partition and the
+  /// filtered reader subscribes to the tiles around its box, so far states
+  /// stay off the wire (docs/multihost.md). Needs neighbour_filter.
+  bool tile_partitions = true;
   /// After a new mission, hold until every listed robot is discovered, or
   /// this long, s (negative: 10 s plus 0.3 s per robot).
   double startup_wait_s = -1.0;
@@ -79,7 +79,9 @@ class AgentApp {
   std::unique_ptr<transport::Reader<msg::Mission>> mission_reader_;
   std::unique_ptr<transport::Reader<msg::Pose>> pose_reader_;
   std::unique_ptr<transport::Reader<msg::AgentState>> state_reader_;
-  transport::Partitions reader_partitions_;  ///< state_reader_'s, touched by Run() only
+  /// state_reader_'s partitions: written by Run() under the lock, read by
+  /// Run() and by the unmatch callback (locked).
+  transport::Partitions reader_partitions_;
   std::unique_ptr<transport::Reader<msg::SupervisorCommand>> supervisor_reader_;
   std::unique_ptr<transport::Writer<msg::IdClaim>> claim_writer_;
 

@@ -67,11 +67,12 @@ class AgentCore {
   /// agents command zero velocity but still report their cell.
   std::optional<StepOutput> Step(double now_s, double peer_timeout_s);
 
-  /// A peer's writer was unmatched. With tile partitions that means it left
-  /// the tiles around the box; if its last position is inside the box, the
-  /// match was lost some other way (stale discovery data), so the filter
-  /// listens to every tile for `hold_wide_s` and the peer is kept until its
-  /// states time out. Returns whether it did; otherwise the peer is removed.
+  /// A peer's writer was unmatched by partitions (discovery still has it, in
+  /// partitions the reader does not list). That means it left the tiles
+  /// around the box; if its last position is inside the box, discovery data
+  /// was stale, so the filter listens to every tile for `hold_wide_s` and the
+  /// peer is kept until its states time out. Returns whether it did;
+  /// otherwise the peer is removed.
   bool OnPeerUnmatched(RobotId id, double now_s, double hold_wide_s);
 
   /// The box the AgentState filter should use, once after each change

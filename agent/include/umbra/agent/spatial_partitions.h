@@ -49,6 +49,10 @@ class SpatialPartitions {
   /// The partition of a writer now at `position`: a new name when it left its
   /// tile (by more than the hysteresis), nullopt when it stays.
   std::optional<std::string> MoveWriter(const Vec2& position);
+  /// Whether a reader in `reader` partitions and a writer in `writer` ones
+  /// match (DDS: a common name, or the reader's wildcard and a named writer
+  /// partition; no partitions is the default partition "").
+  static bool Meet(const std::vector<std::string>& reader, const std::vector<std::string>& writer);
   /// The partitions a reader listening to `box` needs: every tile that a
   /// writer able to enter the box within the match latency can announce,
   /// plus the empty partition; the wildcard when there are too many.
