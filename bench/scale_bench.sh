@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # What the neighbour filter buys (issue 7, docs/benchmarks.md): distributed
 # runs of N = 10, 25, 50, 100 agents over 4 hosts (scripts/multihost-rig.sh,
-# Discovery Server on host 0, 10 Hz), each with the neighbour filter and with
+# Discovery Server on host 0, 10 Hz), each with tile partitions (the default), the filter alone and
 # --all-states, at constant robot density (a lattice of sites 3.67 m x 3 m
 # apart, as scenarios/hundred-robots.yaml), each held converged for 15 s.
 #
-#   [UMBRA_BENCH_MODES="filter all"] bench/scale_bench.sh BUILD_BIN_DIR OUT_DIR ["N1 N2 ..."]
+#   [UMBRA_BENCH_MODES="tiles filter all"] bench/scale_bench.sh BUILD_BIN_DIR OUT_DIR ["N1 N2 ..."]
 #
 # Per run it reports, from the agents' statistics and the rig's counters:
 #   peer_states_per_s  AgentState samples an agent receives per second (mean)
@@ -23,7 +23,8 @@ die() { echo "scale_bench: $*" >&2; exit 2; }
 BIN=$(cd "$1" && pwd) || die "no such bin dir: $1"
 mkdir -p "$2" && OUT=$(cd "$2" && pwd)
 SIZES=${3:-"10 25 50 100"}
-MODES=${UMBRA_BENCH_MODES:-"filter all"}  # also "tiles": the filter with --tile-partitions
+# tiles: the default; filter: --no-tile-partitions (the filter alone); all: --all-states
+MODES=${UMBRA_BENCH_MODES:-"tiles filter all"}
 HOLD_S=15  # converged this long before a run ends
 HERE=$(cd "$(dirname "$0")" && pwd)
 RIG=$HERE/../scripts/multihost-rig.sh
@@ -114,7 +115,7 @@ print("|---|---|---|---|---|---|---|---|")
 for r in rows:
     d = f"{r['discovery_median_s']:.1f} / {r['discovery_max_s']:.1f}" if r["discovery_median_s"] else "-"
     c = f"yes ({r['time_s']:.0f})" if r["converged"] else f"no ({r['time_s']:.0f})"
-    print(f"| {r['n']} | {dict(filter='on', all='off', tiles='on, tiles')[r['mode']]} | "
+    print(f"| {r['n']} | {dict(filter='filter alone', all='off', tiles='tiles (default)')[r['mode']]} | "
           f"{r['peer_states_per_s_running']:.0f} / {r['peer_states_per_s']:.0f} | "
           f"{kb(r['wire_bytes_per_agent_s_converged'])} / {kb(r['wire_bytes_per_agent_s_running'])} / "
           f"{kb(r['wire_bytes_per_agent_s'])} | {d} | {r['cpu_pct']:.1f} | {r['rate_hz']:.2f} | {c} |")
