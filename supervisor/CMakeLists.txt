@@ -9,6 +9,7 @@ add_library(umbra_supervisor
   src/run_summary.cc
   src/supervision.cc
   src/team_monitor.cc
+  src/team_start.cc
 )
 add_library(umbra::supervisor ALIAS umbra_supervisor)
 target_include_directories(umbra_supervisor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

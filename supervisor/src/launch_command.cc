@@ -12,6 +12,7 @@
 #include "fleet.h"
 #include "run_summary.h"
 #include "silent_restart.h"
+#include "team_start.h"
 #include "umbra/report/exit_codes.h"
 #include "umbra/supervisor/child_process.h"
 #include "umbra/supervisor/commands.h"
@@ -107,39 +108,6 @@ void UseDiscoveryServer(const LaunchOptions& o, Fleet& fleet) {
   if (o.start_discovery_server) fleet.StartDiscoveryServer(address, port);
 }
 
-// Holds the team (mission `holding`, with a start an hour ahead) until every
-// agent is heard on it or `deadline_s` passes, then publishes the same mission
-// and version again, starting `delay_s` later: every agent starts at the same
-// instant however long discovery took. (A 100-robot team whose agents each
-// started when their own discovery finished took another path than `umbra
-// simulate` and ended in another optimum. A new version instead made every
-// agent hear the whole team again, which took one agent past the start.)
-struct TeamStart {
-  std::uint32_t version = 0;  ///< the mission version to run
-  std::int64_t start_ns = 0;  ///< when the team starts, ns since the epoch
-};
-TeamStart StartTogether(const Scenario& scenario, TeamMonitor& monitor, SilentAgentRestarter& silent,
-                            std::uint32_t holding, double deadline_s, double delay_s, const std::atomic<bool>& stop) {
-  const auto begin = std::chrono::steady_clock::now();
-  const auto elapsed_s = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count(); };
-  std::size_t heard = 0;
-  while (!stop && elapsed_s() < deadline_s) {
-    heard = 0;
-    for (const auto& [id, r] : monitor.Agents()) heard += r.mission_version == holding;
-    if (heard >= scenario.robots.size()) break;
-    silent.OnTick(0.0);
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));  // polling interval, not synchronisation
-  }
-  if (heard < scenario.robots.size()) {
-    spdlog::warn("starting with {} of {} agents heard after {:.1f} s", heard, scenario.robots.size(), elapsed_s());
-  } else {
-    spdlog::info("all {} agents heard after {:.1f} s; starting in {:.1f} s", heard, elapsed_s(), delay_s);
-  }
-  const TeamStart start{holding, transport::NowNs() + static_cast<std::int64_t>(delay_s * 1e9)};
-  monitor.PublishMission(scenario, start.version, start.start_ns);
-  return start;
-}
-
 void WatchChildren(Fleet& fleet, std::map<pid_t, bool>& reported) {
   for (const auto& [id, agent] : fleet.agents()) {
     const std::optional<int> status = agent->Poll();
@@ -173,15 +141,17 @@ int RunLaunch(const LaunchOptions& o) {
   UseDiscoveryServer(o, fleet);
   TeamMonitor monitor(participant);
   const auto holding = static_cast<std::uint32_t>(std::time(nullptr));
-  constexpr double kHour_s = 3600.0;
-  monitor.PublishMission(scenario, holding, transport::NowNs() + static_cast<std::int64_t>(kHour_s * 1e9));
+  HoldTeam(monitor, scenario, holding);
   fleet.StartSim();
   for (const RobotSpec& robot : scenario.robots) fleet.StartAgent(robot.id);
   FaultInjector faults(scenario, fleet, monitor, events, o.hold_s);
   const double robots = static_cast<double>(scenario.robots.size());
   SilentAgentRestarter silent(scenario, fleet, monitor, events, o.restart_silent_after_s.value_or(20.0 + 0.2 * robots));
-  const TeamStart start = StartTogether(scenario, monitor, silent, holding, 60.0 + 0.5 * robots,
-                                        o.start_delay_s.value_or(1.0 + 0.02 * robots), stop);
+  TeamStartOptions start_options;
+  start_options.deadline_s = 60.0 + 0.5 * robots;
+  start_options.delay_s = o.start_delay_s.value_or(1.0 + 0.02 * robots);
+  start_options.on_tick = [&silent] { silent.OnTick(0.0); };
+  const TeamStart start = StartTogether(scenario, monitor, holding, start_options, stop);
   SupervisionOptions options;
   options.hold_s = o.hold_s;
   options.max_time_s = scenario.controller.max_time_s;

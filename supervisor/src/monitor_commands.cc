@@ -5,9 +5,11 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <thread>
 
 #include "run_summary.h"
+#include "team_start.h"
 #include "umbra/report/exit_codes.h"
 #include "umbra/supervisor/commands.h"
 #include "umbra/transport/dds_flags.h"
@@ -37,6 +39,7 @@ struct SuperviseOptions {
   DdsFlags dds;
   double hold_s = 2.0;
   std::size_t expect = 0;
+  std::optional<double> start_delay_s;  ///< default: 1 s + 0.02 s per robot
   bool quiet = false;
 };
 
@@ -47,8 +50,15 @@ int RunSupervise(const SuperviseOptions& o) {
   std::atomic<bool> stop{false};
   StopOnSignals(&stop);
   TeamMonitor monitor(o.dds.Resolve("umbra-supervisor"));
-  const auto version = static_cast<std::uint32_t>(std::time(nullptr));
-  monitor.PublishMission(scenario, version);
+  // Like `umbra launch`: hold the team until it is heard, then start it at one instant.
+  const auto holding = static_cast<std::uint32_t>(std::time(nullptr));
+  HoldTeam(monitor, scenario, holding);
+  const double robots = static_cast<double>(scenario.robots.size());
+  TeamStartOptions start_options;
+  start_options.expected = o.expect;
+  start_options.deadline_s = 60.0 + 0.5 * robots;
+  start_options.delay_s = o.start_delay_s.value_or(1.0 + 0.02 * robots);
+  const std::uint32_t version = StartTogether(scenario, monitor, holding, start_options, stop).version;
   SupervisionOptions options;
   options.hold_s = o.hold_s;
   options.max_time_s = scenario.controller.max_time_s;
@@ -127,7 +137,12 @@ void AddSuperviseCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("scenario", o->scenario, "Scenario YAML")->required();
   cmd->add_option("--out", o->out, "Run directory to record into (optional)");
   cmd->add_option("--hold", o->hold_s, "Seconds every agent must stay converged")->check(CLI::PositiveNumber);
-  cmd->add_option("--expect", o->expect, "Live agents required (default: every robot)");
+  cmd->add_option("--expect", o->expect,
+                  "Live agents required, and waited for before the team starts (default: every robot)");
+  cmd->add_option("--start-delay", o->start_delay_s,
+                  "Once the expected agents and their poses are heard (or after 60 s + 0.5 s per robot), the "
+                  "team starts moving together this much later, s (default 1 + 0.02 per robot)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--quiet", o->quiet, "No live progress line");
   o->dds.AddTo(*cmd);
   SetCallback(cmd, "supervise", o, exit_code, RunSupervise);
