@@ -53,17 +53,11 @@ trap 'rc=$?; trap - EXIT; teardown; exit $rc' EXIT
 trap 'exit 130' INT
 trap 'exit 143' TERM
 
-must() { "$@" || die "setup failed: $*"; }
-add_ns() {
-  must ip netns add "$1"
-  CREATED+=("$1")
-  must ip -n "$1" link set lo up
-}
+# shellcheck source=lib/netns.sh
+source "$(dirname "$0")/lib/netns.sh"
 
 SW="umbra-$TAG-sw"
-add_ns "$SW"
-must ip -n "$SW" link add br0 type bridge stp_state 0 mcast_snooping 0
-must ip -n "$SW" link set br0 up
+add_switch "$SW"
 for ((k = 0; k < K; k++)); do
   ns="umbra-$TAG-h$k"
   add_ns "$ns"

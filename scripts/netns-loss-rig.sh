@@ -265,13 +265,8 @@ trap cleanup EXIT
 trap 'exit 130' INT
 trap 'exit 143' TERM
 
-must() { "$@" || die "setup failed: $*"; }
-
-add_ns() {
-  must ip netns add "$1"
-  CREATED+=("$1")
-  must ip -n "$1" link set lo up
-}
+# shellcheck source=lib/netns.sh
+source "$(dirname "$0")/lib/netns.sh"
 
 loss_rules() {  # the nft table of one process namespace
   local chains=()
@@ -289,9 +284,7 @@ loss_rules() {  # the nft table of one process namespace
   echo "}"
 }
 
-add_ns "$SW"
-must ip -n "$SW" link add br0 type bridge stp_state 0 mcast_snooping 0
-must ip -n "$SW" link set br0 up
+add_switch "$SW"
 
 ENDPOINTS=(sup sim)
 for id in "${ROBOT_IDS[@]}"; do ENDPOINTS+=("a$id"); done
