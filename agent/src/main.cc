@@ -4,10 +4,8 @@
 
 #include <CLI/CLI.hpp>
 #include <atomic>
-#include <csignal>
 #include <fstream>
 #include <iostream>
-#include <thread>
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -21,9 +19,7 @@ std::atomic<umbra::agent::AgentApp*> g_app{nullptr};
 std::atomic<umbra::agent::IdClaimer*> g_claimer{nullptr};
 std::atomic<bool> g_stopping{false};
 
-void WaitForSignals(sigset_t set) {
-  int signal = 0;
-  sigwait(&set, &signal);
+void OnStopSignal(int /*signal*/) {
   g_stopping = true;
   if (auto* claimer = g_claimer.load()) claimer->Cancel();
   if (auto* app = g_app.load()) app->Stop();
@@ -71,12 +67,7 @@ int main(int argc, char** argv) {
   }
   spdlog::set_level(spdlog::level::from_str(log_level));
   spdlog::set_pattern("[%H:%M:%S.%e] [agent " + (id ? std::to_string(*id) : "?") + "] [%l] %v");
-  sigset_t set;
-  sigemptyset(&set);
-  sigaddset(&set, SIGINT);
-  sigaddset(&set, SIGTERM);
-  pthread_sigmask(SIG_BLOCK, &set, nullptr);
-  std::thread(WaitForSignals, set).detach();
+  umbra::transport::OnStopSignals(OnStopSignal);
   try {
     umbra::agent::AgentOptions options;
     options.participant = dds.Resolve("umbra-agent");

@@ -4,8 +4,6 @@
 
 #include <CLI/CLI.hpp>
 #include <atomic>
-#include <csignal>
-#include <thread>
 
 #include "umbra/sim/sim_app.h"
 #include "umbra/transport/dds_flags.h"
@@ -13,11 +11,11 @@
 namespace {
 
 std::atomic<umbra::sim::SimApp*> g_app{nullptr};
+std::atomic<bool> g_stopping{false};
 
-void WaitForSignals(sigset_t set) {
-  int signal = 0;
-  sigwait(&set, &signal);
+void OnStopSignal(int signal) {
   spdlog::info("signal {}: stopping", signal);
+  g_stopping = true;
   if (auto* app = g_app.load()) app->Stop();
 }
 
@@ -40,12 +38,7 @@ int main(int argc, char** argv) {
   }
   spdlog::set_level(spdlog::level::from_str(log_level));
   spdlog::set_pattern("[%H:%M:%S.%e] [sim] [%l] %v");
-  // Signals are taken by one thread with sigwait, so the handler does no unsafe work.
-  sigset_t set;
-  sigemptyset(&set);
-  sigaddset(&set, SIGINT);
-  sigaddset(&set, SIGTERM);
-  pthread_sigmask(SIG_BLOCK, &set, nullptr);
+  umbra::transport::OnStopSignals(OnStopSignal);
   try {
     umbra::sim::SimOptions options;
     options.participant = dds.Resolve("umbra-sim");
@@ -53,8 +46,7 @@ int main(int argc, char** argv) {
     options.state_file = state_file;
     umbra::sim::SimApp app(options);
     g_app = &app;
-    std::thread signals(WaitForSignals, set);
-    signals.detach();
+    if (g_stopping) app.Stop();  // a signal before the app existed
     app.Run();
     g_app = nullptr;
   } catch (const std::exception& e) {

@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <atomic>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -23,8 +24,11 @@ struct DdsFlags {
 };
 
 /// Blocks SIGINT and SIGTERM in this thread (and the threads it creates
-/// afterwards) and sets *stop when one arrives, from a dedicated thread.
+/// afterwards) and calls `on_signal(signal)` from a dedicated thread each
+/// time one arrives, so it may do what a signal handler may not (log, lock).
 /// Call before creating any DDS entity so that no DDS thread takes them.
+void OnStopSignals(std::function<void(int signal)> on_signal);
+/// OnStopSignals that sets *stop.
 void StopOnSignals(std::atomic<bool>* stop);
 
 }  // namespace umbra::transport
