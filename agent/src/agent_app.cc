@@ -338,8 +338,10 @@ void AgentApp::Run() {
     // DDS may deliver our own state to our own reader on this thread: unlock first.
     lock.unlock();
     const bool writer_moved = options_.tile_partitions && writer_partitions;
-    if (writer_moved) state_writer_->SetPartitions(*writer_partitions);
-    if (writer_moved) spdlog::debug("AgentState writer in [{}]", fmt::join(*writer_partitions, ", "));
+    if (writer_moved) {
+      state_writer_->SetPartitions(*writer_partitions);
+      spdlog::debug("AgentState writer in [{}]", fmt::join(*writer_partitions, ", "));
+    }
     Publish(*out, mission_version, running);
     const bool reader_moved = filter_change && ApplyFilter(*filter_change, reader_partitions);
     lock.lock();

@@ -136,8 +136,8 @@ int RunLaunch(const LaunchOptions& o) {
                  cleaned.ports_removed);
   }
   const transport::ParticipantOptions participant = o.dds.Resolve("umbra-supervisor");
-  Fleet fleet({participant, logs, o.lease_s, o.child_log_level, o.hosts, o.all_states,
-               o.tile_partitions && !o.all_states});
+  const bool tile_partitions = o.tile_partitions && !o.all_states;
+  Fleet fleet({participant, logs, o.lease_s, o.child_log_level, o.hosts, o.all_states, tile_partitions});
   UseDiscoveryServer(o, fleet);
   TeamMonitor monitor(participant);
   const auto holding = static_cast<std::uint32_t>(std::time(nullptr));
@@ -148,8 +148,7 @@ int RunLaunch(const LaunchOptions& o) {
   const double robots = static_cast<double>(scenario.robots.size());
   SilentAgentRestarter silent(scenario, fleet, monitor, events, o.restart_silent_after_s.value_or(20.0 + 0.2 * robots));
   TeamStartOptions start_options;
-  start_options.deadline_s = 60.0 + 0.5 * robots;
-  start_options.delay_s = o.start_delay_s.value_or(1.0 + 0.02 * robots);
+  start_options.delay_s = o.start_delay_s;
   start_options.on_tick = [&silent] { silent.OnTick(0.0); };
   const TeamStart start = StartTogether(scenario, monitor, holding, start_options, stop);
   SupervisionOptions options;
@@ -178,7 +177,7 @@ int RunLaunch(const LaunchOptions& o) {
   summary["hosts"] = o.hosts;
   summary["discovery_server"] = o.discovery_server;
   summary["neighbour_filter"] = !o.all_states;
-  summary["tile_partitions"] = o.tile_partitions && !o.all_states;
+  summary["tile_partitions"] = tile_partitions;
   summary["sim_pid"] = fleet.sim()->pid();
   summary["faults"] = faults.Report();
   summary["runtime"] = AggregateAgentStats(logs, scenario);
@@ -213,7 +212,6 @@ void AddLaunchCommand(CLI::App& app, int* exit_code) {
   auto* tiles = cmd->add_flag("--tile-partitions,!--no-tile-partitions", o->tile_partitions,
                               "Agents sort states into DDS partitions by tile (default; --no-tile-partitions: "
                               "the content filter alone; docs/multihost.md)");
-
   cmd->add_option("--start-delay", o->start_delay_s,
                   "Once every agent is heard, the team starts moving together this much later, s "
                   "(default 1 + 0.02 per robot)")

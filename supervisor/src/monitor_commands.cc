@@ -53,11 +53,9 @@ int RunSupervise(const SuperviseOptions& o) {
   // Like `umbra launch`: hold the team until it is heard, then start it at one instant.
   const auto holding = static_cast<std::uint32_t>(std::time(nullptr));
   HoldTeam(monitor, scenario, holding);
-  const double robots = static_cast<double>(scenario.robots.size());
   TeamStartOptions start_options;
   start_options.expected = o.expect;
-  start_options.deadline_s = 60.0 + 0.5 * robots;
-  start_options.delay_s = o.start_delay_s.value_or(1.0 + 0.02 * robots);
+  start_options.delay_s = o.start_delay_s;
   const std::uint32_t version = StartTogether(scenario, monitor, holding, start_options, stop).version;
   SupervisionOptions options;
   options.hold_s = o.hold_s;

@@ -19,9 +19,12 @@ TeamStart StartTogether(const Scenario& scenario, TeamMonitor& monitor, std::uin
   const auto begin = std::chrono::steady_clock::now();
   const auto elapsed_s = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count(); };
   const std::size_t expected = options.expected ? options.expected : scenario.robots.size();
+  const double robots = static_cast<double>(scenario.robots.size());
+  const double deadline_s = options.deadline_s.value_or(60.0 + 0.5 * robots);
+  const double delay_s = options.delay_s.value_or(1.0 + 0.02 * robots);
   std::size_t heard = 0;
   std::size_t posed = 0;
-  while (!stop && elapsed_s() < options.deadline_s) {
+  while (!stop && elapsed_s() < deadline_s) {
     const std::map<RobotId, AgentRecord> agents = monitor.Agents();
     const std::map<RobotId, Vec2> poses = monitor.LatestPoses();
     heard = posed = 0;
@@ -39,9 +42,9 @@ TeamStart StartTogether(const Scenario& scenario, TeamMonitor& monitor, std::uin
                  expected, elapsed_s());
   } else {
     spdlog::info("all {} agents and their poses heard after {:.1f} s; starting in {:.1f} s", heard, elapsed_s(),
-                 options.delay_s);
+                 delay_s);
   }
-  const TeamStart start{holding, transport::NowNs() + static_cast<std::int64_t>(options.delay_s * 1e9)};
+  const TeamStart start{holding, transport::NowNs() + static_cast<std::int64_t>(delay_s * 1e9)};
   monitor.PublishMission(scenario, start.version, start.start_ns);
   return start;
 }

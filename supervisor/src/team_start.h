@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <optional>
 
 #include "umbra/core/scenario.h"
 #include "umbra/supervisor/team_monitor.h"
@@ -15,11 +16,12 @@ namespace umbra::supervisor {
 struct TeamStartOptions {
   /// Agents (and poses) to wait for, of the scenario's robots; 0: every robot.
   std::size_t expected = 0;
-  /// Start anyway, with a warning, after this long, s.
-  double deadline_s = 60.0;
-  /// The team starts this long after it was heard, s (time for the start to
-  /// reach every agent).
-  double delay_s = 1.0;
+  /// Start anyway, with a warning, after this long, s (default: 60 s plus
+  /// 0.5 s per robot).
+  std::optional<double> deadline_s;
+  /// The team starts this long after it was heard, s: time for the start to
+  /// reach every agent (default: 1 s plus 0.02 s per robot).
+  std::optional<double> delay_s;
   /// Runs at every poll (the launcher restarts silent agents there).
   std::function<void()> on_tick;
 };
