@@ -4,6 +4,7 @@ add_executable(umbra
   eval_command.cc
   positions_csv.cc
   simulate_command.cc
+  random_mission_command.cc
 )
 target_link_libraries(umbra PRIVATE umbra::core umbra::report CLI11::CLI11 spdlog::spdlog
   nlohmann_json::nlohmann_json)

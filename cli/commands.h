@@ -11,8 +11,10 @@ namespace umbra::cli {
 using report::kBadInput;
 using report::kConverged;
 using report::kNotConverged;
+using report::kSingular;
 
 void AddEvalCommand(CLI::App& app, int* exit_code);
 void AddSimulateCommand(CLI::App& app, int* exit_code);
+void AddRandomMissionCommand(CLI::App& app, int* exit_code);
 
 }  // namespace umbra::cli

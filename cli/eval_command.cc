@@ -22,6 +22,7 @@ struct Team {
   std::vector<RobotId> ids;
   std::vector<Vec2> positions;
   std::vector<double> max_speeds_mps;
+  std::vector<double> radii_m;
 };
 
 // The robots' start positions, or the sub-team a positions file names.
@@ -34,6 +35,7 @@ Team ChooseTeam(const Scenario& scenario, const std::string& positions_file) {
       team.ids.push_back(scenario.robots[i].id);
       team.positions.push_back(scenario.robots[i].start);
       team.max_speeds_mps.push_back(scenario.MaxSpeedOf(i));
+      team.radii_m.push_back(scenario.RadiusOf(i));
     }
     return team;
   }
@@ -50,20 +52,45 @@ Team ChooseTeam(const Scenario& scenario, const std::string& positions_file) {
     team.ids.push_back(row.id);
     team.positions.push_back(row.position);
     team.max_speeds_mps.push_back(scenario.MaxSpeedOf(found->second));
+    team.radii_m.push_back(scenario.RadiusOf(found->second));
   }
   return team;
+}
+
+// Bodies inside the region and apart (ComputeTeamControls' preconditions).
+void CheckBodies(const Scenario& scenario, const Team& team, const std::string& file) {
+  const double tolerance_m = ActiveTolerance(scenario.region);
+  for (std::size_t i = 0; i < team.ids.size(); ++i) {
+    for (std::size_t k = 0; k < scenario.region.size(); ++k) {
+      if (BodyHalfPlane(scenario.region, k, team.radii_m[i]).Slack(team.positions[i]) < -tolerance_m) {
+        throw std::runtime_error(file + ": robot " + team.ids[i].ToString() + " (radius " +
+                                 std::to_string(team.radii_m[i]) + " m) reaches outside region edge " +
+                                 std::to_string(k));
+      }
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      const double gap = BodyGap(team.positions[i], team.radii_m[i], team.positions[j], team.radii_m[j]);
+      if (team.ids[i] == team.ids[j]) throw std::runtime_error(file + ": robot " + team.ids[i].ToString() + " is listed twice");
+      if (gap < -tolerance_m) {
+        throw std::runtime_error(file + ": robots " + team.ids[j].ToString() + " and " + team.ids[i].ToString() +
+                                 " overlap by " + std::to_string(-gap) + " m");
+      }
+    }
+  }
 }
 
 int RunEval(const EvalOptions& options) {
   const Scenario scenario = LoadScenario(options.mission);
   const Team team = ChooseTeam(scenario, options.positions);
+  CheckBodies(scenario, team, options.positions.empty() ? options.mission : options.positions);
   const CoverageProblem problem = MakeProblem(scenario);
   const Evaluation evaluation = Evaluate(problem, team.positions);
-  std::vector<AgentControl> controls;
+  std::vector<TeamMemberState> members;
   for (std::size_t i = 0; i < team.ids.size(); ++i) {
-    controls.push_back(ComputeAgentControl(problem, evaluation.agents[i], team.positions[i],
-                                           scenario.controller, team.max_speeds_mps[i]));
+    members.push_back(MakeMemberState(problem, evaluation.agents[i], team.positions[i], team.radii_m[i],
+                                      team.max_speeds_mps[i]));
   }
+  const std::vector<AgentControl> controls = ComputeTeamControls(problem.region, members, scenario.controller);
   const nlohmann::json out = report::EvaluationToJson(team.ids, team.positions, evaluation, controls);
   if (options.json) {
     std::cout << out.dump(2) << '\n';

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   int exit_code = umbra::cli::kBadInput;
   umbra::cli::AddEvalCommand(app, &exit_code);
   umbra::cli::AddSimulateCommand(app, &exit_code);
+  umbra::cli::AddRandomMissionCommand(app, &exit_code);
 #ifdef UMBRA_WITH_DDS
   umbra::supervisor::AddLaunchCommand(app, &exit_code);
   umbra::supervisor::AddSuperviseCommand(app, &exit_code);

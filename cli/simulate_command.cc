@@ -38,24 +38,70 @@ void Record(const Simulation& sim, const Scenario& scenario, report::RunDirector
   run.Flush();
 }
 
+std::string Outcome(const Simulation& sim) {
+  if (sim.singular()) return "singular";
+  return sim.converged() ? "converged" : "not_converged";
+}
+
+// Robot id pairs, [[i, j], ...].
+nlohmann::json IdPairs(const Scenario& scenario, const std::vector<std::pair<int, int>>& pairs) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& [a, b] : pairs) out.push_back({scenario.robots[a].id.value(), scenario.robots[b].id.value()});
+  return out;
+}
+
+// Pairs of robots touching at the end, by id.
+std::vector<std::pair<int, int>> FinalContacts(const Simulation& sim) {
+  std::vector<std::pair<int, int>> contacts;
+  for (std::size_t i = 0; i < sim.controls().size(); ++i) {
+    for (int j : sim.controls()[i].contacts) {
+      if (static_cast<int>(i) < j) contacts.emplace_back(static_cast<int>(i), j);
+    }
+  }
+  return contacts;
+}
+
 nlohmann::json Summary(const Scenario& scenario, const Simulation& sim, double h_initial,
                        double wall_s, bool interrupted) {
+  std::vector<RobotId> ids;
+  for (const RobotSpec& robot : scenario.robots) ids.push_back(robot.id);
   nlohmann::json agents = nlohmann::json::array();
   for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
-    const Projection& p = sim.controls()[i].projection;
+    const AgentControl& c = sim.controls()[i];
     agents.push_back({{"id", scenario.robots[i].id.value()},
+                      {"radius_m", sim.radii()[i]},
                       {"start", report::ToJson(scenario.robots[i].start)},
                       {"final", report::ToJson(sim.positions()[i])},
-                      {"kkt", p.kkt},
-                      {"active_edges", p.active_edges},
-                      {"multipliers", p.multipliers},
-                      {"normalized_direction_m", sim.controls()[i].normalized_direction_m}});
+                      {"kkt", c.projection.kkt},
+                      {"active_edges", c.projection.active_edges},
+                      {"multipliers", c.projection.multipliers},
+                      {"contacts", report::ContactIds(c.contacts, ids)},
+                      {"constraints", report::ConstraintsToJson(c.constraints, ids)},
+                      {"normalized_direction_m", c.normalized_direction_m}});
   }
-  return {{"scenario", scenario.name},   {"mode", "simulate"},
-          {"converged", sim.converged()}, {"interrupted", interrupted},
-          {"time_s", sim.time_s()},       {"steps", sim.steps()},
-          {"wall_time_s", wall_s},        {"H_initial", h_initial},
-          {"H_final", sim.evaluation().H}, {"agents", agents}};
+  nlohmann::json summary = {{"scenario", scenario.name},   {"mode", "simulate"},
+                            {"outcome", Outcome(sim)},     {"converged", sim.converged()},
+                            {"interrupted", interrupted},  {"time_s", sim.time_s()},
+                            {"steps", sim.steps()},        {"wall_time_s", wall_s},
+                            {"H_initial", h_initial},      {"H_final", sim.evaluation().H},
+                            {"min_separation_m", sim.min_separation_m()},
+                            {"overlaps", sim.overlaps()},
+                            {"contacts", IdPairs(scenario, FinalContacts(sim))},
+                            {"agents", agents}};
+  if (sim.singular()) {
+    summary["coincident"] = IdPairs(scenario, sim.coincident_pairs());
+    summary["singular_time_s"] = sim.singular_time_s();
+  }
+  return summary;
+}
+
+// "robots 2 and 7, 3 and 4"
+std::string DescribePairs(const Scenario& scenario, const std::vector<std::pair<int, int>>& pairs) {
+  std::string text;
+  for (const auto& [a, b] : pairs) {
+    text += (text.empty() ? "" : ", ") + scenario.robots[a].id.ToString() + " and " + scenario.robots[b].id.ToString();
+  }
+  return "robots " + text;
 }
 
 void ShowProgress(const Simulation& sim, bool final_line) {
@@ -98,9 +144,18 @@ int RunSimulate(const SimulateOptions& options) {
   run.WriteFileAtomically("figure.svg", report::RenderFigure(scenario, cells, tracks, figure));
   report::WriteReplay(run, scenario);
   run.WriteSummary(Summary(scenario, sim, h_initial, wall_s(), g_interrupted != 0));
-  std::printf("%s: %s after %d steps (%.2f s simulated, %.2f s wall), H %.10g -> %.10g; wrote %s\n",
-              scenario.name.c_str(), sim.converged() ? "converged" : "not converged", sim.steps(),
-              sim.time_s(), wall_s(), h_initial, sim.evaluation().H, out.c_str());
+  if (sim.singular()) {
+    std::fprintf(stderr,
+                 "umbra simulate: singular: %s met on one point at t = %.2f s (point robots, radius 0: the "
+                 "paper's flow may bring robots together, Sec. VII); give the robots a body with robot_radius_m "
+                 "or radius_m to prevent it\n",
+                 DescribePairs(scenario, sim.coincident_pairs()).c_str(), sim.singular_time_s());
+  }
+  std::printf("%s: %s after %d steps (%.2f s simulated, %.2f s wall), H %.10g -> %.10g, min separation %.4g m; "
+              "wrote %s\n",
+              scenario.name.c_str(), Outcome(sim).c_str(), sim.steps(), sim.time_s(), wall_s(), h_initial,
+              sim.evaluation().H, sim.min_separation_m(), out.c_str());
+  if (sim.singular()) return kSingular;
   return sim.converged() ? kConverged : kNotConverged;
 }
 

@@ -10,6 +10,8 @@ set_target_properties(umbra_core_cgal PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(umbra_core
   src/cell_integrals.cc
   src/control_law.cc
+  src/joint_projection.cc
+  src/nonnegative_qp.cc
   src/controller.cc
   src/gaussian_mixture.cc
   src/geometry.cc
@@ -17,6 +19,8 @@ add_library(umbra_core
   src/objective.cc
   src/fault_schedule.cc
   src/scenario.cc
+  src/scenario_yaml.cc
+  src/random_mission.cc
   src/yaml_reader.cc
   src/simulation.cc
   $<TARGET_OBJECTS:umbra_core_cgal>

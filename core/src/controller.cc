@@ -49,10 +49,17 @@ void ControllerOptions::Validate() const {
 
 double ActiveTolerance(const ConvexPolygon& region) { return 1e-9 * region.Diameter(); }
 
-std::vector<int> FindActiveEdges(const ConvexPolygon& region, const Vec2& x, double tolerance_m) {
+HalfPlane BodyHalfPlane(const ConvexPolygon& region, std::size_t k, double radius_m) {
+  HalfPlane h = region.EdgeHalfPlane(k);
+  h.offset -= radius_m;
+  return h;
+}
+
+std::vector<int> FindActiveEdges(const ConvexPolygon& region, const Vec2& x, double tolerance_m,
+                                 double radius_m) {
   std::vector<std::pair<double, int>> near;
   for (std::size_t k = 0; k < region.size(); ++k) {
-    const double slack = region.EdgeHalfPlane(k).Slack(x);
+    const double slack = BodyHalfPlane(region, k, radius_m).Slack(x);
     if (slack <= tolerance_m) near.emplace_back(slack, static_cast<int>(k));
   }
   // In the plane at most two independent constraints can be active.
@@ -99,7 +106,7 @@ Vec2 CommandVelocity(const Vec2& direction, double scale, double gain_per_s, dou
 }
 
 Vec2 StepInside(const ConvexPolygon& region, const Vec2& x, const Vec2& velocity_mps, double dt_s,
-                const std::vector<int>& sliding_edges) {
+                const std::vector<int>& sliding_edges, double radius_m) {
   double t_stop = dt_s;
   int stop_edge = -1;
   for (std::size_t k = 0; k < region.size(); ++k) {
@@ -107,7 +114,7 @@ Vec2 StepInside(const ConvexPolygon& region, const Vec2& x, const Vec2& velocity
         sliding_edges.end()) {
       continue;
     }
-    const HalfPlane h = region.EdgeHalfPlane(k);
+    const HalfPlane h = BodyHalfPlane(region, k, radius_m);
     const double rate = h.normal.dot(velocity_mps);
     if (rate <= 0.0) continue;
     const double t = std::max(0.0, h.Slack(x)) / rate;
@@ -120,7 +127,7 @@ Vec2 StepInside(const ConvexPolygon& region, const Vec2& x, const Vec2& velocity
   // Land exactly on the lines we slide along or stopped at, and undo any
   // round-off that left the region.
   for (std::size_t k = 0; k < region.size(); ++k) {
-    const HalfPlane h = region.EdgeHalfPlane(k);
+    const HalfPlane h = BodyHalfPlane(region, k, radius_m);
     const bool pinned = static_cast<int>(k) == stop_edge ||
                         std::find(sliding_edges.begin(), sliding_edges.end(),
                                   static_cast<int>(k)) != sliding_edges.end();

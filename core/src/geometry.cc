@@ -150,6 +150,17 @@ ConvexPolygon ConvexPolygon::ClipBy(const HalfPlane& h) const {
   return ConvexPolygon(std::move(ring));
 }
 
+ConvexPolygon ConvexPolygon::Eroded(double margin_m) const {
+  ConvexPolygon eroded = *this;
+  if (margin_m <= 0.0) return eroded;
+  for (std::size_t k = 0; k < size() && !eroded.empty(); ++k) {
+    HalfPlane shifted = EdgeHalfPlane(k);
+    shifted.offset -= margin_m;
+    eroded = eroded.ClipBy(shifted);
+  }
+  return eroded;
+}
+
 UniformMoments ComputeUniformMoments(const ConvexPolygon& polygon, const Vec2& p) {
   UniformMoments m;
   if (polygon.empty()) return m;

@@ -4,6 +4,7 @@
 
 #include "yaml_reader.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -40,14 +41,15 @@ constexpr NumberField<HardwareOptions> kHardwareFields[] = {
 };
 
 // Top-level keys.
-const std::set<std::string> kTopLevelKeys = {"name",     "region",         "k1",      "k2",
-                                             "interest", "interest_floor", "avoid",   "avoid_floor",
-                                             "robots",   "controller",     "hardware", "faults"};
+const std::set<std::string> kTopLevelKeys = {"name",     "region",         "k1",       "k2",
+                                             "interest", "interest_floor", "avoid",    "avoid_floor",
+                                             "robots",   "robot_radius_m", "controller", "hardware",
+                                             "faults"};
 const std::set<std::string> kFaultKeys = {"at_s", "kill", "restart", "pause", "for_s",
                                           "loss", "kill_sim", "restart_sim"};
 const std::set<std::string> kLossKeys = {"cmd", "pose"};
 const std::set<std::string> kComponentKeys = {"mean", "sigma2", "cov", "weight"};
-const std::set<std::string> kRobotKeys = {"id", "start", "max_speed_mps"};
+const std::set<std::string> kRobotKeys = {"id", "start", "max_speed_mps", "radius_m"};
 
 // A robot rule broken: robots[index].key, and why.
 struct RobotProblem {
@@ -56,8 +58,42 @@ struct RobotProblem {
   std::string message;
 };
 
+std::string Describe(const Vec2& p) { return "[" + Format(p.x()) + ", " + Format(p.y()) + "]"; }
+
+// Why robot i's body is not inside the region (an edge closer than its radius).
+std::optional<std::string> BodyOutside(const Scenario& s, std::size_t i, double tolerance_m) {
+  const Vec2& start = s.robots[i].start;
+  if (!start.allFinite() || !s.region.Contains(start, tolerance_m)) return Describe(start) + " is outside the region";
+  const double radius_m = s.RadiusOf(i);
+  for (std::size_t k = 0; k < s.region.size(); ++k) {
+    const double slack_m = s.region.EdgeHalfPlane(k).Slack(start);
+    if (slack_m < radius_m - tolerance_m) {
+      return Describe(start) + " is " + Format(slack_m) + " m from region edge " + std::to_string(k) +
+             ", closer than the robot's radius " + Format(radius_m) + " m";
+    }
+  }
+  return std::nullopt;
+}
+
+// Why robot i's start clashes with an earlier robot's: the same point, or
+// bodies that overlap.
+std::optional<std::string> StartsClash(const Scenario& s, std::size_t i, double tolerance_m) {
+  const RobotSpec& robot = s.robots[i];
+  for (std::size_t j = 0; j < i; ++j) {
+    const double distance_m = (s.robots[j].start - robot.start).norm();
+    const double radii_m = s.RadiusOf(i) + s.RadiusOf(j);
+    const std::string other = "robots[" + std::to_string(j) + "] (id " + s.robots[j].id.ToString() + ")";
+    if (distance_m <= tolerance_m) return Describe(robot.start) + " is also the start of " + other;
+    if (distance_m < radii_m - tolerance_m) {
+      return Describe(robot.start) + " overlaps " + other + ": the starts are " + Format(distance_m) +
+             " m apart, less than the radii " + Format(s.RadiusOf(i)) + " + " + Format(s.RadiusOf(j)) + " m";
+    }
+  }
+  return std::nullopt;
+}
+
 // The first robot that breaks a cross-field rule (ids positive and unique,
-// starts inside the region and distinct, speed limits positive).
+// radii and speed limits valid, bodies inside the region, starts apart).
 std::optional<RobotProblem> FindRobotProblem(const Scenario& s) {
   // Round-off slack: a start on the boundary counts as inside.
   const double tolerance_m = 1e-9 * s.region.Diameter();
@@ -68,17 +104,11 @@ std::optional<RobotProblem> FindRobotProblem(const Scenario& s) {
     if (!ids.insert(robot.id).second) {
       return RobotProblem{i, "id", "repeats robot id " + robot.id.ToString()};
     }
-    const std::string at = "[" + Format(robot.start.x()) + ", " + Format(robot.start.y()) + "]";
-    if (!robot.start.allFinite() || !s.region.Contains(robot.start, tolerance_m)) {
-      return RobotProblem{i, "start", at + " is outside the region"};
+    if (robot.radius_m) {
+      if (auto why = CheckBound(*robot.radius_m, Bound::kNonNegative)) return RobotProblem{i, "radius_m", *why};
     }
-    for (std::size_t j = 0; j < i; ++j) {
-      if ((s.robots[j].start - robot.start).norm() <= tolerance_m) {
-        return RobotProblem{i, "start",
-                            at + " is also the start of robots[" + std::to_string(j) + "] (id " +
-                                s.robots[j].id.ToString() + ")"};
-      }
-    }
+    if (auto why = BodyOutside(s, i, tolerance_m)) return RobotProblem{i, "start", *why};
+    if (auto why = StartsClash(s, i, tolerance_m)) return RobotProblem{i, "start", *why};
     if (robot.max_speed_mps) {
       if (auto why = CheckBound(*robot.max_speed_mps, Bound::kPositive)) {
         return RobotProblem{i, "max_speed_mps", *why};
@@ -86,6 +116,15 @@ std::optional<RobotProblem> FindRobotProblem(const Scenario& s) {
     }
   }
   return std::nullopt;
+}
+
+// Why no robot of the largest radius fits in the region, or nullopt.
+std::optional<std::string> ErodedRegionProblem(const Scenario& s) {
+  double largest_m = 0.0;
+  for (std::size_t i = 0; i < s.robots.size(); ++i) largest_m = std::max(largest_m, s.RadiusOf(i));
+  if (largest_m <= 0.0 || !s.region.Eroded(largest_m).empty()) return std::nullopt;
+  return "the region eroded by the largest robot radius (" + Format(largest_m) +
+         " m) is empty: no robot that large fits";
 }
 
 bool IsZero(const GaussianMixture& m) { return m.components.empty() && m.floor <= 0.0; }
@@ -164,6 +203,7 @@ std::vector<RobotSpec> ReadRobots(const Reader& r, const YAML::Node& root) {
     if (node["max_speed_mps"]) {
       robot.max_speed_mps = r.Number(node["max_speed_mps"], field + ".max_speed_mps", Bound::kAny);
     }
+    if (node["radius_m"]) robot.radius_m = r.Number(node["radius_m"], field + ".radius_m", Bound::kNonNegative);
     robots.push_back(robot);
   }
   return robots;
@@ -243,11 +283,15 @@ Scenario ParseRoot(const Reader& r, const YAML::Node& root) {
            "phi_1 must not vanish: give at least one component or interest_floor > 0");
   }
   s.avoid = ReadMixture(r, root, "avoid");
+  if (root["robot_radius_m"]) {
+    s.robot_radius_m = r.Number(root["robot_radius_m"], "robot_radius_m", Bound::kNonNegative);
+  }
   s.robots = ReadRobots(r, root);
   if (auto problem = FindRobotProblem(s)) {
     r.Fail(root["robots"][problem->index][problem->key],
            "robots[" + std::to_string(problem->index) + "]." + problem->key, problem->message);
   }
+  if (auto why = ErodedRegionProblem(s)) r.Fail(root["robots"], "robots", *why);
   s.controller = r.Section(root, "controller", kControllerFields);
   s.hardware = r.Section(root, "hardware", kHardwareFields);
   s.faults = ReadFaults(r, root, s.robots);
@@ -280,6 +324,14 @@ double Scenario::MaxSpeedOf(std::size_t index) const {
   return robots.at(index).max_speed_mps.value_or(hardware.max_speed_mps);
 }
 
+double Scenario::RadiusOf(std::size_t index) const { return robots.at(index).radius_m.value_or(robot_radius_m); }
+
+std::vector<double> Scenario::Radii() const {
+  std::vector<double> radii;
+  for (std::size_t i = 0; i < robots.size(); ++i) radii.push_back(RadiusOf(i));
+  return radii;
+}
+
 void Scenario::Validate() const {
   for (const auto& [key, k] : {std::pair{"k1", k1}, std::pair{"k2", k2}}) {
     if (auto why = CheckBound(k, Bound::kPositive)) throw std::invalid_argument(key + (" " + *why));
@@ -294,10 +346,14 @@ void Scenario::Validate() const {
   }
   if (IsZero(interest)) throw std::invalid_argument("interest (phi_1) is identically zero");
   if (robots.empty()) throw std::invalid_argument("robots is empty");
+  if (auto why = CheckBound(robot_radius_m, Bound::kNonNegative)) {
+    throw std::invalid_argument("robot_radius_m " + *why);
+  }
   if (auto p = FindRobotProblem(*this)) {
     throw std::invalid_argument("robots[" + std::to_string(p->index) + "]." + p->key + " (id " +
                                 robots[p->index].id.ToString() + ") " + p->message);
   }
+  if (auto why = ErodedRegionProblem(*this)) throw std::invalid_argument("robots: " + *why);
   controller.Validate();
   hardware.Validate();
   ValidateFaults(faults, robots);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace umbra {
 namespace {
@@ -16,33 +17,75 @@ CoverageProblem MakeProblem(const Scenario& scenario) {
           PreparedMixture::From(scenario.avoid), scenario.k1, scenario.k2};
 }
 
+double SmallestGapAlong(const Vec2& a0, const Vec2& a1, double radius_a_m, const Vec2& b0, const Vec2& b1,
+                        double radius_b_m) {
+  const Vec2 start = b0 - a0;
+  const Vec2 change = (b1 - a1) - start;
+  double t = 0.0;
+  if (change.squaredNorm() > 0.0) t = std::clamp(-start.dot(change) / change.squaredNorm(), 0.0, 1.0);
+  return (start + t * change).norm() - radius_a_m - radius_b_m;
+}
+
 Simulation::Simulation(const Scenario& scenario)
-    : scenario_(scenario), problem_(MakeProblem(scenario)) {
-  for (const RobotSpec& robot : scenario.robots) positions_.push_back(robot.start);
+    : scenario_(scenario),
+      problem_(MakeProblem(scenario)),
+      radii_(scenario.Radii()),
+      min_separation_m_(std::numeric_limits<double>::infinity()) {
+  for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
+    positions_.push_back(scenario.robots[i].start);
+    max_speeds_mps_.push_back(scenario.MaxSpeedOf(i));
+  }
   evaluation_ = Evaluate(problem_, positions_);
+  RecordSeparations(positions_);
   Refresh();
 }
 
 void Simulation::Refresh() {
-  controls_.clear();
+  std::vector<TeamMemberState> team;
   for (std::size_t i = 0; i < positions_.size(); ++i) {
-    controls_.push_back(ComputeAgentControl(problem_, evaluation_.agents[i], positions_[i],
-                                            scenario_.controller, scenario_.MaxSpeedOf(i)));
+    team.push_back(MakeMemberState(problem_, evaluation_.agents[i], positions_[i], radii_[i], max_speeds_mps_[i]));
   }
+  controls_ = ComputeTeamControls(problem_.region, team, scenario_.controller);
+}
+
+std::vector<Vec2> Simulation::Candidate(double fraction) const {
+  const double dt_s = scenario_.controller.period_s();
+  std::vector<Vec2> next(positions_.size());
+  for (std::size_t i = 0; i < positions_.size(); ++i) {
+    const AgentControl& c = controls_[i];
+    next[i] = c.displacement_m ? Vec2(positions_[i] + fraction * *c.displacement_m)
+                               : StepInside(problem_.region, positions_[i], c.velocity_mps, fraction * dt_s,
+                                            c.projection.active_edges, radii_[i]);
+  }
+  return next;
+}
+
+void Simulation::RecordSeparations(const std::vector<Vec2>& before) {
+  const double coincide_m = 1e-9 * problem_.region.Diameter();
+  for (std::size_t i = 0; i < positions_.size(); ++i) {
+    for (std::size_t j = i + 1; j < positions_.size(); ++j) {
+      const double gap = SmallestGapAlong(before[i], positions_[i], radii_[i], before[j], positions_[j], radii_[j]);
+      min_separation_m_ = std::min(min_separation_m_, gap);
+      if (gap < -coincide_m) ++overlaps_;
+      // Point robots meet when they pass through one point, also between steps.
+      const bool points = radii_[i] + radii_[j] <= 0.0;
+      if (points && gap <= coincide_m) {
+        coincident_.emplace_back(static_cast<int>(i), static_cast<int>(j));
+      }
+    }
+  }
+  if (!coincident_.empty()) singular_time_s_ = time_s_;
 }
 
 bool Simulation::Step() {
-  if (converged()) return false;
+  if (converged() || singular()) return false;
   const double dt_s = scenario_.controller.period_s();
   // H is a sum of integrals of size ~|H|; below this a change is round-off.
   const double roundoff = 1e-12 * std::max(1.0, std::abs(evaluation_.H));
   last_halvings_ = 0;
+  const std::vector<Vec2> before = positions_;
   for (double fraction = 1.0; last_halvings_ <= kMaxHalvings; fraction *= 0.5) {
-    std::vector<Vec2> next(positions_.size());
-    for (std::size_t i = 0; i < positions_.size(); ++i) {
-      next[i] = StepInside(problem_.region, positions_[i], controls_[i].velocity_mps,
-                           fraction * dt_s, controls_[i].projection.active_edges);
-    }
+    std::vector<Vec2> next = Candidate(fraction);
     Evaluation candidate = Evaluate(problem_, next);
     if (candidate.H >= evaluation_.H - roundoff) {
       positions_ = std::move(next);
@@ -53,13 +96,14 @@ bool Simulation::Step() {
   }
   time_s_ += dt_s;
   ++steps_;
+  RecordSeparations(before);
   Refresh();
   return true;
 }
 
 bool Simulation::converged() const {
-  return std::all_of(controls_.begin(), controls_.end(),
-                     [](const AgentControl& c) { return c.projection.kkt; });
+  return !singular() && std::all_of(controls_.begin(), controls_.end(),
+                                    [](const AgentControl& c) { return c.projection.kkt; });
 }
 
 double Simulation::max_normalized_direction_m() const {

@@ -9,6 +9,24 @@ nlohmann::json OptionalJson(const std::optional<Vec2>& v) {
 
 }  // namespace
 
+nlohmann::json ConstraintsToJson(const std::vector<ActiveConstraint>& constraints, const std::vector<RobotId>& ids) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const ActiveConstraint& a : constraints) {
+    const bool edge = a.ref.kind == ConstraintRef::Kind::kEdge;
+    out.push_back({{"kind", edge ? "edge" : "robot"},
+                   {edge ? "edge" : "robot", edge ? a.ref.index : ids.at(a.ref.index).value()},
+                   {"multiplier", a.multiplier},
+                   {"gap_m", a.gap_m}});
+  }
+  return out;
+}
+
+nlohmann::json ContactIds(const std::vector<int>& contacts, const std::vector<RobotId>& ids) {
+  nlohmann::json out = nlohmann::json::array();
+  for (int j : contacts) out.push_back(ids.at(j).value());
+  return out;
+}
+
 nlohmann::json ToJson(const Vec2& v) { return nlohmann::json::array({v.x(), v.y()}); }
 
 nlohmann::json ToJson(const ConvexPolygon& polygon) {
@@ -36,6 +54,9 @@ nlohmann::json EvaluationToJson(const std::vector<RobotId>& ids, const std::vect
         {"direction", ToJson(c.projection.direction)},
         {"active_edges", c.projection.active_edges},
         {"multipliers", c.projection.multipliers},
+        {"contacts", ContactIds(c.contacts, ids)},
+        {"constraints", ConstraintsToJson(c.constraints, ids)},
+        {"cluster_size", c.cluster_size},
         {"kkt", c.projection.kkt},
         {"zeta", a.zeta ? nlohmann::json(*a.zeta) : nlohmann::json(nullptr)},
         {"residual", OptionalJson(a.residual)},

@@ -1,26 +1,71 @@
-// One robot's control step: Eq. 7 gradient → Sec. V.A projection → velocity.
-// Shared by `umbra simulate` and `umbra-agent`, so both run the same law.
+// One robot's control step: Eq. 7 gradient → Sec. V.A projection → velocity,
+// and for robots with bodies the joint projection over the robots they may
+// touch (joint_projection.h). Shared by `umbra simulate` and `umbra-agent`,
+// so both run the same law.
 #pragma once
 
+#include <optional>
+#include <span>
+#include <vector>
+
 #include "umbra/core/controller.h"
+#include "umbra/core/joint_projection.h"
 #include "umbra/core/objective.h"
 
 namespace umbra {
 
-/// What a robot decides from its own cell.
+/// What a robot decides.
 struct AgentControl {
-  Projection projection;          ///< d_i, active set, multipliers, KKT flag
+  Projection projection;          ///< d_i, active edges and their λ, KKT flag
   double gradient_scale = 0.0;    ///< 2(k1·A1 + k2·A2), gradient units per metre
   /// |d_i| / gradient_scale, metres: the displacement the direction asks for.
   double normalized_direction_m = 0.0;
-  Vec2 velocity_mps = Vec2::Zero();  ///< clamp(gain·d_i/scale, max_speed)
+  Vec2 velocity_mps = Vec2::Zero();  ///< clamp(gain·d_i/scale, max_speed), or Δ_i/Δt
+  /// Every active constraint with its λ: region edges, and (robots with
+  /// bodies) the robots it touches; kRobot indices are team indices.
+  std::vector<ActiveConstraint> constraints;
+  /// Team indices of the robots whose bodies it touches.
+  std::vector<int> contacts;
+  /// For a robot that may touch another within the step: the joint step of
+  /// its cluster for one period, m. Unset for a robot alone (it moves by
+  /// StepInside along velocity_mps).
+  std::optional<Vec2> displacement_m;
+  std::size_t cluster_size = 1;  ///< robots in its contact cluster, itself included
 };
 
-/// The control law for the robot at x. The robot has converged when
+/// The control law for the robot at x, alone (no body within reach): the
+/// paper's projection onto its active edges. The robot has converged when
 /// `projection.kkt`: |d_i|/scale <= tolerance·diameter(E) and every λ <= 0.
-/// Preconditions: options validated, max_speed_mps > 0.
+/// Preconditions: options validated, max_speed_mps > 0, radius_m >= 0.
 AgentControl ComputeAgentControl(const CoverageProblem& problem, const AgentTerms& terms,
                                  const Vec2& x, const ControllerOptions& options,
-                                 double max_speed_mps);
+                                 double max_speed_mps, double radius_m = 0.0);
+
+/// One robot as the team's controller sees it.
+struct TeamMemberState {
+  Vec2 position = Vec2::Zero();  ///< m
+  double radius_m = 0.0;         ///< >= 0
+  double max_speed_mps = 1.0;    ///< > 0
+  Vec2 gradient = Vec2::Zero();  ///< ∇_iH, Eq. 7
+  double gradient_scale = 0.0;   ///< 2(k1·A1 + k2·A2)
+};
+
+/// The team member for robot x with its cell's terms.
+TeamMemberState MakeMemberState(const CoverageProblem& problem, const AgentTerms& terms, const Vec2& x,
+                                double radius_m, double max_speed_mps);
+
+/// Robots this close count as touching (and a contact as active): the
+/// convergence tolerance's scale, tolerance·diameter(E), m.
+double ContactTolerance(const ConvexPolygon& region, const ControllerOptions& options);
+
+/// The control of every robot (or, with `only`, of that robot alone; the
+/// others are left default): robots alone by ComputeAgentControl's law,
+/// robots in a contact cluster by the cluster's joint step (a robot is
+/// converged when |Δ_i|/τ <= tolerance·diameter(E); its constraints' λ are
+/// then <= 0 by construction). Preconditions: options validated, every body
+/// inside the region and none overlapping.
+std::vector<AgentControl> ComputeTeamControls(const ConvexPolygon& region, std::span<const TeamMemberState> team,
+                                              const ControllerOptions& options,
+                                              std::optional<std::size_t> only = std::nullopt);
 
 }  // namespace umbra

@@ -33,9 +33,15 @@ struct Projection {
   bool kkt = false;
 };
 
-/// Region edges whose line lies within `tolerance_m` of x (at most the two
-/// closest). Edge k joins region vertex k to k+1.
-std::vector<int> FindActiveEdges(const ConvexPolygon& region, const Vec2& x, double tolerance_m);
+/// The half-plane the centre of a robot of radius `radius_m` must stay in so
+/// that its body stays inside edge k of the region: n_k·x <= c_k - r.
+HalfPlane BodyHalfPlane(const ConvexPolygon& region, std::size_t k, double radius_m);
+
+/// Region edges whose body half-plane (radius_m; 0 for a point robot) has
+/// its line within `tolerance_m` of x (at most the two closest). Edge k
+/// joins region vertex k to k+1.
+std::vector<int> FindActiveEdges(const ConvexPolygon& region, const Vec2& x, double tolerance_m,
+                                 double radius_m = 0.0);
 
 /// The active-set tolerance used everywhere: 1e-9 × diameter(E), metres.
 double ActiveTolerance(const ConvexPolygon& region);
@@ -55,10 +61,11 @@ double GradientScale(double k1, double mass1, double k2, double mass2);
 /// scale is zero (a robot whose cell carries no density has nothing to do).
 Vec2 CommandVelocity(const Vec2& direction, double scale, double gain_per_s, double max_speed_mps);
 
-/// x + dt·u, stopped on the boundary if the segment would leave the region.
-/// Edges in `sliding_edges` are tangent to u and ignored for the stop, then the
-/// result is projected onto them so round-off cannot drift it off the edge.
+/// x + dt·u, stopped on the boundary if the segment would leave the region
+/// (for a robot of radius_m: the region eroded by it, edge by edge). Edges in
+/// `sliding_edges` are tangent to u and ignored for the stop, then the result
+/// is projected onto them so round-off cannot drift it off the edge.
 Vec2 StepInside(const ConvexPolygon& region, const Vec2& x, const Vec2& velocity_mps, double dt_s,
-                const std::vector<int>& sliding_edges);
+                const std::vector<int>& sliding_edges, double radius_m = 0.0);
 
 }  // namespace umbra

@@ -65,6 +65,12 @@ class ConvexPolygon {
   /// convex ring). Slivers thinner than round-off come back empty.
   ConvexPolygon ClipBy(const HalfPlane& half_plane) const;
 
+  /// The points at least `margin_m` inside every edge: where the centre of a
+  /// disc of that radius may go. Edges can vanish, so the result's edges are
+  /// not numbered like this polygon's; empty when nothing fits.
+  /// Precondition: margin_m >= 0.
+  ConvexPolygon Eroded(double margin_m) const;
+
  private:
   explicit ConvexPolygon(std::vector<Vec2> vertices) : vertices_(std::move(vertices)) {}
   std::vector<Vec2> vertices_;

@@ -20,6 +20,7 @@ struct RobotSpec {
   RobotId id;
   Vec2 start = Vec2::Zero();                 ///< metres, inside the region
   std::optional<double> max_speed_mps;       ///< overrides hardware.max_speed_mps
+  std::optional<double> radius_m;            ///< body radius, >= 0; overrides robot_radius_m
 };
 
 /// The simulated hardware bridge's parameters (used by umbra-sim).
@@ -48,14 +49,22 @@ struct Scenario {
   GaussianMixture interest;  ///< φ1
   GaussianMixture avoid;     ///< φ2
   std::vector<RobotSpec> robots;
+  /// Body radius of every robot without its own radius_m, m (>= 0; 0: points).
+  double robot_radius_m = 0.0;
   ControllerOptions controller;
   HardwareOptions hardware;
   std::vector<Fault> faults;  ///< executed by `umbra launch`, in time order
 
   /// The speed limit of robot `index`: its own, else the hardware's. m/s.
   double MaxSpeedOf(std::size_t index) const;
-  /// Checks cross-field rules (ids unique and positive, starts inside the
-  /// region and distinct). Throws std::invalid_argument naming the robot.
+  /// The body radius of robot `index`: its own, else robot_radius_m. m.
+  double RadiusOf(std::size_t index) const;
+  /// Every robot's radius, in robot order, m.
+  std::vector<double> Radii() const;
+  /// Checks cross-field rules (ids unique and positive; every body inside the
+  /// region, starts at least r_i + r_j apart and distinct; the region eroded
+  /// by the largest radius not empty). Throws std::invalid_argument naming
+  /// the robot.
   void Validate() const;
 };
 
@@ -76,6 +85,10 @@ class ScenarioError : public std::runtime_error {
 /// Parses and validates YAML text. `source` names the file in errors.
 /// Throws ScenarioError.
 Scenario ParseScenario(const std::string& yaml_text, const std::string& source);
+
+/// The scenario as scenario-file YAML that parses back to the same scenario
+/// (numbers with 17 significant digits). Precondition: scenario validated.
+std::string ScenarioToYaml(const Scenario& scenario);
 
 /// Reads and parses a file. Throws ScenarioError (also when unreadable).
 Scenario LoadScenario(const std::filesystem::path& path);

@@ -1,6 +1,7 @@
 // The single-process reference run of the controller (`umbra simulate`).
 #pragma once
 
+#include <utility>
 #include <vector>
 
 #include "umbra/core/control_law.h"
@@ -12,28 +13,54 @@ namespace umbra {
 /// Builds the problem data (region, prepared mixtures, weights) of a scenario.
 CoverageProblem MakeProblem(const Scenario& scenario);
 
+/// The closest two bodies came during one straight move of both, m: the
+/// smallest |a(t) - b(t)| - ra - rb for a(t) = a0 + t·(a1 - a0) and b(t)
+/// likewise, t in [0, 1] (negative: they overlapped).
+double SmallestGapAlong(const Vec2& a0, const Vec2& a1, double radius_a_m, const Vec2& b0, const Vec2& b1,
+                        double radius_b_m);
+
 /// Synchronous discrete-time run: every robot applies the control law at once,
-/// x ← x + Δt·u, with Δt = 1/controller.rate_hz.
+/// with Δt = 1/controller.rate_hz. A robot alone moves x ← x + Δt·u (stopped on
+/// its eroded region's boundary); the robots of a contact cluster take the
+/// cluster's joint step (joint_projection.h), which never lets bodies overlap.
 ///
-/// Monotonicity: ∇H·u >= 0 for every robot (u is a positive multiple of the
-/// projected gradient), so H rises to first order; a step that would still
-/// lower H (too long for the local curvature) is halved until it does not.
-/// H therefore never decreases beyond round-off.
+/// Monotonicity: ∇H·Δx >= 0 for every robot alone and every cluster, so H
+/// rises to first order; a step that would still lower H (too long for the
+/// local curvature) is halved until it does not. H therefore never decreases
+/// beyond round-off.
+///
+/// Point robots (radius 0) follow the paper's flow, which may bring two of
+/// them onto one point (Sec. VII): once two come within 1e-9·diameter(E) of
+/// each other (at a step or during the straight move between steps) the run
+/// is singular and stops.
 class Simulation {
  public:
   /// Precondition: scenario validated.
   explicit Simulation(const Scenario& scenario);
 
-  /// Advances one control period. Returns false once converged (no step taken).
+  /// Advances one control period. Returns false once converged or singular
+  /// (no step taken).
   bool Step();
 
   double time_s() const { return time_s_; }
   int steps() const { return steps_; }
   const std::vector<Vec2>& positions() const { return positions_; }
+  const std::vector<double>& radii() const { return radii_; }
   const Evaluation& evaluation() const { return evaluation_; }
   const std::vector<AgentControl>& controls() const { return controls_; }
-  /// Every robot at a KKT point within tolerance (Sec. V.A).
+  /// Every robot at a KKT point within tolerance (Sec. V.A; jointly for contacts).
   bool converged() const;
+  /// Two point robots met (coincident_pairs() says which, singular_time_s() when).
+  bool singular() const { return !coincident_.empty(); }
+  /// Index pairs (i < j) of robots that met, in index order.
+  const std::vector<std::pair<int, int>>& coincident_pairs() const { return coincident_; }
+  double singular_time_s() const { return singular_time_s_; }
+  /// Smallest gap |x_i - x_j| - r_i - r_j over every pair and every moment
+  /// of the run so far (along the straight moves, not only at the steps), m.
+  double min_separation_m() const { return min_separation_m_; }
+  /// Pair-steps during which two bodies overlapped by more than round-off
+  /// (1e-9·diameter(E)); zero by construction.
+  int overlaps() const { return overlaps_; }
   /// Largest |d̂_i| over the team, metres.
   double max_normalized_direction_m() const;
   /// Step halvings the last Step() needed to keep H non-decreasing.
@@ -41,15 +68,23 @@ class Simulation {
 
  private:
   void Refresh();
+  std::vector<Vec2> Candidate(double fraction) const;
+  void RecordSeparations(const std::vector<Vec2>& before);
 
   Scenario scenario_;
   CoverageProblem problem_;
   std::vector<Vec2> positions_;
+  std::vector<double> radii_;
+  std::vector<double> max_speeds_mps_;
   Evaluation evaluation_;
   std::vector<AgentControl> controls_;
   double time_s_ = 0.0;
   int steps_ = 0;
   int last_halvings_ = 0;
+  std::vector<std::pair<int, int>> coincident_;
+  double singular_time_s_ = 0.0;
+  double min_separation_m_;
+  int overlaps_ = 0;
 };
 
 }  // namespace umbra

@@ -1,0 +1,202 @@
+#include "umbra/core/joint_projection.h"
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <cstdio>
+#include <cstdlib>
+
+#include "nonnegative_qp.h"
+#include "umbra/core/controller.h"
+
+namespace umbra {
+namespace {
+
+// One linearised constraint n·Δ_a - n·Δ_b <= bound (b < 0: an edge of a).
+struct Row {
+  int a = 0;
+  int b = -1;
+  Vec2 normal = Vec2::Zero();
+  double bound_m = 0.0;  ///< the current slack (clamped at 0) or gap
+  double gap_m = 0.0;    ///< the same, unclamped
+  ConstraintRef ref;     ///< as seen from a (for b: the pair's other end is a)
+};
+
+std::vector<Row> BuildRows(const ConvexPolygon& region, std::span<const ClusterMember> m, double period_s) {
+  std::vector<Row> rows;
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    for (std::size_t k = 0; k < region.size(); ++k) {
+      const HalfPlane h = BodyHalfPlane(region, k, m[i].radius_m);
+      const double slack = h.Slack(m[i].position);
+      rows.push_back({static_cast<int>(i), -1, h.normal, std::max(0.0, slack), slack,
+                      {ConstraintRef::Kind::kEdge, static_cast<int>(k)}});
+    }
+  }
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    for (std::size_t j = i + 1; j < m.size(); ++j) {
+      const double radii = m[i].radius_m + m[j].radius_m;
+      const Vec2 apart = m[j].position - m[i].position;
+      const double gap = apart.norm() - radii;
+      const double reach = (m[i].max_speed_mps + m[j].max_speed_mps) * period_s;
+      if (radii <= 0.0 || gap > reach || apart.norm() <= 0.0) continue;
+      // An overlap left by round-off is a negative bound: the step undoes it.
+      rows.push_back({static_cast<int>(i), static_cast<int>(j), apart.normalized(), gap, gap,
+                      {ConstraintRef::Kind::kRobot, static_cast<int>(j)}});
+    }
+  }
+  return rows;
+}
+
+// a_r·Δ for the stacked displacements.
+double RowDot(const Row& row, const std::vector<Vec2>& delta) {
+  double value = row.normal.dot(delta[row.a]);
+  if (row.b >= 0) value -= row.normal.dot(delta[row.b]);
+  return value;
+}
+
+// Largest step size τ <= gain·Δt at which no member's free step exceeds its reach.
+double StepSize(std::span<const ClusterMember> m, const std::vector<double>& scale, const ClusterOptions& o) {
+  double tau = o.gain_per_s * o.period_s;
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    const double pull = m[i].gradient.norm();
+    if (pull > 0.0) tau = std::min(tau, m[i].max_speed_mps * o.period_s * scale[i] / pull);
+  }
+  return tau;
+}
+
+}  // namespace
+
+double BodyGap(const Vec2& a, double radius_a_m, const Vec2& b, double radius_b_m) {
+  return (a - b).norm() - radius_a_m - radius_b_m;
+}
+
+ClusterStep SolveClusterStep(const ConvexPolygon& region, std::span<const ClusterMember> m,
+                             const ClusterOptions& options) {
+  ClusterStep out;
+  out.members.resize(m.size());
+  double largest_scale = 0.0;
+  for (const ClusterMember& member : m) largest_scale = std::max(largest_scale, member.gradient_scale);
+  if (!(largest_scale > 0.0)) {  // no density anywhere in the cluster: nothing to do
+    out.solved = true;
+    return out;
+  }
+  // A member with (almost) no density would cost nothing to push: give it a
+  // stiffness of at least a thousandth of the stiffest member's, so that the
+  // QP stays well conditioned. The metric changes the path, not the fixed
+  // points (Δ = 0 exactly at KKT points for any positive metric).
+  std::vector<double> scale;
+  for (const ClusterMember& member : m) scale.push_back(std::max(member.gradient_scale, 1e-3 * largest_scale));
+  const double tau = StepSize(m, scale, options);
+  out.step_size_s = tau;
+  const std::vector<Row> rows = BuildRows(region, m, options.period_s);
+  // Dual of min Σ (s_i/2τ)|Δ_i|² - g·Δ s.t. AΔ <= b: Q = A M⁻¹ Aᵀ, c = A M⁻¹ g - b.
+  const auto n = static_cast<Eigen::Index>(rows.size());
+  Eigen::MatrixXd q = Eigen::MatrixXd::Zero(n, n);
+  Eigen::VectorXd c(n);
+  std::vector<Vec2> free_step(m.size());
+  for (std::size_t i = 0; i < m.size(); ++i) free_step[i] = tau * m[i].gradient / scale[i];
+  for (Eigen::Index r = 0; r < n; ++r) {
+    c(r) = RowDot(rows[r], free_step) - rows[r].bound_m;
+    for (Eigen::Index s = 0; s < n; ++s) {
+      double dot = 0.0;
+      for (int i : {rows[r].a, rows[r].b}) {
+        if (i < 0) continue;
+        const double sign_r = i == rows[r].a ? 1.0 : -1.0;
+        const double sign_s = i == rows[s].a ? 1.0 : (i == rows[s].b ? -1.0 : 0.0);
+        dot += sign_r * sign_s * rows[r].normal.dot(rows[s].normal) * tau / scale[i];
+      }
+      q(r, s) = dot;
+    }
+  }
+  const double tolerance_m = 1e-14 * std::max(1.0, region.Diameter());
+  const internal::NonnegativeQpResult dual =
+      internal::SolveNonnegativeQp(q, c, tolerance_m, 50 * static_cast<int>(n) + 50);
+  out.solved = dual.converged;
+  if (std::getenv("UMBRA_DEBUG_QP")) {
+    std::fprintf(stderr, "QP n=%ld iters=%d conv=%d worst=%.3g tau=%.3g\n", (long)n, dual.iterations, dual.converged, dual.worst_violation, tau);
+  }
+  // Δ = M⁻¹(g - Aᵀν); d_i = M_iΔ_i = g_i - (Aᵀν)_i.
+  std::vector<Vec2> push(m.size(), Vec2::Zero());
+  for (Eigen::Index r = 0; r < n; ++r) {
+    push[rows[r].a] += dual.nu(r) * rows[r].normal;
+    if (rows[r].b >= 0) push[rows[r].b] -= dual.nu(r) * rows[r].normal;
+  }
+  std::vector<Vec2> delta(m.size());
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    out.members[i].direction = m[i].gradient - push[i];
+    delta[i] = tau * out.members[i].direction / scale[i];
+    out.members[i].normalized_direction_m = tau > 0.0 ? delta[i].norm() / tau : 0.0;
+  }
+  // The trust region, and any row the solver left violated beyond round-off:
+  // shrink the whole step (Δ = 0 is feasible and the feasible set convex, so
+  // any fraction of it stays feasible).
+  double largest_step_m = 0.0;
+  for (const Vec2& d : delta) largest_step_m = std::max(largest_step_m, d.norm());
+  // Violations below this are round-off: edges are pinned below, and a pair's
+  // is undone by the next step (its bound is then negative).
+  const double roundoff_m = 100.0 * tolerance_m + 1e-8 * largest_step_m;
+  double fraction = 1.0;
+  for (const Row& row : rows) {
+    const double rate = RowDot(row, delta);
+    if (row.bound_m >= 0.0 && rate > row.bound_m + roundoff_m) {
+      fraction = std::min(fraction, row.bound_m / rate);
+      if (std::getenv("UMBRA_DEBUG_QP")) std::fprintf(stderr, "  row a=%d b=%d bound=%.3g rate=%.3g\n", row.a, row.b, row.bound_m, rate);
+    }
+  }
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    const double reach = m[i].max_speed_mps * options.period_s;
+    if (delta[i].norm() > reach) fraction = std::min(fraction, reach / delta[i].norm());
+  }
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    Vec2 step = fraction * delta[i];
+    // Land exactly on the edges it reaches: round-off must not carry a body out.
+    for (std::size_t k = 0; k < region.size(); ++k) {
+      const HalfPlane h = BodyHalfPlane(region, k, m[i].radius_m);
+      const double slack = h.Slack(m[i].position + step);
+      if (slack < 0.0) step += slack * h.normal;
+    }
+    out.members[i].displacement_m = step;
+  }
+  for (Eigen::Index r = 0; r < n; ++r) {
+    const Row& row = rows[r];
+    if (dual.nu(r) <= 0.0 && row.gap_m > options.contact_tolerance_m) continue;
+    out.members[row.a].constraints.push_back({row.ref, -dual.nu(r), row.gap_m});
+    if (row.b >= 0) {
+      out.members[row.b].constraints.push_back({{ConstraintRef::Kind::kRobot, row.a}, -dual.nu(r), row.gap_m});
+    }
+  }
+  return out;
+}
+
+std::vector<std::vector<int>> FindContactClusters(std::span<const Vec2> positions, std::span<const double> radii_m,
+                                                  std::span<const double> max_step_m) {
+  std::vector<int> parent(positions.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  const auto root = [&parent](int i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    for (std::size_t j = i + 1; j < positions.size(); ++j) {
+      const double radii = radii_m[i] + radii_m[j];
+      if (radii <= 0.0) continue;
+      const double gap = BodyGap(positions[i], radii_m[i], positions[j], radii_m[j]);
+      if (gap > max_step_m[i] + max_step_m[j]) continue;
+      parent[root(static_cast<int>(i))] = root(static_cast<int>(j));
+    }
+  }
+  std::vector<std::vector<int>> clusters;
+  std::vector<int> cluster_of(positions.size(), -1);
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    const int r = root(static_cast<int>(i));
+    if (cluster_of[r] < 0) {
+      cluster_of[r] = static_cast<int>(clusters.size());
+      clusters.emplace_back();
+    }
+    clusters[cluster_of[r]].push_back(static_cast<int>(i));
+  }
+  return clusters;
+}
+
+}  // namespace umbra
