@@ -170,8 +170,12 @@ void AgentApp::OnMission(const msg::Mission& mission) {
 
 void AgentApp::OnPose(const msg::Pose& pose, const transport::SampleMeta& meta) {
   if (pose.id() != options_.id.value()) return;  // in case the filter is not applied
+  // How old the measurement is on arrival (wall clocks: the bridge's stamp).
+  const double age_s = std::max(0.0, 1e-9 * static_cast<double>(transport::NowNs() - pose.stamp_ns()));
   std::lock_guard lock(mutex_);
-  core_.SetPose(Vec2(pose.x(), pose.y()), NowS());
+  core_.SetPose(Vec2(pose.x(), pose.y()), NowS(), Vec2(pose.vx(), pose.vy()).norm(), age_s);
+  pose_stamp_ns_ = pose.stamp_ns();
+  pose_velocity_ = Vec2(pose.vx(), pose.vy());
   fresh_pose_ = true;
   pose_received_ns_ = meta.source_stamp_ns;
   stats_.RecordSamplesReceived(1);
@@ -179,12 +183,16 @@ void AgentApp::OnPose(const msg::Pose& pose, const transport::SampleMeta& meta) 
 }
 
 void AgentApp::OnPeerState(const msg::AgentState& state, const transport::SampleMeta& meta) {
+  const std::int64_t measured_ns = state.pose_stamp_ns() > 0 ? state.pose_stamp_ns() : state.stamp_ns();
+  const PeerMotion motion{Vec2(state.gradient_x(), state.gradient_y()), state.gradient_scale(),
+                          Vec2(state.pose_vx(), state.pose_vy()).norm(),
+                          std::max(0.0, 1e-9 * static_cast<double>(transport::NowNs() - measured_ns))};
   std::lock_guard lock(mutex_);
   stats_.RecordSamplesReceived(1);
   if (state.id() != options_.id.value()) stats_.RecordPeerStateReceived();
   const PeerRejection rejection =
       core_.peers().Update(RobotId(state.id()), Vec2(state.x(), state.y()), state.seq(),
-                           state.mission_version(), core_.mission_version(), state.converged(), NowS());
+                           state.mission_version(), core_.mission_version(), state.converged(), NowS(), motion);
   if (rejection == PeerRejection::kNone && options_.tile_partitions) {
     peer_writers_[RobotId(state.id())] = meta.writer_guid;
   }
@@ -222,7 +230,8 @@ void AgentApp::OnSupervisor(const msg::SupervisorCommand& command) {
   }
 }
 
-void AgentApp::Publish(const StepOutput& out, std::uint32_t mission_version, bool running) {
+void AgentApp::Publish(const StepOutput& out, std::uint32_t mission_version, bool running,
+                       std::int64_t pose_stamp_ns, const Vec2& pose_velocity) {
   const std::int64_t now_ns = transport::NowNs();
   const std::uint64_t seq = ++seq_;
   msg::VelocityCommand command;
@@ -231,6 +240,7 @@ void AgentApp::Publish(const StepOutput& out, std::uint32_t mission_version, boo
   command.vy(out.velocity_mps.y());
   command.seq(seq);
   command.stamp_ns(now_ns);
+  command.valid_for_s(out.command_valid_s);
   command_writer_->Write(command);
 
   msg::AgentState state;
@@ -257,6 +267,16 @@ void AgentApp::Publish(const StepOutput& out, std::uint32_t mission_version, boo
   state.kkt(out.control.projection.kkt);
   state.seq(seq);
   state.stamp_ns(now_ns);
+  state.radius_m(core_radius_m_);
+  state.gradient_x(out.terms.gradient.x());
+  state.gradient_y(out.terms.gradient.y());
+  state.gradient_scale(std::max(0.0, out.control.gradient_scale));
+  state.pose_vx(pose_velocity.x());
+  state.pose_vy(pose_velocity.y());
+  state.pose_stamp_ns(std::max<std::int64_t>(0, pose_stamp_ns));
+  std::vector<std::int32_t> contacts;
+  for (RobotId id : out.contacts) contacts.push_back(id.value());
+  state.contacts(contacts);
   state_writer_->Write(state);
 }
 
@@ -327,6 +347,9 @@ void AgentApp::Run() {
     const std::optional<StepOutput> out = core_.Step(NowS(), options_.peer_timeout_s);
     if (!out) continue;
     const std::int64_t pose_stamp_ns = pose_received_ns_;
+    const std::int64_t pose_measured_ns = pose_stamp_ns_;
+    const Vec2 pose_velocity = pose_velocity_;
+    core_radius_m_ = core_.radius_m();
     const std::uint32_t mission_version = core_.mission_version();
     const bool running = core_.mode() == RunMode::kRunning;
     const std::optional<Box> filter_change = core_.TakeFilterChange();
@@ -342,7 +365,7 @@ void AgentApp::Run() {
       state_writer_->SetPartitions(*writer_partitions);
       spdlog::debug("AgentState writer in [{}]", fmt::join(*writer_partitions, ", "));
     }
-    Publish(*out, mission_version, running);
+    Publish(*out, mission_version, running, pose_measured_ns, pose_velocity);
     const bool reader_moved = filter_change && ApplyFilter(*filter_change, reader_partitions);
     lock.lock();
     if (filter_change) stats_.RecordFilterChange();

@@ -1,21 +1,38 @@
 #include "umbra/agent/agent_core.h"
 
 #include <algorithm>
+#include <cstdlib>
 
 #include "umbra/core/voronoi.h"
 
 namespace umbra::agent {
 
-NeighbourFilterOptions FilterOptionsFor(const Scenario& scenario) {
+namespace {
+
+double LargestRadius_m(const Scenario& scenario) {
+  double largest_m = 0.0;
+  for (std::size_t i = 0; i < scenario.robots.size(); ++i) largest_m = std::max(largest_m, scenario.RadiusOf(i));
+  return largest_m;
+}
+
+double TopSpeed_mps(const Scenario& scenario) {
   double top_speed_mps = 0.0;
-  for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
-    top_speed_mps = std::max(top_speed_mps, scenario.MaxSpeedOf(i));
-  }
+  for (std::size_t i = 0; i < scenario.robots.size(); ++i) top_speed_mps = std::max(top_speed_mps, scenario.MaxSpeedOf(i));
+  return top_speed_mps;
+}
+
+}  // namespace
+
+NeighbourFilterOptions FilterOptionsFor(const Scenario& scenario) {
   const double period_s = scenario.controller.period_s();
   NeighbourFilterOptions options;
-  options.top_speed_mps = top_speed_mps;
+  options.top_speed_mps = TopSpeed_mps(scenario);
   options.period_s = period_s;
   options.settle_s = 2.0 * period_s + 0.05;
+  if (const double radius_m = LargestRadius_m(scenario); radius_m > 0.0) {
+    options.min_half_width_m =
+        SafetyRange_m(2.0 * radius_m, options.top_speed_mps, SafetyOptionsFor(scenario), 2.0 * period_s + 0.05);
+  }
   return options;
 }
 
@@ -30,6 +47,12 @@ bool AgentCore::SetMission(const Scenario& scenario, std::uint32_t version, doub
   problem_ = MakeProblem(scenario);
   mission_version_ = version;
   max_speed_mps_ = scenario.MaxSpeedOf(*index);
+  radius_m_ = scenario.RadiusOf(*index);
+  bodies_ = LargestRadius_m(scenario) > 0.0;
+  robot_limits_.clear();
+  for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
+    robot_limits_[scenario.robots[i].id] = {scenario.RadiusOf(i), scenario.MaxSpeedOf(i)};
+  }
   peers_ = PeerTable(self_);
   mission_s_ = now_s;
   start_s_ = -1e300;
@@ -47,9 +70,59 @@ bool AgentCore::SetMission(const Scenario& scenario, std::uint32_t version, doub
   return true;
 }
 
-void AgentCore::SetPose(const Vec2& position, double now_s) {
+void AgentCore::SetPose(const Vec2& position, double now_s, double speed_mps, double age_s) {
   pose_ = position;
   pose_heard_s_ = now_s;
+  pose_speed_mps_ = speed_mps;
+  pose_age_when_heard_s_ = std::max(0.0, age_s);
+}
+
+std::vector<TeamMemberState> AgentCore::TeamView(const StepOutput& out) const {
+  std::vector<TeamMemberState> view{MakeMemberState(*problem_, out.terms, out.position, radius_m_, max_speed_mps_)};
+  for (const auto& [id, peer] : peers_.entries()) {
+    const auto limits = robot_limits_.find(id);
+    if (limits == robot_limits_.end()) continue;  // not a robot of this mission
+    view.push_back({peer.position, limits->second.first, limits->second.second, peer.motion.gradient,
+                    peer.motion.gradient_scale});
+  }
+  return view;
+}
+
+std::optional<Box> AgentCore::ClusterBox(const std::vector<TeamMemberState>& view) const {
+  std::vector<Vec2> positions;
+  std::vector<double> radii, reach;
+  const double period_s = scenario_->controller.period_s();
+  for (const TeamMemberState& t : view) {
+    positions.push_back(t.position);
+    radii.push_back(t.radius_m);
+    reach.push_back(t.max_speed_mps * period_s);
+  }
+  for (const std::vector<int>& cluster : FindContactClusters(positions, radii, reach)) {
+    if (cluster.front() != 0 || cluster.size() == 1) continue;  // not ours, or alone
+    Box box{positions[0], positions[0]};
+    for (int i : cluster) {
+      box.lo = box.lo.cwiseMin(positions[i]);
+      box.hi = box.hi.cwiseMax(positions[i]);
+    }
+    // Anyone who can join a member within a step must be heard too.
+    return Grown(box, 2.0 * LargestRadius_m(*scenario_) + 2.0 * FilterOptionsFor(*scenario_).top_speed_mps * period_s);
+  }
+  return std::nullopt;
+}
+
+void AgentCore::KeepClear(double now_s, StepOutput& out) const {
+  std::vector<NeighbourMotion> neighbours;
+  for (const auto& [id, peer] : peers_.entries()) {
+    const auto limits = robot_limits_.find(id);
+    if (limits == robot_limits_.end()) continue;
+    neighbours.push_back({peer.position, limits->second.first, now_s - peer.heard_s + peer.motion.age_when_heard_s,
+                          peer.motion.speed_mps, limits->second.second});
+  }
+  const OwnMotion self{out.position, radius_m_, now_s - pose_heard_s_ + pose_age_when_heard_s_, pose_speed_mps_,
+                       max_speed_mps_};
+  const SafeVelocity safe = LimitApproach(self, out.velocity_mps, neighbours, SafetyOptionsFor(*scenario_));
+  out.velocity_mps = safe.velocity_mps;
+  out.safety_limited = safe.limiting;
 }
 
 std::optional<StepOutput> AgentCore::Step(double now_s, double peer_timeout_s) {
@@ -61,8 +134,14 @@ std::optional<StepOutput> AgentCore::Step(double now_s, double peer_timeout_s) {
   AnnounceWriterTile(now_s, out.position);
   out.terms = EvaluateAgent(*problem_, out.position,
                             ComputeVoronoiCell(problem_->region, out.position, TrustedPeers(now_s)));
-  out.control = ComputeAgentControl(*problem_, out.terms, out.position, scenario_->controller,
-                                    max_speed_mps_);
+  const std::vector<TeamMemberState> view = TeamView(out);
+  out.control = ComputeTeamControls(problem_->region, view, scenario_->controller, 0).front();
+  std::vector<RobotId> view_ids{self_};
+  for (const auto& [id, peer] : peers_.entries()) {
+    if (robot_limits_.count(id)) view_ids.push_back(id);
+  }
+  for (int j : out.control.contacts) out.contacts.push_back(view_ids[j]);
+  out.command_valid_s = CommandValidity_s(*scenario_);
   out.h_i = problem_->k1 * out.terms.coverage() - problem_->k2 * out.terms.exposure();
   if (!team_heard_at_s_ && peers_.size() + 1 >= scenario_->robots.size()) team_heard_at_s_ = now_s;
   // The box stays wide open until the whole team has been heard: only a
@@ -70,7 +149,7 @@ std::optional<StepOutput> AgentCore::Step(double now_s, double peer_timeout_s) {
   // matched separately on each side), and an agent whose peers had not yet
   // matched it once moved as if alone.
   if (filter_ && team_heard_) {
-    const FilterDecision decision = filter_->Update(now_s, out.position, out.terms.cell);
+    const FilterDecision decision = filter_->Update(now_s, out.position, out.terms.cell, ClusterBox(view));
     out.certified = decision.certified;
     if (decision.new_box) filter_change_ = decision.new_box;
   }
@@ -78,6 +157,7 @@ std::optional<StepOutput> AgentCore::Step(double now_s, double peer_timeout_s) {
   out.certified = out.certified && out.released;
   const bool moving = mode_ == RunMode::kRunning && out.certified;
   out.velocity_mps = moving ? out.control.velocity_mps : Vec2::Zero();
+  if (bodies_ && !std::getenv("UMBRA_DEBUG_NO_KEEP_CLEAR")) KeepClear(now_s, out);
   return out;
 }
 

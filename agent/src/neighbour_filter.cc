@@ -30,6 +30,7 @@ void NeighbourFilterOptions::Validate() const {
   if (!(settle_s >= 0.0) || !std::isfinite(settle_s)) fail("settle_s must be >= 0", settle_s);
   if (!(slack_fraction >= 0.0) || !std::isfinite(slack_fraction)) fail("slack_fraction must be >= 0", slack_fraction);
   if (!(shrink_ratio > 1.0 + slack_fraction)) fail("shrink_ratio must exceed 1 + slack_fraction", shrink_ratio);
+  if (!(min_half_width_m >= 0.0) || !std::isfinite(min_half_width_m)) fail("min_half_width_m must be >= 0", min_half_width_m);
 }
 
 std::vector<std::string> NeighbourFilter::Parameters(const Box& box) {
@@ -70,12 +71,17 @@ bool NeighbourFilter::Trusts(double now_s, const Vec2& position, double age_s) c
   return std::min(inside_lo.minCoeff(), inside_hi.minCoeff()) > reach_m;
 }
 
-FilterDecision NeighbourFilter::Update(double now_s, const Vec2& site, const ConvexPolygon& cell) {
+FilterDecision NeighbourFilter::Update(double now_s, const Vec2& site, const ConvexPolygon& cell,
+                                      const std::optional<Box>& also_cover) {
   FilterDecision decision;
   const Box heard = HeardBox(now_s);
-  decision.certified = Contains(heard, CertificateBox(cell, site));
+  double reach_m = std::max(CertificateRadius(cell, site), options_.min_half_width_m);
+  if (also_cover) {
+    reach_m = std::max({reach_m, (also_cover->hi - site).maxCoeff(), (site - also_cover->lo).maxCoeff()});
+  }
+  decision.certified = Contains(heard, SquareAround(site, reach_m));
   const double margin_m = options_.motion_margin_m();
-  const double needed_m = CertificateRadius(cell, site) + margin_m;
+  const double needed_m = reach_m + margin_m;
   const double padded_m = needed_m * (1.0 + options_.slack_fraction) + margin_m;
   const bool too_small = !Contains(box_, SquareAround(site, needed_m));
   const bool too_large =

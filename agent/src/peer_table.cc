@@ -4,14 +4,14 @@ namespace umbra::agent {
 
 PeerRejection PeerTable::Update(RobotId id, const Vec2& position, std::uint64_t seq,
                                 std::uint32_t mission_version, std::uint32_t current_mission,
-                                bool converged, double now_s) {
+                                bool converged, double now_s, const PeerMotion& motion) {
   if (id == self_) return PeerRejection::kOwnId;
   if (!position.allFinite()) return PeerRejection::kNotFinite;
   if (mission_version < current_mission) return PeerRejection::kOldMission;
   auto it = peers_.find(id);
   if (it != peers_.end() && seq <= it->second.seq && seq != 1) return PeerRejection::kOutOfOrder;
   PeerEntry& entry = peers_[id];
-  entry = {position, seq, mission_version, now_s, converged};
+  entry = {position, seq, mission_version, now_s, converged, motion};
   return PeerRejection::kNone;
 }
 

@@ -17,8 +17,8 @@ AgentControl ControlAlone(const ConvexPolygon& region, const TeamMemberState& ro
   if (control.gradient_scale > 0.0) {
     control.normalized_direction_m = control.projection.direction.norm() / control.gradient_scale;
   }
-  control.velocity_mps = CommandVelocity(control.projection.direction, control.gradient_scale, options.gain_per_s,
-                                         robot.max_speed_mps);
+  control.velocity_mps = CommandVelocity(control.projection.direction, control.gradient_scale,
+                                         options.gain_per_s * robot.step_factor, robot.max_speed_mps);
   const Projection& p = control.projection;
   for (std::size_t e = 0; e < p.active_edges.size(); ++e) {
     const double slack = BodyHalfPlane(region, p.active_edges[e], robot.radius_m).Slack(robot.position);
@@ -33,7 +33,7 @@ void ControlCluster(const ConvexPolygon& region, std::span<const TeamMemberState
   std::vector<ClusterMember> cluster;
   for (int i : members) {
     const TeamMemberState& t = team[i];
-    cluster.push_back({t.position, t.radius_m, t.gradient, t.gradient_scale, t.max_speed_mps});
+    cluster.push_back({t.position, t.radius_m, t.gradient, t.gradient_scale, t.max_speed_mps, t.step_factor});
   }
   const double contact_m = ContactTolerance(region, options);
   const ClusterStep step =
@@ -68,6 +68,11 @@ TeamMemberState MakeMemberState(const CoverageProblem& problem, const AgentTerms
                                 double radius_m, double max_speed_mps) {
   return {x, radius_m, max_speed_mps, terms.gradient,
           GradientScale(problem.k1, terms.interest.mass, problem.k2, terms.avoid.mass)};
+}
+
+double NextStepFactor(double factor, const Vec2& previous, const Vec2& current) {
+  if (previous.dot(current) < 0.0) return std::max(factor * 0.5, 1.0 / 64.0);
+  return std::min(1.0, factor * 1.25);
 }
 
 double ContactTolerance(const ConvexPolygon& region, const ControllerOptions& options) {

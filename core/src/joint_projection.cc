@@ -86,7 +86,9 @@ ClusterStep SolveClusterStep(const ConvexPolygon& region, std::span<const Cluste
   // QP stays well conditioned. The metric changes the path, not the fixed
   // points (Δ = 0 exactly at KKT points for any positive metric).
   std::vector<double> scale;
-  for (const ClusterMember& member : m) scale.push_back(std::max(member.gradient_scale, 1e-3 * largest_scale));
+  for (const ClusterMember& member : m) {
+    scale.push_back(std::max(member.gradient_scale, 1e-3 * largest_scale) / member.step_factor);
+  }
   const double tau = StepSize(m, scale, options);
   out.step_size_s = tau;
   const std::vector<Row> rows = BuildRows(region, m, options.period_s);
@@ -126,7 +128,8 @@ ClusterStep SolveClusterStep(const ConvexPolygon& region, std::span<const Cluste
   for (std::size_t i = 0; i < m.size(); ++i) {
     out.members[i].direction = m[i].gradient - push[i];
     delta[i] = tau * out.members[i].direction / scale[i];
-    out.members[i].normalized_direction_m = tau > 0.0 ? delta[i].norm() / tau : 0.0;
+    // Judged undamped: |d_i|/s_i, whatever the member's step factor.
+    out.members[i].normalized_direction_m = out.members[i].direction.norm() / (scale[i] * m[i].step_factor);
   }
   // The trust region, and any row the solver left violated beyond round-off:
   // shrink the whole step (Δ = 0 is feasible and the feasible set convex, so

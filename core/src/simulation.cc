@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "umbra/core/contact_safety.h"
+
 namespace umbra {
 namespace {
 
@@ -34,6 +36,9 @@ Simulation::Simulation(const Scenario& scenario)
   for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
     positions_.push_back(scenario.robots[i].start);
     max_speeds_mps_.push_back(scenario.MaxSpeedOf(i));
+    step_factors_.push_back(1.0);
+    speeds_mps_.push_back(0.0);
+    bodies_ = bodies_ || radii_[i] > 0.0;
   }
   evaluation_ = Evaluate(problem_, positions_);
   RecordSeparations(positions_);
@@ -44,8 +49,38 @@ void Simulation::Refresh() {
   std::vector<TeamMemberState> team;
   for (std::size_t i = 0; i < positions_.size(); ++i) {
     team.push_back(MakeMemberState(problem_, evaluation_.agents[i], positions_[i], radii_[i], max_speeds_mps_[i]));
+    team.back().step_factor = step_factors_[i];
   }
+  const std::vector<AgentControl> previous = std::move(controls_);
   controls_ = ComputeTeamControls(problem_.region, team, scenario_.controller);
+  if (previous.size() != controls_.size()) return;
+  // A robot whose direction turned back overshot: damp it (and only it).
+  bool damped = false;
+  for (std::size_t i = 0; i < controls_.size(); ++i) {
+    const double next = NextStepFactor(step_factors_[i], previous[i].projection.direction,
+                                       controls_[i].projection.direction);
+    damped = damped || next < step_factors_[i];
+    step_factors_[i] = next;
+  }
+  if (damped) {
+    for (std::size_t i = 0; i < positions_.size(); ++i) team[i].step_factor = step_factors_[i];
+    controls_ = ComputeTeamControls(problem_.region, team, scenario_.controller);
+  }
+  if (bodies_) KeepClear();
+}
+
+void Simulation::KeepClear() {
+  // Fresh information here: the bounds take the design ages, as the agents do.
+  const SafetyOptions options = SafetyOptionsFor(scenario_);
+  for (std::size_t i = 0; i < positions_.size(); ++i) {
+    if (controls_[i].displacement_m) continue;  // in a cluster: the joint step keeps it clear
+    std::vector<NeighbourMotion> others;
+    for (std::size_t j = 0; j < positions_.size(); ++j) {
+      if (j != i) others.push_back({positions_[j], radii_[j], 0.0, speeds_mps_[j], max_speeds_mps_[j]});
+    }
+    const OwnMotion self{positions_[i], radii_[i], 0.0, speeds_mps_[i], max_speeds_mps_[i]};
+    controls_[i].velocity_mps = LimitApproach(self, controls_[i].velocity_mps, others, options).velocity_mps;
+  }
 }
 
 std::vector<Vec2> Simulation::Candidate(double fraction) const {
@@ -96,6 +131,7 @@ bool Simulation::Step() {
   }
   time_s_ += dt_s;
   ++steps_;
+  for (std::size_t i = 0; i < positions_.size(); ++i) speeds_mps_[i] = (positions_[i] - before[i]).norm() / dt_s;
   RecordSeparations(before);
   Refresh();
   return true;

@@ -12,9 +12,10 @@ namespace {
 // A wall absorbs the velocity's outward part and keeps the tangential part,
 // so a robot pressed against an edge slides along it and never creeps out.
 // Returns the edges the velocity now runs along.
-std::vector<int> AbsorbWallContact(const ConvexPolygon& region, const Vec2& position, Vec2* velocity) {
+std::vector<int> AbsorbWallContact(const ConvexPolygon& region, const Vec2& position, double radius_m,
+                                   Vec2* velocity) {
   std::vector<int> sliding;
-  const std::vector<int> touching = FindActiveEdges(region, position, ActiveTolerance(region));
+  const std::vector<int> touching = FindActiveEdges(region, position, ActiveTolerance(region), radius_m);
   for (int pass = 0; pass < 2; ++pass) {
     for (int k : touching) {
       const Vec2 normal = region.EdgeHalfPlane(k).normal;
@@ -43,10 +44,12 @@ void HardwareModel::ApplyMission(const Scenario& scenario) {
     else robot.position = spec.start;
     robot.id = spec.id;
     robot.max_speed_mps = scenario.MaxSpeedOf(i);
+    robot.radius_m = scenario.RadiusOf(i);
     // A robot carried over from another region is brought inside this one.
-    if (!scenario.region.Contains(robot.position)) {
-      robot.position = StepInside(scenario.region, scenario.region.Centroid(),
-                                  robot.position - scenario.region.Centroid(), 1.0, {});
+    const ConvexPolygon room = scenario.region.Eroded(robot.radius_m);
+    if (!room.empty() && !room.Contains(robot.position)) {
+      robot.position = StepInside(scenario.region, room.Centroid(), robot.position - room.Centroid(), 1.0, {},
+                                  robot.radius_m);
       robot.velocity = robot.setpoint = Vec2::Zero();
     }
     next.push_back(robot);
@@ -63,7 +66,7 @@ SimRobot* HardwareModel::Find(RobotId id) {
   return it == robots_.end() ? nullptr : &*it;
 }
 
-bool HardwareModel::OfferCommand(RobotId id, const Vec2& velocity_mps, double now_s) {
+bool HardwareModel::OfferCommand(RobotId id, const Vec2& velocity_mps, double now_s, double valid_for_s) {
   SimRobot* robot = Find(id);
   if (robot == nullptr || !velocity_mps.allFinite()) {
     ++counters_.commands_unknown;
@@ -75,6 +78,7 @@ bool HardwareModel::OfferCommand(RobotId id, const Vec2& velocity_mps, double no
   }
   robot->setpoint = velocity_mps;
   robot->last_command_s = now_s;
+  robot->command_expires_s = valid_for_s > 0.0 ? now_s + valid_for_s : 1e300;
   ++counters_.commands_accepted;
   return true;
 }
@@ -83,7 +87,8 @@ void HardwareModel::Step(double now_s, double dt_s) {
   const HardwareOptions& hw = scenario_.hardware;
   const double max_dv = hw.max_accel_mps2 * dt_s;
   for (SimRobot& robot : robots_) {
-    if (now_s - robot.last_command_s > hw.cmd_timeout_s && robot.setpoint != Vec2::Zero()) {
+    const bool silent = now_s - robot.last_command_s > hw.cmd_timeout_s || now_s > robot.command_expires_s;
+    if (silent && robot.setpoint != Vec2::Zero()) {
       robot.setpoint = Vec2::Zero();
       ++counters_.watchdog_stops;
     }
@@ -92,10 +97,39 @@ void HardwareModel::Step(double now_s, double dt_s) {
     Vec2 dv = target - robot.velocity;
     if (dv.norm() > max_dv) dv *= max_dv / dv.norm();
     robot.velocity += dv;
-    const std::vector<int> sliding = AbsorbWallContact(scenario_.region, robot.position, &robot.velocity);
-    robot.position = StepInside(scenario_.region, robot.position, robot.velocity, dt_s, sliding);
-    AbsorbWallContact(scenario_.region, robot.position, &robot.velocity);
+    const std::vector<int> sliding =
+        AbsorbWallContact(scenario_.region, robot.position, robot.radius_m, &robot.velocity);
+    robot.position = StepInside(scenario_.region, robot.position, robot.velocity, dt_s, sliding, robot.radius_m);
+    AbsorbWallContact(scenario_.region, robot.position, robot.radius_m, &robot.velocity);
   }
+  CheckSeparations(now_s);
+}
+
+void HardwareModel::CheckSeparations(double now_s) {
+  // Round-off of bodies placed exactly in contact is not an overlap.
+  const double tolerance_m = 1e-9 * scenario_.region.Diameter();
+  for (std::size_t i = 0; i < robots_.size(); ++i) {
+    for (std::size_t j = i + 1; j < robots_.size(); ++j) {
+      const SimRobot& a = robots_[i];
+      const SimRobot& b = robots_[j];
+      const double gap = (a.position - b.position).norm() - a.radius_m - b.radius_m;
+      separations_.min_separation_m = std::min(separations_.min_separation_m, gap);
+      const auto pair = std::minmax(a.id, b.id);
+      const bool overlapping = a.radius_m + b.radius_m > 0.0 && gap < -tolerance_m;
+      if (overlapping && overlapping_.insert(pair).second) {
+        ++separations_.overlaps;
+        new_overlaps_.push_back({now_s, pair.first, pair.second, gap});
+      } else if (!overlapping) {
+        overlapping_.erase(pair);
+      }
+    }
+  }
+}
+
+std::vector<OverlapEvent> HardwareModel::DrainOverlaps() {
+  std::vector<OverlapEvent> drained;
+  drained.swap(new_overlaps_);
+  return drained;
 }
 
 bool HardwareModel::DropPose() {
@@ -107,7 +141,12 @@ bool HardwareModel::DropPose() {
 void HardwareModel::RestorePositions(const std::map<RobotId, Vec2>& positions) {
   for (const auto& [id, position] : positions) {
     SimRobot* robot = Find(id);
-    if (robot && position.allFinite() && scenario_.region.Contains(position, ActiveTolerance(scenario_.region))) {
+    const double tolerance_m = ActiveTolerance(scenario_.region);
+    bool inside = robot && position.allFinite();
+    for (std::size_t k = 0; inside && k < scenario_.region.size(); ++k) {
+      inside = BodyHalfPlane(scenario_.region, k, robot->radius_m).Slack(position) >= -tolerance_m;
+    }
+    if (inside) {
       robot->position = position;
       robot->velocity = robot->setpoint = Vec2::Zero();
     }

@@ -13,7 +13,7 @@ namespace umbra::sim {
 
 namespace {
 
-std::map<RobotId, Vec2> LoadState(const std::filesystem::path& file) {
+std::map<RobotId, Vec2> LoadState(const std::filesystem::path& file, std::optional<SeparationRecord>* separations) {
   std::map<RobotId, Vec2> positions;
   std::ifstream in(file);
   if (!in) return positions;
@@ -21,6 +21,10 @@ std::map<RobotId, Vec2> LoadState(const std::filesystem::path& file) {
   if (!state.is_object() || !state.contains("positions") || !state["positions"].is_object()) {
     spdlog::warn("ignoring unreadable state file {}", file.string());
     return positions;
+  }
+  if (state.contains("min_separation_m") && state["min_separation_m"].is_number() && state.contains("overlaps") &&
+      state["overlaps"].is_number_unsigned()) {
+    *separations = SeparationRecord{state["min_separation_m"].get<double>(), state["overlaps"].get<std::uint64_t>()};
   }
   for (const auto& [id, xy] : state["positions"].items()) {
     if (xy.is_array() && xy.size() == 2 && xy[0].is_number() && xy[1].is_number()) {
@@ -34,7 +38,7 @@ std::map<RobotId, Vec2> LoadState(const std::filesystem::path& file) {
 }  // namespace
 
 SimApp::SimApp(const SimOptions& options) : options_(options), participant_(options.participant) {
-  if (!options_.state_file.empty()) restored_ = LoadState(options_.state_file);
+  if (!options_.state_file.empty()) restored_ = LoadState(options_.state_file, &restored_separations_);
   transport::ReaderCallbacks<msg::Mission> on_mission;
   on_mission.on_data = [this](const msg::Mission& m, const transport::SampleMeta&) { OnMission(m); };
   on_mission.on_rejected = [](const std::string& why, const transport::SampleMeta&) {
@@ -75,6 +79,7 @@ void SimApp::OnMission(const msg::Mission& mission) {
   } else {
     model_.emplace(scenario, options_.seed);
     model_->RestorePositions(restored_);
+    if (restored_separations_) model_->RestoreSeparations(*restored_separations_);
   }
   mission_version_ = mission.version();
   spdlog::info("mission '{}' version {}: {} robots", scenario.name, mission_version_,
@@ -84,7 +89,9 @@ void SimApp::OnMission(const msg::Mission& mission) {
 
 void SimApp::OnCommand(const msg::VelocityCommand& command) {
   std::lock_guard lock(mutex_);
-  if (model_) model_->OfferCommand(RobotId(command.id()), Vec2(command.vx(), command.vy()), NowS());
+  if (model_) {
+    model_->OfferCommand(RobotId(command.id()), Vec2(command.vx(), command.vy()), NowS(), command.valid_for_s());
+  }
 }
 
 void SimApp::OnSupervisor(const msg::SupervisorCommand& command) {
@@ -126,6 +133,8 @@ void SimApp::PublishPoses(double now_s) {
     pose.id(robot.id.value());
     pose.x(robot.position.x());
     pose.y(robot.position.y());
+    pose.vx(robot.velocity.x());
+    pose.vy(robot.velocity.y());
     pose.seq(pose_seq_);
     pose.stamp_ns(stamp);
     if (auto it = pose_writers_.find(robot.id); it != pose_writers_.end()) it->second->Write(pose);
@@ -139,9 +148,25 @@ void SimApp::SaveState() const {
     positions[r.id.ToString()] = {r.position.x(), r.position.y()};
   }
   const std::filesystem::path temporary = options_.state_file.string() + ".tmp";
-  std::ofstream(temporary) << nlohmann::json{{"positions", positions}}.dump() << '\n';
+  const SeparationRecord& record = model_->separations();
+  const nlohmann::json state = {{"positions", positions},
+                                {"min_separation_m", record.min_separation_m},
+                                {"overlaps", record.overlaps}};
+  std::ofstream(temporary) << state.dump() << '\n';
   std::error_code error;
   std::filesystem::rename(temporary, options_.state_file, error);
+}
+
+void SimApp::ReportOverlaps() {
+  const std::vector<OverlapEvent> overlaps = model_->DrainOverlaps();
+  if (overlaps.empty()) return;
+  std::ofstream events;
+  if (!options_.events_file.empty()) events.open(options_.events_file, std::ios::app);
+  const double unix_s = 1e-9 * static_cast<double>(transport::NowNs());
+  for (const OverlapEvent& o : overlaps) {
+    spdlog::error("bodies of robots {} and {} overlap by {:.6f} m", o.a.value(), o.b.value(), -o.gap_m);
+    if (events) events << std::fixed << unix_s << ',' << o.a.value() << ',' << o.b.value() << ',' << o.gap_m << '\n';
+  }
 }
 
 void SimApp::Run() {
@@ -163,6 +188,7 @@ void SimApp::Run() {
       period_s = 1.0 / model_->scenario().hardware.rate_hz;
       const double now_s = NowS();
       model_->Step(now_s, now_s - last_s);
+      ReportOverlaps();
       last_s = now_s;
       if (now_s >= next_save_s) {
         SaveState();
@@ -181,8 +207,11 @@ void SimApp::Run() {
   std::lock_guard lock(mutex_);
   if (!model_) return;
   const HardwareCounters& c = model_->counters();
-  spdlog::info("umbra-sim done: {} commands accepted, {} dropped, {} poses dropped, {} watchdog stops",
-               c.commands_accepted, c.commands_dropped, c.poses_dropped, c.watchdog_stops);
+  SaveState();
+  spdlog::info("umbra-sim done: {} commands accepted, {} dropped, {} poses dropped, {} watchdog stops; "
+               "min separation {:.6f} m, {} overlaps",
+               c.commands_accepted, c.commands_dropped, c.poses_dropped, c.watchdog_stops,
+               model_->separations().min_separation_m, model_->separations().overlaps);
 }
 
 void SimApp::Stop() {

@@ -19,7 +19,8 @@ std::vector<std::string> Fleet::CommonArgs() const {
 
 void Fleet::StartSim() {
   if (sim_) retired_.push_back(std::move(sim_));
-  std::vector<std::string> args{sim_bin_, "--state-file", (options_.logs / "sim-state.json").string()};
+  std::vector<std::string> args{sim_bin_, "--state-file", (options_.logs / "sim-state.json").string(), "--events",
+                                (options_.logs / "sim-events.csv").string()};
   for (const std::string& a : CommonArgs()) args.push_back(a);
   const std::string suffix = sim_starts_++ ? "-" + std::to_string(sim_starts_) : "";
   sim_ = std::make_unique<ChildProcess>(args, options_.logs / ("sim" + suffix + ".log"));

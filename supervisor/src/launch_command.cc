@@ -126,6 +126,7 @@ int RunLaunch(const LaunchOptions& o) {
   const std::filesystem::path logs = out / "logs";
   std::filesystem::create_directories(logs);
   std::filesystem::remove(logs / "sim-state.json");
+  std::filesystem::remove(logs / "sim-events.csv");
   report::CsvLog events(out / "events.csv", "t,event,target,detail");
   std::atomic<bool> stop{false};
   StopOnSignals(&stop);
@@ -161,6 +162,7 @@ int RunLaunch(const LaunchOptions& o) {
   SupervisionResult initial;
   run.WriteSummary(RunSummary(scenario, "launch", initial, fleet.AgentPids()));
   std::map<pid_t, bool> reported;
+  const double supervised_since_unix_s = 1e-9 * static_cast<double>(transport::NowNs());
   const SupervisionResult result =
       Supervise(scenario, start.version, monitor, &run, options, stop, [&](const Tick& tick) {
         WatchChildren(fleet, reported);
@@ -181,6 +183,7 @@ int RunLaunch(const LaunchOptions& o) {
   summary["sim_pid"] = fleet.sim()->pid();
   summary["faults"] = faults.Report();
   summary["runtime"] = AggregateAgentStats(logs, scenario);
+  AddBridgeSeparations(logs, supervised_since_unix_s, events, summary);
   WriteRunOutputs(run, scenario, result, summary);
   std::printf("%s: %s after %.1f s, H %.10g -> %.10g; wrote %s\n", scenario.name.c_str(),
               result.converged ? "converged" : (result.interrupted ? "interrupted" : "not converged"),

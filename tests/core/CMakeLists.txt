@@ -2,6 +2,7 @@
 umbra_add_test(cell_integrals SOURCES cell_integrals_test.cc reference_quadrature.cc LIBS umbra::core)
 umbra_add_test(controller LIBS umbra::core)
 umbra_add_test(joint_projection LIBS umbra::core)
+umbra_add_test(contact_safety LIBS umbra::core)
 umbra_add_test(objective SOURCES objective_test.cc reference_quadrature.cc LIBS umbra::core)
 umbra_add_test(scenario LIBS umbra::core)
 # The shipped scenarios/*.yaml are loaded from the source tree.

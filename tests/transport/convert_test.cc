@@ -47,8 +47,9 @@ Scenario MakeScenario() {
   s.hardware.pose_loss = 0.05;
   s.hardware.cmd_timeout_s = 0.3;
   s.hardware.rate_hz = 50.0;
+  s.robot_radius_m = 0.2;
   s.robots = {RobotSpec{RobotId(1), Vec2(1, 1), std::nullopt},
-              RobotSpec{RobotId(7), Vec2(9, 2), 0.3},
+              RobotSpec{RobotId(7), Vec2(9, 2), 0.3, 0.35},
               RobotSpec{RobotId(3), Vec2(4, 8), std::nullopt}};
   s.Validate();
   return s;
@@ -94,6 +95,7 @@ TEST(Convert, MissionRoundTripKeepsEveryField) {
     EXPECT_EQ(out.robots[i].id, in.robots[i].id) << "robot " << i;
     EXPECT_EQ(out.robots[i].start, in.robots[i].start) << "robot " << i;
     EXPECT_EQ(out.robots[i].max_speed_mps, in.robots[i].max_speed_mps) << "robot " << i;
+    EXPECT_EQ(out.RadiusOf(i), in.RadiusOf(i)) << "robot " << i;
   }
 }
 
@@ -184,6 +186,10 @@ INSTANTIATE_TEST_SUITE_P(
                       "robots[2].max_speed_mps"},
         MissionDefect{"NaNRobotSpeed", [](msg::Mission& m) { m.robots()[0].max_speed_mps(kNaN); },
                       "robots[0].max_speed_mps"},
+        MissionDefect{"NegativeRadius", [](msg::Mission& m) { m.robots()[1].radius_m(-0.2); },
+                      "robots[1].radius_m (id 7) must be finite and >= 0, got -0.2"},
+        MissionDefect{"OverlappingBodies", [](msg::Mission& m) { m.robots()[0].radius_m(5.0); },
+                      "robots[0].start"},
         MissionDefect{"ZeroRobotId", [](msg::Mission& m) { m.robots()[1].id(0); }, "robots[1]"},
         MissionDefect{"DuplicateRobotId", [](msg::Mission& m) { m.robots()[2].id(1); }, "robots"},
         MissionDefect{"StartOutsideRegion", [](msg::Mission& m) { m.robots()[0].start_x(50.0); },
@@ -266,11 +272,17 @@ INSTANTIATE_TEST_SUITE_P(
                     "direction_norm"},
         StateDefect{"NegativeEdge", [](msg::AgentState& s) { s.active_edges({-1}); },
                     "active_edges"},
-        StateDefect{"ThreeEdges",
+        StateDefect{"NineEdges",
                     [](msg::AgentState& s) {
-                      s.active_edges({0, 1, 2});
+                      s.active_edges({0, 1, 2, 3, 4, 5, 6, 7, 8});
                     },
                     "active_edges"},
+        StateDefect{"NegativeRadius", [](msg::AgentState& s) { s.radius_m(-0.1); }, "AgentState.radius_m = -0.1"},
+        StateDefect{"NaNGradient", [](msg::AgentState& s) { s.gradient_y(kNaN); }, "gradient_y"},
+        StateDefect{"NegativeScale", [](msg::AgentState& s) { s.gradient_scale(-1.0); }, "gradient_scale"},
+        StateDefect{"HugePoseVelocity", [](msg::AgentState& s) { s.pose_vx(2e3); }, "pose_vx"},
+        StateDefect{"NegativePoseStamp", [](msg::AgentState& s) { s.pose_stamp_ns(-1); }, "pose_stamp_ns"},
+        StateDefect{"ZeroContact", [](msg::AgentState& s) { s.contacts({2, 0}); }, "contacts"},
         StateDefect{"NegativeStamp", [](msg::AgentState& s) { s.stamp_ns(-5); }, "stamp_ns"}),
     [](const ::testing::TestParamInfo<StateDefect>& info) { return info.param.name; });
 

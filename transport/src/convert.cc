@@ -15,8 +15,13 @@ constexpr std::size_t kMaxRegionVertices = 4096;
 constexpr std::size_t kMaxComponents = 4096;
 constexpr std::size_t kMaxRobots = 4096;
 constexpr std::size_t kMaxClaimantLength = 255;
-// At most two independent constraints are active in the plane (controller.h).
-constexpr std::size_t kMaxActiveEdges = 2;
+// A robot alone has at most two active edges (controller.h); a robot pressed
+// into a corner by neighbours may report a few more (joint_projection.h).
+constexpr std::size_t kMaxActiveEdges = 8;
+// Bodies touching one body: more than this cannot fit around it.
+constexpr std::size_t kMaxContacts = 64;
+// The largest body radius accepted from the wire, m.
+constexpr double kMaxRadius_m = 1e3;
 
 std::string Format(double value) {
   std::ostringstream out;
@@ -147,6 +152,7 @@ msg::Mission ToMessage(const Scenario& scenario, std::uint32_t version, std::int
     r.start_x(robot.start.x());
     r.start_y(robot.start.y());
     r.max_speed_mps(robot.max_speed_mps.value_or(0.0));
+    r.radius_m(scenario.RadiusOf(out.robots().size()));
     out.robots().push_back(r);
   }
   out.start_ns(start_ns);
@@ -210,6 +216,11 @@ Scenario FromMessage(const msg::Mission& mission) {
       }
       robot.max_speed_mps = speed;
     }
+    if (!std::isfinite(r.radius_m()) || r.radius_m() < 0.0) {
+      throw std::invalid_argument("mission: robots[" + std::to_string(i) + "].radius_m (id " + robot.id.ToString() +
+                                  ") must be finite and >= 0, got " + Format(r.radius_m()));
+    }
+    if (r.radius_m() > 0.0) robot.radius_m = r.radius_m();
     s.robots.push_back(robot);
   }
   Prefixed([&] { s.Validate(); });
@@ -238,6 +249,21 @@ bool IsValid(const msg::AgentState& state, std::string* why) {
     check.Require(edge >= 0, "active_edges", std::to_string(edge), "is a negative edge index");
   }
   check.Stamp(state.stamp_ns());
+  check.NonNegative("radius_m", state.radius_m());
+  check.Require(state.radius_m() <= kMaxRadius_m, "radius_m", Format(state.radius_m()),
+                "exceeds " + Format(kMaxRadius_m) + " m");
+  check.Finite("gradient_x", state.gradient_x());
+  check.Finite("gradient_y", state.gradient_y());
+  check.NonNegative("gradient_scale", state.gradient_scale());
+  check.Bounded("pose_vx", state.pose_vx(), kMaxAbsVelocity_mps);
+  check.Bounded("pose_vy", state.pose_vy(), kMaxAbsVelocity_mps);
+  check.Require(state.pose_stamp_ns() >= 0, "pose_stamp_ns", std::to_string(state.pose_stamp_ns()), "is negative");
+  check.Require(state.contacts().size() <= kMaxContacts, "contacts",
+                "[" + std::to_string(state.contacts().size()) + " ids]",
+                "has more than " + std::to_string(kMaxContacts) + " ids");
+  for (const std::int32_t id : state.contacts()) {
+    check.Require(id > 0, "contacts", std::to_string(id), "is not a positive robot id");
+  }
   return check.ok();
 }
 
@@ -246,6 +272,8 @@ bool IsValid(const msg::Pose& pose, std::string* why) {
   check.PositiveId(pose.id());
   check.Bounded("x", pose.x(), kMaxAbsCoordinate_m);
   check.Bounded("y", pose.y(), kMaxAbsCoordinate_m);
+  check.Bounded("vx", pose.vx(), kMaxAbsVelocity_mps);
+  check.Bounded("vy", pose.vy(), kMaxAbsVelocity_mps);
   check.Stamp(pose.stamp_ns());
   return check.ok();
 }
@@ -255,6 +283,7 @@ bool IsValid(const msg::VelocityCommand& command, std::string* why) {
   check.PositiveId(command.id());
   check.Bounded("vx", command.vx(), kMaxAbsVelocity_mps);
   check.Bounded("vy", command.vy(), kMaxAbsVelocity_mps);
+  check.NonNegative("valid_for_s", command.valid_for_s());
   check.Stamp(command.stamp_ns());
   return check.ok();
 }

@@ -60,7 +60,8 @@ class AgentApp {
   void OnPeerState(const msg::AgentState& state, const transport::SampleMeta& meta);
   void OnSupervisor(const msg::SupervisorCommand& command);
   /// Writes the command and the state. Called without the lock held.
-  void Publish(const StepOutput& out, std::uint32_t mission_version, bool running);
+  void Publish(const StepOutput& out, std::uint32_t mission_version, bool running, std::int64_t pose_stamp_ns,
+               const Vec2& pose_velocity);
   /// Statistics of certification and discovery. Called with the lock held.
   void RecordCertification(const StepOutput& out);
   /// Moves the AgentState filter and its partitions; returns whether the
@@ -90,6 +91,9 @@ class AgentApp {
   AgentCore core_;
   bool fresh_pose_ = false;
   std::int64_t pose_received_ns_ = 0;  ///< the fresh pose's source stamp
+  std::int64_t pose_stamp_ns_ = 0;     ///< the fresh pose's stamp_ns (when the bridge measured it)
+  Vec2 pose_velocity_ = Vec2::Zero();  ///< measured with it, m/s
+  double core_radius_m_ = 0.0;         ///< this robot's body, copied for Publish
   std::int64_t mission_start_ns_ = 0;  ///< Mission.start_ns of the current version
   std::string duplicate_writer_;       ///< another live writer of our id
   std::map<RobotId, std::string> peer_writers_;  ///< with tile partitions: each peer's writer GUID

@@ -8,6 +8,7 @@
 #include "umbra/agent/neighbour_filter.h"
 #include "umbra/agent/peer_table.h"
 #include "umbra/agent/spatial_partitions.h"
+#include "umbra/core/contact_safety.h"
 #include "umbra/core/control_law.h"
 #include "umbra/core/scenario.h"
 #include "umbra/core/simulation.h"
@@ -26,6 +27,13 @@ struct StepOutput {
   bool certified = true;
   /// The start-up hold is over (the team was heard and the start time passed).
   bool released = false;
+  /// How long the bridge may apply the command before stopping the robot, s
+  /// (0: until its watchdog). Set for missions with bodies.
+  double command_valid_s = 0.0;
+  /// Ids of the robots whose bodies this one touches.
+  std::vector<RobotId> contacts;
+  /// Neighbours whose closing-speed bound cut the command (contact_safety.h).
+  int safety_limited = 0;
 };
 
 enum class RunMode { kRunning, kPaused, kStopped };
@@ -53,9 +61,12 @@ class AgentCore {
   std::uint32_t mission_version() const { return mission_version_; }
   const Scenario* scenario() const { return scenario_ ? &*scenario_ : nullptr; }
 
-  /// The robot's measured position.
-  void SetPose(const Vec2& position, double now_s);
+  /// The robot's measured position, its measured speed and how old the
+  /// measurement was on arrival (s).
+  void SetPose(const Vec2& position, double now_s, double speed_mps = 0.0, double age_s = 0.0);
   std::optional<Vec2> pose() const { return pose_; }
+  /// This robot's body radius in the current mission, m.
+  double radius_m() const { return radius_m_; }
   double pose_heard_s() const { return pose_heard_s_; }
 
   PeerTable& peers() { return peers_; }
@@ -101,6 +112,13 @@ class AgentCore {
  private:
   /// Positions of the peers the neighbour filter still trusts.
   std::vector<Vec2> TrustedPeers(double now_s) const;
+  /// This robot (first) and every peer heard, for the joint projection.
+  std::vector<TeamMemberState> TeamView(const StepOutput& out) const;
+  /// The command after the closing-speed bounds of every peer with a body.
+  void KeepClear(double now_s, StepOutput& out) const;
+  /// The box the robots that share this robot's contact cluster (and any
+  /// that can join it within a step) are in, or nullopt when it is alone.
+  std::optional<Box> ClusterBox(const std::vector<TeamMemberState>& view) const;
   /// Whether the start-up hold is over: the team heard (or waited for) and
   /// the mission's start time passed.
   bool Released(double now_s);
@@ -113,8 +131,13 @@ class AgentCore {
   std::optional<CoverageProblem> problem_;
   std::uint32_t mission_version_ = 0;
   double max_speed_mps_ = 0.0;
+  double radius_m_ = 0.0;
+  bool bodies_ = false;                ///< some robot of the mission has a radius
+  std::map<RobotId, std::pair<double, double>> robot_limits_;  ///< id -> radius, speed limit
   std::optional<Vec2> pose_;
   double pose_heard_s_ = 0.0;
+  double pose_speed_mps_ = 0.0;
+  double pose_age_when_heard_s_ = 0.0;
   RunMode mode_ = RunMode::kRunning;
   bool use_filter_ = false;
   double startup_wait_s_ = 0.0;
@@ -133,7 +156,9 @@ class AgentCore {
 
 /// The neighbour filter's options for a mission: its fastest robot and
 /// control period; a new box counts as heard after 2 periods plus 50 ms for
-/// discovery to carry it to the writers.
+/// discovery to carry it to the writers; with bodies, at least the safety
+/// range (contact_safety.h) around the robot.
 NeighbourFilterOptions FilterOptionsFor(const Scenario& scenario);
+
 
 }  // namespace umbra::agent

@@ -26,6 +26,9 @@ struct NeighbourFilterOptions {
   /// (too large); with 3 such boxes stayed, and a 100-robot agent heard 38
   /// peers a step instead of about 16.
   double shrink_ratio = 1.6;
+  /// The box reaches at least this far from the robot on every side, m
+  /// (robots with bodies: the range at which a neighbour can constrain it).
+  double min_half_width_m = 0.0;
   void Validate() const;
   /// How far the agent and a peer can close in on each other before the next
   /// check: both at top speed for 1.5 periods, m.
@@ -58,9 +61,11 @@ class NeighbourFilter {
   /// Opens the box wide at now_s and keeps it open for `hold_wide_s` (it is
   /// not narrowed before): for when the agent cannot trust what it matched.
   void Reopen(double now_s, double hold_wide_s);
-  /// Given the cell computed at `site` from the peers heard so far.
+  /// Given the cell computed at `site` from the peers heard so far, and a box
+  /// that must be heard as well (the robot's contact cluster), if any.
   /// Precondition: Reset() or construction happened at or before now_s.
-  FilterDecision Update(double now_s, const Vec2& site, const ConvexPolygon& cell);
+  FilterDecision Update(double now_s, const Vec2& site, const ConvexPolygon& cell,
+                        const std::optional<Box>& also_cover = std::nullopt);
 
   /// Whether a peer last heard at `position`, `age_s` ago, is still where it
   /// was heard, as far as the filter can tell: a peer that could have left

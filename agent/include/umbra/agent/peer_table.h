@@ -11,6 +11,15 @@
 
 namespace umbra::agent {
 
+/// What a peer publishes for the joint projection and for keeping clear.
+struct PeerMotion {
+  Vec2 gradient = Vec2::Zero();  ///< its ∇_iH, gradient units
+  double gradient_scale = 0.0;   ///< its 2(k1·A1 + k2·A2)
+  double speed_mps = 0.0;        ///< measured with its pose
+  /// How old its position was when its state arrived here, s (>= 0).
+  double age_when_heard_s = 0.0;
+};
+
 /// One peer's latest state.
 struct PeerEntry {
   Vec2 position = Vec2::Zero();  ///< m
@@ -18,6 +27,7 @@ struct PeerEntry {
   std::uint32_t mission_version = 0;
   double heard_s = 0.0;          ///< local monotonic time of reception
   bool converged = false;
+  PeerMotion motion;
 };
 
 /// Why an update was refused.
@@ -33,7 +43,7 @@ class PeerTable {
   /// a mission version older than `current_mission`, and non-finite positions.
   PeerRejection Update(RobotId id, const Vec2& position, std::uint64_t seq,
                        std::uint32_t mission_version, std::uint32_t current_mission,
-                       bool converged, double now_s);
+                       bool converged, double now_s, const PeerMotion& motion = {});
 
   /// Forgets a peer (liveliness lost or writer unmatched).
   void Remove(RobotId id);

@@ -48,7 +48,17 @@ struct TeamMemberState {
   double max_speed_mps = 1.0;    ///< > 0
   Vec2 gradient = Vec2::Zero();  ///< ∇_iH, Eq. 7
   double gradient_scale = 0.0;   ///< 2(k1·A1 + k2·A2)
+  /// Damping of this robot's step, in (0, 1] (NextStepFactor); 1: the law as is.
+  double step_factor = 1.0;
 };
+
+/// A robot's step damping after a step that changed its direction from
+/// `previous` to `current` (gradient units): halved when the direction turned
+/// back on itself (the robot overshot: a valley narrower than its step),
+/// otherwise grown by a quarter back towards 1; at least 1/64. Damping changes
+/// how fast a robot moves, never where it stops: convergence is judged on the
+/// undamped direction.
+double NextStepFactor(double factor, const Vec2& previous, const Vec2& current);
 
 /// The team member for robot x with its cell's terms.
 TeamMemberState MakeMemberState(const CoverageProblem& problem, const AgentTerms& terms, const Vec2& x,

@@ -41,6 +41,8 @@ struct ClusterMember {
   /// s_i = 2(k1·A1 + k2·A2), gradient units per metre (GradientScale).
   double gradient_scale = 0.0;
   double max_speed_mps = 1.0;    ///< > 0
+  /// Damping of its step, in (0, 1]: the QP's metric for it is s_i/(f_i·τ).
+  double step_factor = 1.0;
 };
 
 /// What one member does this period.
@@ -50,7 +52,8 @@ struct MemberStep {
   /// d_i = s_i·Δ_i/τ, the projected gradient (gradient units); ∇_iH when no
   /// constraint binds.
   Vec2 direction = Vec2::Zero();
-  /// |Δ_i|/τ = |d_i|/s_i, metres: what convergence is judged on.
+  /// |d_i|/s_i, metres (|Δ_i|/τ for an undamped member): what convergence
+  /// is judged on.
   double normalized_direction_m = 0.0;
   /// The member's constraints that bind (multiplier < 0) or are within the
   /// contact tolerance; kRobot indices are member indices.

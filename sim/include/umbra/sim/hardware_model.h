@@ -7,6 +7,8 @@
 #include <map>
 #include <optional>
 #include <random>
+#include <set>
+#include <utility>
 #include <vector>
 
 #include "umbra/core/robot_id.h"
@@ -21,7 +23,24 @@ struct SimRobot {
   Vec2 velocity = Vec2::Zero();      ///< applied, m/s
   Vec2 setpoint = Vec2::Zero();      ///< last accepted command, m/s
   double max_speed_mps = 0.0;
+  double radius_m = 0.0;             ///< body radius; the body stays inside the region
   double last_command_s = -1e300;    ///< when the last command was accepted
+  double command_expires_s = 1e300;  ///< the last command's valid_for_s runs out then
+};
+
+/// Two bodies found overlapping: |x_a - x_b| < r_a + r_b.
+struct OverlapEvent {
+  double t_s = 0.0;      ///< the model's clock (Step's now_s)
+  RobotId a, b;          ///< a < b
+  double gap_m = 0.0;    ///< |x_a - x_b| - r_a - r_b, < 0
+};
+
+/// What the bridge saw of the distances between bodies (ground truth).
+struct SeparationRecord {
+  /// Smallest |x_i - x_j| - r_i - r_j over every pair and integration step, m.
+  double min_separation_m = 1e300;
+  /// Overlap episodes: a pair that starts to overlap counts once until it separates.
+  std::uint64_t overlaps = 0;
 };
 
 /// Counters of what the bridge did, for logs and tests.
@@ -43,14 +62,22 @@ class HardwareModel {
   /// robots no longer listed are removed. Limits and loss rates are taken over.
   void ApplyMission(const Scenario& scenario);
 
-  /// Offers a velocity command. Returns false when it is dropped (cmd_loss) or
-  /// names an unknown robot. Non-finite commands are refused and count as unknown.
-  bool OfferCommand(RobotId id, const Vec2& velocity_mps, double now_s);
+  /// Offers a velocity command, valid for `valid_for_s` (0: until the
+  /// watchdog). Returns false when it is dropped (cmd_loss) or names an
+  /// unknown robot. Non-finite commands are refused and count as unknown.
+  bool OfferCommand(RobotId id, const Vec2& velocity_mps, double now_s, double valid_for_s = 0.0);
 
   /// Advances every robot by dt_s: watchdog (setpoint zeroed after
-  /// cmd_timeout_s without commands), acceleration limit, speed limit, then
-  /// integration that stops on the region's boundary.
+  /// cmd_timeout_s without commands, or once the last command expired),
+  /// acceleration limit, speed limit, then integration that stops where the
+  /// body meets the region's boundary. Then checks every pair of bodies.
   void Step(double now_s, double dt_s);
+
+  /// Overlaps found since the last call.
+  std::vector<OverlapEvent> DrainOverlaps();
+  const SeparationRecord& separations() const { return separations_; }
+  /// Continues a record kept before a restart.
+  void RestoreSeparations(const SeparationRecord& record) { separations_ = record; }
 
   /// Draws whether the next pose is lost (pose_loss).
   bool DropPose();
@@ -68,6 +95,7 @@ class HardwareModel {
 
  private:
   SimRobot* Find(RobotId id);
+  void CheckSeparations(double now_s);
 
   Scenario scenario_;
   std::vector<SimRobot> robots_;
@@ -76,6 +104,9 @@ class HardwareModel {
   std::uniform_real_distribution<double> uniform_{0.0, 1.0};
   double cmd_loss_ = 0.0;
   double pose_loss_ = 0.0;
+  SeparationRecord separations_;
+  std::set<std::pair<RobotId, RobotId>> overlapping_;
+  std::vector<OverlapEvent> new_overlaps_;
 };
 
 }  // namespace umbra::sim

@@ -21,6 +21,9 @@ struct SimOptions {
   /// Where the robots' positions are kept across a bridge restart (the
   /// physical robots do not move back to their starts). Empty: not kept.
   std::filesystem::path state_file;
+  /// Overlaps of bodies are appended here as they happen (CSV
+  /// `unix_s,a,b,gap_m`). Empty: only logged.
+  std::filesystem::path events_file;
 };
 
 /// Owns the DDS entities: reads Mission, VelocityCommand and SupervisorCommand,
@@ -44,6 +47,8 @@ class SimApp {
   void EnsurePoseWriters();
   void PublishPoses(double now_s);
   void SaveState() const;
+  /// Logs the overlaps the model found and appends them to events_file.
+  void ReportOverlaps();
   double NowS() const;
 
   SimOptions options_;
@@ -60,6 +65,7 @@ class SimApp {
   std::uint32_t mission_version_ = 0;
   std::uint32_t pose_writers_version_ = 0;  ///< the mission pose_writers_ were made for
   std::map<RobotId, Vec2> restored_;  ///< positions read from the state file
+  std::optional<SeparationRecord> restored_separations_;
   std::uint64_t pose_seq_ = 0;
   std::atomic<bool> stop_{false};
   const std::chrono::steady_clock::time_point epoch_ = std::chrono::steady_clock::now();
