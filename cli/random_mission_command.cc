@@ -15,6 +15,7 @@ struct RandomMissionFlags {
   std::vector<double> radius_m;
   std::vector<double> k2;
   double max_time_s = 300.0;
+  bool points = false;
   std::string out;
 };
 
@@ -25,8 +26,13 @@ int RunRandomMission(const RandomMissionFlags& flags) {
   if (!flags.k2.empty()) options.min_k2 = flags.k2.at(0), options.max_k2 = flags.k2.at(1);
   options.max_time_s = flags.max_time_s;
   options.Validate();
-  const std::string yaml = "# umbra random-mission --seed " + std::to_string(flags.seed) + "\n" +
-                           ScenarioToYaml(RandomMission(flags.seed, options));
+  Scenario mission = RandomMission(flags.seed, options);
+  if (flags.points) {  // the same mission for the paper's point robots
+    mission.robot_radius_m = 0.0;
+    for (RobotSpec& robot : mission.robots) robot.radius_m.reset();
+  }
+  const std::string yaml = "# umbra random-mission --seed " + std::to_string(flags.seed) +
+                           (flags.points ? " --points" : "") + "\n" + ScenarioToYaml(mission);
   if (flags.out.empty()) {
     std::cout << yaml;
     return kConverged;
@@ -48,6 +54,7 @@ void AddRandomMissionCommand(CLI::App& app, int* exit_code) {
       ->expected(2);
   cmd->add_option("--k2", flags->k2, "MIN MAX weight of exposure (default 0.5 5)")->expected(2);
   cmd->add_option("--max-time", flags->max_time_s, "controller.max_time_s, s (default 300)");
+  cmd->add_flag("--points", flags->points, "The same mission with every radius 0 (the paper's point robots)");
   cmd->add_option("--out", flags->out, "Scenario file to write (default: standard output)");
   cmd->callback([flags, exit_code] {
     try {

@@ -1,7 +1,6 @@
 #include "umbra/agent/agent_core.h"
 
 #include <algorithm>
-#include <cstdlib>
 
 #include "umbra/core/voronoi.h"
 
@@ -58,6 +57,8 @@ bool AgentCore::SetMission(const Scenario& scenario, std::uint32_t version, doub
   start_s_ = -1e300;
   team_heard_ = false;
   team_heard_at_s_.reset();
+  step_metric_ = Eigen::Matrix2d::Identity();
+  last_direction_ = Vec2::Zero();
   partitions_.emplace(TileGrid::For(scenario.region, scenario.robots.size()), FilterOptionsFor(scenario).top_speed_mps);
   if (use_filter_) {
     const Box subscribed = filter_ ? filter_->box() : UnboundedBox();
@@ -134,8 +135,21 @@ std::optional<StepOutput> AgentCore::Step(double now_s, double peer_timeout_s) {
   AnnounceWriterTile(now_s, out.position);
   out.terms = EvaluateAgent(*problem_, out.position,
                             ComputeVoronoiCell(problem_->region, out.position, TrustedPeers(now_s)));
-  const std::vector<TeamMemberState> view = TeamView(out);
-  out.control = ComputeTeamControls(problem_->region, view, scenario_->controller, 0).front();
+  std::vector<TeamMemberState> view = TeamView(out);
+  view.front().step_metric = step_metric_;
+  // Half the contact tolerance apart: touching robots can still slide under
+  // their closing-speed bounds, and count as touching.
+  const double standoff_m = 0.5 * ContactTolerance(problem_->region, scenario_->controller);
+  out.control = ComputeTeamControls(problem_->region, view, scenario_->controller, 0, standoff_m).front();
+  // As in umbra simulate: a direction that turned back damps the step (and
+  // the step is taken with the new damping at once).
+  const Eigen::Matrix2d metric = NextStepMetric(step_metric_, last_direction_, out.control.projection.direction);
+  last_direction_ = out.control.projection.direction;
+  if ((metric - step_metric_).norm() > 0.0) {
+    step_metric_ = metric;
+    view.front().step_metric = metric;
+    out.control = ComputeTeamControls(problem_->region, view, scenario_->controller, 0, standoff_m).front();
+  }
   std::vector<RobotId> view_ids{self_};
   for (const auto& [id, peer] : peers_.entries()) {
     if (robot_limits_.count(id)) view_ids.push_back(id);
@@ -157,7 +171,7 @@ std::optional<StepOutput> AgentCore::Step(double now_s, double peer_timeout_s) {
   out.certified = out.certified && out.released;
   const bool moving = mode_ == RunMode::kRunning && out.certified;
   out.velocity_mps = moving ? out.control.velocity_mps : Vec2::Zero();
-  if (bodies_ && !std::getenv("UMBRA_DEBUG_NO_KEEP_CLEAR")) KeepClear(now_s, out);
+  if (bodies_) KeepClear(now_s, out);
   return out;
 }
 

@@ -39,8 +39,12 @@ Bound NeighbourBound(const OwnMotion& self, const NeighbourMotion& other, double
   // acting: the neighbour's unknown displacement and this robot's own since
   // its pose. (Its own straight move under the command only swings the line
   // away from the direction it closes along.)
+  // Over this command's horizon the neighbour is taken to keep its speed: it
+  // obeys these bounds too, so near this robot it cannot speed up sideways
+  // much faster than it closes in.
   const double horizon_s = o.command_valid_s + speed_mps / o.max_accel_mps2;
-  const double drift_m = Reach_m(other.speed_mps, other.max_speed_mps, o.max_accel_mps2, other.age_s + horizon_s) +
+  const double drift_m = Reach_m(other.speed_mps, other.max_speed_mps, o.max_accel_mps2, other.age_s) +
+                         other.speed_mps * horizon_s +
                          Reach_m(self.speed_mps, self.max_speed_mps, o.max_accel_mps2, self.age_s);
   const double near_m = std::max(distance - drift_m, radii);
   // The gap is measured from this robot's position now to the neighbour's

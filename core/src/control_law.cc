@@ -1,5 +1,6 @@
 #include "umbra/core/control_law.h"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 
 namespace umbra {
@@ -17,8 +18,16 @@ AgentControl ControlAlone(const ConvexPolygon& region, const TeamMemberState& ro
   if (control.gradient_scale > 0.0) {
     control.normalized_direction_m = control.projection.direction.norm() / control.gradient_scale;
   }
-  control.velocity_mps = CommandVelocity(control.projection.direction, control.gradient_scale,
-                                         options.gain_per_s * robot.step_factor, robot.max_speed_mps);
+  // The damped direction, kept tangent to the active edges: P·W·d, an ascent
+  // direction whenever d is (∇H·PWPd = dᵀWd >= 0).
+  Eigen::Matrix2d tangent = Eigen::Matrix2d::Identity();
+  for (int k : control.projection.active_edges) {
+    const Vec2 n = region.EdgeHalfPlane(k).normal;
+    tangent -= n * n.transpose();
+  }
+  if (control.projection.active_edges.size() >= 2) tangent.setZero();
+  const Vec2 damped = tangent * (robot.step_metric * control.projection.direction);
+  control.velocity_mps = CommandVelocity(damped, control.gradient_scale, options.gain_per_s, robot.max_speed_mps);
   const Projection& p = control.projection;
   for (std::size_t e = 0; e < p.active_edges.size(); ++e) {
     const double slack = BodyHalfPlane(region, p.active_edges[e], robot.radius_m).Slack(robot.position);
@@ -29,15 +38,15 @@ AgentControl ControlAlone(const ConvexPolygon& region, const TeamMemberState& ro
 
 // The controls of one contact cluster (team indices `members`).
 void ControlCluster(const ConvexPolygon& region, std::span<const TeamMemberState> team, const std::vector<int>& members,
-                    const ControllerOptions& options, std::vector<AgentControl>& out) {
+                    const ControllerOptions& options, double standoff_m, std::vector<AgentControl>& out) {
   std::vector<ClusterMember> cluster;
   for (int i : members) {
     const TeamMemberState& t = team[i];
-    cluster.push_back({t.position, t.radius_m, t.gradient, t.gradient_scale, t.max_speed_mps, t.step_factor});
+    cluster.push_back({t.position, t.radius_m, t.gradient, t.gradient_scale, t.max_speed_mps, t.step_metric});
   }
   const double contact_m = ContactTolerance(region, options);
   const ClusterStep step =
-      SolveClusterStep(region, cluster, {options.period_s(), options.gain_per_s, contact_m});
+      SolveClusterStep(region, cluster, {options.period_s(), options.gain_per_s, contact_m, standoff_m});
   const double converged_m = options.tolerance * region.Diameter();
   for (std::size_t c = 0; c < members.size(); ++c) {
     const MemberStep& s = step.members[c];
@@ -70,9 +79,19 @@ TeamMemberState MakeMemberState(const CoverageProblem& problem, const AgentTerms
           GradientScale(problem.k1, terms.interest.mass, problem.k2, terms.avoid.mass)};
 }
 
-double NextStepFactor(double factor, const Vec2& previous, const Vec2& current) {
-  if (previous.dot(current) < 0.0) return std::max(factor * 0.5, 1.0 / 64.0);
-  return std::min(1.0, factor * 1.25);
+Eigen::Matrix2d NextStepMetric(const Eigen::Matrix2d& metric, const Vec2& previous, const Vec2& current) {
+  Eigen::Matrix2d next = metric;
+  const Vec2 flip = current - previous;
+  if (previous.dot(current) < 0.0 && flip.norm() > 0.0) {
+    const Vec2 w = flip.normalized();
+    next -= 0.5 * (w.dot(metric * w)) * w * w.transpose();
+  } else {
+    next += 0.25 * (Eigen::Matrix2d::Identity() - metric);
+  }
+  // Keep it symmetric with eigenvalues in [1/64, 1].
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(0.5 * (next + next.transpose()));
+  const Eigen::Vector2d values = eigen.eigenvalues().cwiseMax(1.0 / 64.0).cwiseMin(1.0);
+  return eigen.eigenvectors() * values.asDiagonal() * eigen.eigenvectors().transpose();
 }
 
 double ContactTolerance(const ConvexPolygon& region, const ControllerOptions& options) {
@@ -85,7 +104,8 @@ AgentControl ComputeAgentControl(const CoverageProblem& problem, const AgentTerm
 }
 
 std::vector<AgentControl> ComputeTeamControls(const ConvexPolygon& region, std::span<const TeamMemberState> team,
-                                              const ControllerOptions& options, std::optional<std::size_t> only) {
+                                              const ControllerOptions& options, std::optional<std::size_t> only,
+                                              double standoff_m) {
   std::vector<Vec2> positions;
   std::vector<double> radii, reach;
   for (const TeamMemberState& t : team) {
@@ -99,7 +119,7 @@ std::vector<AgentControl> ComputeTeamControls(const ConvexPolygon& region, std::
     if (members.size() == 1) {
       out[members[0]] = ControlAlone(region, team[members[0]], options);
     } else {
-      ControlCluster(region, team, members, options, out);
+      ControlCluster(region, team, members, options, standoff_m, out);
     }
   }
   return out;

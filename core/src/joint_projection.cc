@@ -4,8 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <cstdio>
-#include <cstdlib>
 
 #include "nonnegative_qp.h"
 #include "umbra/core/controller.h"
@@ -23,7 +21,8 @@ struct Row {
   ConstraintRef ref;     ///< as seen from a (for b: the pair's other end is a)
 };
 
-std::vector<Row> BuildRows(const ConvexPolygon& region, std::span<const ClusterMember> m, double period_s) {
+std::vector<Row> BuildRows(const ConvexPolygon& region, std::span<const ClusterMember> m, double period_s,
+                           double standoff_m) {
   std::vector<Row> rows;
   for (std::size_t i = 0; i < m.size(); ++i) {
     for (std::size_t k = 0; k < region.size(); ++k) {
@@ -37,7 +36,7 @@ std::vector<Row> BuildRows(const ConvexPolygon& region, std::span<const ClusterM
     for (std::size_t j = i + 1; j < m.size(); ++j) {
       const double radii = m[i].radius_m + m[j].radius_m;
       const Vec2 apart = m[j].position - m[i].position;
-      const double gap = apart.norm() - radii;
+      const double gap = apart.norm() - radii - (radii > 0.0 ? standoff_m : 0.0);
       const double reach = (m[i].max_speed_mps + m[j].max_speed_mps) * period_s;
       if (radii <= 0.0 || gap > reach || apart.norm() <= 0.0) continue;
       // An overlap left by round-off is a negative bound: the step undoes it.
@@ -55,11 +54,12 @@ double RowDot(const Row& row, const std::vector<Vec2>& delta) {
   return value;
 }
 
-// Largest step size τ <= gain·Δt at which no member's free step exceeds its reach.
+// Largest step size τ <= gain·Δt at which no member's free step
+// (τ·W_i·∇_iH/s_i) exceeds its reach.
 double StepSize(std::span<const ClusterMember> m, const std::vector<double>& scale, const ClusterOptions& o) {
   double tau = o.gain_per_s * o.period_s;
   for (std::size_t i = 0; i < m.size(); ++i) {
-    const double pull = m[i].gradient.norm();
+    const double pull = (m[i].step_metric * m[i].gradient).norm();
     if (pull > 0.0) tau = std::min(tau, m[i].max_speed_mps * o.period_s * scale[i] / pull);
   }
   return tau;
@@ -86,18 +86,19 @@ ClusterStep SolveClusterStep(const ConvexPolygon& region, std::span<const Cluste
   // QP stays well conditioned. The metric changes the path, not the fixed
   // points (Δ = 0 exactly at KKT points for any positive metric).
   std::vector<double> scale;
-  for (const ClusterMember& member : m) {
-    scale.push_back(std::max(member.gradient_scale, 1e-3 * largest_scale) / member.step_factor);
-  }
+  for (const ClusterMember& member : m) scale.push_back(std::max(member.gradient_scale, 1e-3 * largest_scale));
   const double tau = StepSize(m, scale, options);
   out.step_size_s = tau;
-  const std::vector<Row> rows = BuildRows(region, m, options.period_s);
+  const std::vector<Row> rows = BuildRows(region, m, options.period_s, options.standoff_m);
   // Dual of min Σ (s_i/2τ)|Δ_i|² - g·Δ s.t. AΔ <= b: Q = A M⁻¹ Aᵀ, c = A M⁻¹ g - b.
   const auto n = static_cast<Eigen::Index>(rows.size());
   Eigen::MatrixXd q = Eigen::MatrixXd::Zero(n, n);
   Eigen::VectorXd c(n);
+  // M_i⁻¹ = (τ/s_i)·W_i, the members' blocks of the inverse metric.
+  std::vector<Eigen::Matrix2d> inverse_metric;
+  for (std::size_t i = 0; i < m.size(); ++i) inverse_metric.push_back(tau / scale[i] * m[i].step_metric);
   std::vector<Vec2> free_step(m.size());
-  for (std::size_t i = 0; i < m.size(); ++i) free_step[i] = tau * m[i].gradient / scale[i];
+  for (std::size_t i = 0; i < m.size(); ++i) free_step[i] = inverse_metric[i] * m[i].gradient;
   for (Eigen::Index r = 0; r < n; ++r) {
     c(r) = RowDot(rows[r], free_step) - rows[r].bound_m;
     for (Eigen::Index s = 0; s < n; ++s) {
@@ -106,7 +107,7 @@ ClusterStep SolveClusterStep(const ConvexPolygon& region, std::span<const Cluste
         if (i < 0) continue;
         const double sign_r = i == rows[r].a ? 1.0 : -1.0;
         const double sign_s = i == rows[s].a ? 1.0 : (i == rows[s].b ? -1.0 : 0.0);
-        dot += sign_r * sign_s * rows[r].normal.dot(rows[s].normal) * tau / scale[i];
+        dot += sign_r * sign_s * rows[r].normal.dot(inverse_metric[i] * rows[s].normal);
       }
       q(r, s) = dot;
     }
@@ -115,9 +116,7 @@ ClusterStep SolveClusterStep(const ConvexPolygon& region, std::span<const Cluste
   const internal::NonnegativeQpResult dual =
       internal::SolveNonnegativeQp(q, c, tolerance_m, 50 * static_cast<int>(n) + 50);
   out.solved = dual.converged;
-  if (std::getenv("UMBRA_DEBUG_QP")) {
-    std::fprintf(stderr, "QP n=%ld iters=%d conv=%d worst=%.3g tau=%.3g\n", (long)n, dual.iterations, dual.converged, dual.worst_violation, tau);
-  }
+
   // Δ = M⁻¹(g - Aᵀν); d_i = M_iΔ_i = g_i - (Aᵀν)_i.
   std::vector<Vec2> push(m.size(), Vec2::Zero());
   for (Eigen::Index r = 0; r < n; ++r) {
@@ -127,9 +126,9 @@ ClusterStep SolveClusterStep(const ConvexPolygon& region, std::span<const Cluste
   std::vector<Vec2> delta(m.size());
   for (std::size_t i = 0; i < m.size(); ++i) {
     out.members[i].direction = m[i].gradient - push[i];
-    delta[i] = tau * out.members[i].direction / scale[i];
-    // Judged undamped: |d_i|/s_i, whatever the member's step factor.
-    out.members[i].normalized_direction_m = out.members[i].direction.norm() / (scale[i] * m[i].step_factor);
+    delta[i] = inverse_metric[i] * out.members[i].direction;
+    // Judged undamped: |d_i|/s_i, whatever the member's step metric.
+    out.members[i].normalized_direction_m = out.members[i].direction.norm() / scale[i];
   }
   // The trust region, and any row the solver left violated beyond round-off:
   // shrink the whole step (Δ = 0 is feasible and the feasible set convex, so
@@ -142,10 +141,7 @@ ClusterStep SolveClusterStep(const ConvexPolygon& region, std::span<const Cluste
   double fraction = 1.0;
   for (const Row& row : rows) {
     const double rate = RowDot(row, delta);
-    if (row.bound_m >= 0.0 && rate > row.bound_m + roundoff_m) {
-      fraction = std::min(fraction, row.bound_m / rate);
-      if (std::getenv("UMBRA_DEBUG_QP")) std::fprintf(stderr, "  row a=%d b=%d bound=%.3g rate=%.3g\n", row.a, row.b, row.bound_m, rate);
-    }
+    if (row.bound_m >= 0.0 && rate > row.bound_m + roundoff_m) fraction = std::min(fraction, row.bound_m / rate);
   }
   for (std::size_t i = 0; i < m.size(); ++i) {
     const double reach = m[i].max_speed_mps * options.period_s;

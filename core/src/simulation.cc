@@ -36,10 +36,13 @@ Simulation::Simulation(const Scenario& scenario)
   for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
     positions_.push_back(scenario.robots[i].start);
     max_speeds_mps_.push_back(scenario.MaxSpeedOf(i));
-    step_factors_.push_back(1.0);
+    step_metrics_.push_back(Eigen::Matrix2d::Identity());
     speeds_mps_.push_back(0.0);
     bodies_ = bodies_ || radii_[i] > 0.0;
   }
+  // As the agents do: touching bodies stay half the contact tolerance apart,
+  // so that they can slide past each other under the closing-speed bounds.
+  if (bodies_) standoff_m_ = 0.5 * ContactTolerance(problem_.region, scenario_.controller);
   evaluation_ = Evaluate(problem_, positions_);
   RecordSeparations(positions_);
   Refresh();
@@ -49,22 +52,22 @@ void Simulation::Refresh() {
   std::vector<TeamMemberState> team;
   for (std::size_t i = 0; i < positions_.size(); ++i) {
     team.push_back(MakeMemberState(problem_, evaluation_.agents[i], positions_[i], radii_[i], max_speeds_mps_[i]));
-    team.back().step_factor = step_factors_[i];
+    team.back().step_metric = step_metrics_[i];
   }
   const std::vector<AgentControl> previous = std::move(controls_);
-  controls_ = ComputeTeamControls(problem_.region, team, scenario_.controller);
+  controls_ = ComputeTeamControls(problem_.region, team, scenario_.controller, std::nullopt, standoff_m_);
   if (previous.size() != controls_.size()) return;
   // A robot whose direction turned back overshot: damp it (and only it).
-  bool damped = false;
+  bool changed = false;
   for (std::size_t i = 0; i < controls_.size(); ++i) {
-    const double next = NextStepFactor(step_factors_[i], previous[i].projection.direction,
-                                       controls_[i].projection.direction);
-    damped = damped || next < step_factors_[i];
-    step_factors_[i] = next;
+    const Eigen::Matrix2d next =
+        NextStepMetric(step_metrics_[i], previous[i].projection.direction, controls_[i].projection.direction);
+    changed = changed || (next - step_metrics_[i]).norm() > 0.0;
+    step_metrics_[i] = next;
   }
-  if (damped) {
-    for (std::size_t i = 0; i < positions_.size(); ++i) team[i].step_factor = step_factors_[i];
-    controls_ = ComputeTeamControls(problem_.region, team, scenario_.controller);
+  if (changed) {
+    for (std::size_t i = 0; i < positions_.size(); ++i) team[i].step_metric = step_metrics_[i];
+    controls_ = ComputeTeamControls(problem_.region, team, scenario_.controller, std::nullopt, standoff_m_);
   }
   if (bodies_) KeepClear();
 }
@@ -73,13 +76,13 @@ void Simulation::KeepClear() {
   // Fresh information here: the bounds take the design ages, as the agents do.
   const SafetyOptions options = SafetyOptionsFor(scenario_);
   for (std::size_t i = 0; i < positions_.size(); ++i) {
-    if (controls_[i].displacement_m) continue;  // in a cluster: the joint step keeps it clear
     std::vector<NeighbourMotion> others;
     for (std::size_t j = 0; j < positions_.size(); ++j) {
       if (j != i) others.push_back({positions_[j], radii_[j], 0.0, speeds_mps_[j], max_speeds_mps_[j]});
     }
     const OwnMotion self{positions_[i], radii_[i], 0.0, speeds_mps_[i], max_speeds_mps_[i]};
     controls_[i].velocity_mps = LimitApproach(self, controls_[i].velocity_mps, others, options).velocity_mps;
+    if (controls_[i].displacement_m) controls_[i].displacement_m = controls_[i].velocity_mps * scenario_.controller.period_s();
   }
 }
 

@@ -48,17 +48,20 @@ struct TeamMemberState {
   double max_speed_mps = 1.0;    ///< > 0
   Vec2 gradient = Vec2::Zero();  ///< ∇_iH, Eq. 7
   double gradient_scale = 0.0;   ///< 2(k1·A1 + k2·A2)
-  /// Damping of this robot's step, in (0, 1] (NextStepFactor); 1: the law as is.
-  double step_factor = 1.0;
+  /// Damping of this robot's step (NextStepMetric); identity: the law as is.
+  Eigen::Matrix2d step_metric = Eigen::Matrix2d::Identity();
 };
 
-/// A robot's step damping after a step that changed its direction from
-/// `previous` to `current` (gradient units): halved when the direction turned
-/// back on itself (the robot overshot: a valley narrower than its step),
-/// otherwise grown by a quarter back towards 1; at least 1/64. Damping changes
-/// how fast a robot moves, never where it stops: convergence is judged on the
-/// undamped direction.
-double NextStepFactor(double factor, const Vec2& previous, const Vec2& current);
+/// A robot's step damping W (symmetric, eigenvalues in [1/64, 1]; the step is
+/// W times the law's) after a step that changed its direction from `previous`
+/// to `current` (gradient units). When the direction turned back on itself
+/// the robot overshot across a valley narrower than its step: W is halved
+/// along the direction that flipped, (current - previous), and only there, so
+/// the robot keeps its pace along the valley. Otherwise W grows back by a
+/// quarter of the way to the identity. Damping changes how fast a robot
+/// moves, never where it stops: convergence is judged on the undamped
+/// direction.
+Eigen::Matrix2d NextStepMetric(const Eigen::Matrix2d& metric, const Vec2& previous, const Vec2& current);
 
 /// The team member for robot x with its cell's terms.
 TeamMemberState MakeMemberState(const CoverageProblem& problem, const AgentTerms& terms, const Vec2& x,
@@ -74,8 +77,9 @@ double ContactTolerance(const ConvexPolygon& region, const ControllerOptions& op
 /// converged when |Δ_i|/τ <= tolerance·diameter(E); its constraints' λ are
 /// then <= 0 by construction). Preconditions: options validated, every body
 /// inside the region and none overlapping.
+/// `standoff_m` (>= 0) keeps bodies that much further apart (ClusterOptions).
 std::vector<AgentControl> ComputeTeamControls(const ConvexPolygon& region, std::span<const TeamMemberState> team,
                                               const ControllerOptions& options,
-                                              std::optional<std::size_t> only = std::nullopt);
+                                              std::optional<std::size_t> only = std::nullopt, double standoff_m = 0.0);
 
 }  // namespace umbra

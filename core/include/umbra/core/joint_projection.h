@@ -41,8 +41,8 @@ struct ClusterMember {
   /// s_i = 2(k1·A1 + k2·A2), gradient units per metre (GradientScale).
   double gradient_scale = 0.0;
   double max_speed_mps = 1.0;    ///< > 0
-  /// Damping of its step, in (0, 1]: the QP's metric for it is s_i/(f_i·τ).
-  double step_factor = 1.0;
+  /// Damping of its step (StepMetric): the QP's metric for it is (s_i/τ)·W⁻¹.
+  Eigen::Matrix2d step_metric = Eigen::Matrix2d::Identity();
 };
 
 /// What one member does this period.
@@ -65,6 +65,10 @@ struct ClusterOptions {
   double gain_per_s = 1.0;      ///< > 0
   /// A constraint this close is reported as active (and a pair as touching), m.
   double contact_tolerance_m = 1e-9;
+  /// Bodies are kept this much further apart than r_i + r_j, m (>= 0). The
+  /// agents keep a small standoff so that touching robots can still slide
+  /// past each other under their closing-speed bounds (contact_safety.h).
+  double standoff_m = 0.0;
 };
 
 struct ClusterStep {

@@ -81,9 +81,10 @@ class Simulation {
   std::vector<Vec2> positions_;
   std::vector<double> radii_;
   std::vector<double> max_speeds_mps_;
-  std::vector<double> step_factors_;  ///< NextStepFactor per robot
+  std::vector<Eigen::Matrix2d> step_metrics_;  ///< NextStepMetric per robot
   std::vector<double> speeds_mps_;    ///< each robot's speed over the last step
   bool bodies_ = false;
+  double standoff_m_ = 0.0;  ///< ClusterOptions::standoff_m
   Evaluation evaluation_;
   std::vector<AgentControl> controls_;
   double time_s_ = 0.0;
