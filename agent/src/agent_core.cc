@@ -98,7 +98,7 @@ std::optional<Box> AgentCore::ClusterBox(const std::vector<TeamMemberState>& vie
     radii.push_back(t.radius_m);
     reach.push_back(t.max_speed_mps * period_s);
   }
-  for (const std::vector<int>& cluster : FindContactClusters(positions, radii, reach)) {
+  for (const std::vector<int>& cluster : FindContactClusters(positions, radii, reach, ContactClearance_m(*scenario_))) {
     if (cluster.front() != 0 || cluster.size() == 1) continue;  // not ours, or alone
     Box box{positions[0], positions[0]};
     for (int i : cluster) {
@@ -111,17 +111,31 @@ std::optional<Box> AgentCore::ClusterBox(const std::vector<TeamMemberState>& vie
   return std::nullopt;
 }
 
-void AgentCore::KeepClear(double now_s, StepOutput& out) const {
+std::vector<NeighbourMotion> AgentCore::NeighbourMotions(double now_s, const std::vector<TeamMemberState>& view) const {
+  // view[0] is this robot; view[1..] the peers of this mission in entries() order.
   std::vector<NeighbourMotion> neighbours;
+  std::size_t k = 1;
   for (const auto& [id, peer] : peers_.entries()) {
-    const auto limits = robot_limits_.find(id);
-    if (limits == robot_limits_.end()) continue;
-    neighbours.push_back({peer.position, limits->second.first, now_s - peer.heard_s + peer.motion.age_when_heard_s,
-                          peer.motion.speed_mps, limits->second.second});
+    if (!robot_limits_.count(id)) continue;
+    const TeamMemberState& member = view[k++];
+    neighbours.push_back({peer.position, member.radius_m, now_s - peer.heard_s + peer.motion.age_when_heard_s,
+                          peer.motion.speed_mps, member.max_speed_mps});
   }
-  const OwnMotion self{out.position, radius_m_, now_s - pose_heard_s_ + pose_age_when_heard_s_, pose_speed_mps_,
-                       max_speed_mps_};
-  const SafeVelocity safe = LimitApproach(self, out.velocity_mps, neighbours, SafetyOptionsFor(*scenario_));
+  return neighbours;
+}
+
+OwnMotion AgentCore::SelfMotion(double now_s, const TeamMemberState& self) const {
+  OwnMotion motion{self.position, radius_m_, now_s - pose_heard_s_ + pose_age_when_heard_s_, pose_speed_mps_,
+                   max_speed_mps_, {}};
+  for (std::size_t k = 0; k < problem_->region.size(); ++k) {
+    motion.walls.push_back(BodyHalfPlane(problem_->region, k, radius_m_));
+  }
+  return motion;
+}
+
+void AgentCore::KeepClear(double now_s, const std::vector<TeamMemberState>& view, StepOutput& out) const {
+  const SafeVelocity safe = LimitApproach(SelfMotion(now_s, view[0]), out.velocity_mps, NeighbourMotions(now_s, view),
+                                          SafetyOptionsFor(*scenario_));
   out.velocity_mps = safe.velocity_mps;
   out.safety_limited = safe.limiting;
 }
@@ -137,19 +151,19 @@ std::optional<StepOutput> AgentCore::Step(double now_s, double peer_timeout_s) {
                             ComputeVoronoiCell(problem_->region, out.position, TrustedPeers(now_s)));
   std::vector<TeamMemberState> view = TeamView(out);
   view.front().step_metric = step_metric_;
-  // Half the contact tolerance apart: touching robots can still slide under
-  // their closing-speed bounds, and count as touching.
-  const double standoff_m = 0.5 * ContactTolerance(problem_->region, scenario_->controller);
-  out.control = ComputeTeamControls(problem_->region, view, scenario_->controller, 0, standoff_m).front();
+  // Bodies keep the clearance of contact_safety.h, as in umbra simulate.
+  const double standoff_m = ContactClearance_m(*scenario_);
+  std::vector<AgentControl> controls = ComputeTeamControls(problem_->region, view, scenario_->controller, 0, standoff_m);
   // As in umbra simulate: a direction that turned back damps the step (and
   // the step is taken with the new damping at once).
-  const Eigen::Matrix2d metric = NextStepMetric(step_metric_, last_direction_, out.control.projection.direction);
-  last_direction_ = out.control.projection.direction;
+  const Eigen::Matrix2d metric = NextStepMetric(step_metric_, last_direction_, controls.front().projection.direction);
+  last_direction_ = controls.front().projection.direction;
   if ((metric - step_metric_).norm() > 0.0) {
     step_metric_ = metric;
     view.front().step_metric = metric;
-    out.control = ComputeTeamControls(problem_->region, view, scenario_->controller, 0, standoff_m).front();
+    controls = ComputeTeamControls(problem_->region, view, scenario_->controller, 0, standoff_m);
   }
+  out.control = controls.front();
   std::vector<RobotId> view_ids{self_};
   for (const auto& [id, peer] : peers_.entries()) {
     if (robot_limits_.count(id)) view_ids.push_back(id);
@@ -171,7 +185,7 @@ std::optional<StepOutput> AgentCore::Step(double now_s, double peer_timeout_s) {
   out.certified = out.certified && out.released;
   const bool moving = mode_ == RunMode::kRunning && out.certified;
   out.velocity_mps = moving ? out.control.velocity_mps : Vec2::Zero();
-  if (bodies_) KeepClear(now_s, out);
+  if (bodies_ && moving) KeepClear(now_s, view, out);
   return out;
 }
 

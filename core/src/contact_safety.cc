@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "nonnegative_qp.h"
+#include "umbra/core/control_law.h"
 
 namespace umbra {
 
@@ -74,6 +75,15 @@ std::optional<SafeVelocity> ProjectAtSpeed(const OwnMotion& self, const Vec2& de
     planes.push_back({b.normal + b.turn * side, 0.0, b.limit_mps});
     planes.push_back({b.normal - b.turn * side, 0.0, b.limit_mps});
   }
+  const std::size_t neighbour_planes = planes.size();
+  if (neighbour_planes > 0) {
+    // No further into a wall than the command can go before it expires.
+    const double horizon_s = options.command_valid_s + speed_mps / options.max_accel_mps2;
+    for (const HalfPlane& wall : self.walls) {
+      const double limit = std::max(0.0, wall.Slack(self.position)) / horizon_s;
+      if (limit < speed_mps) planes.push_back({wall.normal, 0.0, limit});
+    }
+  }
   // min |u - wanted|² s.t. a_j·u <= b_j, through the dual. Every b_j >= 0,
   // so u = 0 is feasible and |u| <= |wanted| <= speed_mps: the bounds hold.
   const auto k = static_cast<Eigen::Index>(planes.size());
@@ -89,7 +99,7 @@ std::optional<SafeVelocity> ProjectAtSpeed(const OwnMotion& self, const Vec2& de
   bool feasible = dual.converged;
   for (const Bound& b : planes) feasible = feasible && b.normal.dot(out.velocity_mps) <= b.limit_mps + 1e-9;
   if (!feasible) return std::nullopt;
-  for (Eigen::Index a = 0; a + 1 < k; a += 2) out.limiting += dual.nu(a) > 0.0 || dual.nu(a + 1) > 0.0;
+  for (std::size_t a = 0; a + 1 < neighbour_planes; a += 2) out.limiting += dual.nu(a) > 0.0 || dual.nu(a + 1) > 0.0;
   if (desired.norm() > speed_mps) out.limiting = std::max(out.limiting, 1);
   return out;
 }
@@ -131,6 +141,15 @@ SafetyOptions SafetyOptionsFor(const Scenario& scenario) {
   const double pose_period_s = 1.0 / scenario.hardware.pose_rate_hz;
   return {scenario.hardware.max_accel_mps2, std::max(CommandValidity_s(scenario), period_s),
           period_s + pose_period_s + 0.01, pose_period_s + 0.005};
+}
+
+double ContactClearance_m(const Scenario& scenario) {
+  if (CommandValidity_s(scenario) <= 0.0) return 0.0;  // point robots
+  return 0.5 * ContactTolerance(scenario.region, scenario.controller);
+}
+
+double TouchingGap_m(const Scenario& scenario) {
+  return ContactClearance_m(scenario) + ContactTolerance(scenario.region, scenario.controller);
 }
 
 double SafetyRange_m(double largest_radii_sum_m, double top_speed_mps, const SafetyOptions& options,

@@ -56,6 +56,7 @@ void ControlCluster(const ConvexPolygon& region, std::span<const TeamMemberState
     control.displacement_m = s.displacement_m;
     control.velocity_mps = s.displacement_m / options.period_s();
     control.cluster_size = members.size();
+    control.cluster = members;
     control.projection.direction = s.direction;
     control.projection.kkt = step.solved && s.normalized_direction_m <= converged_m;
     for (ActiveConstraint a : s.constraints) {
@@ -64,7 +65,7 @@ void ControlCluster(const ConvexPolygon& region, std::span<const TeamMemberState
         control.projection.multipliers.push_back(a.multiplier);
       } else {
         a.ref.index = members[a.ref.index];
-        if (a.gap_m <= contact_m) control.contacts.push_back(a.ref.index);
+        if (a.gap_m <= contact_m + standoff_m) control.contacts.push_back(a.ref.index);
       }
       control.constraints.push_back(a);
     }
@@ -114,7 +115,7 @@ std::vector<AgentControl> ComputeTeamControls(const ConvexPolygon& region, std::
     reach.push_back(t.max_speed_mps * options.period_s());
   }
   std::vector<AgentControl> out(team.size());
-  for (const std::vector<int>& members : FindContactClusters(positions, radii, reach)) {
+  for (const std::vector<int>& members : FindContactClusters(positions, radii, reach, standoff_m)) {
     if (only && std::find(members.begin(), members.end(), static_cast<int>(*only)) == members.end()) continue;
     if (members.size() == 1) {
       out[members[0]] = ControlAlone(region, team[members[0]], options);

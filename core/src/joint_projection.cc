@@ -36,11 +36,12 @@ std::vector<Row> BuildRows(const ConvexPolygon& region, std::span<const ClusterM
     for (std::size_t j = i + 1; j < m.size(); ++j) {
       const double radii = m[i].radius_m + m[j].radius_m;
       const Vec2 apart = m[j].position - m[i].position;
-      const double gap = apart.norm() - radii - (radii > 0.0 ? standoff_m : 0.0);
+      const double gap = apart.norm() - radii;
       const double reach = (m[i].max_speed_mps + m[j].max_speed_mps) * period_s;
-      if (radii <= 0.0 || gap > reach || apart.norm() <= 0.0) continue;
-      // An overlap left by round-off is a negative bound: the step undoes it.
-      rows.push_back({static_cast<int>(i), static_cast<int>(j), apart.normalized(), gap, gap,
+      if (radii <= 0.0 || gap - standoff_m > reach || apart.norm() <= 0.0) continue;
+      // Closer than the standoff (or overlapping by round-off) is a negative
+      // bound: the step undoes it.
+      rows.push_back({static_cast<int>(i), static_cast<int>(j), apart.normalized(), gap - standoff_m, gap,
                       {ConstraintRef::Kind::kRobot, static_cast<int>(j)}});
     }
   }
@@ -54,15 +55,27 @@ double RowDot(const Row& row, const std::vector<Vec2>& delta) {
   return value;
 }
 
-// Largest step size τ <= gain·Δt at which no member's free step
-// (τ·W_i·∇_iH/s_i) exceeds its reach.
-double StepSize(std::span<const ClusterMember> m, const std::vector<double>& scale, const ClusterOptions& o) {
-  double tau = o.gain_per_s * o.period_s;
+// Each member's stiffness k_i = s_i/τ_i, with τ_i <= gain·Δt the largest
+// step size at which its free step (τ_i·W_i·∇_iH/s_i) stays within its reach:
+// the Lloyd-like step of a robot alone, clamped to its speed like
+// CommandVelocity. Members without density (s_i = 0, nothing to do) are
+// given the smallest stiffness of the others, so that they can be pushed.
+std::vector<double> Stiffness(std::span<const ClusterMember> m, const ClusterOptions& o) {
+  const double tau = o.gain_per_s * o.period_s;
+  std::vector<double> k(m.size(), 0.0);
   for (std::size_t i = 0; i < m.size(); ++i) {
     const double pull = (m[i].step_metric * m[i].gradient).norm();
-    if (pull > 0.0) tau = std::min(tau, m[i].max_speed_mps * o.period_s * scale[i] / pull);
+    const double reach = m[i].max_speed_mps * o.period_s;
+    if (m[i].gradient_scale > 0.0) k[i] = std::max(m[i].gradient_scale / tau, pull / reach);
   }
-  return tau;
+  double smallest = 0.0, largest = 0.0;
+  for (double v : k) {
+    if (v > 0.0) smallest = smallest > 0.0 ? std::min(smallest, v) : v;
+    largest = std::max(largest, v);
+  }
+  // Wider spans cost the dual its accuracy (a violated row stops the step).
+  for (double& v : k) v = std::max(v > 0.0 ? v : smallest, 1e-5 * largest);
+  return k;
 }
 
 }  // namespace
@@ -81,22 +94,16 @@ ClusterStep SolveClusterStep(const ConvexPolygon& region, std::span<const Cluste
     out.solved = true;
     return out;
   }
-  // A member with (almost) no density would cost nothing to push: give it a
-  // stiffness of at least a thousandth of the stiffest member's, so that the
-  // QP stays well conditioned. The metric changes the path, not the fixed
-  // points (Δ = 0 exactly at KKT points for any positive metric).
-  std::vector<double> scale;
-  for (const ClusterMember& member : m) scale.push_back(std::max(member.gradient_scale, 1e-3 * largest_scale));
-  const double tau = StepSize(m, scale, options);
-  out.step_size_s = tau;
+  const std::vector<double> stiffness = Stiffness(m, options);
+  out.step_size_s = options.gain_per_s * options.period_s;
   const std::vector<Row> rows = BuildRows(region, m, options.period_s, options.standoff_m);
-  // Dual of min Σ (s_i/2τ)|Δ_i|² - g·Δ s.t. AΔ <= b: Q = A M⁻¹ Aᵀ, c = A M⁻¹ g - b.
+  // Dual of min Σ ½Δ_iᵀM_iΔ_i - g·Δ s.t. AΔ <= b: Q = A M⁻¹ Aᵀ, c = A M⁻¹ g - b.
   const auto n = static_cast<Eigen::Index>(rows.size());
   Eigen::MatrixXd q = Eigen::MatrixXd::Zero(n, n);
   Eigen::VectorXd c(n);
-  // M_i⁻¹ = (τ/s_i)·W_i, the members' blocks of the inverse metric.
+  // M_i⁻¹ = W_i/k_i, the members' blocks of the inverse metric.
   std::vector<Eigen::Matrix2d> inverse_metric;
-  for (std::size_t i = 0; i < m.size(); ++i) inverse_metric.push_back(tau / scale[i] * m[i].step_metric);
+  for (std::size_t i = 0; i < m.size(); ++i) inverse_metric.push_back(m[i].step_metric / stiffness[i]);
   std::vector<Vec2> free_step(m.size());
   for (std::size_t i = 0; i < m.size(); ++i) free_step[i] = inverse_metric[i] * m[i].gradient;
   for (Eigen::Index r = 0; r < n; ++r) {
@@ -127,8 +134,9 @@ ClusterStep SolveClusterStep(const ConvexPolygon& region, std::span<const Cluste
   for (std::size_t i = 0; i < m.size(); ++i) {
     out.members[i].direction = m[i].gradient - push[i];
     delta[i] = inverse_metric[i] * out.members[i].direction;
-    // Judged undamped: |d_i|/s_i, whatever the member's step metric.
-    out.members[i].normalized_direction_m = out.members[i].direction.norm() / scale[i];
+    // Judged as for a robot alone: |d_i|/s_i, undamped (zero without density).
+    const double s_i = m[i].gradient_scale;
+    out.members[i].normalized_direction_m = s_i > 0.0 ? out.members[i].direction.norm() / s_i : 0.0;
   }
   // The trust region, and any row the solver left violated beyond round-off:
   // shrink the whole step (Δ = 0 is feasible and the feasible set convex, so
@@ -159,7 +167,8 @@ ClusterStep SolveClusterStep(const ConvexPolygon& region, std::span<const Cluste
   }
   for (Eigen::Index r = 0; r < n; ++r) {
     const Row& row = rows[r];
-    if (dual.nu(r) <= 0.0 && row.gap_m > options.contact_tolerance_m) continue;
+    const double touching_m = options.contact_tolerance_m + (row.b >= 0 ? options.standoff_m : 0.0);
+    if (dual.nu(r) <= 0.0 && row.gap_m > touching_m) continue;
     out.members[row.a].constraints.push_back({row.ref, -dual.nu(r), row.gap_m});
     if (row.b >= 0) {
       out.members[row.b].constraints.push_back({{ConstraintRef::Kind::kRobot, row.a}, -dual.nu(r), row.gap_m});
@@ -169,7 +178,7 @@ ClusterStep SolveClusterStep(const ConvexPolygon& region, std::span<const Cluste
 }
 
 std::vector<std::vector<int>> FindContactClusters(std::span<const Vec2> positions, std::span<const double> radii_m,
-                                                  std::span<const double> max_step_m) {
+                                                  std::span<const double> max_step_m, double standoff_m) {
   std::vector<int> parent(positions.size());
   std::iota(parent.begin(), parent.end(), 0);
   const auto root = [&parent](int i) {
@@ -181,7 +190,7 @@ std::vector<std::vector<int>> FindContactClusters(std::span<const Vec2> position
       const double radii = radii_m[i] + radii_m[j];
       if (radii <= 0.0) continue;
       const double gap = BodyGap(positions[i], radii_m[i], positions[j], radii_m[j]);
-      if (gap > max_step_m[i] + max_step_m[j]) continue;
+      if (gap - standoff_m > max_step_m[i] + max_step_m[j]) continue;
       parent[root(static_cast<int>(i))] = root(static_cast<int>(j));
     }
   }

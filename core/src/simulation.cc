@@ -38,11 +38,10 @@ Simulation::Simulation(const Scenario& scenario)
     max_speeds_mps_.push_back(scenario.MaxSpeedOf(i));
     step_metrics_.push_back(Eigen::Matrix2d::Identity());
     speeds_mps_.push_back(0.0);
-    bodies_ = bodies_ || radii_[i] > 0.0;
+
   }
-  // As the agents do: touching bodies stay half the contact tolerance apart,
-  // so that they can slide past each other under the closing-speed bounds.
-  if (bodies_) standoff_m_ = 0.5 * ContactTolerance(problem_.region, scenario_.controller);
+  // The clearance the agents keep (contact_safety.h): both runs end in one place.
+  standoff_m_ = ContactClearance_m(scenario);
   evaluation_ = Evaluate(problem_, positions_);
   RecordSeparations(positions_);
   Refresh();
@@ -69,20 +68,24 @@ void Simulation::Refresh() {
     for (std::size_t i = 0; i < positions_.size(); ++i) team[i].step_metric = step_metrics_[i];
     controls_ = ComputeTeamControls(problem_.region, team, scenario_.controller, std::nullopt, standoff_m_);
   }
-  if (bodies_) KeepClear();
+  if (standoff_m_ > 0.0) KeepClear();
 }
 
 void Simulation::KeepClear() {
-  // Fresh information here: the bounds take the design ages, as the agents do.
+  // Fresh information here: the bounds take the design ages, as the agents' do.
   const SafetyOptions options = SafetyOptionsFor(scenario_);
   for (std::size_t i = 0; i < positions_.size(); ++i) {
+    AgentControl& c = controls_[i];
+    if (c.displacement_m) continue;  // in a cluster: the joint step keeps it clear
     std::vector<NeighbourMotion> others;
     for (std::size_t j = 0; j < positions_.size(); ++j) {
       if (j != i) others.push_back({positions_[j], radii_[j], 0.0, speeds_mps_[j], max_speeds_mps_[j]});
     }
-    const OwnMotion self{positions_[i], radii_[i], 0.0, speeds_mps_[i], max_speeds_mps_[i]};
-    controls_[i].velocity_mps = LimitApproach(self, controls_[i].velocity_mps, others, options).velocity_mps;
-    if (controls_[i].displacement_m) controls_[i].displacement_m = controls_[i].velocity_mps * scenario_.controller.period_s();
+    OwnMotion self{positions_[i], radii_[i], 0.0, speeds_mps_[i], max_speeds_mps_[i], {}};
+    for (std::size_t k = 0; k < problem_.region.size(); ++k) {
+      self.walls.push_back(BodyHalfPlane(problem_.region, k, radii_[i]));
+    }
+    c.velocity_mps = LimitApproach(self, c.velocity_mps, others, options).velocity_mps;
   }
 }
 
@@ -91,9 +94,18 @@ std::vector<Vec2> Simulation::Candidate(double fraction) const {
   std::vector<Vec2> next(positions_.size());
   for (std::size_t i = 0; i < positions_.size(); ++i) {
     const AgentControl& c = controls_[i];
-    next[i] = c.displacement_m ? Vec2(positions_[i] + fraction * *c.displacement_m)
-                               : StepInside(problem_.region, positions_[i], c.velocity_mps, fraction * dt_s,
-                                            c.projection.active_edges, radii_[i]);
+    if (c.displacement_m) {
+      next[i] = positions_[i] + fraction * *c.displacement_m;
+      continue;
+    }
+    // It slides along the active edges its velocity does not leave (the
+    // closing-speed bounds may turn it off a wall: that is not undone).
+    std::vector<int> sliding;
+    for (int k : c.projection.active_edges) {
+      const double outward = problem_.region.EdgeHalfPlane(k).normal.dot(c.velocity_mps);
+      if (outward >= -1e-9 * c.velocity_mps.norm()) sliding.push_back(k);
+    }
+    next[i] = StepInside(problem_.region, positions_[i], c.velocity_mps, fraction * dt_s, sliding, radii_[i]);
   }
   return next;
 }

@@ -2,6 +2,7 @@
 
 #include <fstream>
 
+#include "umbra/core/contact_safety.h"
 #include "umbra/core/control_law.h"
 #include "umbra/report/json_encoding.h"
 #include "umbra/report/replay_html.h"
@@ -11,7 +12,7 @@ namespace {
 
 // Pairs of bodies (by index) within the contact tolerance at the last poses.
 std::vector<std::pair<int, int>> FinalContacts(const Scenario& scenario, const SupervisionResult& result) {
-  const double touching_m = ContactTolerance(scenario.region, scenario.controller);
+  const double touching_m = TouchingGap_m(scenario);
   std::vector<std::pair<int, int>> contacts;
   for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
     const auto a = result.final_positions.find(scenario.robots[i].id);

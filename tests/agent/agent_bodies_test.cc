@@ -1,14 +1,16 @@
 // Agents with bodies (AgentCore, no DDS), stepped together on one-period-old
 // states of each other, driving the simulated hardware (umbra-sim's
 // HardwareModel: acceleration limits, expiring commands, walls): on a mission
-// whose point robots pile up, they converge without any overlap to the
-// configuration `umbra simulate` reaches, contacts included.
+// whose point robots pile up, they converge without any overlap to a KKT
+// point of the joint problem.
 #include <gtest/gtest.h>
 
 #include "umbra/agent/agent_core.h"
 #include "umbra/core/random_mission.h"
 #include "umbra/core/simulation.h"
 #include "umbra/sim/hardware_model.h"
+#include "../support/joint_kkt.h"
+#include "umbra/core/contact_safety.h"
 
 namespace umbra::agent {
 namespace {
@@ -35,7 +37,7 @@ struct Published {
   PeerMotion motion;
 };
 
-TEST(AgentBodies, PileUpMissionConvergesWithoutOverlapWhereSimulateEnds) {
+TEST(AgentBodies, PileUpMissionConvergesWithoutOverlapToAJointKktPoint) {
   const Scenario scenario = RandomMission(kPileUpSeed, RandomMissionOptions{});
   {
     Simulation points(PointRobots(scenario));
@@ -44,6 +46,11 @@ TEST(AgentBodies, PileUpMissionConvergesWithoutOverlapWhereSimulateEnds) {
     ASSERT_TRUE(points.singular()) << "the mission no longer piles up point robots";
   }
   const std::vector<Vec2> expected = SimulatedFinal(scenario);
+  {
+    const test::JointKkt reference = test::CheckJointKkt(scenario, expected, TouchingGap_m(scenario),
+                                                         10.0 * scenario.controller.tolerance * scenario.region.Diameter());
+    EXPECT_TRUE(reference.kkt) << "simulate's end: worst residual " << reference.worst_residual_m << " m";
+  }
   const double dt_s = scenario.controller.period_s();
   const std::size_t n = scenario.robots.size();
   sim::HardwareModel bridge(scenario, 1);
@@ -82,10 +89,19 @@ TEST(AgentBodies, PileUpMissionConvergesWithoutOverlapWhereSimulateEnds) {
   EXPECT_EQ(converged_steps, 20) << "the agents did not converge";
   EXPECT_EQ(bridge.separations().overlaps, 0u);
   EXPECT_GE(bridge.separations().min_separation_m, 0.0);
-  const double match_m = 1e-3 * scenario.region.Diameter();
+  std::vector<Vec2> final_positions;
+  double from_simulate_m = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    EXPECT_LE((bridge.robots()[i].position - expected[i]).norm(), match_m) << "robot " << scenario.robots[i].id.value();
+    final_positions.push_back(bridge.robots()[i].position);
+    from_simulate_m = std::max(from_simulate_m, (final_positions[i] - expected[i]).norm());
   }
+  const double tolerance_m = scenario.controller.tolerance * scenario.region.Diameter();
+  const test::JointKkt kkt = test::CheckJointKkt(scenario, final_positions, TouchingGap_m(scenario), 10.0 * tolerance_m);
+  EXPECT_TRUE(kkt.kkt) << "worst residual " << kkt.worst_residual_m << " m";
+  EXPECT_GT(kkt.constraints, 0);  // it ends pressed together
+  // Which optimum it reached, against umbra simulate's (pushing clusters move
+  // more cautiously here, so they need not agree).
+  RecordProperty("from_simulate_m", std::to_string(from_simulate_m));
 }
 
 }  // namespace

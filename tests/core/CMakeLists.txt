@@ -3,6 +3,8 @@ umbra_add_test(cell_integrals SOURCES cell_integrals_test.cc reference_quadratur
 umbra_add_test(controller LIBS umbra::core)
 umbra_add_test(joint_projection LIBS umbra::core)
 umbra_add_test(contact_safety LIBS umbra::core)
+# The sweep of random missions (scripts/sweep.sh runs a hundred): label sweep, outside the quick unit run.
+umbra_add_test(random_missions LIBS umbra::core LABELS sweep)
 umbra_add_test(objective SOURCES objective_test.cc reference_quadrature.cc LIBS umbra::core)
 umbra_add_test(scenario LIBS umbra::core)
 # The shipped scenarios/*.yaml are loaded from the source tree.

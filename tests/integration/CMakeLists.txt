@@ -29,3 +29,10 @@ add_test(NAME replay_browser
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/replay_browser_test.sh $<TARGET_FILE:umbra>
           ${PROJECT_SOURCE_DIR}/scenarios/paper-fig3a.yaml)
 set_tests_properties(replay_browser PROPERTIES LABELS integration SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# Robots with bodies on a pile-up mission with 10% loss, through umbra launch (domain 70).
+umbra_add_test(bodies LIBS umbra::supervisor umbra::core LABELS integration ENV SKIP_DEFAULT_XML_FILE=1)
+target_compile_definitions(bodies_test PRIVATE
+  UMBRA_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  UMBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(bodies_test umbra umbra-agent umbra-sim)

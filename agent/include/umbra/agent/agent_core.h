@@ -114,8 +114,12 @@ class AgentCore {
   std::vector<Vec2> TrustedPeers(double now_s) const;
   /// This robot (first) and every peer heard, for the joint projection.
   std::vector<TeamMemberState> TeamView(const StepOutput& out) const;
-  /// The command after the closing-speed bounds of every peer with a body.
-  void KeepClear(double now_s, StepOutput& out) const;
+  /// The command after the closing-speed bounds of every peer with a body:
+  /// the closest velocity that obeys them all (contact_safety.h).
+  void KeepClear(double now_s, const std::vector<TeamMemberState>& view, StepOutput& out) const;
+  /// The peers in `view` as this robot's neighbours (ages now).
+  std::vector<NeighbourMotion> NeighbourMotions(double now_s, const std::vector<TeamMemberState>& view) const;
+  OwnMotion SelfMotion(double now_s, const TeamMemberState& self) const;
   /// The box the robots that share this robot's contact cluster (and any
   /// that can join it within a step) are in, or nullopt when it is alone.
   std::optional<Box> ClusterBox(const std::vector<TeamMemberState>& view) const;

@@ -18,6 +18,7 @@
 #pragma once
 
 #include <span>
+#include <vector>
 
 #include "umbra/core/geometry.h"
 #include "umbra/core/scenario.h"
@@ -40,6 +41,10 @@ struct OwnMotion {
   double age_s = 0.0;            ///< age of the pose, s (>= 0)
   double speed_mps = 0.0;        ///< measured with the pose, m/s
   double max_speed_mps = 1.0;    ///< m/s (> 0)
+  /// The half-planes its centre must stay in (its body inside the region):
+  /// the bridge stops a robot there, so the velocity chosen must not lean
+  /// on them (what a wall takes off could turn it towards a neighbour).
+  std::vector<HalfPlane> walls;
 };
 
 struct SafetyOptions {
@@ -81,6 +86,16 @@ double CommandValidity_s(const Scenario& scenario);
 /// the design ages: a neighbour's state one period plus one pose period plus
 /// 10 ms old, this robot's pose one pose period plus 5 ms.
 SafetyOptions SafetyOptionsFor(const Scenario& scenario);
+
+/// The clearance bodies keep, m: half the contact tolerance (tolerance ·
+/// diameter(E)), so that touching robots can still slide past each other
+/// under their bounds; 0 for missions of point robots. `umbra simulate` and
+/// the agents keep it alike.
+double ContactClearance_m(const Scenario& scenario);
+
+/// Bodies this close (gap to r_i + r_j) count as touching, m: the clearance
+/// plus tolerance·diameter(E).
+double TouchingGap_m(const Scenario& scenario);
 
 /// How far away a neighbour can be and still constrain a robot in the next
 /// second (both at top speed), m: the box an agent must hear for safety.

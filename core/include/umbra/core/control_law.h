@@ -31,6 +31,9 @@ struct AgentControl {
   /// StepInside along velocity_mps).
   std::optional<Vec2> displacement_m;
   std::size_t cluster_size = 1;  ///< robots in its contact cluster, itself included
+  /// Team indices of its contact cluster's members (itself included), when
+  /// it is in one; empty for a robot alone.
+  std::vector<int> cluster;
 };
 
 /// The control law for the robot at x, alone (no body within reach): the

@@ -29,7 +29,7 @@ struct ActiveConstraint {
   /// λ in the paper's sign convention (λ = -(AAᵀ)⁻¹A∇H): <= 0 where the
   /// constraint holds the robot back; gradient units.
   double multiplier = 0.0;
-  /// Slack to the edge, or gap to the other body (|x_i - x_j| - r_i - r_j), m.
+  /// Slack to the edge, or gap between the bodies (|x_i - x_j| - r_i - r_j), m.
   double gap_m = 0.0;
 };
 
@@ -63,18 +63,18 @@ struct MemberStep {
 struct ClusterOptions {
   double period_s = 0.05;       ///< Δt, > 0
   double gain_per_s = 1.0;      ///< > 0
-  /// A constraint this close is reported as active (and a pair as touching), m.
+  /// A constraint this close is reported as active (and a pair as touching,
+  /// beyond the standoff), m.
   double contact_tolerance_m = 1e-9;
-  /// Bodies are kept this much further apart than r_i + r_j, m (>= 0). The
-  /// agents keep a small standoff so that touching robots can still slide
-  /// past each other under their closing-speed bounds (contact_safety.h).
+  /// Bodies are kept this much further apart than r_i + r_j, m (>= 0): the
+  /// clearance the agents' buffered half-planes leave (ContactClearance_m).
   double standoff_m = 0.0;
 };
 
 struct ClusterStep {
   std::vector<MemberStep> members;  ///< in member order
-  /// τ in the QP below: gain·Δt, or less, so that no member's free step
-  /// (τ·∇_iH/s_i) exceeds its reach max_speed·Δt. Seconds.
+  /// τ = gain·Δt; a member whose free step τ·∇_iH/s_i would exceed its reach
+  /// max_speed·Δt takes a smaller one of its own (its speed clamped). Seconds.
   double step_size_s = 0.0;
   bool solved = false;  ///< the QP's active-set solver converged
 };
@@ -83,21 +83,22 @@ struct ClusterStep {
 double BodyGap(const Vec2& a, double radius_a_m, const Vec2& b, double radius_b_m);
 
 /// The projected-gradient step of one cluster: Δ minimises
-/// Σ_i (s_i/2τ)|Δ_i|² - ∇_iH·Δ_i subject to the constraints linearised at
+/// Σ_i (s_i/2τ_i)·Δ_iᵀW_i⁻¹Δ_i - ∇_iH·Δ_i (τ_i: see step_size_s; W_i the
+/// member's step damping) subject to the constraints linearised at
 /// the current positions (every member's edges; every pair with r_i + r_j > 0
 /// whose gap is within both reaches). Its fixed points (Δ = 0) are exactly the
 /// KKT points of the joint problem, with multipliers ν = -λ; H rises along Δ
-/// (∇H·Δ >= Σ s_i|Δ_i|²/τ); and x + Δ satisfies every linearised constraint,
+/// (∇H·Δ >= ΔᵀMΔ); and x + Δ satisfies every linearised constraint,
 /// so no two bodies overlap along the straight moves. Preconditions: members
 /// inside the eroded region and not overlapping, options valid.
 ClusterStep SolveClusterStep(const ConvexPolygon& region, std::span<const ClusterMember> members,
                              const ClusterOptions& options);
 
 /// Groups of robots that can touch within one step: pairs with r_i + r_j > 0
-/// and a gap within their combined reach (max_step_m), joined transitively.
-/// Every robot is in exactly one group (alone if it touches nobody); groups
-/// and their members are in ascending index order.
+/// whose gap, less `standoff_m`, is within their combined reach (max_step_m),
+/// joined transitively. Every robot is in exactly one group (alone if it
+/// touches nobody); groups and their members are in ascending index order.
 std::vector<std::vector<int>> FindContactClusters(std::span<const Vec2> positions, std::span<const double> radii_m,
-                                                  std::span<const double> max_step_m);
+                                                  std::span<const double> max_step_m, double standoff_m = 0.0);
 
 }  // namespace umbra

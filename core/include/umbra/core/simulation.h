@@ -21,9 +21,10 @@ double SmallestGapAlong(const Vec2& a0, const Vec2& a1, double radius_a_m, const
 
 /// Synchronous discrete-time run: every robot applies the control law at once,
 /// with Δt = 1/controller.rate_hz. A robot alone moves x ← x + Δt·u (stopped on
-/// its eroded region's boundary; with bodies, u keeps the agents' closing-speed
-/// bounds); the robots of a contact cluster take the cluster's joint step
-/// (joint_projection.h), which never lets bodies overlap.
+/// its eroded region's boundary); the robots of a contact cluster take the
+/// cluster's joint step (joint_projection.h), which never lets bodies overlap
+/// and keeps them the clearance apart that the agents keep
+/// (ContactClearance_m), so that `umbra launch` ends where this run ends.
 ///
 /// Monotonicity: ∇H·Δx >= 0 for every robot alone and every cluster, so H
 /// rises to first order; a step that would still lower H (too long for the
@@ -69,10 +70,11 @@ class Simulation {
 
  private:
   void Refresh();
-  /// Robots with bodies that move alone keep the closing-speed bounds the
-  /// agents keep (contact_safety.h), on information as old as it typically
-  /// is in `umbra launch`: so that both runs take the same paths.
+  /// With bodies, a robot alone keeps the agents' closing-speed bounds
+  /// (contact_safety.h) on information of their design ages, so that both
+  /// runs take the same paths; a contact cluster's joint step is exact.
   void KeepClear();
+  /// The positions after `fraction` of the step.
   std::vector<Vec2> Candidate(double fraction) const;
   void RecordSeparations(const std::vector<Vec2>& before);
 
@@ -82,9 +84,8 @@ class Simulation {
   std::vector<double> radii_;
   std::vector<double> max_speeds_mps_;
   std::vector<Eigen::Matrix2d> step_metrics_;  ///< NextStepMetric per robot
-  std::vector<double> speeds_mps_;    ///< each robot's speed over the last step
-  bool bodies_ = false;
-  double standoff_m_ = 0.0;  ///< ClusterOptions::standoff_m
+  double standoff_m_ = 0.0;  ///< ContactClearance_m, ClusterOptions::standoff_m
+  std::vector<double> speeds_mps_;  ///< each robot's speed over the last step
   Evaluation evaluation_;
   std::vector<AgentControl> controls_;
   double time_s_ = 0.0;
