@@ -27,7 +27,11 @@ avoid:                        # phi_2: observers to stay away from
   - {mean: [2.8, 6.8], sigma2: 0.1, weight: 0.15}   # beside the top-left peak
   - {mean: [7.3, 1.8], sigma2: 0.1, weight: 0.15}   # beside the bottom-right peak
 
-robots:                       # a 5 x 2 cluster in the bottom-left corner
+# Every robot is a disc of radius 0.1 m (a TurtleBot-sized robot): bodies stay
+# inside the region and never overlap (docs/scenario.md, robot_radius_m).
+robot_radius_m: 0.1
+
+robots:                       # a 5 x 2 cluster in the bottom-left corner, 20 cm apart
   - {id: 1, start: [0.5, 0.5]}
   - {id: 2, start: [0.9, 0.5]}
   - {id: 3, start: [1.3, 0.5]}

@@ -122,6 +122,9 @@ avoid:
   - {mean: [27.0, 22.5], sigma2: 2.0, weight: 0.5}
   - {mean: [20.0, 31.0], sigma2: 2.0, weight: 0.5}
 
+# Every robot is a disc of radius 0.25 m.
+robot_radius_m: 0.25
+
 robots:
   - {id: 1, start: [3.21, 2.53]}
   - {id: 2, start: [7.09, 2.44]}

@@ -22,6 +22,8 @@ while [[ $# -gt 0 ]]; do
 done
 [[ -x $umbra ]] || { echo "sweep.sh: no $umbra; build first (scripts/build.sh)" >&2; exit 2; }
 mkdir -p "$out"
+# Run a copy: a rebuild during the sweep must not swap the binary under it.
+cp "$umbra" "$out/umbra" && umbra=$out/umbra
 table=$out/sweep.csv
 echo "seed,robots,exit,outcome,time_s,wall_s,min_separation_m,overlaps,contacts,h_decreases" > "$table"
 field() { sed -n "s/.*\"$1\": *\([^,}]*\).*/\1/p" "$2" | head -1 | tr -d '"'; }

@@ -136,7 +136,11 @@ OwnMotion AgentCore::SelfMotion(double now_s, const TeamMemberState& self) const
 void AgentCore::KeepClear(double now_s, const std::vector<TeamMemberState>& view, StepOutput& out) const {
   const SafeVelocity safe = LimitApproach(SelfMotion(now_s, view[0]), out.velocity_mps, NeighbourMotions(now_s, view),
                                           SafetyOptionsFor(*scenario_));
-  out.velocity_mps = safe.velocity_mps;
+  // Alone and turned against its gradient by the bounds: hold, as umbra
+  // simulate does. (In a cluster a robot may move against its own gradient:
+  // the joint step pushes it.)
+  const bool against = out.control.cluster.empty() && out.terms.gradient.dot(safe.velocity_mps) < 0.0;
+  out.velocity_mps = against ? Vec2::Zero() : safe.velocity_mps;
   out.safety_limited = safe.limiting;
 }
 

@@ -60,6 +60,8 @@ double RowDot(const Row& row, const std::vector<Vec2>& delta) {
 // the Lloyd-like step of a robot alone, clamped to its speed like
 // CommandVelocity. Members without density (s_i = 0, nothing to do) are
 // given the smallest stiffness of the others, so that they can be pushed.
+constexpr double kPassive = 1e-5;
+
 std::vector<double> Stiffness(std::span<const ClusterMember> m, const ClusterOptions& o) {
   const double tau = o.gain_per_s * o.period_s;
   std::vector<double> k(m.size(), 0.0);
@@ -73,8 +75,9 @@ std::vector<double> Stiffness(std::span<const ClusterMember> m, const ClusterOpt
     if (v > 0.0) smallest = smallest > 0.0 ? std::min(smallest, v) : v;
     largest = std::max(largest, v);
   }
-  // Wider spans cost the dual its accuracy (a violated row stops the step).
-  for (double& v : k) v = std::max(v > 0.0 ? v : smallest, 1e-5 * largest);
+  // Wider spans cost the dual its accuracy (a violated row stops the step):
+  // a member whose cell holds under 1e-5 of the others' density is passive.
+  for (double& v : k) v = std::max(v > 0.0 ? v : smallest, kPassive * largest);
   return k;
 }
 
@@ -126,17 +129,29 @@ ClusterStep SolveClusterStep(const ConvexPolygon& region, std::span<const Cluste
 
   // Δ = M⁻¹(g - Aᵀν); d_i = M_iΔ_i = g_i - (Aᵀν)_i.
   std::vector<Vec2> push(m.size(), Vec2::Zero());
+  std::vector<double> pressed(m.size(), 0.0);  // Σ ν over the member's rows
   for (Eigen::Index r = 0; r < n; ++r) {
     push[rows[r].a] += dual.nu(r) * rows[r].normal;
-    if (rows[r].b >= 0) push[rows[r].b] -= dual.nu(r) * rows[r].normal;
+    pressed[rows[r].a] += dual.nu(r);
+    if (rows[r].b >= 0) {
+      push[rows[r].b] -= dual.nu(r) * rows[r].normal;
+      pressed[rows[r].b] += dual.nu(r);
+    }
   }
   std::vector<Vec2> delta(m.size());
   for (std::size_t i = 0; i < m.size(); ++i) {
     out.members[i].direction = m[i].gradient - push[i];
     delta[i] = inverse_metric[i] * out.members[i].direction;
     // Judged as for a robot alone: |d_i|/s_i, undamped (zero without density).
+    // A d_i at the round-off of the pushes that cancel in it is zero: a robot
+    // whose cell holds (almost) no density would otherwise divide noise by s_i.
+    // A passive member (stiffness raised to the floor) has, like a robot
+    // without density, nothing to do: it is pushed, not judged.
     const double s_i = m[i].gradient_scale;
-    out.members[i].normalized_direction_m = s_i > 0.0 ? out.members[i].direction.norm() / s_i : 0.0;
+    const double noise = 1e-10 * (m[i].gradient.norm() + push[i].norm() + pressed[i]);
+    const double d_i = out.members[i].direction.norm();
+    const bool passive = s_i / out.step_size_s < stiffness[i] * (1.0 - 1e-12) && m[i].gradient.norm() / (m[i].max_speed_mps * options.period_s) < stiffness[i] * (1.0 - 1e-12);
+    out.members[i].normalized_direction_m = s_i > 0.0 && d_i > noise && !passive ? d_i / s_i : 0.0;
   }
   // The trust region, and any row the solver left violated beyond round-off:
   // shrink the whole step (Δ = 0 is feasible and the feasible set convex, so

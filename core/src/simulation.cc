@@ -86,6 +86,9 @@ void Simulation::KeepClear() {
       self.walls.push_back(BodyHalfPlane(problem_.region, k, radii_[i]));
     }
     c.velocity_mps = LimitApproach(self, c.velocity_mps, others, options).velocity_mps;
+    // Turned against its gradient (off a wall it presses, away from a
+    // neighbour): it holds instead, so that the team's step still raises H.
+    if (evaluation_.agents[i].gradient.dot(c.velocity_mps) < 0.0) c.velocity_mps = Vec2::Zero();
   }
 }
 

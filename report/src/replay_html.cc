@@ -1,5 +1,7 @@
 #include "umbra/report/replay_html.h"
 
+#include "umbra/core/contact_safety.h"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -99,7 +101,15 @@ nlohmann::json ReplayData(const Scenario& scenario, const ReplayFrames& frames) 
   const double quantum_m = std::pow(10.0, std::floor(std::log10(scenario.region.Diameter())) - 5);
   nlohmann::json ids = nlohmann::json::array(), t = nlohmann::json::array();
   nlohmann::json h = nlohmann::json::array(), rows = nlohmann::json::array();
-  for (RobotId id : frames.ids) ids.push_back(id.value());
+  nlohmann::json radii = nlohmann::json::array();
+  for (RobotId id : frames.ids) {
+    ids.push_back(id.value());
+    double radius_m = 0.0;
+    for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
+      if (scenario.robots[i].id == id) radius_m = scenario.RadiusOf(i);
+    }
+    radii.push_back(radius_m);
+  }
   for (std::size_t f = 0; f < frames.t_s.size(); ++f) {
     t.push_back(RoundSignificant(frames.t_s[f], 9));
     h.push_back(frames.h[f] ? nlohmann::json(RoundSignificant(*frames.h[f], 9)) : nlohmann::json());
@@ -115,6 +125,8 @@ nlohmann::json ReplayData(const Scenario& scenario, const ReplayFrames& frames) 
           {"interest", Means(scenario.interest)},
           {"avoid", Means(scenario.avoid)},
           {"ids", ids},
+          {"radii", radii},
+          {"touching", TouchingGap_m(scenario)},
           {"t", t},
           {"H", h},
           {"frames", rows}};

@@ -211,6 +211,27 @@ inline constexpr std::string_view kReplayScript = R"js(
     if (F) {
       extendTrails(frame);
       ctx.drawImage(trail, 0, 0, mapW, mapH);
+      // Bodies to scale, and a bar across each contact.
+      var pxPerM = Math.abs(X([1, 0]) - X([0, 0]));
+      ctx.fillStyle = 'rgba(144,164,174,0.45)'; ctx.strokeStyle = '#37474f'; ctx.lineWidth = 1;
+      for (var b = 0; b < n; b++) {
+        var q = position(frame, b), rad = D.radii ? D.radii[b] : 0;
+        if (!q || !(rad > 0)) continue;
+        ctx.beginPath(); ctx.arc(X(q), Y(q), rad * pxPerM, 0, 2 * Math.PI); ctx.fill(); ctx.stroke();
+      }
+      ctx.strokeStyle = '#e65100'; ctx.lineWidth = 3;
+      for (var a = 0; a < n && D.radii; a++) {
+        for (var c = a + 1; c < n; c++) {
+          var pa = position(frame, a), pc = position(frame, c), ra = D.radii[a], rc = D.radii[c];
+          if (!pa || !pc || !(ra + rc > 0)) continue;
+          var dx = pc[0] - pa[0], dy = pc[1] - pa[1], dist = Math.sqrt(dx * dx + dy * dy);
+          if (dist - ra - rc > D.touching || dist <= 0) continue;
+          var mx = pa[0] + dx * ra / (ra + rc), my = pa[1] + dy * ra / (ra + rc);
+          var ux = -dy / dist * 5 / pxPerM, uy = dx / dist * 5 / pxPerM;
+          ctx.beginPath(); ctx.moveTo(X([mx + ux, my + uy]), Y([mx + ux, my + uy]));
+          ctx.lineTo(X([mx - ux, my - uy]), Y([mx - ux, my - uy])); ctx.stroke();
+        }
+      }
       ctx.fillStyle = '#000'; ctx.font = '13px sans-serif';
       for (var r = 0; r < n; r++) {
         var p = position(frame, r);

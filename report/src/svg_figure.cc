@@ -1,5 +1,10 @@
 #include "umbra/report/svg_figure.h"
 
+#include <map>
+
+#include "umbra/core/contact_safety.h"
+#include "umbra/core/joint_projection.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -158,6 +163,36 @@ std::vector<Vec2> DropSubPixelSteps(const Canvas& canvas, const std::vector<Vec2
   return out;
 }
 
+// Each robot's body at its final position, to scale, and a bar across every
+// contact (bodies within TouchingGap_m).
+void DrawBodies(const Scenario& scenario, const Canvas& canvas, const std::vector<RobotTrack>& tracks,
+                std::ostringstream& out) {
+  std::map<RobotId, double> radius;
+  for (std::size_t i = 0; i < scenario.robots.size(); ++i) radius[scenario.robots[i].id] = scenario.RadiusOf(i);
+  const double px_per_m = (canvas.Map(Vec2(1.0, 0.0)) - canvas.Map(Vec2::Zero())).norm();
+  for (const RobotTrack& track : tracks) {
+    const double r = radius.count(track.id) ? radius[track.id] : 0.0;
+    if (r <= 0.0 || track.path.empty()) continue;
+    const Vec2 end = canvas.Map(track.path.back());
+    out << "<circle class=\"body\" cx=\"" << end.x() << "\" cy=\"" << end.y() << "\" r=\"" << r * px_per_m << "\"/>\n";
+  }
+  const double touching_m = TouchingGap_m(scenario);
+  for (std::size_t a = 0; a < tracks.size(); ++a) {
+    for (std::size_t b = a + 1; b < tracks.size(); ++b) {
+      if (tracks[a].path.empty() || tracks[b].path.empty()) continue;
+      const double ra = radius[tracks[a].id], rb = radius[tracks[b].id];
+      const Vec2 pa = tracks[a].path.back(), pb = tracks[b].path.back();
+      if (ra + rb <= 0.0 || BodyGap(pa, ra, pb, rb) > touching_m) continue;
+      const Vec2 mid = canvas.Map(pa + (ra / (ra + rb)) * (pb - pa));
+      const Vec2 along = (canvas.Map(pb) - canvas.Map(pa)).normalized();
+      const Vec2 across(-along.y(), along.x());
+      const Vec2 p = mid + 5.0 * across, q = mid - 5.0 * across;
+      out << "<line class=\"contact\" x1=\"" << p.x() << "\" y1=\"" << p.y() << "\" x2=\"" << q.x() << "\" y2=\"" << q.y()
+          << "\"/>\n";
+    }
+  }
+}
+
 }  // namespace
 
 std::string RenderFigure(const Scenario& scenario, const std::vector<ConvexPolygon>& final_cells,
@@ -175,6 +210,8 @@ std::string RenderFigure(const Scenario& scenario, const std::vector<ConvexPolyg
          ".interest{fill:none;stroke:#000;stroke-width:1.4}"
          ".avoid{fill:none;stroke:#000;stroke-width:1.4}"
          ".start{fill:#fff;stroke:#000;stroke-width:1}"
+         ".body{fill:none;stroke:#37474f;stroke-width:1.5}"
+         ".contact{stroke:#e65100;stroke-width:3;stroke-linecap:round}"
          ".label{font-size:13px;fill:#000;paint-order:stroke;stroke:#fff;stroke-width:3px}"
          ".caption{font-size:12px;fill:#444}</style>\n"
       << "<rect width=\"100%\" height=\"100%\" fill=\"#fff\"/>\n";
@@ -196,6 +233,7 @@ std::string RenderFigure(const Scenario& scenario, const std::vector<ConvexPolyg
         << "<circle class=\"start\" cx=\"" << start.x() << "\" cy=\"" << start.y()
         << "\" r=\"2.5\"/>\n";
   }
+  DrawBodies(scenario, canvas, tracks, out);
   for (const RobotTrack& track : tracks) {
     const Vec2 end = canvas.Map(track.path.back());
     // Screen y grows downwards; the label sits on the side away from the centre.

@@ -63,7 +63,7 @@ TEST(AgentBodies, PileUpMissionConvergesWithoutOverlapToAJointKktPoint) {
   }
   int converged_steps = 0;
   const int substeps = static_cast<int>(std::round(scenario.hardware.rate_hz * dt_s));
-  for (int step = 1; step <= static_cast<int>(120.0 / dt_s) && converged_steps < 20; ++step) {
+  for (int step = 1; step <= static_cast<int>(scenario.controller.max_time_s / dt_s) && converged_steps < 20; ++step) {
     const double now_s = step * dt_s;
     std::vector<Published> next = published;
     bool all_converged = true;

@@ -589,3 +589,57 @@ TEST(HardwareOptions, DefaultsAreValid) { EXPECT_NO_THROW(HardwareOptions{}.Vali
 
 }  // namespace
 }  // namespace umbra
+
+namespace umbra {
+namespace {
+
+INSTANTIATE_TEST_SUITE_P(
+    BadBodies, ScenarioRejectsEdit,
+    ::testing::Values(
+        BadEdit{"NegativeRobotRadius", "robot_radius_m", "-0.1", "robot_radius_m", "must be >= 0"},
+        BadEdit{"NonFiniteRobotRadius", "robot_radius_m", ".inf", "robot_radius_m", "finite"},
+        BadEdit{"NegativeOwnRadius", "robots", "[{id: 1, start: [1, 1], radius_m: -1}, {id: 2, start: [5, 5]}]",
+                "robots[0].radius_m", "must be >= 0"},
+        BadEdit{"BodyThroughAnEdge", "robots", "[{id: 1, start: [0.1, 5], radius_m: 0.2}, {id: 2, start: [5, 5]}]",
+                "robots[0].start", "is 0.1 m from region edge 3, closer than the robot's radius 0.2 m"},
+        BadEdit{"OverlappingStarts", "robots",
+                "[{id: 1, start: [1, 1], radius_m: 0.6}, {id: 2, start: [2, 1], radius_m: 0.6}]", "robots[1].start",
+                "overlaps robots[0] (id 1): the starts are 1 m apart, less than the radii 0.6 + 0.6 m"}),
+    EditName);
+
+TEST(ScenarioBodies, TouchingStartsAndBodiesOnTheBoundaryAreAccepted) {
+  const Scenario s = ParseScenario(Build({{"robots", "[{id: 1, start: [0.5, 5], radius_m: 0.5}, {id: 2, start: [1.5, 5]}]"},
+                                          {"robot_radius_m", "0.5"}})
+                                       .text,
+                                   kSource);
+  EXPECT_EQ(s.RadiusOf(0), 0.5);
+  EXPECT_EQ(s.RadiusOf(1), 0.5);  // the mission's robot_radius_m
+}
+
+TEST(ScenarioBodies, ARegionTooSmallForTheLargestBodyIsRejected) {
+  // The incircle of this right triangle has radius 2 - √2: a body a
+  // nanometre larger starts at its centre within the boundary's round-off
+  // tolerance, but fits nowhere, so the eroded region is empty.
+  const double centre = 2.0 - std::sqrt(2.0);
+  char text[256];
+  std::snprintf(text, sizeof text,
+                "region: [[0, 0], [2, 0], [0, 2]]\ninterest: [{mean: [0.5, 0.5], sigma2: 0.5}]\n"
+                "robots: [{id: 1, start: [%.17g, %.17g], radius_m: %.17g}]\n",
+                centre, centre, centre + 1e-9);
+  const ScenarioError e = ParseError(text);
+  EXPECT_THAT(e.what(), HasSubstr("eroded by the largest robot radius"));
+}
+
+TEST(ScenarioBodies, RoundTripsThroughYamlWithRadii) {
+  const Scenario s = ParseScenario(Build({{"robots", "[{id: 1, start: [1, 1], radius_m: 0.25}, {id: 2, start: [3, 1]}]"},
+                                          {"robot_radius_m", "0.4"}})
+                                       .text,
+                                   kSource);
+  const Scenario back = ParseScenario(ScenarioToYaml(s), "back.yaml");
+  EXPECT_EQ(back.Radii(), s.Radii());
+  EXPECT_EQ(back.robots[1].start, s.robots[1].start);
+  EXPECT_EQ(back.k2, s.k2);
+}
+
+}  // namespace
+}  // namespace umbra

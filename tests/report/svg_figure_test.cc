@@ -64,3 +64,39 @@ TEST_F(SvgFigure, ShadingIsOpaqueAndClippedToTheRegion) {
 
 }  // namespace
 }  // namespace umbra::report
+
+namespace umbra::report {
+namespace {
+
+TEST(SvgFigureBodies, DrawsEachBodyToScaleAndABarAcrossEachContact) {
+  const Scenario scenario = ParseScenario(R"(
+region: [[0, 0], [4, 0], [4, 3], [0, 3]]
+interest: [{mean: [2.0, 1.5], sigma2: 0.5}]
+robot_radius_m: 0.5
+robots:
+  - {id: 1, start: [0.5, 0.5]}
+  - {id: 2, start: [2.5, 0.5], radius_m: 0.25}
+  - {id: 3, start: [3.5, 2.5]}
+)",
+                                          "bodies");
+  // Robots 1 and 2 end touching: 0.75 m apart, radii 0.5 + 0.25.
+  const std::vector<RobotTrack> tracks{{RobotId(1), {Vec2(0.5, 0.5), Vec2(1.5, 1.5)}},
+                                       {RobotId(2), {Vec2(2.5, 0.5), Vec2(2.25, 1.5)}},
+                                       {RobotId(3), {Vec2(3.5, 2.5), Vec2(3.4, 2.4)}}};
+  FigureOptions options;
+  options.width_px = 400;  // 4 m wide: 100 px per metre less the margins
+  const std::string svg = RenderFigure(scenario, {}, tracks, options);
+  EXPECT_EQ(Count(svg, "class=\"body\""), 3);
+  EXPECT_EQ(Count(svg, "class=\"contact\""), 1);
+  // The 0.25 m body is drawn half as wide as the 0.5 m ones.
+  const auto radius_of = [&svg](std::size_t nth) {
+    std::size_t at = 0;
+    for (std::size_t k = 0; k <= nth; ++k) at = svg.find("class=\"body\"", at + 1);
+    const std::size_t r = svg.find(" r=\"", at) + 4;
+    return std::stod(svg.substr(r, svg.find('"', r) - r));
+  };
+  EXPECT_NEAR(radius_of(1), 0.5 * radius_of(0), 1e-6 * radius_of(0));
+}
+
+}  // namespace
+}  // namespace umbra::report
