@@ -38,10 +38,16 @@ Simulation::Simulation(const Scenario& scenario)
     max_speeds_mps_.push_back(scenario.MaxSpeedOf(i));
     step_metrics_.push_back(Eigen::Matrix2d::Identity());
     speeds_mps_.push_back(0.0);
-
   }
   // The clearance the agents keep (contact_safety.h): both runs end in one place.
   standoff_m_ = ContactClearance_m(scenario);
+  double largest_radius_m = 0.0, top_speed_mps = 0.0;
+  for (std::size_t i = 0; i < radii_.size(); ++i) {
+    largest_radius_m = std::max(largest_radius_m, radii_[i]);
+    top_speed_mps = std::max(top_speed_mps, max_speeds_mps_[i]);
+  }
+  range_m_ = SafetyRange_m(2.0 * largest_radius_m, top_speed_mps, SafetyOptionsFor(scenario),
+                           SafetyOptionsFor(scenario).min_neighbour_age_s);
   evaluation_ = Evaluate(problem_, positions_);
   RecordSeparations(positions_);
   Refresh();
@@ -79,7 +85,9 @@ void Simulation::KeepClear() {
     if (c.displacement_m) continue;  // in a cluster: the joint step keeps it clear
     std::vector<NeighbourMotion> others;
     for (std::size_t j = 0; j < positions_.size(); ++j) {
-      if (j != i) others.push_back({positions_[j], radii_[j], 0.0, speeds_mps_[j], max_speeds_mps_[j]});
+      // Only neighbours that can bind within the next second (SafetyRange_m).
+      if (j == i || (positions_[j] - positions_[i]).norm() > range_m_) continue;
+      others.push_back({positions_[j], radii_[j], 0.0, speeds_mps_[j], max_speeds_mps_[j]});
     }
     OwnMotion self{positions_[i], radii_[i], 0.0, speeds_mps_[i], max_speeds_mps_[i], {}};
     for (std::size_t k = 0; k < problem_.region.size(); ++k) {

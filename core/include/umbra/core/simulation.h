@@ -85,6 +85,7 @@ class Simulation {
   std::vector<double> max_speeds_mps_;
   std::vector<Eigen::Matrix2d> step_metrics_;  ///< NextStepMetric per robot
   double standoff_m_ = 0.0;  ///< ContactClearance_m, ClusterOptions::standoff_m
+  double range_m_ = 0.0;     ///< SafetyRange_m: farther robots cannot bind
   std::vector<double> speeds_mps_;  ///< each robot's speed over the last step
   Evaluation evaluation_;
   std::vector<AgentControl> controls_;
