@@ -150,7 +150,8 @@ ClusterStep SolveClusterStep(const ConvexPolygon& region, std::span<const Cluste
     const double s_i = m[i].gradient_scale;
     const double noise = 1e-10 * (m[i].gradient.norm() + push[i].norm() + pressed[i]);
     const double d_i = out.members[i].direction.norm();
-    const bool passive = s_i / out.step_size_s < stiffness[i] * (1.0 - 1e-12) && m[i].gradient.norm() / (m[i].max_speed_mps * options.period_s) < stiffness[i] * (1.0 - 1e-12);
+    const double own_stiffness = std::max(s_i / out.step_size_s, m[i].gradient.norm() / (m[i].max_speed_mps * options.period_s));
+    const bool passive = own_stiffness < stiffness[i] * (1.0 - 1e-12);
     out.members[i].normalized_direction_m = s_i > 0.0 && d_i > noise && !passive ? d_i / s_i : 0.0;
   }
   // The trust region, and any row the solver left violated beyond round-off:

@@ -76,6 +76,11 @@ inline JointKkt CheckJointKkt(const Scenario& scenario, const std::vector<Vec2>&
       g.segment<2>(2 * a) = t.gradient;
       scale[a] = std::max(GradientScale(problem.k1, t.interest.mass, problem.k2, t.avoid.mass), 1e-300);
     }
+    if (k > 24) {  // 2^k active sets: too many to try
+      out.kkt = false;
+      out.worst_residual_m = 1e300;
+      return out;
+    }
     Eigen::VectorXd weighted_g = g;
     for (int b = 0; b < m; ++b) weighted_g.segment<2>(2 * b) /= scale[b];
     double best = 1e300;
