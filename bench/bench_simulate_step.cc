@@ -39,7 +39,7 @@ Scenario MakeScenario(int robots, bool pairs = false, double radius_m = 0.0) {
     }
     starts = kept;
   }
-  for (std::size_t i = 0; i < starts.size(); ++i) s.robots.push_back({RobotId(static_cast<int>(i) + 1), starts[i], {}});
+  for (std::size_t i = 0; i < starts.size(); ++i) s.robots.push_back({RobotId(static_cast<int>(i) + 1), starts[i], {}, {}});
   s.controller.gain_per_s = 4.0;
   s.controller.rate_hz = 10.0;
   s.controller.tolerance = 1e-9;  // never converged: every iteration steps

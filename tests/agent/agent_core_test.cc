@@ -27,10 +27,10 @@ Scenario FourRobots() {
   scenario.region = ConvexPolygon::FromVertices({{0, 0}, {100, 0}, {100, 100}, {0, 100}});
   scenario.interest.components.push_back({Vec2(50, 50), Eigen::Matrix2d::Identity() * 100.0, 1.0});
   scenario.avoid.components.push_back({Vec2(5, 5), Eigen::Matrix2d::Identity(), 0.1});
-  scenario.robots.push_back({RobotId(1), Vec2(10, 10), {}});
-  scenario.robots.push_back({RobotId(2), Vec2(90, 10), {}});
-  scenario.robots.push_back({RobotId(3), Vec2(10, 90), {}});
-  scenario.robots.push_back({RobotId(4), Vec2(90, 90), {}});
+  scenario.robots.push_back({RobotId(1), Vec2(10, 10), {}, {}});
+  scenario.robots.push_back({RobotId(2), Vec2(90, 10), {}, {}});
+  scenario.robots.push_back({RobotId(3), Vec2(10, 90), {}, {}});
+  scenario.robots.push_back({RobotId(4), Vec2(90, 90), {}, {}});
   scenario.hardware.max_speed_mps = 1.0;
   scenario.Validate();
   return scenario;

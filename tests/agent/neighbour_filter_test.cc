@@ -90,8 +90,8 @@ TEST(AgentCoreUnmatch, APeerUnmatchedInsideTheBoxReopensItAndIsKept) {
   scenario.region = Square(100.0);
   scenario.interest.components.push_back({Vec2(50, 50), Eigen::Matrix2d::Identity() * 100.0, 1.0});
   scenario.avoid.components.push_back({Vec2(5, 5), Eigen::Matrix2d::Identity(), 0.1});
-  scenario.robots.push_back({RobotId(2), Vec2(12, 10), {}});
-  for (const auto& [id, p] : at) scenario.robots.push_back({RobotId(id), p, {}});
+  scenario.robots.push_back({RobotId(2), Vec2(12, 10), {}, {}});
+  for (const auto& [id, p] : at) scenario.robots.push_back({RobotId(id), p, {}, {}});
   scenario.hardware.max_speed_mps = 1.0;
   scenario.Validate();
   AgentCore core(RobotId(2), /*neighbour_filter=*/true, /*startup_wait_s=*/0.0);
@@ -206,7 +206,7 @@ Scenario TeamScenario(int side) {
   int id = 1;
   for (int j = 0; j < side; ++j) {
     for (int i = 0; i < side; ++i) {
-      s.robots.push_back({RobotId(id++), Vec2(1.0 + 2.0 * i + 0.1 * (j % 3), 1.0 + 1.5 * j + 0.07 * (i % 4)), {}});
+      s.robots.push_back({RobotId(id++), Vec2(1.0 + 2.0 * i + 0.1 * (j % 3), 1.0 + 1.5 * j + 0.07 * (i % 4)), {}, {}});
     }
   }
   s.controller.gain_per_s = 4.0;

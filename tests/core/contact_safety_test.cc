@@ -74,7 +74,7 @@ Outcome Play(std::vector<Body> bodies, double delay_s, double loss, std::uint64_
         if (heard[i][j]) others.push_back({heard[i][j]->position, bodies[j].radius_m, t - heard[i][j]->measured_s,
                                            heard[i][j]->speed_mps, top_speed});
       }
-      const OwnMotion self{b.position, b.radius_m, 0.0, b.velocity.norm(), top_speed};
+      const OwnMotion self{b.position, b.radius_m, 0.0, b.velocity.norm(), top_speed, {}};
       const Vec2 command = LimitApproach(self, desired, others, options).velocity_mps;
       if (u01(rng) >= loss) {
         b.setpoint = command;
@@ -132,17 +132,17 @@ TEST(ContactSafety, CrowdsRushingThroughOneAnotherWithTenPercentLossNeverOverlap
 
 TEST(ContactSafety, StayingStillIsAlwaysAllowed) {
   const std::vector<NeighbourMotion> around = {{{0.5, 0}, 0.25, 0.1, 0.3, 0.5}, {{-0.5, 0}, 0.25, 0.1, 0.3, 0.5}};
-  const OwnMotion self{{0, 0}, 0.25, 0.0, 0.0, 0.5};
+  const OwnMotion self{{0, 0}, 0.25, 0.0, 0.0, 0.5, {}};
   EXPECT_EQ(LimitApproach(self, Vec2::Zero(), around, {}).velocity_mps, Vec2::Zero());
   // Pinned between two touching neighbours and asked to go through one.
   EXPECT_LE(LimitApproach(self, {0.5, 0}, around, {}).velocity_mps.x(), 1e-12);
 }
 
 TEST(ContactSafety, FarNeighboursAndPointRobotsDoNotConstrain) {
-  const OwnMotion self{{0, 0}, 0.2, 0.0, 0.5, 0.5};
+  const OwnMotion self{{0, 0}, 0.2, 0.0, 0.5, 0.5, {}};
   const std::vector<NeighbourMotion> far = {{{20, 0}, 0.2, 0.05, 0.5, 0.5}};
   EXPECT_EQ(LimitApproach(self, {0.5, 0}, far, {}).velocity_mps, Vec2(0.5, 0));
-  const OwnMotion point{{0, 0}, 0.0, 0.0, 0.5, 0.5};
+  const OwnMotion point{{0, 0}, 0.0, 0.0, 0.5, 0.5, {}};
   const std::vector<NeighbourMotion> near_point = {{{0.01, 0}, 0.0, 0.05, 0.5, 0.5}};
   EXPECT_EQ(LimitApproach(point, {0.5, 0}, near_point, {}).velocity_mps, Vec2(0.5, 0));
 }

@@ -31,7 +31,7 @@ Scenario MakeScenario(std::string name, double k2, std::vector<GaussianComponent
   s.interest.components = std::move(interest);
   s.avoid.components = std::move(avoid);
   for (std::size_t i = 0; i < starts.size(); ++i) {
-    s.robots.push_back({RobotId(static_cast<std::int32_t>(i + 1)), starts[i], std::nullopt});
+    s.robots.push_back({RobotId(static_cast<std::int32_t>(i + 1)), starts[i], std::nullopt, std::nullopt});
   }
   s.controller.gain_per_s = 2.0;
   s.controller.rate_hz = 10.0;

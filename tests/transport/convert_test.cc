@@ -48,9 +48,9 @@ Scenario MakeScenario() {
   s.hardware.cmd_timeout_s = 0.3;
   s.hardware.rate_hz = 50.0;
   s.robot_radius_m = 0.2;
-  s.robots = {RobotSpec{RobotId(1), Vec2(1, 1), std::nullopt},
+  s.robots = {RobotSpec{RobotId(1), Vec2(1, 1), std::nullopt, std::nullopt},
               RobotSpec{RobotId(7), Vec2(9, 2), 0.3, 0.35},
-              RobotSpec{RobotId(3), Vec2(4, 8), std::nullopt}};
+              RobotSpec{RobotId(3), Vec2(4, 8), std::nullopt, std::nullopt}};
   s.Validate();
   return s;
 }

@@ -152,7 +152,7 @@ Scenario LargeScenario() {
   int id = 0;
   for (int i = 0; i < 50; ++i) {
     for (int j = 0; j < 50; ++j) {
-      s.robots.push_back(RobotSpec{RobotId(++id), Vec2(-49.0 + 2 * i, -49.0 + 2 * j), {}});
+      s.robots.push_back(RobotSpec{RobotId(++id), Vec2(-49.0 + 2 * i, -49.0 + 2 * j), {}, {}});
     }
   }
   s.Validate();
