@@ -16,5 +16,7 @@ using report::kSingular;
 void AddEvalCommand(CLI::App& app, int* exit_code);
 void AddSimulateCommand(CLI::App& app, int* exit_code);
 void AddRandomMissionCommand(CLI::App& app, int* exit_code);
+/// `umbra keys` (only with the DDS runtime: UMBRA_WITH_SECURITY).
+void AddKeysCommand(CLI::App& app, int* exit_code);
 
 }  // namespace umbra::cli

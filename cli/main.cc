@@ -26,6 +26,9 @@ int main(int argc, char** argv) {
   umbra::supervisor::AddStatusCommand(app, &exit_code);
   umbra::supervisor::AddStopCommand(app, &exit_code);
 #endif
+#ifdef UMBRA_WITH_SECURITY
+  umbra::cli::AddKeysCommand(app, &exit_code);
+#endif
   app.parse_complete_callback([&] { spdlog::set_level(spdlog::level::from_str(log_level)); });
   std::string verbs;
   bool known = false;

@@ -10,6 +10,7 @@ PACKAGES=(
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
+  libssl-dev openssl
 )
 # Extra packages for the optional suites: sanitizers/fuzzing, browser, netns.
 if [[ "${UMBRA_EXTRA_DEPS:-0}" == 1 ]]; then

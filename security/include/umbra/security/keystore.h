@@ -1,0 +1,55 @@
+// `umbra keys`: a keystore of one CA and the team's identities.
+//
+// Keys are P-256; private keys are written 0600; the CA key stays in
+// DIR/private and is never copied by Export. Governance and permissions are
+// S/MIME-signed by the CA (what Fast DDS's Access-Permissions plugin checks);
+// a grant is valid exactly as long as its certificate.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "umbra/security/identity.h"
+
+namespace umbra::security {
+
+struct InitOptions {
+  int days = 3650;  ///< CA validity, days (>= 1)
+  void Validate() const;
+};
+
+/// Creates DIR (must not hold a keystore already): CA, signed governance, empty CRL.
+/// Throws std::runtime_error naming the path on any failure.
+void InitKeystore(const std::filesystem::path& dir, const InitOptions& options);
+
+struct IssueOptions {
+  int days = 365;  ///< certificate (and grant) validity, days (>= 1)
+  void Validate() const;
+};
+
+/// Issues (or re-issues) `name`: key, certificate, permissions and signature.
+void IssueIdentity(const std::filesystem::path& dir, const IdentityName& name, const IssueOptions& options);
+
+/// Adds `name`'s current certificate to the CRL and re-signs it.
+void RevokeIdentity(const std::filesystem::path& dir, const IdentityName& name);
+
+/// Copies `name` and the public part (no CA key) to OUT, the layout --secure reads.
+void ExportIdentity(const std::filesystem::path& dir, const IdentityName& name, const std::filesystem::path& out);
+
+/// One finding of CheckIdentity: the file it is about and what is wrong.
+struct CheckProblem {
+  std::filesystem::path file;
+  std::string what;
+};
+
+/// Checks `name` under DIR (keystore or bundle): chain to the CA, not revoked,
+/// the CA's key usage, both signatures, grant subject = certificate subject,
+/// validity covering [now, now + valid_for_s]. Empty when all is well.
+std::vector<CheckProblem> CheckIdentity(const std::filesystem::path& dir, const IdentityName& name,
+                                        double valid_for_s = 0.0);
+
+/// The names of the identities issued under DIR.
+std::vector<IdentityName> ListIdentities(const std::filesystem::path& dir);
+
+}  // namespace umbra::security
