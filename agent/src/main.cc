@@ -11,6 +11,7 @@
 
 #include "umbra/agent/agent_app.h"
 #include "umbra/agent/id_claim.h"
+#include "umbra/security/keystore.h"
 #include "umbra/transport/dds_flags.h"
 
 namespace {
@@ -70,7 +71,22 @@ int main(int argc, char** argv) {
   umbra::transport::OnStopSignals(OnStopSignal);
   try {
     umbra::agent::AgentOptions options;
-    options.participant = dds.Resolve("umbra-agent");
+    // Secure: the identity is the robot's certificate. Without --id, the
+    // bundle's one robot identity names it; with --id, it must exist.
+    if (const auto secure_dir = dds.SecureDir(); secure_dir && !id) {
+      std::vector<int> robots;
+      for (const auto& name : umbra::security::ListIdentities(*secure_dir)) {
+        if (name.role == umbra::security::Role::kRobot) robots.push_back(name.robot_id);
+      }
+      if (robots.size() != 1) {
+        spdlog::error("--secure {} holds {} robot identities: give --id", secure_dir->string(), robots.size());
+        return 2;
+      }
+      id = robots.front();
+    }
+    const umbra::security::IdentityName identity{umbra::security::Role::kRobot, id.value_or(0)};
+    options.participant =
+        id ? dds.Resolve("umbra-agent", identity) : dds.Resolve("umbra-agent", {umbra::security::Role::kMonitor, 0});
     options.participant.liveliness_lease_s = lease_s;
     options.neighbour_filter = !all_states;
     options.tile_partitions = tile_partitions && !all_states;

@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
   umbra::transport::OnStopSignals(OnStopSignal);
   try {
     umbra::sim::SimOptions options;
-    options.participant = dds.Resolve("umbra-sim");
+    options.participant = dds.Resolve("umbra-sim", {umbra::security::Role::kBridge, 0});
     options.seed = seed;
     options.state_file = state_file;
     options.events_file = events_file;

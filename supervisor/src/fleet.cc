@@ -13,8 +13,13 @@ Fleet::Fleet(FleetOptions options)
 
 std::vector<std::string> Fleet::CommonArgs() const {
   const transport::ParticipantOptions& p = options_.participant;
-  return {"--domain", std::to_string(p.domain_id), "--transport", p.profile, "--profiles",
-          p.profiles_file, "--log-level", options_.child_log_level};
+  std::vector<std::string> args{"--domain",      std::to_string(p.domain_id), "--transport", p.profile,
+                                "--profiles",    p.profiles_file,             "--log-level", options_.child_log_level};
+  if (p.secure_dir) {
+    args.push_back("--secure");
+    args.push_back(p.secure_dir->string());
+  }
+  return args;
 }
 
 void Fleet::StartSim() {

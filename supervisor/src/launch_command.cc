@@ -10,6 +10,7 @@
 
 #include "fault_injector.h"
 #include "fleet.h"
+#include "umbra/security/keystore.h"
 #include "run_summary.h"
 #include "silent_restart.h"
 #include "team_start.h"
@@ -108,6 +109,27 @@ void UseDiscoveryServer(const LaunchOptions& o, Fleet& fleet) {
   if (o.start_discovery_server) fleet.StartDiscoveryServer(address, port);
 }
 
+// A secure launch issues nothing: every identity the team needs must exist
+// and stay valid for the whole run (max_time_s and 10 minutes to start).
+void CheckSecureTeam(const LaunchOptions& o, const Scenario& scenario, const std::filesystem::path& dir) {
+  if (!o.discovery_server.empty()) {
+    throw std::invalid_argument("--secure with --discovery-server: Fast DDS 2.9 cannot secure a Discovery Server "
+                                "(it needs Fast DDS >= 2.10); use simple discovery (docs/security.md)");
+  }
+  std::vector<security::IdentityName> needed{kSupervisorIdentity, {security::Role::kBridge, 0}};
+  for (const RobotSpec& robot : scenario.robots) needed.push_back({security::Role::kRobot, robot.id.value()});
+  std::string problems;
+  for (const security::IdentityName& name : needed) {
+    for (const auto& p : security::CheckIdentity(dir, name, scenario.controller.max_time_s + 600.0)) {
+      problems += "\n  " + name.ToString() + ": " + p.file.string() + ": " + p.what;
+    }
+  }
+  if (!problems.empty()) {
+    throw std::invalid_argument("--secure " + dir.string() + " cannot run this mission (umbra keys issue " + dir.string() +
+                                " ...):" + problems);
+  }
+}
+
 void WatchChildren(Fleet& fleet, std::map<pid_t, bool>& reported) {
   for (const auto& [id, agent] : fleet.agents()) {
     const std::optional<int> status = agent->Poll();
@@ -136,7 +158,8 @@ int RunLaunch(const LaunchOptions& o) {
     spdlog::info("removed {} dead shared-memory segments and {} ports", cleaned.segments_removed,
                  cleaned.ports_removed);
   }
-  const transport::ParticipantOptions participant = o.dds.Resolve("umbra-supervisor");
+  const transport::ParticipantOptions participant = o.dds.Resolve("umbra-supervisor", kSupervisorIdentity);
+  if (participant.secure_dir) CheckSecureTeam(o, scenario, *participant.secure_dir);
   const bool tile_partitions = o.tile_partitions && !o.all_states;
   Fleet fleet({participant, logs, o.lease_s, o.child_log_level, o.hosts, o.all_states, tile_partitions});
   UseDiscoveryServer(o, fleet);

@@ -49,7 +49,7 @@ int RunSupervise(const SuperviseOptions& o) {
   if (!o.out.empty()) run = std::make_unique<report::RunDirectory>(o.out);
   std::atomic<bool> stop{false};
   StopOnSignals(&stop);
-  TeamMonitor monitor(o.dds.Resolve("umbra-supervisor"));
+  TeamMonitor monitor(o.dds.Resolve("umbra-supervisor", kSupervisorIdentity));
   // Like `umbra launch`: hold the team until it is heard, then start it at one instant.
   const auto holding = static_cast<std::uint32_t>(std::time(nullptr));
   HoldTeam(monitor, scenario, holding);
@@ -93,7 +93,7 @@ void PrintTable(const TeamMonitor& monitor) {
 int RunStatus(const StatusOptions& o) {
   std::atomic<bool> stop{false};
   StopOnSignals(&stop);
-  TeamMonitor monitor(o.dds.Resolve("umbra-status"));
+  TeamMonitor monitor(o.dds.Resolve("umbra-status", {security::Role::kMonitor, 0}), TeamMonitor::Access::kReadOnly);
   const bool live = !o.once && ::isatty(STDOUT_FILENO);
   auto next = std::chrono::steady_clock::now();
   do {
@@ -114,7 +114,7 @@ struct StopOptions {
 };
 
 int RunStop(const StopOptions& o) {
-  TeamMonitor monitor(o.dds.Resolve("umbra-stop"));
+  TeamMonitor monitor(o.dds.Resolve("umbra-stop", kSupervisorIdentity));
   const auto wait = std::chrono::milliseconds(static_cast<int>(1000 * o.wait_s));
   if (!monitor.WaitForCommandReaders(1, wait)) {
     std::fprintf(stderr, "umbra stop: no agent or bridge answered within %.1f s\n", o.wait_s);

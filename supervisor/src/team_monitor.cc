@@ -6,9 +6,11 @@
 
 namespace umbra::supervisor {
 
-TeamMonitor::TeamMonitor(const transport::ParticipantOptions& options) : participant_(options) {
-  mission_writer_ = participant_.CreateWriter<msg::Mission>();
-  command_writer_ = participant_.CreateWriter<msg::SupervisorCommand>();
+TeamMonitor::TeamMonitor(const transport::ParticipantOptions& options, Access access) : participant_(options) {
+  if (access == Access::kReadWrite) {
+    mission_writer_ = participant_.CreateWriter<msg::Mission>();
+    command_writer_ = participant_.CreateWriter<msg::SupervisorCommand>();
+  }
   transport::ReaderCallbacks<msg::Pose> on_pose;
   on_pose.on_data = [this](const msg::Pose& p, const transport::SampleMeta&) {
     std::lock_guard lock(mutex_);
@@ -54,13 +56,21 @@ TeamMonitor::~TeamMonitor() {
   pose_reader_.reset();
 }
 
+namespace {
+void RequireWriter(const void* writer, const char* what) {
+  if (writer == nullptr) throw std::logic_error(std::string("a read-only monitor cannot ") + what);
+}
+}  // namespace
+
 void TeamMonitor::PublishMission(const Scenario& scenario, std::uint32_t version, std::int64_t start_ns) {
+  RequireWriter(mission_writer_.get(), "publish a mission");
   if (!mission_writer_->Write(transport::ToMessage(scenario, version, start_ns))) {
     throw std::runtime_error("could not publish the mission");
   }
 }
 
 bool TeamMonitor::WaitForCommandReaders(std::size_t count, std::chrono::milliseconds timeout) const {
+  RequireWriter(command_writer_.get(), "send commands");
   return command_writer_->WaitForReaders(count, timeout);
 }
 
@@ -70,6 +80,7 @@ void TeamMonitor::SendLoss(double cmd_loss, double pose_loss, std::chrono::milli
 
 void TeamMonitor::SendCommand(msg::CommandKind kind, std::int32_t target_id,
                               std::chrono::milliseconds timeout, double cmd_loss, double pose_loss) {
+  RequireWriter(command_writer_.get(), "send commands");
   msg::SupervisorCommand command;
   command.kind(kind);
   command.target_id(target_id);

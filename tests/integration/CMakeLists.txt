@@ -36,3 +36,10 @@ target_compile_definitions(bodies_test PRIVATE
   UMBRA_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   UMBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(bodies_test umbra umbra-agent umbra-sim)
+
+# DDS Security: umbra keys, a secure team, an outsider, refused identities (domains 131-132).
+umbra_add_test(security LIBS umbra::supervisor umbra::core LABELS integration ENV SKIP_DEFAULT_XML_FILE=1)
+target_compile_definitions(security_test PRIVATE
+  UMBRA_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  UMBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(security_test umbra umbra-agent umbra-sim)

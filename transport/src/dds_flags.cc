@@ -1,6 +1,9 @@
 #include "umbra/transport/dds_flags.h"
 
+#include "umbra/security/keystore.h"
+
 #include <csignal>
+#include <cstdlib>
 #include <thread>
 
 namespace umbra::transport {
@@ -10,14 +13,33 @@ void DdsFlags::AddTo(CLI::App& command) {
   command.add_option("--transport", transport,
                      "local (loopback + shared memory, default) or network, or a profile name");
   command.add_option("--profiles", profiles, "Fast DDS XML profiles file");
+  command.add_option("--secure", secure,
+                     "DDS Security: a keystore or bundle of `umbra keys` (default: env UMBRA_SECURE, else plain)");
 }
 
-ParticipantOptions DdsFlags::Resolve(const std::string& participant_name) const {
+std::optional<std::filesystem::path> DdsFlags::SecureDir() const {
+  if (secure) return std::filesystem::path(*secure);
+  const char* env = std::getenv("UMBRA_SECURE");
+  if (env != nullptr && *env != '\0') return std::filesystem::path(env);
+  return std::nullopt;
+}
+
+ParticipantOptions DdsFlags::Resolve(const std::string& participant_name, const security::IdentityName& identity) const {
   ParticipantOptions options;
   options.domain_id = ResolveDomainId(domain);
   options.name = participant_name;
   options.profile = ResolveProfile(transport);
   options.profiles_file = ResolveProfilesFile(profiles).string();
+  options.secure_dir = SecureDir();
+  options.identity = identity;
+  if (options.secure_dir) {
+    const auto problems = security::CheckIdentity(*options.secure_dir, identity);
+    if (!problems.empty()) {
+      std::string what = "identity " + identity.ToString() + " in " + options.secure_dir->string() + " is not usable:";
+      for (const auto& p : problems) what += "\n  " + p.file.string() + ": " + p.what;
+      throw std::runtime_error(what);
+    }
+  }
   return options;
 }
 

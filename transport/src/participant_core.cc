@@ -139,6 +139,27 @@ dds::DataReaderQos MakeReaderQos(const TopicQos& topic, double lease_s) {
   return qos;
 }
 
+namespace {
+
+// The builtin plugins of DDS Security 1.1: PKI-DH, Access-Permissions, AES-GCM-GMAC.
+void AddSecurityProperties(const security::IdentityFiles& files, dds::DomainParticipantQos& qos) {
+  const auto file = [](const std::filesystem::path& p) { return "file://" + std::filesystem::absolute(p).string(); };
+  auto& properties = qos.properties().properties();
+  const auto add = [&](const std::string& name, const std::string& value) { properties.emplace_back(name, value); };
+  add("dds.sec.auth.plugin", "builtin.PKI-DH");
+  add("dds.sec.auth.builtin.PKI-DH.identity_ca", file(files.ca_certificate));
+  add("dds.sec.auth.builtin.PKI-DH.identity_certificate", file(files.certificate));
+  add("dds.sec.auth.builtin.PKI-DH.identity_crl", file(files.crl));
+  add("dds.sec.auth.builtin.PKI-DH.private_key", file(files.private_key));
+  add("dds.sec.access.plugin", "builtin.Access-Permissions");
+  add("dds.sec.access.builtin.Access-Permissions.permissions_ca", file(files.ca_certificate));
+  add("dds.sec.access.builtin.Access-Permissions.governance", file(files.governance));
+  add("dds.sec.access.builtin.Access-Permissions.permissions", file(files.permissions));
+  add("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+}
+
+}  // namespace
+
 ParticipantCore::ParticipantCore(const ParticipantOptions& options) : options_(options) {
   options_.Validate();
   RegisterTypeObjectsOnce();
@@ -151,6 +172,7 @@ ParticipantCore::ParticipantCore(const ParticipantOptions& options) : options_(o
                              options_.profiles_file);
   }
   qos.name(options_.name);
+  if (options_.secure_dir) AddSecurityProperties(security::IdentityFiles::In(*options_.secure_dir, options_.identity), qos);
   participant_ =
       Require(factory->create_participant(static_cast<dds::DomainId_t>(options_.domain_id), qos,
                                           this, dds::StatusMask::none()),

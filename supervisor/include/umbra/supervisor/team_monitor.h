@@ -40,10 +40,16 @@ struct PoseSample {
   Vec2 position = Vec2::Zero();
 };
 
+/// Who the supervisor's verbs are on a secure team (launch, supervise, stop).
+inline const security::IdentityName kSupervisorIdentity{security::Role::kSupervisor, 0};
+
 class TeamMonitor {
  public:
+  /// kReadOnly creates no writer (`umbra status`: a monitor identity may not
+  /// write); PublishMission and SendCommand then throw std::logic_error.
+  enum class Access { kReadWrite, kReadOnly };
   /// Throws std::runtime_error when a DDS entity cannot be created.
-  explicit TeamMonitor(const transport::ParticipantOptions& options);
+  explicit TeamMonitor(const transport::ParticipantOptions& options, Access access = Access::kReadWrite);
   ~TeamMonitor();
 
   /// Publishes (and keeps, for late joiners) the mission.

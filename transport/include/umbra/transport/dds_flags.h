@@ -15,12 +15,18 @@ struct DdsFlags {
   std::optional<int> domain;
   std::optional<std::string> transport;
   std::optional<std::string> profiles;
+  std::optional<std::string> secure;
 
-  /// Registers --domain, --transport and --profiles on `command`.
+  /// Registers --domain, --transport, --profiles and --secure on `command`.
   void AddTo(CLI::App& command);
-  /// Resolves them (env UMBRA_DOMAIN, UMBRA_TRANSPORT, UMBRA_PROFILES as
-  /// fallbacks). Throws std::invalid_argument or std::runtime_error.
-  transport::ParticipantOptions Resolve(const std::string& participant_name) const;
+  /// The keystore or bundle of --secure, else env UMBRA_SECURE, else none.
+  std::optional<std::filesystem::path> SecureDir() const;
+  /// Resolves them (env UMBRA_DOMAIN, UMBRA_TRANSPORT, UMBRA_PROFILES,
+  /// UMBRA_SECURE as fallbacks). With --secure, `identity` must be a valid
+  /// identity of that directory (security::CheckIdentity). Throws
+  /// std::invalid_argument or std::runtime_error naming the faulty file.
+  transport::ParticipantOptions Resolve(const std::string& participant_name,
+                                        const security::IdentityName& identity) const;
 };
 
 /// Blocks SIGINT and SIGTERM in this thread (and the threads it creates

@@ -5,6 +5,8 @@
 #include <optional>
 #include <string>
 
+#include "umbra/security/identity.h"
+
 namespace umbra::transport {
 
 /// Participant profiles of transport/profiles/umbra_profiles.xml.
@@ -24,6 +26,10 @@ struct ParticipantOptions {
   /// reader reports a dead writer about this long after it stopped. Readers
   /// match only writers whose lease is not longer than theirs.
   double liveliness_lease_s = 1.0;
+  /// DDS Security: the keystore or bundle (security/identity.h) and who this
+  /// participant is. Unset: a plain participant.
+  std::optional<std::filesystem::path> secure_dir;
+  security::IdentityName identity;
 
   /// Throws std::invalid_argument naming the field and value.
   void Validate() const;

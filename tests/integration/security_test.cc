@@ -1,0 +1,204 @@
+// DDS Security through real processes (domains 131-133): `umbra keys` outputs
+// that OpenSSL accepts, a secure team that converges where simulate ends and
+// ignores an uncredentialed outsider, and identities that must be refused.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "runtime_support.h"
+#include "umbra/core/simulation.h"
+#include "umbra/transport/participant.h"
+
+namespace umbra::testing {
+namespace {
+
+using namespace std::chrono_literals;
+namespace fs = std::filesystem;
+
+struct Ran {
+  int status = -1;
+  std::string log;
+};
+
+std::string Slurp(const fs::path& file) {
+  std::ifstream in(file);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Runs argv to its end (at most `deadline`), its output in DIR/LOG.
+Ran RunToEnd(const std::vector<std::string>& argv, const fs::path& log, std::chrono::seconds deadline = 60s) {
+  supervisor::ChildProcess child(argv, log);
+  const std::optional<int> status = child.WaitFor(deadline);
+  return {status.value_or(-1), Slurp(log)};
+}
+
+Ran Umbra(std::vector<std::string> args, const fs::path& log, std::chrono::seconds deadline = 60s) {
+  args.insert(args.begin(), (BinDir() / "umbra").string());
+  return RunToEnd(args, log, deadline);
+}
+
+std::vector<std::string> Dds(int domain, std::vector<std::string> args) {
+  for (const std::string& a : DdsArgs(domain)) args.push_back(a);
+  return args;
+}
+
+class Security : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = TestDir(::testing::UnitTest::GetInstance()->current_test_info()->name());
+    keys_ = dir_ / "keys";
+    ASSERT_EQ(Umbra({"keys", "init", keys_.string()}, dir_ / "init.log").status, 0);
+    ASSERT_EQ(Umbra({"keys", "issue", keys_.string(), "--robots", "1-2", "--supervisor", "--bridge", "--monitor"},
+                    dir_ / "issue.log")
+                  .status,
+              0);
+  }
+  fs::path Identity(const std::string& name) const { return keys_ / "identities" / name; }
+  fs::path Public(const std::string& file) const { return keys_ / "public" / file; }
+
+  fs::path dir_, keys_;
+};
+
+TEST_F(Security, KeysOutputsVerifyWithOpenssl) {
+  const fs::path ca = Public("ca.cert.pem");
+  EXPECT_EQ(RunToEnd({"/usr/bin/openssl", "verify", "-CAfile", ca.string(), "-crl_check", "-CRLfile",
+                 Public("crl.pem").string(), Identity("robot-1/cert.pem").string()},
+                dir_ / "verify.log")
+                .status,
+            0);
+  for (const fs::path& signed_doc : {Public("governance.p7s"), Identity("robot-1/permissions.p7s")}) {
+    const Ran smime = RunToEnd({"/usr/bin/openssl", "smime", "-verify", "-in", signed_doc.string(), "-CAfile", ca.string(),
+                           "-out", (dir_ / "content.xml").string()},
+                          dir_ / "smime.log");
+    EXPECT_EQ(smime.status, 0) << smime.log;
+  }
+  EXPECT_THAT(Slurp(dir_ / "content.xml"), ::testing::HasSubstr("<subject_name>CN=robot-1,O=Umbra</subject_name>"));
+  struct stat key {};
+  ASSERT_EQ(::stat(Identity("robot-1/key.pem").c_str(), &key), 0);
+  EXPECT_EQ(key.st_mode & 0777, 0600u);
+  ASSERT_EQ(::stat((keys_ / "private/ca.key.pem").c_str(), &key), 0);
+  EXPECT_EQ(key.st_mode & 0777, 0600u);
+  // An export carries no CA key, and checks as the keystore does.
+  ASSERT_EQ(Umbra({"keys", "export", keys_.string(), "robot-2", (dir_ / "bundle").string()}, dir_ / "export.log").status, 0);
+  EXPECT_FALSE(fs::exists(dir_ / "bundle/private"));
+  EXPECT_EQ(Umbra({"keys", "check", (dir_ / "bundle").string(), "robot-2"}, dir_ / "check-bundle.log").status, 0);
+}
+
+TEST_F(Security, FaultyIdentitiesAreRefusedNamingTheFile) {
+  // Tampered grant: robot-1 gives itself the supervisor's topics.
+  const fs::path grant = Identity("robot-1/permissions.p7s");
+  std::string text = Slurp(grant);
+  const std::size_t at = text.find("<topic>umbra_agent_state</topic>");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 32, "<topic>umbra_mission____</topic>");
+  std::ofstream(grant) << text;
+  Ran check = Umbra({"keys", "check", keys_.string(), "robot-1"}, dir_ / "tampered.log");
+  EXPECT_EQ(check.status, 2);
+  EXPECT_THAT(check.log, ::testing::HasSubstr("robot-1/permissions.p7s"));
+
+  // Revoked: the CRL refuses it, and so does an agent started with it.
+  ASSERT_EQ(Umbra({"keys", "revoke", keys_.string(), "robot-2"}, dir_ / "revoke.log").status, 0);
+  check = Umbra({"keys", "check", keys_.string(), "robot-2"}, dir_ / "revoked.log");
+  EXPECT_EQ(check.status, 2);
+  EXPECT_THAT(check.log, ::testing::HasSubstr("revoked"));
+  const Ran agent = RunToEnd(Dds(131, {(BinDir() / "umbra-agent").string(), "--id", "2", "--secure", keys_.string()}),
+                        dir_ / "agent-revoked.log");
+  EXPECT_EQ(agent.status, 2);
+  EXPECT_THAT(agent.log, ::testing::HasSubstr("revoked"));
+
+  // Same name from another CA.
+  const fs::path other = dir_ / "other";
+  ASSERT_EQ(Umbra({"keys", "init", other.string()}, dir_ / "init-other.log").status, 0);
+  ASSERT_EQ(Umbra({"keys", "issue", other.string(), "--bridge"}, dir_ / "issue-other.log").status, 0);
+  fs::copy(other / "identities/bridge", Identity("bridge"),
+           fs::copy_options::overwrite_existing | fs::copy_options::recursive);
+  check = Umbra({"keys", "check", keys_.string(), "bridge"}, dir_ / "foreign.log");
+  EXPECT_EQ(check.status, 2);
+  EXPECT_THAT(check.log, ::testing::HasSubstr("bridge/cert.pem: does not verify against the CA"));
+
+  // A launch whose identities would expire during the run, or do not exist.
+  Scenario long_mission = LoadScenario(SourceDir() / "scenarios/two-robots.yaml");
+  long_mission.controller.max_time_s = 2 * 365 * 86400.0;
+  std::ofstream(dir_ / "long.yaml") << ScenarioToYaml(long_mission);
+  fs::remove_all(Identity("robot-1"));
+  const Ran launch = Umbra(Dds(131, {"launch", (dir_ / "long.yaml").string(), "--out", (dir_ / "run").string(), "--secure",
+                                     keys_.string(), "--quiet"}),
+                           dir_ / "launch.log");
+  EXPECT_EQ(launch.status, 2);
+  EXPECT_THAT(launch.log, ::testing::HasSubstr("robot-1: " + Identity("robot-1/cert.pem").string() + ": missing"));
+  EXPECT_THAT(launch.log, ::testing::HasSubstr("supervisor: "));
+  EXPECT_THAT(launch.log, ::testing::HasSubstr("within the"));
+}
+
+transport::ParticipantOptions As(const fs::path& keys, security::IdentityName identity, int domain) {
+  transport::ParticipantOptions options;
+  options.domain_id = domain;
+  options.name = "test-" + identity.ToString();
+  options.profile = "umbra_local";
+  options.profiles_file = ProfilesFile();
+  options.secure_dir = keys;
+  options.identity = identity;
+  return options;
+}
+
+TEST_F(Security, EachRoleWritesOnlyItsOwnTopics) {
+  transport::Participant robot(As(keys_, {security::Role::kRobot, 1}, 133));
+  EXPECT_THROW(robot.CreateWriter<msg::Mission>(), std::runtime_error);
+  EXPECT_THROW(robot.CreateWriter<msg::SupervisorCommand>(), std::runtime_error);
+  EXPECT_THROW(robot.CreateWriter<msg::Pose>(), std::runtime_error);
+  EXPECT_NE(robot.CreateWriter<msg::AgentState>(), nullptr);
+  transport::Participant monitor(As(keys_, {security::Role::kMonitor, 0}, 133));
+  EXPECT_THROW(monitor.CreateWriter<msg::AgentState>(), std::runtime_error);
+  EXPECT_THROW(monitor.CreateWriter<msg::SupervisorCommand>(), std::runtime_error);
+  transport::Participant bridge(As(keys_, {security::Role::kBridge, 0}, 133));
+  EXPECT_THROW(bridge.CreateWriter<msg::VelocityCommand>(), std::runtime_error);
+  EXPECT_NE(bridge.CreateWriter<msg::Pose>(), nullptr);
+}
+
+TEST_F(Security, ASecureTeamConvergesAndAnOutsiderCanNeitherStopNorReadIt) {
+  const Scenario scenario = LoadScenario(SourceDir() / "scenarios/two-robots.yaml");
+  Simulation reference(scenario);
+  while (reference.time_s() < scenario.controller.max_time_s && reference.Step()) {
+  }
+  ASSERT_TRUE(reference.converged());
+  ASSERT_EQ(Umbra({"keys", "export", keys_.string(), "monitor", (dir_ / "monitor").string()}, dir_ / "export.log").status, 0);
+
+  const fs::path run = dir_ / "run";
+  supervisor::ChildProcess launch(
+      Dds(132, {(BinDir() / "umbra").string(), "launch", (SourceDir() / "scenarios/two-robots.yaml").string(), "--out",
+                run.string(), "--secure", keys_.string(), "--quiet"}),
+      dir_ / "launch.log");
+  ASSERT_TRUE(WaitUntil([&] { return Slurp(dir_ / "launch.log").find("heard after") != std::string::npos; }, 60s))
+      << Slurp(dir_ / "launch.log");
+  // The monitor's identity reads the team; it may not stop it.
+  const Ran status = Umbra(Dds(132, {"status", "--once", "--secure", (dir_ / "monitor").string()}), dir_ / "status.log");
+  EXPECT_EQ(status.status, 0) << status.log;
+  const Ran monitor_stop = Umbra(Dds(132, {"stop", "--secure", (dir_ / "monitor").string()}), dir_ / "monitor-stop.log");
+  EXPECT_EQ(monitor_stop.status, 2);
+  EXPECT_THAT(monitor_stop.log, ::testing::HasSubstr("identity supervisor"));
+  // No credentials: nobody answers its stop, and it hears no agent.
+  const Ran outsider_stop = Umbra(Dds(132, {"stop"}), dir_ / "outsider-stop.log");
+  EXPECT_EQ(outsider_stop.status, 1);
+  EXPECT_THAT(outsider_stop.log, ::testing::HasSubstr("no agent or bridge answered"));
+  const Ran outsider_status = Umbra(Dds(132, {"status", "--once"}), dir_ / "outsider-status.log");
+  EXPECT_EQ(outsider_status.status, 1) << outsider_status.log;
+
+  const std::optional<int> launched = launch.WaitFor(180s);
+  ASSERT_TRUE(launched.has_value());
+  EXPECT_EQ(*launched, 0) << Slurp(dir_ / "launch.log");
+  nlohmann::json summary;
+  std::ifstream(run / "summary.json") >> summary;
+  EXPECT_EQ(summary["outcome"], "converged");
+  std::vector<Vec2> finals;
+  for (const auto& agent : summary["agents"]) finals.emplace_back(agent["final"][0].get<double>(), agent["final"][1].get<double>());
+  EXPECT_LE(MatchedDistance(finals, reference.positions()), 1e-3 * scenario.region.Diameter());
+}
+
+}  // namespace
+}  // namespace umbra::testing
