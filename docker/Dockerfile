@@ -33,7 +33,7 @@ ENV DEBIAN_FRONTEND=noninteractive
 # The shared libraries of the three programs (ldd of a build), no -dev packages.
 RUN apt-get update -qq \
  && apt-get install -y -qq --no-install-recommends \
-      libfastrtps2.9 libfastcdr1 libyaml-cpp0.7 libspdlog1.10 libfmt9 libgmp10 libmpfr6 \
+      libfastrtps2.9 libfastcdr1 libyaml-cpp0.7 libspdlog1.10 libfmt9 libgmp10 libmpfr6 libssl3 \
  && rm -rf /var/lib/apt/lists/*
 COPY --from=build /build/bin/umbra /build/bin/umbra-agent /build/bin/umbra-sim /usr/local/bin/
 COPY transport/profiles/umbra_profiles.xml /usr/local/share/umbra/umbra_profiles.xml

@@ -2,7 +2,7 @@
 # labels (integration, netns, container).
 set(umbra_test_dirs core report)
 if(UMBRA_BUILD_DDS)
-  list(APPEND umbra_test_dirs transport agent sim supervisor cli integration netns container)
+  list(APPEND umbra_test_dirs security transport agent sim supervisor cli integration netns container)
 endif()
 foreach(dir ${umbra_test_dirs})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)

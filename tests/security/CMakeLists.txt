@@ -1,0 +1,1 @@
+umbra_add_test(keystore LIBS umbra::security)

@@ -1,0 +1,96 @@
+// umbra::security: identity names, the per-role grants, and CheckIdentity
+// finding each way an identity can be broken.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "umbra/security/documents.h"
+#include "umbra/security/keystore.h"
+
+namespace umbra::security {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+const IdentityName kRobot3{Role::kRobot, 3};
+
+TEST(IdentityName, RoundTripsAndRejectsOtherNames) {
+  for (const char* text : {"robot-3", "supervisor", "bridge", "monitor"}) EXPECT_EQ(IdentityName::Parse(text).ToString(), text);
+  for (const char* text : {"robot-0", "robot-", "robot-x", "Robot-3", "admin", ""}) {
+    EXPECT_THROW(IdentityName::Parse(text), std::invalid_argument) << text;
+  }
+  EXPECT_EQ(kRobot3.Subject(), "CN=robot-3,O=Umbra");
+}
+
+TEST(Documents, GrantsFollowTheRole) {
+  const std::string robot = PermissionsXml(kRobot3, "2026-01-01T00:00:00Z", "2027-01-01T00:00:00Z");
+  const std::string publish = robot.substr(robot.find("<publish>"), robot.find("</publish>") - robot.find("<publish>"));
+  EXPECT_THAT(publish, HasSubstr("umbra_agent_state"));
+  EXPECT_THAT(publish, Not(HasSubstr("umbra_mission")));
+  EXPECT_THAT(publish, Not(HasSubstr("umbra_pose")));
+  EXPECT_THAT(robot, HasSubstr("<default>DENY</default>"));
+  EXPECT_THAT(PermissionsXml({Role::kMonitor, 0}, "a", "b"), Not(HasSubstr("<publish>")));
+  EXPECT_THAT(GovernanceXml(), HasSubstr("<allow_unauthenticated_participants>false"));
+}
+
+class Keystore : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("umbra-keystore-test-" + std::to_string(::getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    InitKeystore(dir_, {});
+    IssueIdentity(dir_, kRobot3, {30});
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string Problems(double valid_for_s = 0.0) const {
+    std::string all;
+    for (const CheckProblem& p : CheckIdentity(dir_, kRobot3, valid_for_s)) all += p.file.filename().string() + ": " + p.what + "\n";
+    return all;
+  }
+  fs::path dir_;
+};
+
+TEST_F(Keystore, AFreshIdentityChecksAndListsAndInitRefusesToOverwrite) {
+  EXPECT_EQ(Problems(), "");
+  EXPECT_EQ(ListIdentities(dir_), std::vector<IdentityName>{kRobot3});
+  EXPECT_THROW(InitKeystore(dir_, {}), std::runtime_error);
+  EXPECT_THROW(IssueIdentity(dir_, kRobot3, {0}), std::invalid_argument);
+}
+
+TEST_F(Keystore, ValidityIsCheckedAgainstTheTimeNeeded) {
+  EXPECT_EQ(Problems(29 * 86400.0), "");
+  EXPECT_THAT(Problems(31 * 86400.0), HasSubstr("cert.pem: expires"));
+}
+
+TEST_F(Keystore, AKeyOfAnotherIdentityIsFound) {
+  IssueIdentity(dir_, {Role::kBridge, 0}, {});
+  fs::copy_file(dir_ / "identities/bridge/key.pem", dir_ / "identities/robot-3/key.pem", fs::copy_options::overwrite_existing);
+  EXPECT_THAT(Problems(), HasSubstr("key.pem: does not match"));
+}
+
+TEST_F(Keystore, AGrantForAnotherSubjectIsFound) {
+  IssueIdentity(dir_, {Role::kRobot, 5}, {});
+  fs::copy_file(dir_ / "identities/robot-5/permissions.p7s", dir_ / "identities/robot-3/permissions.p7s",
+                fs::copy_options::overwrite_existing);
+  EXPECT_THAT(Problems(), HasSubstr("permissions.p7s: grant for 'CN=robot-5,O=Umbra'"));
+}
+
+TEST_F(Keystore, RevocationReachesTheCrlAndExportLeavesTheCaKeyBehind) {
+  RevokeIdentity(dir_, kRobot3);
+  EXPECT_THAT(Problems(), HasSubstr("certificate revoked"));
+  IssueIdentity(dir_, kRobot3, {});  // re-issued: a new serial, not on the CRL
+  EXPECT_EQ(Problems(), "");
+  const fs::path out = dir_ / "bundle";
+  ExportIdentity(dir_, kRobot3, out);
+  EXPECT_FALSE(fs::exists(out / "private"));
+  EXPECT_TRUE(CheckIdentity(out, kRobot3).empty());
+}
+
+}  // namespace
+}  // namespace umbra::security
