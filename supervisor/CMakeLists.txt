@@ -10,6 +10,7 @@ add_library(umbra_supervisor
   src/supervision.cc
   src/team_monitor.cc
   src/team_start.cc
+  src/teardown_watchdog.cc
 )
 add_library(umbra::supervisor ALIAS umbra_supervisor)
 target_include_directories(umbra_supervisor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

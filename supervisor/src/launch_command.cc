@@ -10,6 +10,7 @@
 
 #include "fault_injector.h"
 #include "fleet.h"
+#include "teardown_watchdog.h"
 #include "umbra/security/keystore.h"
 #include "run_summary.h"
 #include "silent_restart.h"
@@ -141,6 +142,7 @@ void WatchChildren(Fleet& fleet, std::map<pid_t, bool>& reported) {
 }
 
 int RunLaunch(const LaunchOptions& o) {
+  TeardownWatchdog watchdog;  // destroyed last: after every DDS entity
   const Scenario scenario = LoadScenario(o.scenario);
   CheckHosts(o.hosts);
   const std::filesystem::path out = o.out.empty() ? "runs/" + scenario.name : o.out;
@@ -170,7 +172,10 @@ int RunLaunch(const LaunchOptions& o) {
   for (const RobotSpec& robot : scenario.robots) fleet.StartAgent(robot.id);
   FaultInjector faults(scenario, fleet, monitor, events, o.hold_s);
   const double robots = static_cast<double>(scenario.robots.size());
-  SilentAgentRestarter silent(scenario, fleet, monitor, events, o.restart_silent_after_s.value_or(20.0 + 0.2 * robots));
+  // Secure discovery does a handshake per pair: restarting an agent that is
+  // still handshaking adds a participant to the storm.
+  const double silent_default_s = participant.secure_dir ? 60.0 + 1.0 * robots : 20.0 + 0.2 * robots;
+  SilentAgentRestarter silent(scenario, fleet, monitor, events, o.restart_silent_after_s.value_or(silent_default_s));
   TeamStartOptions start_options;
   start_options.delay_s = o.start_delay_s;
   start_options.on_tick = [&silent] { silent.OnTick(0.0); };
@@ -211,7 +216,7 @@ int RunLaunch(const LaunchOptions& o) {
   std::printf("%s: %s after %.1f s, H %.10g -> %.10g; wrote %s\n", scenario.name.c_str(),
               result.converged ? "converged" : (result.interrupted ? "interrupted" : "not converged"),
               result.time_s, result.h_initial, result.h_final, out.c_str());
-  return result.converged ? report::kConverged : report::kNotConverged;
+  return watchdog.Arm(result.converged ? report::kConverged : report::kNotConverged, std::chrono::seconds(20));
 }
 
 }  // namespace

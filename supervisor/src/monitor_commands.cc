@@ -10,6 +10,7 @@
 
 #include "run_summary.h"
 #include "team_start.h"
+#include "teardown_watchdog.h"
 #include "umbra/report/exit_codes.h"
 #include "umbra/supervisor/commands.h"
 #include "umbra/transport/dds_flags.h"
@@ -44,6 +45,7 @@ struct SuperviseOptions {
 };
 
 int RunSupervise(const SuperviseOptions& o) {
+  TeardownWatchdog watchdog;  // destroyed last: after every DDS entity
   const Scenario scenario = LoadScenario(o.scenario);
   std::unique_ptr<report::RunDirectory> run;
   if (!o.out.empty()) run = std::make_unique<report::RunDirectory>(o.out);
@@ -69,7 +71,7 @@ int RunSupervise(const SuperviseOptions& o) {
   std::printf("%s: %s after %.1f s with %zu agents, H %.10g\n", scenario.name.c_str(),
               result.converged ? "converged" : "not converged", result.time_s,
               result.agents.size(), result.h_final);
-  return result.converged ? report::kConverged : report::kNotConverged;
+  return watchdog.Arm(result.converged ? report::kConverged : report::kNotConverged, std::chrono::seconds(20));
 }
 
 struct StatusOptions {
@@ -91,6 +93,7 @@ void PrintTable(const TeamMonitor& monitor) {
 }
 
 int RunStatus(const StatusOptions& o) {
+  TeardownWatchdog watchdog;
   std::atomic<bool> stop{false};
   StopOnSignals(&stop);
   TeamMonitor monitor(o.dds.Resolve("umbra-status", {security::Role::kMonitor, 0}), TeamMonitor::Access::kReadOnly);
@@ -104,7 +107,7 @@ int RunStatus(const StatusOptions& o) {
     if (live) std::printf("\033[H\033[2J");
     PrintTable(monitor);
   } while (!o.once && !stop);
-  return monitor.Agents().empty() ? report::kNotConverged : report::kConverged;
+  return watchdog.Arm(monitor.Agents().empty() ? report::kNotConverged : report::kConverged, std::chrono::seconds(20));
 }
 
 struct StopOptions {
@@ -114,17 +117,18 @@ struct StopOptions {
 };
 
 int RunStop(const StopOptions& o) {
+  TeardownWatchdog watchdog;
   TeamMonitor monitor(o.dds.Resolve("umbra-stop", kSupervisorIdentity));
   const auto wait = std::chrono::milliseconds(static_cast<int>(1000 * o.wait_s));
   if (!monitor.WaitForCommandReaders(1, wait)) {
     std::fprintf(stderr, "umbra stop: no agent or bridge answered within %.1f s\n", o.wait_s);
-    return report::kNotConverged;
+    return watchdog.Arm(report::kNotConverged, std::chrono::seconds(20));
   }
   // Give the rest of the team a moment to match before the one-shot command.
   monitor.WaitForCommandReaders(1000, std::chrono::milliseconds(500));
   monitor.SendCommand(msg::COMMAND_SHUTDOWN, o.target, wait);
   std::printf("shutdown sent%s\n", o.target ? (" to robot " + std::to_string(o.target)).c_str() : "");
-  return report::kConverged;
+  return watchdog.Arm(report::kConverged, std::chrono::seconds(20));
 }
 
 }  // namespace
