@@ -5,12 +5,15 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <atomic>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "runtime_support.h"
 #include "umbra/core/simulation.h"
+#include "umbra/transport/convert.h"
 #include "umbra/transport/participant.h"
 
 namespace umbra::testing {
@@ -182,7 +185,23 @@ TEST_F(Security, ASecureTeamConvergesAndAnOutsiderCanNeitherStopNorReadIt) {
   const Ran monitor_stop = Umbra(Dds(132, {"stop", "--secure", (dir_ / "monitor").string()}), dir_ / "monitor-stop.log");
   EXPECT_EQ(monitor_stop.status, 2);
   EXPECT_THAT(monitor_stop.log, ::testing::HasSubstr("identity supervisor"));
-  // No credentials: nobody answers its stop, and it hears no agent.
+  // No credentials: its forged mission (another region, the largest
+  // version) reaches nobody, its reader gets no state, nobody answers its
+  // stop, and it hears no agent.
+  transport::ParticipantOptions plain = As(keys_, {security::Role::kMonitor, 0}, 132);
+  plain.secure_dir.reset();
+  transport::Participant outsider(plain);
+  std::atomic<int> states_heard{0};
+  transport::ReaderCallbacks<msg::AgentState> on_state;
+  on_state.on_data = [&](const msg::AgentState&, const transport::SampleMeta&) { ++states_heard; };
+  const auto state_reader = outsider.CreateReader<msg::AgentState>(std::move(on_state));
+  Scenario forged = scenario;
+  std::vector<Vec2> half = scenario.region.vertices();
+  for (Vec2& vertex : half) vertex *= 0.5;
+  forged.region = ConvexPolygon::FromVertices(half);
+  for (RobotSpec& robot : forged.robots) robot.start *= 0.5;
+  const auto mission_writer = outsider.CreateWriter<msg::Mission>();
+  ASSERT_TRUE(mission_writer->Write(transport::ToMessage(forged, std::numeric_limits<std::uint32_t>::max())));
   const Ran outsider_stop = Umbra(Dds(132, {"stop"}), dir_ / "outsider-stop.log");
   EXPECT_EQ(outsider_stop.status, 1);
   EXPECT_THAT(outsider_stop.log, ::testing::HasSubstr("no agent or bridge answered"));
@@ -198,6 +217,7 @@ TEST_F(Security, ASecureTeamConvergesAndAnOutsiderCanNeitherStopNorReadIt) {
   std::vector<Vec2> finals;
   for (const auto& agent : summary["agents"]) finals.emplace_back(agent["final"][0].get<double>(), agent["final"][1].get<double>());
   EXPECT_LE(MatchedDistance(finals, reference.positions()), 1e-3 * scenario.region.Diameter());
+  EXPECT_EQ(states_heard.load(), 0);
 }
 
 }  // namespace
