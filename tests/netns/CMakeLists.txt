@@ -37,3 +37,16 @@ if(TARGET umbra AND TARGET umbra-agent AND TARGET umbra-sim)
     SKIP_RETURN_CODE 77
     RUN_SERIAL TRUE)
 endif()
+
+# DDS Security on the wire: the mission's name in a plain capture, never in a
+# secure one (tests/netns/capture_secure_test.sh). Needs root. Domain 134.
+if(TARGET umbra AND TARGET umbra-agent AND TARGET umbra-sim)
+  add_test(NAME netns_capture_secure
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/capture_secure_test.sh $<TARGET_FILE_DIR:umbra>
+            ${PROJECT_SOURCE_DIR}/scenarios/two-robots.yaml 134)
+  set_tests_properties(netns_capture_secure PROPERTIES
+    LABELS "integration;netns"
+    TIMEOUT 400
+    SKIP_RETURN_CODE 77
+    RUN_SERIAL TRUE)
+endif()
