@@ -1,9 +1,11 @@
-# umbra_add_test(NAME SOURCES... [LIBS ...] [LABELS ...] [ENV VAR=VALUE ...])
+# umbra_add_test(NAME SOURCES... [LIBS ...] [LABELS ...] [ENV VAR=VALUE ...] [SERIAL])
 # One GoogleTest executable, registered with ctest by gtest_discover_tests.
-# ENV sets environment variables for every test case of the executable.
+# ENV sets environment variables for every test case of the executable;
+# SERIAL runs each case alone (RUN_SERIAL), for runs whose result depends on
+# the CPU they get.
 include(GoogleTest)
 function(umbra_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS;ENV" ${ARGN})
+  cmake_parse_arguments(ARG "SERIAL" "" "SOURCES;LIBS;LABELS;ENV" ${ARGN})
   if(NOT ARG_SOURCES)
     set(ARG_SOURCES ${name}_test.cc)
   endif()
@@ -21,6 +23,14 @@ function(umbra_add_test name)
     TEST_LIST ${name}_TESTS
     PROPERTIES LABELS "${labels}"
     DISCOVERY_TIMEOUT 60)
+  if(ARG_SERIAL)
+    set(serial_file ${CMAKE_CURRENT_BINARY_DIR}/${name}_test_serial.cmake)
+    file(WRITE ${serial_file}
+      "if(${name}_TESTS)\n"
+      "  set_tests_properties(\${${name}_TESTS} PROPERTIES RUN_SERIAL TRUE)\n"
+      "endif()\n")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${serial_file})
+  endif()
   if(ARG_ENV)
     # gtest_discover_tests' PROPERTIES flattens a list-valued ENVIRONMENT, so
     # set it on the discovered tests from a ctest include file instead.

@@ -31,7 +31,9 @@ add_test(NAME replay_browser
 set_tests_properties(replay_browser PROPERTIES LABELS integration SKIP_RETURN_CODE 77 TIMEOUT 300)
 
 # Robots with bodies on a pile-up mission with 10% loss, through umbra launch (domain 70).
-umbra_add_test(bodies LIBS umbra::supervisor umbra::core LABELS integration ENV SKIP_DEFAULT_XML_FILE=1)
+# Alone: under a second launch's load the default mission's team once ended in
+# another local optimum (H -4.09 against simulate's -2.68).
+umbra_add_test(bodies LIBS umbra::supervisor umbra::core LABELS integration ENV SKIP_DEFAULT_XML_FILE=1 SERIAL)
 target_compile_definitions(bodies_test PRIVATE
   UMBRA_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   UMBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
