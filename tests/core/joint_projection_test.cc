@@ -87,7 +87,7 @@ Eigen::VectorXd BruteForceStep(const std::vector<ClusterMember>& m, const std::v
     if (lu.rank() < 2 * n + a) continue;
     const Eigen::VectorXd solution = lu.solve(rhs);
     const Eigen::VectorXd d = solution.head(2 * n);
-    bool feasible = solution.tail(a).minCoeff() >= -1e-12 || a == 0;
+    bool feasible = a == 0 || solution.tail(a).minCoeff() >= -1e-12;
     for (const Linear& c : constraints) feasible = feasible && c.row.dot(d) <= c.bound + 1e-12;
     if (feasible && (!best || objective(d) < objective(*best) - 1e-15)) best = d;
   }

@@ -95,7 +95,10 @@ inline JointKkt CheckJointKkt(const Scenario& scenario, const std::vector<Vec2>&
         ++column;
       }
       // Each robot's equations in its own units (÷ s_i), as its tolerance is.
-      for (int b = 0; b < m; ++b) a.middleRows<2>(2 * b) /= scale[b];
+      // (No columns: nothing to scale, and Eigen would offset a null pointer.)
+      if (column > 0) {
+        for (int b = 0; b < m; ++b) a.middleRows<2>(2 * b) /= scale[b];
+      }
       Eigen::VectorXd residual = weighted_g;
       if (column > 0) {
         const Eigen::VectorXd mu = a.colPivHouseholderQr().solve(weighted_g);
