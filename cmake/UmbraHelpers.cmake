@@ -19,18 +19,14 @@ function(umbra_add_test name)
     # The `unit_tests` target builds these alone (the sanitizer stage uses it).
     set_property(GLOBAL APPEND PROPERTY UMBRA_UNIT_TESTS ${name}_test)
   endif()
+  set(serial FALSE)
+  if(ARG_SERIAL)
+    set(serial TRUE)
+  endif()
   gtest_discover_tests(${name}_test
     TEST_LIST ${name}_TESTS
-    PROPERTIES LABELS "${labels}"
+    PROPERTIES LABELS "${labels}" RUN_SERIAL ${serial}
     DISCOVERY_TIMEOUT 60)
-  if(ARG_SERIAL)
-    set(serial_file ${CMAKE_CURRENT_BINARY_DIR}/${name}_test_serial.cmake)
-    file(WRITE ${serial_file}
-      "if(${name}_TESTS)\n"
-      "  set_tests_properties(\${${name}_TESTS} PROPERTIES RUN_SERIAL TRUE)\n"
-      "endif()\n")
-    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${serial_file})
-  endif()
   if(ARG_ENV)
     # gtest_discover_tests' PROPERTIES flattens a list-valued ENVIRONMENT, so
     # set it on the discovered tests from a ctest include file instead.
