@@ -81,7 +81,13 @@ void AgentApp::CreateEndpoints() {
   state_writer_ = options_.tile_partitions
                       ? participant_.CreateWriter<msg::AgentState>({SpatialPartitions::kUnplaced})
                       : participant_.CreateWriter<msg::AgentState>();
-  const auto warn = [this](const std::string& why) { WarnRateLimited(why); };
+  const auto warn = [this](const std::string& why) {
+    {
+      std::lock_guard lock(mutex_);
+      stats_.RecordSampleRejected();
+    }
+    WarnRateLimited(why);
+  };
   mission_reader_ = participant_.CreateReader<msg::Mission>(Callbacks<msg::Mission>(
       [this](const msg::Mission& m, const transport::SampleMeta&) { OnMission(m); }, warn));
   // Only this robot's pose: its own partition at the bridge, and a filter

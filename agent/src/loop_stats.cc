@@ -49,6 +49,7 @@ nlohmann::json LoopStats::ToJson() const {
           {"partition_changes", partition_changes_},
           {"spurious_unmatches", spurious_unmatches_},
           {"uncertified_steps", uncertified_steps_},
+          {"samples_rejected", samples_rejected_},
           {"team_heard_s", team_heard_s_ >= 0 ? nlohmann::json(team_heard_s_) : nlohmann::json(nullptr)}};
 }
 

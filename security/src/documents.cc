@@ -1,6 +1,7 @@
 #include "umbra/security/documents.h"
 
 #include <sstream>
+#include <string>
 #include <vector>
 
 namespace umbra::security {
@@ -39,12 +40,23 @@ void TopicRule(std::ostringstream& xml, const char* expression, const char* meta
       << "<data_protection_kind>" << data << "</data_protection_kind></topic_rule>\n";
 }
 
-void Block(std::ostringstream& xml, const char* tag, const std::vector<const char*>& topics) {
+void Block(std::ostringstream& xml, const char* tag, const std::vector<const char*>& topics,
+           const std::vector<std::string>& partitions) {
   if (topics.empty()) return;
   xml << "        <" << tag << "><topics>";
   for (const char* topic : topics) xml << "<topic>" << topic << "</topic>";
-  // Tile partitions (spatial_partitions.h) and the readers' "" and "*".
-  xml << "</topics><partitions><partition>*</partition></partitions></" << tag << ">\n";
+  xml << "</topics><partitions>";
+  for (const std::string& partition : partitions) xml << "<partition>" << partition << "</partition>";
+  xml << "</partitions></" << tag << ">\n";
+}
+
+// Where an identity may publish. A robot: its IdentityPartition, which every
+// writer of it is in, and tiles (spatial_partitions.h); never another
+// robot's identity partition. The others: anywhere (their topics are theirs).
+std::vector<std::string> PublishPartitions(const IdentityName& name) {
+  if (name.role != Role::kRobot) return {"*"};
+  // (The tile names and the not-yet-placed writer's, agent/spatial_partitions.h.)
+  return {IdentityPartition(name.robot_id), "umbra_tile_*", "umbra_unplaced"};
 }
 
 }  // namespace
@@ -81,8 +93,9 @@ std::string PermissionsXml(const IdentityName& name, const std::string& not_befo
       << "    <validity><not_before>" << not_before << "</not_before><not_after>" << not_after
       << "</not_after></validity>\n"
       << "      <allow_rule>" << kDomains << "\n";
-  Block(xml, "publish", access.publish);
-  Block(xml, "subscribe", access.subscribe);
+  Block(xml, "publish", access.publish, PublishPartitions(name));
+  // Readers: the default partition "" and "*" (every writer), and tiles.
+  Block(xml, "subscribe", access.subscribe, {"*"});
   xml << "      </allow_rule>\n    <default>DENY</default>\n  </grant></permissions>\n</dds>\n";
   return xml.str();
 }

@@ -80,6 +80,22 @@ IdentityName IdentityName::Parse(const std::string& text) {
   throw std::invalid_argument("identity '" + text + "': expected robot-N (N >= 1), supervisor, bridge or monitor");
 }
 
+namespace {
+constexpr std::string_view kIdentityPartitionPrefix = "umbra_identity_robot-";
+}  // namespace
+
+std::string IdentityPartition(int robot_id) { return std::string(kIdentityPartitionPrefix) + std::to_string(robot_id); }
+
+std::optional<int> RobotOfIdentityPartition(std::string_view partition) {
+  if (!partition.starts_with(kIdentityPartitionPrefix)) return std::nullopt;
+  try {
+    const IdentityName name = IdentityName::Parse(std::string(partition.substr(kIdentityPartitionPrefix.size() - 6)));
+    return name.robot_id;
+  } catch (const std::invalid_argument&) {
+    return std::nullopt;
+  }
+}
+
 IdentityFiles IdentityFiles::In(const fs::path& dir, const IdentityName& name) {
   const fs::path own = dir / "identities" / name.ToString();
   return {dir / "public/ca.cert.pem", dir / "public/governance.p7s", dir / "public/crl.pem",

@@ -49,6 +49,13 @@ SimApp::SimApp(const SimOptions& options) : options_(options), participant_(opti
   on_command.on_data = [this](const msg::VelocityCommand& c, const transport::SampleMeta&) {
     OnCommand(c);
   };
+  on_command.on_rejected = [this](const std::string& why, const transport::SampleMeta&) {
+    std::lock_guard lock(mutex_);
+    ++commands_rejected_;
+    if (NowS() - last_rejection_log_s_ < 5.0) return;  // rate-limited: a forger sends at any rate
+    last_rejection_log_s_ = NowS();
+    spdlog::warn("ignoring velocity command ({} so far): {}", commands_rejected_, why);
+  };
   command_reader_ = participant_.CreateReader<msg::VelocityCommand>(std::move(on_command));
   transport::ReaderCallbacks<msg::SupervisorCommand> on_supervisor;
   on_supervisor.on_data = [this](const msg::SupervisorCommand& c, const transport::SampleMeta&) {

@@ -121,10 +121,15 @@ TEST(Bodies, LaunchWithTenPercentLossOnAPileUpMissionNeverOverlapsAndAnEndIsAJoi
 constexpr int kNudges = 30;
 constexpr double kNudge_m = 0.01;
 
-std::vector<std::vector<Vec2>> SimulatedEndsNear(const Scenario& scenario, double same_m) {
+struct SimulatedEnd {
+  std::vector<Vec2> positions;
+  double h = 0.0;
+};
+
+std::vector<SimulatedEnd> SimulatedEndsNear(const Scenario& scenario, double same_m) {
   std::mt19937_64 rng(2026);
   std::uniform_real_distribution<double> nudge(-kNudge_m, kNudge_m);
-  std::vector<std::vector<Vec2>> ends;
+  std::vector<SimulatedEnd> ends;
   for (int trial = 0; trial <= kNudges; ++trial) {
     Scenario nudged = scenario;
     for (RobotSpec& robot : nudged.robots) {
@@ -134,10 +139,10 @@ std::vector<std::vector<Vec2>> SimulatedEndsNear(const Scenario& scenario, doubl
     while (sim.time_s() < nudged.controller.max_time_s && sim.Step()) {
     }
     EXPECT_TRUE(sim.converged()) << "simulate, nudge " << trial;
-    const bool known = std::any_of(ends.begin(), ends.end(), [&](const std::vector<Vec2>& end) {
-      return MatchedDistance(end, sim.positions()) <= same_m;
+    const bool known = std::any_of(ends.begin(), ends.end(), [&](const SimulatedEnd& end) {
+      return MatchedDistance(end.positions, sim.positions()) <= same_m;
     });
-    if (!known) ends.push_back(sim.positions());
+    if (!known) ends.push_back({sim.positions(), sim.evaluation().H});
   }
   return ends;
 }
@@ -151,7 +156,7 @@ TEST(Bodies, LaunchOfTheDefaultMissionEndsWhereSimulateEndsFromAStartWithinACent
   const Scenario scenario = LoadScenario(SourceDir() / "scenarios/default.yaml");
   ASSERT_GT(scenario.robot_radius_m, 0.0);
   const double same_m = 1e-3 * scenario.region.Diameter();
-  const std::vector<std::vector<Vec2>> ends = SimulatedEndsNear(scenario, same_m);
+  const std::vector<SimulatedEnd> ends = SimulatedEndsNear(scenario, same_m);
   const nlohmann::json summary = Launch(scenario, "bodies-default", 71);
   EXPECT_EQ(summary["outcome"], "converged");
   EXPECT_EQ(summary["overlaps"], 0);
@@ -159,12 +164,15 @@ TEST(Bodies, LaunchOfTheDefaultMissionEndsWhereSimulateEndsFromAStartWithinACent
   double nearest_m = std::numeric_limits<double>::infinity();
   std::size_t nearest = 0;
   for (std::size_t k = 0; k < ends.size(); ++k) {
-    const double distance_m = MatchedDistance(Finals(summary), ends[k]);
+    const double distance_m = MatchedDistance(Finals(summary), ends[k].positions);
     if (distance_m < nearest_m) nearest_m = distance_m, nearest = k;
   }
   EXPECT_LE(nearest_m, same_m) << "launch ended " << nearest_m << " m from the nearest of " << ends.size()
                                << " ends of simulate, H " << summary["H_final"];
-  RecordProperty("simulate_ends", std::to_string(ends.size()));
+  std::string simulated_h;
+  for (const SimulatedEnd& end : ends) simulated_h += std::to_string(end.h) + " ";
+  RecordProperty("simulate_end_H", simulated_h);
+  RecordProperty("launch_H", std::to_string(summary["H_final"].get<double>()));
   RecordProperty("launch_end", nearest == 0 ? "the unnudged start's" : "a nudged start's");
 }
 

@@ -1,4 +1,4 @@
-// DDS Security through real processes (domains 131-133): `umbra keys` outputs
+// DDS Security through real processes (domains 131-133, 135): `umbra keys` outputs
 // that OpenSSL accepts, a secure team that converges where simulate ends and
 // ignores an uncredentialed outsider, and identities that must be refused.
 #include <gmock/gmock.h>
@@ -8,6 +8,8 @@
 #include <atomic>
 #include <fstream>
 #include <limits>
+#include <map>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -162,6 +164,126 @@ TEST_F(Security, EachRoleWritesOnlyItsOwnTopics) {
   transport::Participant bridge(As(keys_, {security::Role::kBridge, 0}, 133));
   EXPECT_THROW(bridge.CreateWriter<msg::VelocityCommand>(), std::runtime_error);
   EXPECT_NE(bridge.CreateWriter<msg::Pose>(), nullptr);
+}
+
+// What a reader heard, per robot id, and which writers' samples it dropped, why.
+template <class Msg>
+struct Heard {
+  std::mutex mutex;
+  std::map<std::uint32_t, int> delivered;
+  std::vector<std::string> rejected;
+  std::map<std::string, int> rejected_by_writer;
+
+  transport::ReaderCallbacks<Msg> Callbacks() {
+    transport::ReaderCallbacks<Msg> callbacks;
+    callbacks.on_data = [this](const Msg& sample, const transport::SampleMeta&) {
+      std::lock_guard lock(mutex);
+      ++delivered[sample.id()];
+    };
+    callbacks.on_rejected = [this](const std::string& why, const transport::SampleMeta& meta) {
+      std::lock_guard lock(mutex);
+      rejected.push_back(why);
+      ++rejected_by_writer[meta.writer_guid];
+    };
+    return callbacks;
+  }
+  int Of(std::uint32_t id) {
+    std::lock_guard lock(mutex);
+    return delivered[id];
+  }
+  std::vector<std::string> Rejected() {
+    std::lock_guard lock(mutex);
+    return rejected;
+  }
+  std::map<std::string, int> RejectedByWriter() {
+    std::lock_guard lock(mutex);
+    return rejected_by_writer;
+  }
+};
+
+msg::AgentState StateOf(std::uint32_t id) {
+  msg::AgentState state;
+  state.id(id);
+  state.stamp_ns(transport::NowNs());
+  return state;
+}
+
+msg::VelocityCommand CommandOf(std::uint32_t id) {
+  msg::VelocityCommand command;
+  command.id(id);
+  command.vx(0.5);
+  command.stamp_ns(transport::NowNs());
+  return command;
+}
+
+// Robot 2 holds a valid credential and uses it to speak for robot 1: access
+// control refuses it robot 1's identity partition, and readers drop what it
+// writes in robot 1's name, naming the writer's robot; its own samples, and
+// robot 1's, get through (domain 135).
+TEST_F(Security, ARobotSpeaksOnlyForItself) {
+  transport::Participant robot1(As(keys_, {security::Role::kRobot, 1}, 135));
+  transport::Participant robot2(As(keys_, {security::Role::kRobot, 2}, 135));
+  transport::Participant bridge(As(keys_, {security::Role::kBridge, 0}, 135));
+  EXPECT_THROW(robot2.CreateWriter<msg::AgentState>({security::IdentityPartition(1)}), std::runtime_error);
+  Heard<msg::AgentState> states;
+  Heard<msg::VelocityCommand> commands;
+  const auto state_reader = robot1.CreateReader<msg::AgentState>(states.Callbacks());
+  const auto command_reader = bridge.CreateReader<msg::VelocityCommand>(commands.Callbacks());
+  const auto forged_state = robot2.CreateWriter<msg::AgentState>();
+  const auto own_command = robot1.CreateWriter<msg::VelocityCommand>();
+  const auto forged_command = robot2.CreateWriter<msg::VelocityCommand>();
+  // Best effort: write until robot 2's own samples and robot 1's have come
+  // through (each round also forges robot 1's).
+  const bool through = WaitUntil(
+      [&] {
+        forged_state->Write(StateOf(1));
+        forged_state->Write(StateOf(2));
+        forged_command->Write(CommandOf(1));
+        forged_command->Write(CommandOf(2));
+        own_command->Write(CommandOf(1));
+        return states.Of(2) >= 5 && commands.Of(2) >= 5 && commands.Of(1) >= 5;
+      },
+      60s);
+  ASSERT_TRUE(through) << "robot 2's own samples did not arrive";
+  // A writer moved into robot 1's identity partition after discovery stays
+  // matched (Fast DDS 2.9 only logs it), but keeps the identity it was
+  // discovered with.
+  const auto moved = robot2.CreateWriter<msg::AgentState>({"umbra_tile_1_1"});
+  std::string moved_guid;
+  ASSERT_TRUE(WaitUntil(
+      [&] {
+        moved->Write(StateOf(1));
+        for (const auto& [guid, count] : states.RejectedByWriter()) {
+          if (robot1.RemoteWriterPartitions(guid) == transport::Partitions{"umbra_tile_1_1", security::IdentityPartition(2)}) {
+            moved_guid = guid;
+          }
+        }
+        return !moved_guid.empty();
+      },
+      60s));
+  moved->SetPartitions({security::IdentityPartition(1)});
+  ASSERT_TRUE(WaitUntil(
+      [&] {
+        const std::optional<transport::Partitions> now = robot1.RemoteWriterPartitions(moved_guid);
+        return now && now->front() == security::IdentityPartition(1);
+      },
+      60s))
+      << "robot 1 never heard of the move";
+  const int before = states.RejectedByWriter()[moved_guid];
+  ASSERT_TRUE(WaitUntil(
+      [&] {
+        moved->Write(StateOf(1));
+        return states.RejectedByWriter()[moved_guid] >= before + 5;
+      },
+      60s));
+  // Robot 1 never hears a state in its own name.
+  EXPECT_EQ(states.Of(1), 0);
+  EXPECT_THAT(states.Rejected(), ::testing::Contains(::testing::HasSubstr("a sample of robot 1 from writer")));
+  EXPECT_THAT(states.Rejected(), ::testing::Each(::testing::HasSubstr("of robot-2")));
+  // Commands for robot 1: only robot 1's get through.
+  const std::vector<std::string> dropped = commands.Rejected();
+  EXPECT_THAT(dropped, ::testing::Contains(::testing::HasSubstr("a sample of robot 1 from writer")));
+  EXPECT_THAT(dropped, ::testing::Each(::testing::HasSubstr("of robot-2")));
 }
 
 TEST_F(Security, ASecureTeamConvergesAndAnOutsiderCanNeitherStopNorReadIt) {

@@ -27,12 +27,26 @@ TEST(IdentityName, RoundTripsAndRejectsOtherNames) {
   EXPECT_EQ(kRobot3.Subject(), "CN=robot-3,O=Umbra");
 }
 
+TEST(IdentityPartition, NamesItsRobotAndNothingElse) {
+  EXPECT_EQ(RobotOfIdentityPartition(IdentityPartition(3)), 3);
+  EXPECT_EQ(RobotOfIdentityPartition(IdentityPartition(4095)), 4095);
+  for (const char* name : {"", "*", "umbra_identity_robot-", "umbra_identity_robot-0", "umbra_identity_robot-3x",
+                           "umbra_identity_supervisor", "umbra_tile_1_1", "robot-3"}) {
+    EXPECT_EQ(RobotOfIdentityPartition(name), std::nullopt) << name;
+  }
+}
+
 TEST(Documents, GrantsFollowTheRole) {
   const std::string robot = PermissionsXml(kRobot3, "2026-01-01T00:00:00Z", "2027-01-01T00:00:00Z");
   const std::string publish = robot.substr(robot.find("<publish>"), robot.find("</publish>") - robot.find("<publish>"));
   EXPECT_THAT(publish, HasSubstr("umbra_agent_state"));
   EXPECT_THAT(publish, Not(HasSubstr("umbra_mission")));
   EXPECT_THAT(publish, Not(HasSubstr("umbra_pose")));
+  // It publishes in its own identity partition and in tiles, in no other
+  // robot's and not everywhere.
+  EXPECT_THAT(publish, HasSubstr("<partition>" + IdentityPartition(3) + "</partition>"));
+  EXPECT_THAT(publish, Not(HasSubstr("<partition>*</partition>")));
+  EXPECT_EQ(publish.find("umbra_identity"), publish.rfind("umbra_identity"));
   EXPECT_THAT(robot, HasSubstr("<default>DENY</default>"));
   EXPECT_THAT(PermissionsXml({Role::kMonitor, 0}, "a", "b"), Not(HasSubstr("<publish>")));
   EXPECT_THAT(GovernanceXml(), HasSubstr("<allow_unauthenticated_participants>false"));

@@ -95,7 +95,9 @@ class DdsWriter final : public Writer<Msg>, private dds::DataWriterListener {
  public:
   DdsWriter(std::shared_ptr<ParticipantCore> core, const Partitions& partitions) : core_(std::move(core)) {
     dds::Topic* topic = TopicOf<Msg>(*core_);
-    if (!partitions.empty()) own_publisher_ = core_->CreatePublisher(partitions);
+    created_with_partitions_ = !partitions.empty();
+    const Partitions own = WithIdentity(partitions);
+    if (!own.empty()) own_publisher_ = core_->CreatePublisher(own);
     writer_ = publisher()->create_datawriter(
         topic, MakeWriterQos(TopicTraits<Msg>::kQos, core_->options().liveliness_lease_s, partitions.empty()), this,
         dds::StatusMask::publication_matched());
@@ -111,8 +113,8 @@ class DdsWriter final : public Writer<Msg>, private dds::DataWriterListener {
   }
 
   void SetPartitions(const Partitions& names) override {
-    if (own_publisher_ == nullptr) Writer<Msg>::SetPartitions(names);
-    internal::SetPartitions(own_publisher_, names);
+    if (own_publisher_ == nullptr || !created_with_partitions_) Writer<Msg>::SetPartitions(names);
+    internal::SetPartitions(own_publisher_, WithIdentity(names));
   }
 
   bool Write(const Msg& sample) override {
@@ -138,7 +140,15 @@ class DdsWriter final : public Writer<Msg>, private dds::DataWriterListener {
 
   dds::Publisher* publisher() const { return own_publisher_ != nullptr ? own_publisher_ : core_->publisher(); }
 
+  // A secure robot's writers are all in its identity partition as well, so
+  // that readers can tell whose samples they are (ParticipantCore::ForeignWriter).
+  Partitions WithIdentity(Partitions names) const {
+    if (const std::optional<std::string> identity = core_->OwnIdentityPartition()) names.push_back(*identity);
+    return names;
+  }
+
   std::shared_ptr<ParticipantCore> core_;
+  bool created_with_partitions_ = false;
   dds::Publisher* own_publisher_ = nullptr;
   dds::DataWriter* writer_ = nullptr;
   MatchCounter matched_;
@@ -215,6 +225,12 @@ class DdsReader final : public Reader<Msg>, private dds::DataReaderListener {
       if (!IsValid(sample_, &why)) {
         if (callbacks_.on_rejected) callbacks_.on_rejected(why, meta);
         continue;
+      }
+      if constexpr (TopicTraits<Msg>::kWrittenByItsRobot) {
+        if (std::optional<std::string> foreign = core_->ForeignWriter(meta.writer_guid, RobotId(sample_.id()))) {
+          if (callbacks_.on_rejected) callbacks_.on_rejected(*foreign, meta);
+          continue;
+        }
       }
       tracker_.OnSample(meta.writer_guid, KeyOf(sample_));
       if (callbacks_.on_data) callbacks_.on_data(sample_, meta);

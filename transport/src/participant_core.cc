@@ -317,11 +317,39 @@ void ParticipantCore::on_publisher_discovery(dds::DomainParticipant* /*participa
   std::lock_guard<std::mutex> lock(writers_mutex_);
   if (info.status == WriterDiscoveryInfo::REMOVED_WRITER) {
     writer_partitions_.erase(guid);
+    writer_robot_.erase(guid);
     return;
   }
   Partitions names;
   for (const auto& name : info.info.m_qos.m_partition.names()) names.push_back(name);
+  if (!writer_robot_.count(guid)) {
+    int robot = 0;
+    for (const std::string& name : names) robot = robot > 0 ? robot : security::RobotOfIdentityPartition(name).value_or(0);
+    writer_robot_[guid] = robot;
+  }
   writer_partitions_[guid] = std::move(names);
+}
+
+std::optional<std::string> ParticipantCore::OwnIdentityPartition() const {
+  if (!options_.secure_dir || options_.identity.role != security::Role::kRobot) return std::nullopt;
+  return security::IdentityPartition(options_.identity.robot_id);
+}
+
+std::optional<std::string> ParticipantCore::ForeignWriter(const std::string& writer_guid, RobotId id) const {
+  if (!options_.secure_dir) return std::nullopt;
+  int robot = 0;
+  {
+    std::lock_guard<std::mutex> lock(writers_mutex_);
+    const auto it = writer_robot_.find(writer_guid);
+    if (it == writer_robot_.end()) {
+      return "a sample of robot " + std::to_string(id.value()) + " from writer " + writer_guid + ", not (yet) discovered";
+    }
+    robot = it->second;
+  }
+  if (robot == id.value()) return std::nullopt;
+  const std::string sample = "a sample of robot " + std::to_string(id.value()) + " from writer " + writer_guid;
+  if (robot == 0) return sample + ", which is no robot's";
+  return sample + " of robot-" + std::to_string(robot);
 }
 
 std::optional<Partitions> ParticipantCore::RemoteWriterPartitions(const std::string& writer_guid) const {

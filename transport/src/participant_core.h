@@ -65,6 +65,14 @@ class ParticipantCore : private dds::DomainParticipantListener {
   void DeleteFilteredTopic(dds::ContentFilteredTopic* topic);
 
   std::vector<PeerInfo> peers() const;
+  /// With DDS Security and a robot's identity, its IdentityPartition: every
+  /// writer of this participant is in it. nullopt otherwise.
+  std::optional<std::string> OwnIdentityPartition() const;
+  /// With DDS Security, why a sample of robot `id` from `writer_guid` must be
+  /// dropped: its writer is another robot's, no robot's, or not yet
+  /// discovered. nullopt when it may be delivered (and always without
+  /// security).
+  std::optional<std::string> ForeignWriter(const std::string& writer_guid, RobotId id) const;
   std::optional<Partitions> RemoteWriterPartitions(const std::string& writer_guid) const;
   bool WaitForPeers(std::size_t count, std::chrono::milliseconds timeout) const;
 
@@ -77,6 +85,10 @@ class ParticipantCore : private dds::DomainParticipantListener {
 
   mutable std::mutex writers_mutex_;
   std::map<std::string, Partitions> writer_partitions_;  // by remote writer GUID
+  // The robot of each remote writer's identity partition (0: none), as first
+  // discovered: access control checks a writer's partitions when it is
+  // discovered, not when they change later (Fast DDS 2.9 only logs that).
+  std::map<std::string, int> writer_robot_;
 
   ParticipantOptions options_;
   dds::DomainParticipant* participant_ = nullptr;

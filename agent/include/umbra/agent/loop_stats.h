@@ -20,6 +20,9 @@ class LoopStats {
   /// A peer inside the box was unmatched (tile partitions): the box reopened.
   void RecordSpuriousUnmatch() { ++spurious_unmatches_; }
   void RecordUncertifiedStep() { ++uncertified_steps_; }
+  /// A sample dropped unread: invalid, or (DDS Security) written by another
+  /// robot than the one it names.
+  void RecordSampleRejected() { ++samples_rejected_; }
   /// When the agent had heard every robot of its mission, s since it started.
   void RecordTeamHeard(double since_start_s) { team_heard_s_ = since_start_s; }
   /// The start-up hold ended at now_s (monotonic): the team runs. Later calls
@@ -43,6 +46,7 @@ class LoopStats {
   std::uint64_t filter_changes_ = 0;
   std::uint64_t partition_changes_ = 0;
   std::uint64_t spurious_unmatches_ = 0;
+  std::uint64_t samples_rejected_ = 0;
   std::uint64_t uncertified_steps_ = 0;
   double team_heard_s_ = -1.0;
   double released_s_ = -1.0;

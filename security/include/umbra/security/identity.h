@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 
 namespace umbra::security {
 
@@ -24,6 +25,15 @@ struct IdentityName {
   static IdentityName Parse(const std::string& text);
   bool operator==(const IdentityName&) const = default;
 };
+
+/// The DDS partition every writer of robot `robot_id` (>= 1) is in, and the
+/// only robot partition its permissions let it publish in: "umbra_identity_robot-3".
+/// Access control checks a remote writer's partitions against the grant of
+/// the certificate it authenticated with, so a reader can tell from the
+/// writer's partitions whose samples they are (a sample carries no partition).
+std::string IdentityPartition(int robot_id);
+/// The robot of an IdentityPartition name; nullopt for any other name.
+std::optional<int> RobotOfIdentityPartition(std::string_view partition);
 
 /// The files of one identity under a keystore or bundle directory:
 ///   public/ca.cert.pem, public/governance.p7s, public/crl.pem  (shared)

@@ -67,6 +67,8 @@ class SimApp {
   std::map<RobotId, Vec2> restored_;  ///< positions read from the state file
   std::optional<SeparationRecord> restored_separations_;
   std::uint64_t pose_seq_ = 0;
+  std::uint64_t commands_rejected_ = 0;  ///< invalid, or another robot's (DDS Security)
+  double last_rejection_log_s_ = -1e9;
   std::atomic<bool> stop_{false};
   const std::chrono::steady_clock::time_point epoch_ = std::chrono::steady_clock::now();
 };

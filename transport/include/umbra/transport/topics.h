@@ -26,6 +26,9 @@ struct TopicQos {
 
 /// Topic name, QoS and key of a message type. Specialised below for every
 /// type in messages.idl; the choices are explained in transport/README.md.
+/// kWrittenByItsRobot: only robot `id` may write a sample of robot `id`;
+/// with DDS Security, readers drop samples whose writer is another robot's
+/// (security/identity.h, IdentityPartition).
 template <class Msg>
 struct TopicTraits;
 
@@ -45,6 +48,7 @@ template <>
 struct TopicTraits<msg::Mission> {
   static constexpr std::string_view kName = "umbra_mission";
   static constexpr bool kKeyed = false;
+  static constexpr bool kWrittenByItsRobot = false;
   static constexpr TopicQos kQos{Reliability::kReliable, Durability::kTransientLocal, 1, false};
 };
 
@@ -60,6 +64,7 @@ template <>
 struct TopicTraits<msg::AgentState> {
   static constexpr std::string_view kName = "umbra_agent_state";
   static constexpr bool kKeyed = true;
+  static constexpr bool kWrittenByItsRobot = true;
   static constexpr TopicQos kQos{Reliability::kBestEffort, Durability::kVolatile, 1, false};
 };
 
@@ -71,6 +76,7 @@ template <>
 struct TopicTraits<msg::VelocityCommand> {
   static constexpr std::string_view kName = "umbra_velocity_command";
   static constexpr bool kKeyed = true;
+  static constexpr bool kWrittenByItsRobot = true;
   static constexpr TopicQos kQos{Reliability::kBestEffort, Durability::kVolatile, 1, false};
 };
 
@@ -82,6 +88,7 @@ template <>
 struct TopicTraits<msg::Pose> {
   static constexpr std::string_view kName = "umbra_pose";
   static constexpr bool kKeyed = true;
+  static constexpr bool kWrittenByItsRobot = false;
   static constexpr TopicQos kQos{Reliability::kBestEffort, Durability::kVolatile, 1, false};
 };
 
@@ -90,6 +97,7 @@ template <>
 struct TopicTraits<msg::SupervisorCommand> {
   static constexpr std::string_view kName = "umbra_supervisor_command";
   static constexpr bool kKeyed = false;
+  static constexpr bool kWrittenByItsRobot = false;
   static constexpr TopicQos kQos{Reliability::kReliable, Durability::kVolatile, 10, false};
 };
 
@@ -98,6 +106,7 @@ template <>
 struct TopicTraits<msg::IdClaim> {
   static constexpr std::string_view kName = "umbra_id_claim";
   static constexpr bool kKeyed = true;
+  static constexpr bool kWrittenByItsRobot = true;
   static constexpr TopicQos kQos{Reliability::kReliable, Durability::kTransientLocal, 1, true};
 };
 
