@@ -81,19 +81,21 @@ IdentityName IdentityName::Parse(const std::string& text) {
 }
 
 namespace {
-constexpr std::string_view kIdentityPartitionPrefix = "umbra_identity_robot-";
+constexpr std::string_view kIdentityPartitionPrefix = "umbra_identity_";
 }  // namespace
 
-std::string IdentityPartition(int robot_id) { return std::string(kIdentityPartitionPrefix) + std::to_string(robot_id); }
+std::string IdentityPartition(int robot_id) {
+  return std::string(kIdentityPartitionPrefix) + IdentityName{Role::kRobot, robot_id}.ToString();
+}
 
 std::optional<int> RobotOfIdentityPartition(std::string_view partition) {
   if (!partition.starts_with(kIdentityPartitionPrefix)) return std::nullopt;
   try {
-    const IdentityName name = IdentityName::Parse(std::string(partition.substr(kIdentityPartitionPrefix.size() - 6)));
-    return name.robot_id;
+    const IdentityName name = IdentityName::Parse(std::string(partition.substr(kIdentityPartitionPrefix.size())));
+    if (name.role == Role::kRobot) return name.robot_id;
   } catch (const std::invalid_argument&) {
-    return std::nullopt;
   }
+  return std::nullopt;
 }
 
 IdentityFiles IdentityFiles::In(const fs::path& dir, const IdentityName& name) {

@@ -113,7 +113,7 @@ class DdsWriter final : public Writer<Msg>, private dds::DataWriterListener {
   }
 
   void SetPartitions(const Partitions& names) override {
-    if (own_publisher_ == nullptr || !created_with_partitions_) Writer<Msg>::SetPartitions(names);
+    if (!created_with_partitions_) Writer<Msg>::SetPartitions(names);
     internal::SetPartitions(own_publisher_, WithIdentity(names));
   }
 

@@ -323,9 +323,13 @@ void ParticipantCore::on_publisher_discovery(dds::DomainParticipant* /*participa
   Partitions names;
   for (const auto& name : info.info.m_qos.m_partition.names()) names.push_back(name);
   if (!writer_robot_.count(guid)) {
-    int robot = 0;
-    for (const std::string& name : names) robot = robot > 0 ? robot : security::RobotOfIdentityPartition(name).value_or(0);
-    writer_robot_[guid] = robot;
+    int& robot = writer_robot_[guid];
+    for (const std::string& name : names) {
+      if (const std::optional<int> named = security::RobotOfIdentityPartition(name)) {
+        robot = *named;
+        break;
+      }
+    }
   }
   writer_partitions_[guid] = std::move(names);
 }
@@ -337,19 +341,16 @@ std::optional<std::string> ParticipantCore::OwnIdentityPartition() const {
 
 std::optional<std::string> ParticipantCore::ForeignWriter(const std::string& writer_guid, RobotId id) const {
   if (!options_.secure_dir) return std::nullopt;
-  int robot = 0;
+  std::optional<int> robot;
   {
     std::lock_guard<std::mutex> lock(writers_mutex_);
-    const auto it = writer_robot_.find(writer_guid);
-    if (it == writer_robot_.end()) {
-      return "a sample of robot " + std::to_string(id.value()) + " from writer " + writer_guid + ", not (yet) discovered";
-    }
-    robot = it->second;
+    if (const auto it = writer_robot_.find(writer_guid); it != writer_robot_.end()) robot = it->second;
   }
   if (robot == id.value()) return std::nullopt;
   const std::string sample = "a sample of robot " + std::to_string(id.value()) + " from writer " + writer_guid;
-  if (robot == 0) return sample + ", which is no robot's";
-  return sample + " of robot-" + std::to_string(robot);
+  if (!robot) return sample + ", not (yet) discovered";
+  if (*robot == 0) return sample + ", which is no robot's";
+  return sample + " of robot-" + std::to_string(*robot);
 }
 
 std::optional<Partitions> ParticipantCore::RemoteWriterPartitions(const std::string& writer_guid) const {
