@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "umbra/core/controller.h"
 #include "umbra/core/voronoi.h"
 
 namespace umbra::agent {
@@ -57,7 +58,7 @@ bool AgentCore::SetMission(const Scenario& scenario, std::uint32_t version, doub
   start_s_ = -1e300;
   team_heard_ = false;
   team_heard_at_s_.reset();
-  step_metric_ = Eigen::Matrix2d::Identity();
+  damping_ = StepDamping{};
   last_direction_ = Vec2::Zero();
   partitions_.emplace(TileGrid::For(scenario.region, scenario.robots.size()), FilterOptionsFor(scenario).top_speed_mps);
   if (use_filter_) {
@@ -154,18 +155,19 @@ std::optional<StepOutput> AgentCore::Step(double now_s, double peer_timeout_s) {
   out.terms = EvaluateAgent(*problem_, out.position,
                             ComputeVoronoiCell(problem_->region, out.position, TrustedPeers(now_s)));
   std::vector<TeamMemberState> view = TeamView(out);
-  view.front().step_metric = step_metric_;
+  view.front().step_metric = damping_.metric;
   // Bodies keep the clearance of contact_safety.h, as in umbra simulate.
-  const double standoff_m = ContactClearance_m(*scenario_);
-  std::vector<AgentControl> controls = ComputeTeamControls(problem_->region, view, scenario_->controller, 0, standoff_m);
+  const ContactKeeping keeping = ContactKeepingFor(*scenario_);
+  std::vector<AgentControl> controls = ComputeTeamControls(problem_->region, view, scenario_->controller, 0, keeping);
   // As in umbra simulate: a direction that turned back damps the step (and
   // the step is taken with the new damping at once).
-  const Eigen::Matrix2d metric = NextStepMetric(step_metric_, last_direction_, controls.front().projection.direction);
+  const StepDamping damping = NextStepDamping(damping_, last_direction_, controls.front().projection.direction);
   last_direction_ = controls.front().projection.direction;
-  if ((metric - step_metric_).norm() > 0.0) {
-    step_metric_ = metric;
-    view.front().step_metric = metric;
-    controls = ComputeTeamControls(problem_->region, view, scenario_->controller, 0, standoff_m);
+  const bool changed = (damping.metric - damping_.metric).norm() > 0.0;
+  damping_ = damping;
+  if (changed) {
+    view.front().step_metric = damping.metric;
+    controls = ComputeTeamControls(problem_->region, view, scenario_->controller, 0, keeping);
   }
   out.control = controls.front();
   std::vector<RobotId> view_ids{self_};
@@ -189,6 +191,12 @@ std::optional<StepOutput> AgentCore::Step(double now_s, double peer_timeout_s) {
   out.certified = out.certified && out.released;
   const bool moving = mode_ == RunMode::kRunning && out.certified;
   out.velocity_mps = moving ? out.control.velocity_mps : Vec2::Zero();
+  if (!out.control.displacement_m) {
+    // Where umbra simulate's step stops at an edge, so does this command.
+    out.velocity_mps = VelocityStoppingAtEdges(problem_->region, out.position, out.velocity_mps,
+                                               scenario_->controller.period_s(), out.control.projection.active_edges,
+                                               radius_m_);
+  }
   if (bodies_ && moving) KeepClear(now_s, view, out);
   return out;
 }

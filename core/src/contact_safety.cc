@@ -148,6 +148,13 @@ double ContactClearance_m(const Scenario& scenario) {
   return 0.5 * ContactTolerance(scenario.region, scenario.controller);
 }
 
+ContactKeeping ContactKeepingFor(const Scenario& scenario) {
+  const double standoff_m = ContactClearance_m(scenario);
+  if (standoff_m <= 0.0) return {};
+  const SafetyOptions o = SafetyOptionsFor(scenario);
+  return {standoff_m, ClosingRate_per_s(o.min_neighbour_age_s + o.min_own_age_s + o.command_valid_s)};
+}
+
 double TouchingGap_m(const Scenario& scenario) {
   return ContactClearance_m(scenario) + ContactTolerance(scenario.region, scenario.controller);
 }

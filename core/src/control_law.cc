@@ -18,16 +18,19 @@ AgentControl ControlAlone(const ConvexPolygon& region, const TeamMemberState& ro
   if (control.gradient_scale > 0.0) {
     control.normalized_direction_m = control.projection.direction.norm() / control.gradient_scale;
   }
-  // The damped direction, kept tangent to the active edges: P·W·d, an ascent
-  // direction whenever d is (∇H·PWPd = dᵀWd >= 0).
+  // The damped command, kept tangent to the active edges: P·W·u for u the
+  // speed-limited command along d, an ascent direction whenever d is
+  // (∇H·PWPd = dᵀWd >= 0). Damped after the speed limit, so that a robot
+  // whose command saturates slows down where it overshot.
   Eigen::Matrix2d tangent = Eigen::Matrix2d::Identity();
   for (int k : control.projection.active_edges) {
     const Vec2 n = region.EdgeHalfPlane(k).normal;
     tangent -= n * n.transpose();
   }
   if (control.projection.active_edges.size() >= 2) tangent.setZero();
-  const Vec2 damped = tangent * (robot.step_metric * control.projection.direction);
-  control.velocity_mps = CommandVelocity(damped, control.gradient_scale, options.gain_per_s, robot.max_speed_mps);
+  const Vec2 command =
+      CommandVelocity(control.projection.direction, control.gradient_scale, options.gain_per_s, robot.max_speed_mps);
+  control.velocity_mps = tangent * (robot.step_metric * command);
   const Projection& p = control.projection;
   for (std::size_t e = 0; e < p.active_edges.size(); ++e) {
     const double slack = BodyHalfPlane(region, p.active_edges[e], robot.radius_m).Slack(robot.position);
@@ -38,7 +41,8 @@ AgentControl ControlAlone(const ConvexPolygon& region, const TeamMemberState& ro
 
 // The controls of one contact cluster (team indices `members`).
 void ControlCluster(const ConvexPolygon& region, std::span<const TeamMemberState> team, const std::vector<int>& members,
-                    const ControllerOptions& options, double standoff_m, std::vector<AgentControl>& out) {
+                    const ControllerOptions& options, const ContactKeeping& keeping, std::vector<AgentControl>& out) {
+  const double standoff_m = keeping.standoff_m;
   std::vector<ClusterMember> cluster;
   for (int i : members) {
     const TeamMemberState& t = team[i];
@@ -46,7 +50,8 @@ void ControlCluster(const ConvexPolygon& region, std::span<const TeamMemberState
   }
   const double contact_m = ContactTolerance(region, options);
   const ClusterStep step =
-      SolveClusterStep(region, cluster, {options.period_s(), options.gain_per_s, contact_m, standoff_m});
+      SolveClusterStep(region, cluster,
+                       {options.period_s(), options.gain_per_s, contact_m, standoff_m, keeping.closing_rate_per_s});
   const double converged_m = options.tolerance * region.Diameter();
   for (std::size_t c = 0; c < members.size(); ++c) {
     const MemberStep& s = step.members[c];
@@ -80,19 +85,21 @@ TeamMemberState MakeMemberState(const CoverageProblem& problem, const AgentTerms
           GradientScale(problem.k1, terms.interest.mass, problem.k2, terms.avoid.mass)};
 }
 
-Eigen::Matrix2d NextStepMetric(const Eigen::Matrix2d& metric, const Vec2& previous, const Vec2& current) {
-  Eigen::Matrix2d next = metric;
+StepDamping NextStepDamping(const StepDamping& damping, const Vec2& previous, const Vec2& current) {
+  StepDamping next = damping;
   const Vec2 flip = current - previous;
   if (previous.dot(current) < 0.0 && flip.norm() > 0.0) {
     const Vec2 w = flip.normalized();
-    next -= 0.5 * (w.dot(metric * w)) * w * w.transpose();
-  } else {
-    next += 0.25 * (Eigen::Matrix2d::Identity() - metric);
+    next.metric -= 0.5 * (w.dot(damping.metric * w)) * w * w.transpose();
+    next.calm_steps = 0;
+  } else if (++next.calm_steps > kCalmStepsBeforeRecovery) {
+    next.metric += 0.25 * (Eigen::Matrix2d::Identity() - damping.metric);
   }
   // Keep it symmetric with eigenvalues in [1/64, 1].
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(0.5 * (next + next.transpose()));
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(0.5 * (next.metric + next.metric.transpose()));
   const Eigen::Vector2d values = eigen.eigenvalues().cwiseMax(1.0 / 64.0).cwiseMin(1.0);
-  return eigen.eigenvectors() * values.asDiagonal() * eigen.eigenvectors().transpose();
+  next.metric = eigen.eigenvectors() * values.asDiagonal() * eigen.eigenvectors().transpose();
+  return next;
 }
 
 double ContactTolerance(const ConvexPolygon& region, const ControllerOptions& options) {
@@ -106,7 +113,7 @@ AgentControl ComputeAgentControl(const CoverageProblem& problem, const AgentTerm
 
 std::vector<AgentControl> ComputeTeamControls(const ConvexPolygon& region, std::span<const TeamMemberState> team,
                                               const ControllerOptions& options, std::optional<std::size_t> only,
-                                              double standoff_m) {
+                                              const ContactKeeping& keeping) {
   std::vector<Vec2> positions;
   std::vector<double> radii, reach;
   for (const TeamMemberState& t : team) {
@@ -115,12 +122,12 @@ std::vector<AgentControl> ComputeTeamControls(const ConvexPolygon& region, std::
     reach.push_back(t.max_speed_mps * options.period_s());
   }
   std::vector<AgentControl> out(team.size());
-  for (const std::vector<int>& members : FindContactClusters(positions, radii, reach, standoff_m)) {
+  for (const std::vector<int>& members : FindContactClusters(positions, radii, reach, keeping.standoff_m)) {
     if (only && std::find(members.begin(), members.end(), static_cast<int>(*only)) == members.end()) continue;
     if (members.size() == 1) {
       out[members[0]] = ControlAlone(region, team[members[0]], options);
     } else {
-      ControlCluster(region, team, members, options, standoff_m, out);
+      ControlCluster(region, team, members, options, keeping, out);
     }
   }
   return out;

@@ -137,4 +137,20 @@ Vec2 StepInside(const ConvexPolygon& region, const Vec2& x, const Vec2& velocity
   return next;
 }
 
+std::vector<int> SlidingEdges(const ConvexPolygon& region, const std::vector<int>& active_edges,
+                              const Vec2& velocity_mps) {
+  std::vector<int> sliding;
+  for (int k : active_edges) {
+    const double outward = region.EdgeHalfPlane(k).normal.dot(velocity_mps);
+    if (outward >= -1e-9 * velocity_mps.norm()) sliding.push_back(k);
+  }
+  return sliding;
+}
+
+Vec2 VelocityStoppingAtEdges(const ConvexPolygon& region, const Vec2& x, const Vec2& velocity_mps, double dt_s,
+                             const std::vector<int>& active_edges, double radius_m) {
+  const std::vector<int> sliding = SlidingEdges(region, active_edges, velocity_mps);
+  return (StepInside(region, x, velocity_mps, dt_s, sliding, radius_m) - x) / dt_s;
+}
+
 }  // namespace umbra

@@ -21,8 +21,11 @@ struct Row {
   ConstraintRef ref;     ///< as seen from a (for b: the pair's other end is a)
 };
 
-std::vector<Row> BuildRows(const ConvexPolygon& region, std::span<const ClusterMember> m, double period_s,
-                           double standoff_m) {
+std::vector<Row> BuildRows(const ConvexPolygon& region, std::span<const ClusterMember> m,
+                           const ClusterOptions& options) {
+  const double period_s = options.period_s, standoff_m = options.standoff_m;
+  // The share of its gap a pair may close in one step.
+  const double closing_share = options.closing_rate_per_s > 0.0 ? std::min(1.0, options.closing_rate_per_s * period_s) : 1.0;
   std::vector<Row> rows;
   for (std::size_t i = 0; i < m.size(); ++i) {
     for (std::size_t k = 0; k < region.size(); ++k) {
@@ -41,7 +44,9 @@ std::vector<Row> BuildRows(const ConvexPolygon& region, std::span<const ClusterM
       if (radii <= 0.0 || gap - standoff_m > reach || apart.norm() <= 0.0) continue;
       // Closer than the standoff (or overlapping by round-off) is a negative
       // bound: the step undoes it.
-      rows.push_back({static_cast<int>(i), static_cast<int>(j), apart.normalized(), gap - standoff_m, gap,
+      const double beyond_m = gap - standoff_m;
+      rows.push_back({static_cast<int>(i), static_cast<int>(j), apart.normalized(),
+                      beyond_m > 0.0 ? closing_share * beyond_m : beyond_m, gap,
                       {ConstraintRef::Kind::kRobot, static_cast<int>(j)}});
     }
   }
@@ -66,7 +71,8 @@ std::vector<double> Stiffness(std::span<const ClusterMember> m, const ClusterOpt
   const double tau = o.gain_per_s * o.period_s;
   std::vector<double> k(m.size(), 0.0);
   for (std::size_t i = 0; i < m.size(); ++i) {
-    const double pull = (m[i].step_metric * m[i].gradient).norm();
+    // Undamped: the damping W then shortens a step clamped to the reach too.
+    const double pull = m[i].gradient.norm();
     const double reach = m[i].max_speed_mps * o.period_s;
     if (m[i].gradient_scale > 0.0) k[i] = std::max(m[i].gradient_scale / tau, pull / reach);
   }
@@ -99,7 +105,7 @@ ClusterStep SolveClusterStep(const ConvexPolygon& region, std::span<const Cluste
   }
   const std::vector<double> stiffness = Stiffness(m, options);
   out.step_size_s = options.gain_per_s * options.period_s;
-  const std::vector<Row> rows = BuildRows(region, m, options.period_s, options.standoff_m);
+  const std::vector<Row> rows = BuildRows(region, m, options);
   // Dual of min Σ ½Δ_iᵀM_iΔ_i - g·Δ s.t. AΔ <= b: Q = A M⁻¹ Aᵀ, c = A M⁻¹ g - b.
   const auto n = static_cast<Eigen::Index>(rows.size());
   Eigen::MatrixXd q = Eigen::MatrixXd::Zero(n, n);

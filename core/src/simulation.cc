@@ -36,11 +36,11 @@ Simulation::Simulation(const Scenario& scenario)
   for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
     positions_.push_back(scenario.robots[i].start);
     max_speeds_mps_.push_back(scenario.MaxSpeedOf(i));
-    step_metrics_.push_back(Eigen::Matrix2d::Identity());
+    dampings_.emplace_back();
     speeds_mps_.push_back(0.0);
   }
   // The clearance the agents keep (contact_safety.h): both runs end in one place.
-  standoff_m_ = ContactClearance_m(scenario);
+  keeping_ = ContactKeepingFor(scenario);
   double largest_radius_m = 0.0, top_speed_mps = 0.0;
   for (std::size_t i = 0; i < radii_.size(); ++i) {
     largest_radius_m = std::max(largest_radius_m, radii_[i]);
@@ -57,24 +57,24 @@ void Simulation::Refresh() {
   std::vector<TeamMemberState> team;
   for (std::size_t i = 0; i < positions_.size(); ++i) {
     team.push_back(MakeMemberState(problem_, evaluation_.agents[i], positions_[i], radii_[i], max_speeds_mps_[i]));
-    team.back().step_metric = step_metrics_[i];
+    team.back().step_metric = dampings_[i].metric;
   }
   const std::vector<AgentControl> previous = std::move(controls_);
-  controls_ = ComputeTeamControls(problem_.region, team, scenario_.controller, std::nullopt, standoff_m_);
+  controls_ = ComputeTeamControls(problem_.region, team, scenario_.controller, std::nullopt, keeping_);
   if (previous.size() != controls_.size()) return;
   // A robot whose direction turned back overshot: damp it (and only it).
   bool changed = false;
   for (std::size_t i = 0; i < controls_.size(); ++i) {
-    const Eigen::Matrix2d next =
-        NextStepMetric(step_metrics_[i], previous[i].projection.direction, controls_[i].projection.direction);
-    changed = changed || (next - step_metrics_[i]).norm() > 0.0;
-    step_metrics_[i] = next;
+    const StepDamping next =
+        NextStepDamping(dampings_[i], previous[i].projection.direction, controls_[i].projection.direction);
+    changed = changed || (next.metric - dampings_[i].metric).norm() > 0.0;
+    dampings_[i] = next;
   }
   if (changed) {
-    for (std::size_t i = 0; i < positions_.size(); ++i) team[i].step_metric = step_metrics_[i];
-    controls_ = ComputeTeamControls(problem_.region, team, scenario_.controller, std::nullopt, standoff_m_);
+    for (std::size_t i = 0; i < positions_.size(); ++i) team[i].step_metric = dampings_[i].metric;
+    controls_ = ComputeTeamControls(problem_.region, team, scenario_.controller, std::nullopt, keeping_);
   }
-  if (standoff_m_ > 0.0) KeepClear();
+  if (keeping_.standoff_m > 0.0) KeepClear();
 }
 
 void Simulation::KeepClear() {
@@ -111,11 +111,7 @@ std::vector<Vec2> Simulation::Candidate(double fraction) const {
     }
     // It slides along the active edges its velocity does not leave (the
     // closing-speed bounds may turn it off a wall: that is not undone).
-    std::vector<int> sliding;
-    for (int k : c.projection.active_edges) {
-      const double outward = problem_.region.EdgeHalfPlane(k).normal.dot(c.velocity_mps);
-      if (outward >= -1e-9 * c.velocity_mps.norm()) sliding.push_back(k);
-    }
+    const std::vector<int> sliding = SlidingEdges(problem_.region, c.projection.active_edges, c.velocity_mps);
     next[i] = StepInside(problem_.region, positions_[i], c.velocity_mps, fraction * dt_s, sliding, radii_[i]);
   }
   return next;

@@ -3,7 +3,7 @@ umbra_add_test(agent_id_claim SOURCES id_claim_test.cc LIBS umbra::agent)
 umbra_add_test(agent_neighbour_filter SOURCES neighbour_filter_test.cc LIBS umbra::agent)
 umbra_add_test(agent_spatial_partitions SOURCES spatial_partitions_test.cc LIBS umbra::agent)
 umbra_add_test(agent_core SOURCES agent_core_test.cc LIBS umbra::agent)
-# A 180 s closed loop of five AgentCores and the bridge model: not a unit test,
-# and kept out of the sanitizer stage (-L unit), where under clang it did not
-# converge (worst KKT residual 1.19 m; under gcc it does; not yet explained).
+# Closed loops of AgentCores and the bridge model (lockstep_team.h), minutes
+# of mission time each: not unit tests, and kept out of the sanitizer stage.
 umbra_add_test(agent_bodies SOURCES agent_bodies_test.cc LIBS umbra::agent umbra::sim LABELS loop)
+umbra_add_test(agent_teams SOURCES agent_teams_test.cc LIBS umbra::agent umbra::sim LABELS loop)

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "test_support.h"
+#include "umbra/core/control_law.h"
 
 namespace umbra {
 namespace {
@@ -191,6 +192,42 @@ TEST(StepInside, SlidingAlongAnEdgeStaysOnItsLineAndStopsAtTheVertex) {
   }
   // 40 steps of 0.175 m overshoot the 4 m left to vertex b, where the robot waits.
   EXPECT_LE((x - b).norm(), tol);
+}
+
+TEST(VelocityStoppingAtEdges, ArrivesAtTheEdgeInItsWayAtTheEndOfThePeriod) {
+  const ConvexPolygon region = test::Square(4.0);
+  const double dt_s = 0.05;
+  // Sliding along the bottom edge towards the right one, 2 mm away, at
+  // 0.5 m/s (25 mm per period): slowed to 40 mm/s, it ends on the corner.
+  const Vec2 x(3.998, 0.0);
+  const Vec2 u = VelocityStoppingAtEdges(region, x, {0.5, 0.0}, dt_s, {0}, 0.0);
+  EXPECT_NEAR(u.x(), 0.002 / dt_s, 1e-12);
+  EXPECT_NEAR(u.y(), 0.0, 1e-12);
+  // Far from every edge in its way, the command is kept.
+  const Vec2 free = VelocityStoppingAtEdges(region, {2.0, 0.0}, {0.5, 0.0}, dt_s, {0}, 0.0);
+  EXPECT_NEAR((free - Vec2(0.5, 0.0)).norm(), 0.0, 1e-12);
+  // A body of radius 0.5 m stops 0.5 m short of the edge.
+  const Vec2 body = VelocityStoppingAtEdges(region, {3.49, 2.0}, {0.5, 0.0}, dt_s, {}, 0.5);
+  EXPECT_NEAR(body.x(), 0.01 / dt_s, 1e-12);
+}
+
+TEST(StepDamping, ALimitCycleIsDampedAtEveryFlipAndCalmLetsItRecover) {
+  // A robot whose direction turns back every 4 steps along x.
+  StepDamping damping;
+  Vec2 previous(1.0, 0.5);
+  for (int step = 1; step <= 40; ++step) {
+    const Vec2 current = (step / 4) % 2 == 0 ? Vec2(1.0, 0.5) : Vec2(-1.0, 0.5);
+    damping = NextStepDamping(damping, previous, current);
+    previous = current;
+  }
+  // Ten flips: W along x at the floor, across it untouched.
+  EXPECT_NEAR(damping.metric(0, 0), 1.0 / 64.0, 1e-12);
+  EXPECT_NEAR(damping.metric(1, 1), 1.0, 1e-12);
+  // Calm: nothing for kCalmStepsBeforeRecovery steps, then growth.
+  for (int step = 0; step < kCalmStepsBeforeRecovery; ++step) damping = NextStepDamping(damping, previous, previous);
+  EXPECT_NEAR(damping.metric(0, 0), 1.0 / 64.0, 1e-12);
+  damping = NextStepDamping(damping, previous, previous);
+  EXPECT_NEAR(damping.metric(0, 0), 1.0 / 64.0 + 0.25 * (1.0 - 1.0 / 64.0), 1e-12);
 }
 
 TEST(CommandVelocity, IsGainTimesDirectionOverScaleClampedToMaxSpeed) {

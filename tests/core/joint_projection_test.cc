@@ -176,6 +176,33 @@ TEST(JointProjection, AsymmetricPressedPairSlidesTogether) {
   EXPECT_NEAR(first.x(), step.step_size_s * 0.1 / 2.0, 1e-12);
 }
 
+TEST(JointProjection, ClosingPairSharesThePushAndClosesAtTheBoundedRate) {
+  const ConvexPolygon region = test::Square(10.0);
+  // Robot 0 pulls towards robot 1, 5 mm ahead, whose own pull is slight. Its
+  // free step (2 mm) does not reach robot 1: unbounded, the pair closes
+  // 1.75 mm and robot 1 moves 0.25 mm on its own. At 0.8/s robot 0 may
+  // close 4% of the gap per step: the pair's constraint binds and the push
+  // is shared, ν = 0.031 (equal stiffness s/τ = 40), robot 1 moving 1.025 mm.
+  const std::vector<ClusterMember> pair = {Robot({4.5, 5.0}, {0.08, 0.0}), Robot({5.505, 5.0}, {0.01, 0.0})};
+  ClusterOptions bounded = Options();
+  bounded.closing_rate_per_s = 0.8;
+  const ClusterStep free_step = SolveClusterStep(region, pair, Options());
+  const ClusterStep step = SolveClusterStep(region, pair, bounded);
+  const double closing_free = free_step.members[0].displacement_m.x() - free_step.members[1].displacement_m.x();
+  const double closing = step.members[0].displacement_m.x() - step.members[1].displacement_m.x();
+  EXPECT_NEAR(closing_free, 0.00175, 1e-12);
+  EXPECT_NEAR(free_step.members[1].displacement_m.x(), 0.00025, 1e-12);
+  EXPECT_NEAR(closing, 0.8 * 0.05 * 0.005, 1e-12);
+  EXPECT_NEAR(step.members[1].displacement_m.x(), 0.001025, 1e-12);
+  ASSERT_THAT(step.members[1].constraints, SizeIs(1));
+  EXPECT_NEAR(step.members[1].constraints[0].multiplier, -0.031, kMultiplierTolerance);
+  // Touching, the bound is the contact itself: the pair slides as before.
+  const std::vector<ClusterMember> touching = {Robot({4.5, 5.0}, {0.3, 0.0}), Robot({5.5, 5.0}, {-0.1, 0.0})};
+  const ClusterStep a = SolveClusterStep(region, touching, Options());
+  const ClusterStep b = SolveClusterStep(region, touching, bounded);
+  EXPECT_NEAR((a.members[0].displacement_m - b.members[0].displacement_m).norm(), 0.0, 1e-12);
+}
+
 TEST(JointProjection, TouchingPairSlidesPastEachOtherTangentially) {
   const ConvexPolygon region = test::Square(10.0);
   // Pressed together and pulled in opposite directions along the contact.

@@ -141,7 +141,7 @@ class AgentCore {
   std::optional<Vec2> pose_;
   double pose_heard_s_ = 0.0;
   double pose_speed_mps_ = 0.0;
-  Eigen::Matrix2d step_metric_ = Eigen::Matrix2d::Identity();  ///< NextStepMetric
+  StepDamping damping_;  ///< NextStepDamping
   Vec2 last_direction_ = Vec2::Zero();  ///< the last step's d_i
   double pose_age_when_heard_s_ = 0.0;
   RunMode mode_ = RunMode::kRunning;

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "umbra/core/geometry.h"
+#include "umbra/core/joint_projection.h"
 #include "umbra/core/scenario.h"
 
 namespace umbra {
@@ -92,6 +93,12 @@ SafetyOptions SafetyOptionsFor(const Scenario& scenario);
 /// under their bounds; 0 for missions of point robots. `umbra simulate` and
 /// the agents keep it alike.
 double ContactClearance_m(const Scenario& scenario);
+
+/// How the joint step keeps bodies apart in a mission: the clearance, and the
+/// closing rate of the bounds at the design ages (ClosingRate_per_s of the
+/// neighbour's, the own pose's and the command's ages); zeros for point
+/// robots. `umbra simulate` and the agents use the same.
+ContactKeeping ContactKeepingFor(const Scenario& scenario);
 
 /// Bodies this close (gap to r_i + r_j) count as touching, m: the clearance
 /// plus tolerance·diameter(E).

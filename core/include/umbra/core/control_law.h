@@ -51,20 +51,33 @@ struct TeamMemberState {
   double max_speed_mps = 1.0;    ///< > 0
   Vec2 gradient = Vec2::Zero();  ///< ∇_iH, Eq. 7
   double gradient_scale = 0.0;   ///< 2(k1·A1 + k2·A2)
-  /// Damping of this robot's step (NextStepMetric); identity: the law as is.
+  /// Damping of this robot's step (NextStepDamping); identity: the law as is.
   Eigen::Matrix2d step_metric = Eigen::Matrix2d::Identity();
 };
 
-/// A robot's step damping W (symmetric, eigenvalues in [1/64, 1]; the step is
-/// W times the law's) after a step that changed its direction from `previous`
-/// to `current` (gradient units). When the direction turned back on itself
-/// the robot overshot across a valley narrower than its step: W is halved
-/// along the direction that flipped, (current - previous), and only there, so
-/// the robot keeps its pace along the valley. Otherwise W grows back by a
-/// quarter of the way to the identity. Damping changes how fast a robot
+/// A robot's step damping: W (symmetric, eigenvalues in [1/64, 1]; the step
+/// is W times the law's) and the steps since its direction last turned back.
+struct StepDamping {
+  Eigen::Matrix2d metric = Eigen::Matrix2d::Identity();
+  int calm_steps = 0;
+};
+
+/// Steps without a turn back before W grows back. Delays and acceleration
+/// limits make robots on stiff missions flip every few steps: with a pause
+/// this long they are damped further at every flip instead of recovering in
+/// between (docs/paper.md, "Step damping").
+inline constexpr int kCalmStepsBeforeRecovery = 10;
+
+/// The damping after a step that changed the robot's direction from
+/// `previous` to `current` (gradient units). When the direction turned back
+/// on itself the robot overshot across a valley narrower than its step: W is
+/// halved along the direction that flipped, (current - previous), and only
+/// there, so the robot keeps its pace along the valley. After
+/// kCalmStepsBeforeRecovery steps without a flip, W grows back by a quarter
+/// of the way to the identity per step. Damping changes how fast a robot
 /// moves, never where it stops: convergence is judged on the undamped
 /// direction.
-Eigen::Matrix2d NextStepMetric(const Eigen::Matrix2d& metric, const Vec2& previous, const Vec2& current);
+StepDamping NextStepDamping(const StepDamping& damping, const Vec2& previous, const Vec2& current);
 
 /// The team member for robot x with its cell's terms.
 TeamMemberState MakeMemberState(const CoverageProblem& problem, const AgentTerms& terms, const Vec2& x,
@@ -80,9 +93,10 @@ double ContactTolerance(const ConvexPolygon& region, const ControllerOptions& op
 /// converged when |Δ_i|/τ <= tolerance·diameter(E); its constraints' λ are
 /// then <= 0 by construction). Preconditions: options validated, every body
 /// inside the region and none overlapping.
-/// `standoff_m` (>= 0) keeps bodies that much further apart (ClusterOptions).
+/// `keeping` sets how bodies in a cluster keep apart (ClusterOptions).
 std::vector<AgentControl> ComputeTeamControls(const ConvexPolygon& region, std::span<const TeamMemberState> team,
                                               const ControllerOptions& options,
-                                              std::optional<std::size_t> only = std::nullopt, double standoff_m = 0.0);
+                                              std::optional<std::size_t> only = std::nullopt,
+                                              const ContactKeeping& keeping = {});
 
 }  // namespace umbra

@@ -68,4 +68,16 @@ Vec2 CommandVelocity(const Vec2& direction, double scale, double gain_per_s, dou
 Vec2 StepInside(const ConvexPolygon& region, const Vec2& x, const Vec2& velocity_mps, double dt_s,
                 const std::vector<int>& sliding_edges, double radius_m = 0.0);
 
+/// The active edges among `active_edges` that velocity u slides along (does
+/// not leave): the ones StepInside must ignore for its stop.
+std::vector<int> SlidingEdges(const ConvexPolygon& region, const std::vector<int>& active_edges, const Vec2& velocity_mps);
+
+/// The velocity that takes a robot in dt_s where StepInside(region, x, u,
+/// dt_s, SlidingEdges(...), radius_m) takes it: u, slowed so that the robot
+/// arrives at the first edge in its way at the end of the period instead of
+/// pressing on. A robot whose speed lags its command (acceleration limits)
+/// would otherwise run into the edge at full speed and bounce along it.
+Vec2 VelocityStoppingAtEdges(const ConvexPolygon& region, const Vec2& x, const Vec2& velocity_mps, double dt_s,
+                             const std::vector<int>& active_edges, double radius_m);
+
 }  // namespace umbra

@@ -69,6 +69,17 @@ struct ClusterOptions {
   /// Bodies are kept this much further apart than r_i + r_j, m (>= 0): the
   /// clearance the agents' buffered half-planes leave (ContactClearance_m).
   double standoff_m = 0.0;
+  /// > 0: a pair may close at most closing_rate·Δt of its gap beyond the
+  /// standoff in one step, so that it meets as the agents' closing-speed
+  /// bounds let it (contact_safety.h), exponentially, and the pair's
+  /// constraint binds, its push shared, while it closes; 0: the whole gap, 1/s.
+  double closing_rate_per_s = 0.0;
+};
+
+/// How robots with bodies keep apart in the joint step (ClusterOptions).
+struct ContactKeeping {
+  double standoff_m = 0.0;          ///< >= 0, m
+  double closing_rate_per_s = 0.0;  ///< >= 0, 1/s
 };
 
 struct ClusterStep {

@@ -83,8 +83,8 @@ class Simulation {
   std::vector<Vec2> positions_;
   std::vector<double> radii_;
   std::vector<double> max_speeds_mps_;
-  std::vector<Eigen::Matrix2d> step_metrics_;  ///< NextStepMetric per robot
-  double standoff_m_ = 0.0;  ///< ContactClearance_m, ClusterOptions::standoff_m
+  std::vector<StepDamping> dampings_;  ///< NextStepDamping per robot
+  ContactKeeping keeping_;  ///< ContactKeepingFor
   double range_m_ = 0.0;     ///< SafetyRange_m: farther robots cannot bind
   std::vector<double> speeds_mps_;  ///< each robot's speed over the last step
   Evaluation evaluation_;
