@@ -1,5 +1,6 @@
 // `umbra keys init|issue|revoke|check|export`: the keystore of a secure team
 // (security/keystore.h). Exit 0 on success, 2 on bad input or a failed check.
+#include <ctime>
 #include <iostream>
 #include <regex>
 
@@ -17,6 +18,7 @@ struct IssueFlags {
   std::string robots;  ///< "A-B"
   bool supervisor = false, bridge = false, monitor = false;
   int days = 365;
+  std::string valid_from;  ///< YYYY-MM-DD, empty: now
 };
 
 std::vector<IdentityName> NamesToIssue(const IssueFlags& flags) {
@@ -99,10 +101,16 @@ void AddKeysCommand(CLI::App& app, int* exit_code) {
   issue_cmd->add_flag("--bridge", issue->bridge, "The hardware bridge (writes Pose)");
   issue_cmd->add_flag("--monitor", issue->monitor, "A read-only monitor (umbra status)");
   issue_cmd->add_option("--days", issue->days, "Certificate and grant validity, days");
+  issue_cmd->add_option("--valid-from", issue->valid_from,
+                        "First day of validity, YYYY-MM-DD (UTC; default now): issue ahead of a deployment window");
   issue_cmd->callback(Guarded("issue", exit_code, [=] {
+    security::IssueOptions options{issue->days, std::nullopt};
+    if (!issue->valid_from.empty()) options.valid_from_unix_s = security::ParseUtcDate(issue->valid_from);
+    const bool expired = options.valid_from_unix_s && *options.valid_from_unix_s + 86400LL * options.days < std::time(nullptr);
     for (const IdentityName& n : NamesToIssue(*issue)) {
-      security::IssueIdentity(*dir, n, {issue->days});
-      std::cout << "issued " << n.ToString() << '\n';
+      security::IssueIdentity(*dir, n, options);
+      std::cout << "issued " << n.ToString() << (expired ? " (already expired: every participant will refuse it)" : "")
+                << '\n';
     }
     return kConverged;
   }));

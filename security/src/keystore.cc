@@ -1,6 +1,9 @@
 #include "umbra/security/keystore.h"
 
 #include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -111,6 +114,18 @@ void IssueOptions::Validate() const {
   if (days < 1) throw std::invalid_argument("days = " + std::to_string(days) + ": must be >= 1");
 }
 
+std::int64_t ParseUtcDate(const std::string& text) {
+  int y = 0;
+  unsigned m = 0, d = 0;
+  char tail = 0;
+  const bool parsed = std::sscanf(text.c_str(), "%4d-%2u-%2u%c", &y, &m, &d, &tail) == 3;
+  const std::chrono::year_month_day date{std::chrono::year(y), std::chrono::month(m), std::chrono::day(d)};
+  if (!parsed || !date.ok() || y < 1970) {
+    throw std::invalid_argument("'" + text + "': expected a date YYYY-MM-DD (UTC, 1970 or later)");
+  }
+  return std::chrono::sys_days(date).time_since_epoch() / std::chrono::seconds(1);
+}
+
 void InitKeystore(const fs::path& dir, const InitOptions& options) {
   options.Validate();
   if (fs::exists(IndexPath(dir))) throw std::runtime_error(dir.string() + " already holds a keystore; not overwritten");
@@ -118,7 +133,7 @@ void InitKeystore(const fs::path& dir, const InitOptions& options) {
   fs::create_directories(dir / "private");
   fs::permissions(dir / "private", fs::perms::owner_all, fs::perm_options::replace);
   const Key ca_key = NewP256Key();
-  const Cert ca = MakeCertificate({"Umbra CA", 1, options.days, true}, ca_key.get(), nullptr, nullptr);
+  const Cert ca = MakeCertificate({"Umbra CA", 1, options.days, true, std::nullopt}, ca_key.get(), nullptr, nullptr);
   WriteKey(CaKeyPath(dir), ca_key.get());
   WriteCert(CaCertPath(dir), ca.get());
   const std::string governance = GovernanceXml();
@@ -135,14 +150,17 @@ void IssueIdentity(const fs::path& dir, const IdentityName& name, const IssueOpt
   for (const IndexEntry& e : index) serial = std::max(serial, e.serial + 1);
   const Cert ca = ReadCert(CaCertPath(dir));
   const Key ca_key = ReadKey(CaKeyPath(dir));
-  if (SecondsLeft(ca.get()) < 86400.0 * options.days) {
-    throw std::runtime_error("the CA expires on " + NotAfter(ca.get()) + ", before " + std::to_string(options.days) +
-                             " days from now; issue for fewer --days");
+  const double start_in_s =
+      options.valid_from_unix_s ? static_cast<double>(*options.valid_from_unix_s - std::time(nullptr)) : 0.0;
+  if (SecondsLeft(ca.get()) < start_in_s + 86400.0 * options.days) {
+    throw std::runtime_error("the CA expires on " + NotAfter(ca.get()) + ", before the " + std::to_string(options.days) +
+                             " days asked for end; issue for fewer --days");
   }
   const IdentityFiles files = IdentityFiles::In(dir, name);
   fs::create_directories(files.certificate.parent_path());
   const Key key = NewP256Key();
-  const Cert cert = MakeCertificate({name.ToString(), serial, options.days, false}, key.get(), ca.get(), ca_key.get());
+  const Cert cert = MakeCertificate({name.ToString(), serial, options.days, false, options.valid_from_unix_s}, key.get(),
+                                    ca.get(), ca_key.get());
   WriteKey(files.private_key, key.get());
   WriteCert(files.certificate, cert.get());
   // The grant lives exactly as long as the certificate.

@@ -104,8 +104,9 @@ Cert MakeCertificate(const CertificateRequest& request, EVP_PKEY* key, X509* iss
   Cert cert(Check(X509_new(), "X509_new"));
   Check(X509_set_version(cert.get(), 2), "X509_set_version");
   Check(ASN1_INTEGER_set_uint64(X509_get_serialNumber(cert.get()), request.serial), "serial");
-  Check(X509_gmtime_adj(X509_getm_notBefore(cert.get()), 0) != nullptr, "notBefore");
-  Check(X509_gmtime_adj(X509_getm_notAfter(cert.get()), 86400L * request.days) != nullptr, "notAfter");
+  const std::time_t from = request.not_before_unix_s ? static_cast<std::time_t>(*request.not_before_unix_s) : std::time(nullptr);
+  Check(ASN1_TIME_adj(X509_getm_notBefore(cert.get()), from, 0, 0) != nullptr, "notBefore");
+  Check(ASN1_TIME_adj(X509_getm_notAfter(cert.get()), from, request.days, 0) != nullptr, "notAfter");
   Check(X509_set_pubkey(cert.get(), key), "X509_set_pubkey");
   X509_NAME* name = X509_get_subject_name(cert.get());
   const auto* org = reinterpret_cast<const unsigned char*>("Umbra");

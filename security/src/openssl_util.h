@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,7 @@ struct CertificateRequest {
   std::uint64_t serial = 1;
   int days = 365;
   bool is_ca = false;
+  std::optional<std::int64_t> not_before_unix_s;  ///< nullopt: now
 };
 /// Signed by `issuer`/`issuer_key`, or self-signed when `issuer` is null.
 Cert MakeCertificate(const CertificateRequest& request, EVP_PKEY* key, X509* issuer, EVP_PKEY* issuer_key);

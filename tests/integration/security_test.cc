@@ -1,4 +1,4 @@
-// DDS Security through real processes (domains 131-133, 135): `umbra keys` outputs
+// DDS Security through real processes (domains 131-133, 135, 136): `umbra keys` outputs
 // that OpenSSL accepts, a secure team that converges where simulate ends and
 // ignores an uncredentialed outsider, and identities that must be refused.
 #include <gmock/gmock.h>
@@ -284,6 +284,27 @@ TEST_F(Security, ARobotSpeaksOnlyForItself) {
   const std::vector<std::string> dropped = commands.Rejected();
   EXPECT_THAT(dropped, ::testing::Contains(::testing::HasSubstr("a sample of robot 1 from writer")));
   EXPECT_THAT(dropped, ::testing::Each(::testing::HasSubstr("of robot-2")));
+}
+
+// An identity whose certificate has expired (issued with --valid-from in
+// the past): `keys check` and umbra-agent refuse it by name, and a
+// participant that uses it anyway is refused by Fast DDS (domain 136).
+TEST_F(Security, AnExpiredIdentityIsRefusedByCheckByItsAgentAndByFastDds) {
+  const Ran issued = Umbra({"keys", "issue", keys_.string(), "--robot", "3", "--valid-from", "2020-01-01", "--days", "1"},
+                           dir_ / "issue-expired.log");
+  ASSERT_EQ(issued.status, 0);
+  EXPECT_THAT(issued.log, ::testing::HasSubstr("already expired"));
+  const Ran check = Umbra({"keys", "check", keys_.string(), "robot-3"}, dir_ / "check-expired.log");
+  EXPECT_EQ(check.status, 2);
+  EXPECT_THAT(check.log, ::testing::HasSubstr("robot-3/cert.pem: does not verify against the CA: certificate has expired"));
+  const Ran agent = RunToEnd(Dds(136, {(BinDir() / "umbra-agent").string(), "--id", "3", "--secure", keys_.string()}),
+                             dir_ / "agent-expired.log");
+  EXPECT_EQ(agent.status, 2);
+  EXPECT_THAT(agent.log, ::testing::HasSubstr("certificate has expired"));
+
+  // Without Umbra's check in the way, Fast DDS itself refuses to create the
+  // participant (validate_local_identity): it never reaches a handshake.
+  EXPECT_THROW(transport::Participant(As(keys_, {security::Role::kRobot, 3}, 136)), std::runtime_error);
 }
 
 TEST_F(Security, ASecureTeamConvergesAndAnOutsiderCanNeitherStopNorReadIt) {

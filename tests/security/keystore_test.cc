@@ -4,8 +4,11 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "umbra/security/documents.h"
 #include "umbra/security/keystore.h"
@@ -52,6 +55,11 @@ TEST(Documents, GrantsFollowTheRole) {
   EXPECT_THAT(GovernanceXml(), HasSubstr("<allow_unauthenticated_participants>false"));
 }
 
+std::string Slurp(const fs::path& file) {
+  std::ifstream in(file);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
 class Keystore : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -59,7 +67,7 @@ class Keystore : public ::testing::Test {
                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     InitKeystore(dir_, {});
-    IssueIdentity(dir_, kRobot3, {30});
+    IssueIdentity(dir_, kRobot3, {30, std::nullopt});
   }
   void TearDown() override { fs::remove_all(dir_); }
   std::string Problems(double valid_for_s = 0.0) const {
@@ -74,12 +82,42 @@ TEST_F(Keystore, AFreshIdentityChecksAndListsAndInitRefusesToOverwrite) {
   EXPECT_EQ(Problems(), "");
   EXPECT_EQ(ListIdentities(dir_), std::vector<IdentityName>{kRobot3});
   EXPECT_THROW(InitKeystore(dir_, {}), std::runtime_error);
-  EXPECT_THROW(IssueIdentity(dir_, kRobot3, {0}), std::invalid_argument);
+  EXPECT_THROW(IssueIdentity(dir_, kRobot3, {0, std::nullopt}), std::invalid_argument);
 }
 
 TEST_F(Keystore, ValidityIsCheckedAgainstTheTimeNeeded) {
   EXPECT_EQ(Problems(29 * 86400.0), "");
   EXPECT_THAT(Problems(31 * 86400.0), HasSubstr("cert.pem: expires"));
+}
+
+TEST_F(Keystore, ValidFromSetsTheWindowAndExpiredOrFutureIdentitiesAreFound) {
+  IssueIdentity(dir_, kRobot3, {1, ParseUtcDate("2020-01-01")});
+  EXPECT_THAT(Problems(), HasSubstr("cert.pem: does not verify against the CA: certificate has expired"));
+  EXPECT_THAT(Slurp(dir_ / "identities/robot-3/permissions.xml"),
+              HasSubstr("<not_before>2020-01-01T00:00:00Z</not_before><not_after>2020-01-02T00:00:00Z</not_after>"));
+  // Ahead of a window that starts in 30 days.
+  const std::chrono::year_month_day ahead{std::chrono::floor<std::chrono::days>(std::chrono::system_clock::now()) +
+                                          std::chrono::days(30)};
+  char date[16];
+  std::snprintf(date, sizeof date, "%04d-%02u-%02u", static_cast<int>(ahead.year()), static_cast<unsigned>(ahead.month()),
+                static_cast<unsigned>(ahead.day()));
+  IssueIdentity(dir_, kRobot3, {1, ParseUtcDate(date)});
+  EXPECT_THAT(Problems(), HasSubstr("certificate is not yet valid"));
+  // Past the CA's own end (ten years): refused.
+  EXPECT_THROW(IssueIdentity(dir_, kRobot3, {1, ParseUtcDate("2999-01-01")}), std::runtime_error);
+}
+
+TEST(ParseUtcDate, ReadsDaysSinceTheEpochAndNamesBadText) {
+  EXPECT_EQ(ParseUtcDate("1970-01-02"), 86400);
+  EXPECT_EQ(ParseUtcDate("2026-12-16"), 1797379200);
+  for (const char* bad : {"2026-02-30", "2026-13-01", "16.12.2026", "2026-12-16x", "1969-12-31", ""}) {
+    try {
+      ParseUtcDate(bad);
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_THAT(e.what(), HasSubstr(std::string("'") + bad + "'"));
+    }
+  }
 }
 
 TEST_F(Keystore, AKeyOfAnotherIdentityIsFound) {

@@ -7,6 +7,8 @@
 #pragma once
 
 #include <filesystem>
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,8 +27,16 @@ void InitKeystore(const std::filesystem::path& dir, const InitOptions& options);
 
 struct IssueOptions {
   int days = 365;  ///< certificate (and grant) validity, days (>= 1)
+  /// Start of validity, seconds since the Unix epoch (UTC); nullopt: now.
+  /// Identities can be issued ahead of a deployment window (or, for tests,
+  /// already expired).
+  std::optional<std::int64_t> valid_from_unix_s;
   void Validate() const;
 };
+
+/// A date YYYY-MM-DD as seconds since the Unix epoch at 00:00 UTC. Throws
+/// std::invalid_argument naming the text when it is not a valid date.
+std::int64_t ParseUtcDate(const std::string& text);
 
 /// Issues (or re-issues) `name`: key, certificate, permissions and signature.
 void IssueIdentity(const std::filesystem::path& dir, const IdentityName& name, const IssueOptions& options);
