@@ -1,8 +1,10 @@
 // Robots with bodies through the whole runtime (real processes, domains 70
-// and 71): a mission whose point robots pile up, given bodies and 10% command
+// to 72): a mission whose point robots pile up, given bodies and 10% command
 // and pose loss, where the bridge (ground truth) must see no overlap and a
-// converged end must be a KKT point of the joint problem; and the default
-// mission, whose end must be one of umbra simulate's from starts within 1 cm.
+// converged end must be a KKT point of the joint problem; the default
+// mission, whose end must be one of umbra simulate's from starts within 1 cm;
+// and a random mission whose robots end pressed together in several
+// clusters, where launch must end at simulate's configuration, contacts included.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -174,6 +176,34 @@ TEST(Bodies, LaunchOfTheDefaultMissionEndsWhereSimulateEndsFromAStartWithinACent
   RecordProperty("simulate_end_H", simulated_h);
   RecordProperty("launch_H", std::to_string(summary["H_final"].get<double>()));
   RecordProperty("launch_end", nearest == 0 ? "the unnudged start's" : "a nudged start's");
+}
+
+// Seed 42: eight robots that end in five contacts (three clusters). Over the
+// network its pushing clusters used to creep until max_time_s; now launch
+// ends where simulate does (docs/paper.md, "Agents on random missions").
+constexpr std::uint64_t kContactsSeed = 42;
+
+TEST(Bodies, LaunchOfARandomMissionWithContactsEndsAtSimulatesConfigurationContactsIncluded) {
+  const Scenario scenario = RandomMission(kContactsSeed, RandomMissionOptions{});
+  Simulation reference(scenario);
+  while (reference.time_s() < scenario.controller.max_time_s && reference.Step()) {
+  }
+  ASSERT_TRUE(reference.converged());
+  std::set<std::pair<int, int>> simulated_contacts;
+  for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
+    for (int j : reference.controls()[i].contacts) {
+      if (static_cast<int>(i) < j) simulated_contacts.emplace(scenario.robots[i].id.value(), scenario.robots[j].id.value());
+    }
+  }
+  ASSERT_GE(simulated_contacts.size(), 3u) << "the mission no longer ends pressed together";
+  const nlohmann::json summary = Launch(scenario, "bodies-contacts", 72);
+  EXPECT_EQ(summary["outcome"], "converged");
+  EXPECT_EQ(summary["overlaps"], 0);
+  EXPECT_GE(summary["min_separation_m"].get<double>(), 0.0);
+  const double distance_m = MatchedDistance(Finals(summary), reference.positions());
+  EXPECT_LE(distance_m, 1e-3 * scenario.region.Diameter()) << "H " << summary["H_final"] << " against " << reference.evaluation().H;
+  EXPECT_EQ(Pairs(summary["contacts"]), simulated_contacts);
+  RecordProperty("from_simulate_m", std::to_string(distance_m));
 }
 
 }  // namespace
