@@ -43,6 +43,17 @@ std::set<std::pair<int, int>> Pairs(const nlohmann::json& contacts) {
   return pairs;
 }
 
+// The pairs of robot ids touching at the end of `sim`.
+std::set<std::pair<int, int>> Contacts(const Scenario& scenario, const Simulation& sim) {
+  std::set<std::pair<int, int>> pairs;
+  for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
+    for (int j : sim.controls()[i].contacts) {
+      if (static_cast<int>(i) < j) pairs.emplace(scenario.robots[i].id.value(), scenario.robots[j].id.value());
+    }
+  }
+  return pairs;
+}
+
 // Runs `umbra launch` on `scenario` (written to DIR/mission.yaml) and returns
 // its summary; the launch must exit 0 (converged), or also 1 unless `converge`.
 nlohmann::json Launch(const Scenario& scenario, const std::string& name, int domain, bool converge = true) {
@@ -89,12 +100,7 @@ TEST(Bodies, LaunchWithTenPercentLossOnAPileUpMissionNeverOverlapsAndAnEndIsAJoi
   while (reference.time_s() < scenario.controller.max_time_s && reference.Step()) {
   }
   ASSERT_TRUE(reference.converged());
-  std::set<std::pair<int, int>> simulated_contacts;
-  for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
-    for (int j : reference.controls()[i].contacts) {
-      if (static_cast<int>(i) < j) simulated_contacts.emplace(scenario.robots[i].id.value(), scenario.robots[j].id.value());
-    }
-  }
+  const std::set<std::pair<int, int>> simulated_contacts = Contacts(scenario, reference);
   ASSERT_FALSE(simulated_contacts.empty());
 
   // Safety is asserted; convergence is recorded: a pressed cluster of four
@@ -189,12 +195,7 @@ TEST(Bodies, LaunchOfARandomMissionWithContactsEndsAtSimulatesConfigurationConta
   while (reference.time_s() < scenario.controller.max_time_s && reference.Step()) {
   }
   ASSERT_TRUE(reference.converged());
-  std::set<std::pair<int, int>> simulated_contacts;
-  for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
-    for (int j : reference.controls()[i].contacts) {
-      if (static_cast<int>(i) < j) simulated_contacts.emplace(scenario.robots[i].id.value(), scenario.robots[j].id.value());
-    }
-  }
+  const std::set<std::pair<int, int>> simulated_contacts = Contacts(scenario, reference);
   ASSERT_GE(simulated_contacts.size(), 3u) << "the mission no longer ends pressed together";
   const nlohmann::json summary = Launch(scenario, "bodies-contacts", 72);
   EXPECT_EQ(summary["outcome"], "converged");
