@@ -83,6 +83,7 @@ int main(int argc, char** argv) {
         return 2;
       }
       id = robots.front();
+      spdlog::set_pattern("[%H:%M:%S.%e] [agent " + std::to_string(*id) + "] [%l] %v");
     }
     const umbra::security::IdentityName identity{umbra::security::Role::kRobot, id.value_or(0)};
     options.participant =

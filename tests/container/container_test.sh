@@ -20,6 +20,12 @@
 #   UMBRA_CONTAINER_DISCOVERY 1: discover through the compose file's Discovery
 #                            Server (ROS_DISCOVERY_SERVER=discovery:11811)
 #                            instead of multicast
+#   UMBRA_CONTAINER_REUSE_IMAGE 1: use the test image as it is when it exists
+#                            (a run just before built it from this tree)
+#   UMBRA_CONTAINER_SECURE   1: a secure team instead (docs/security.md): a
+#                            keystore made with the image's umbra, the compose
+#                            file of docker/secure-compose.sh, every container
+#                            holding only its own identity
 set -euo pipefail
 
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -34,6 +40,8 @@ cache=${UMBRA_CONTAINER_CACHE:-/var/cache/umbra}
 jobs=${UMBRA_CONTAINER_JOBS:-}
 deadline_s=${UMBRA_CONTAINER_DEADLINE:-300}
 discovery=${UMBRA_CONTAINER_DISCOVERY:-0}
+secure=${UMBRA_CONTAINER_SECURE:-0}
+[[ $secure == 1 && $discovery == 1 ]] && { echo "container test: a secure team cannot use the Discovery Server (Fast DDS 2.9)"; exit 2; }
 project=umbra-ct-$$
 network=$project-net
 image=localhost/umbra:container-test
@@ -117,10 +125,14 @@ build() {
     -f "$root/docker/Dockerfile" "$@" "$root" >>"$work/build.log" 2>&1 ||
     { tail -40 "$work/build.log"; fail "podman build $* failed"; }
 }
-build --target deps -t "$deps_image"
-build --target runtime -t "$image"
+if [[ "${UMBRA_CONTAINER_REUSE_IMAGE:-0}" == 1 ]] && podman image exists "$image"; then
+  log "reusing $image (UMBRA_CONTAINER_REUSE_IMAGE=1)"
+else
+  build --target deps -t "$deps_image"
+  build --target runtime -t "$image"
+fi
 build_s=$(($(date +%s) - build_start))
-log "image built in ${build_s} s"
+log "image ready in ${build_s} s"
 
 # 3. Compose up on a bridge network of our own; compose finds it and uses it.
 # --internal: nothing on it is routed off the bridge. With the CNI backend an
@@ -134,8 +146,19 @@ run_start=$(date +%s)
 export UMBRA_IMAGE=$image UMBRA_NETWORK=$network UMBRA_AGENTS=$agents UMBRA_EXPECT=$agents
 export UMBRA_RUN=$run_name UMBRA_SCENARIO=$root/tests/container/six-robots.yaml UMBRA_DOMAIN=0
 unset ROS_DISCOVERY_SERVER
+compose_file=$root/docker/compose.yaml
+if [[ $secure == 1 ]]; then
+  # Keys made by the image's own umbra, at the same path inside and out.
+  printf '#!/bin/sh\nexec podman run --rm --network none -v "%s:%s" "%s" umbra "$@"\n' "$work" "$work" "$image" >"$work/umbra"
+  chmod +x "$work/umbra"
+  "$work/umbra" keys init "$work/keys" >/dev/null || fail "umbra keys init failed"
+  "$work/umbra" keys issue "$work/keys" --robots "1-$agents" --supervisor --bridge >/dev/null || fail "umbra keys issue failed"
+  UMBRA_BIN=$work/umbra "$root/docker/secure-compose.sh" "$work/keys" "$work/secure" "1-$agents" ||
+    fail "docker/secure-compose.sh failed"
+  compose_file=$work/secure/compose.secure.yaml
+fi
 compose_up() {
-  (cd "$root/docker" && podman-compose -f compose.yaml -p "$project" up -d --no-build "$@") \
+  (cd "$(dirname "$compose_file")" && podman-compose -f "$compose_file" -p "$project" up -d --no-build "$@") \
     >>"$work/compose.log" 2>&1 || { tail -40 "$work/compose.log"; fail "podman-compose up $* failed"; }
 }
 if [[ $discovery == 1 ]]; then
@@ -147,7 +170,11 @@ if [[ $discovery == 1 ]]; then
   export ROS_DISCOVERY_SERVER=discovery:11811
 fi
 log "compose up: supervisor, sim and $agents agents"
-compose_up supervisor sim agent
+if [[ $secure == 1 ]]; then
+  compose_up
+else
+  compose_up supervisor sim agent
+fi
 
 supervisor=$(containers supervisor)
 [[ -n "$supervisor" ]] || fail "no supervisor container"
@@ -174,6 +201,20 @@ print(f"summary: converged={summary['converged']} agents={len(live)} ids={sorted
 ok = summary["converged"] and len(live) == expected and len(ids) == expected and len(prefixes) == expected
 sys.exit(0 if ok else 1)
 EOF
+
+# 5s. Secure: N agent containers, all running, each holding its own robot's
+# identity and no CA key.
+if [[ $secure == 1 ]]; then
+  for ((id = 1; id <= agents; ++id)); do
+    c=$(containers "agent-$id")
+    [[ -n $c && $(podman inspect -f '{{.State.Running}}' "$c") == true ]] || fail "agent-$id is not running"
+    held=$(podman exec "$c" ls /secure/identities) || fail "$c has no /secure/identities"
+    [[ $held == "robot-$id" ]] || fail "$c holds identities '$held', expected robot-$id alone"
+    ! podman exec "$c" test -e /secure/private || fail "$c holds the CA's private folder"
+  done
+  log "PASS (secure): $agents agents in $agents containers, each with its own identity only; image build ${build_s} s, compose run ${run_s} s"
+  exit 0
+fi
 
 # 5. N agent containers, all still running, each with its own claimed id and
 # its own hostname.
