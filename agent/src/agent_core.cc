@@ -49,6 +49,7 @@ bool AgentCore::SetMission(const Scenario& scenario, std::uint32_t version, doub
   max_speed_mps_ = scenario.MaxSpeedOf(*index);
   radius_m_ = scenario.RadiusOf(*index);
   bodies_ = LargestRadius_m(scenario) > 0.0;
+  keeping_ = ContactKeepingFor(scenario);
   robot_limits_.clear();
   for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
     robot_limits_[scenario.robots[i].id] = {scenario.RadiusOf(i), scenario.MaxSpeedOf(i)};
@@ -157,8 +158,7 @@ std::optional<StepOutput> AgentCore::Step(double now_s, double peer_timeout_s) {
   std::vector<TeamMemberState> view = TeamView(out);
   view.front().step_metric = damping_.metric;
   // Bodies keep the clearance of contact_safety.h, as in umbra simulate.
-  const ContactKeeping keeping = ContactKeepingFor(*scenario_);
-  std::vector<AgentControl> controls = ComputeTeamControls(problem_->region, view, scenario_->controller, 0, keeping);
+  std::vector<AgentControl> controls = ComputeTeamControls(problem_->region, view, scenario_->controller, 0, keeping_);
   // As in umbra simulate: a direction that turned back damps the step (and
   // the step is taken with the new damping at once).
   const StepDamping damping = NextStepDamping(damping_, last_direction_, controls.front().projection.direction);
@@ -167,7 +167,7 @@ std::optional<StepOutput> AgentCore::Step(double now_s, double peer_timeout_s) {
   damping_ = damping;
   if (changed) {
     view.front().step_metric = damping.metric;
-    controls = ComputeTeamControls(problem_->region, view, scenario_->controller, 0, keeping);
+    controls = ComputeTeamControls(problem_->region, view, scenario_->controller, 0, keeping_);
   }
   out.control = controls.front();
   std::vector<RobotId> view_ids{self_};

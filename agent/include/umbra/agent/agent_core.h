@@ -137,6 +137,7 @@ class AgentCore {
   double max_speed_mps_ = 0.0;
   double radius_m_ = 0.0;
   bool bodies_ = false;                ///< some robot of the mission has a radius
+  ContactKeeping keeping_;             ///< ContactKeepingFor the mission
   std::map<RobotId, std::pair<double, double>> robot_limits_;  ///< id -> radius, speed limit
   std::optional<Vec2> pose_;
   double pose_heard_s_ = 0.0;
