@@ -4,12 +4,13 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <utility>
 
 namespace umbra::supervisor {
 
-FaultInjector::FaultInjector(const Scenario& scenario, Fleet& fleet, TeamMonitor& monitor,
+FaultInjector::FaultInjector(const Scenario& scenario, FleetControl& fleet, SendLoss send_loss,
                              report::CsvLog& events, double hold_s)
-    : faults_(scenario.faults), fleet_(fleet), monitor_(monitor), events_(events), hold_s_(hold_s),
+    : faults_(scenario.faults), fleet_(fleet), send_loss_(std::move(send_loss)), events_(events), hold_s_(hold_s),
       outcomes_(scenario.faults.size()) {
   for (const RobotSpec& r : scenario.robots) running_.insert(r.id);
 }
@@ -24,7 +25,7 @@ void FaultInjector::Execute(const Fault& f, double t_s) {
   const std::string robot = f.robot.ToString();
   switch (f.kind) {
     case FaultKind::kKill:
-      if (ChildProcess* a = fleet_.agent(f.robot)) a->Signal(SIGKILL);
+      fleet_.SignalAgent(f.robot, SIGKILL);
       running_.erase(f.robot);
       break;
     case FaultKind::kRestart:
@@ -32,15 +33,15 @@ void FaultInjector::Execute(const Fault& f, double t_s) {
       running_.insert(f.robot);
       break;
     case FaultKind::kPause:
-      if (ChildProcess* a = fleet_.agent(f.robot)) a->Signal(SIGSTOP);
+      fleet_.SignalAgent(f.robot, SIGSTOP);
       paused_.insert(f.robot);
       resumes_.emplace_back(t_s + f.for_s, f.robot);
       break;
     case FaultKind::kLoss:
-      monitor_.SendLoss(f.cmd_loss, f.pose_loss, std::chrono::seconds(1));
+      send_loss_(f.cmd_loss, f.pose_loss);
       break;
     case FaultKind::kKillSim:
-      if (ChildProcess* s = fleet_.sim()) s->Signal(SIGKILL);
+      fleet_.SignalSim(SIGKILL);
       break;
     case FaultKind::kRestartSim:
       fleet_.StartSim();
@@ -60,7 +61,7 @@ void FaultInjector::OnTick(double t_s, bool team_converged) {
   }
   for (auto it = resumes_.begin(); it != resumes_.end();) {
     if (it->first > t_s) { ++it; continue; }
-    if (ChildProcess* a = fleet_.agent(it->second)) a->Signal(SIGCONT);
+    fleet_.SignalAgent(it->second, SIGCONT);
     paused_.erase(it->second);
     Log(t_s, "resume", it->second.ToString(), "SIGCONT");
     it = resumes_.erase(it);
@@ -71,11 +72,11 @@ void FaultInjector::OnTick(double t_s, bool team_converged) {
   }
   if (streak_start_s_ < 0) streak_start_s_ = t_s;
   if (t_s - streak_start_s_ < hold_s_) return;
-  // Converged for hold_s: every settled fault not yet recovered is, from the
-  // later of the streak's start and the fault's end (0 s if it never broke).
+  // Converged for hold_s after a fault's end: it recovered at the later of
+  // the streak's start and its end (0 s if it never broke the streak).
   for (std::size_t i = 0; i < next_; ++i) {
     Outcome& o = outcomes_[i];
-    if (o.recovered_at_s >= 0 || streak_start_s_ + hold_s_ < o.settled_at_s) continue;
+    if (o.recovered_at_s >= 0) continue;
     if (t_s - std::max(streak_start_s_, o.settled_at_s) < hold_s_) continue;
     o.recovered_at_s = std::max(streak_start_s_, o.settled_at_s);
     Log(t_s, "recovered", "team", faults_[i].Describe() + " after " +

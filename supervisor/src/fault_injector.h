@@ -2,11 +2,13 @@
 // long the team takes to converge again after each fault.
 #pragma once
 
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <vector>
 
-#include "fleet.h"
+#include "fleet_control.h"
+#include "umbra/core/scenario.h"
 #include "umbra/core/fault_schedule.h"
 #include "umbra/report/run_directory.h"
 
@@ -14,9 +16,12 @@ namespace umbra::supervisor {
 
 class FaultInjector {
  public:
+  /// Sets the bridge's loss probabilities (cmd_loss, pose_loss) over DDS.
+  using SendLoss = std::function<void(double, double)>;
+
   /// `events` receives one row per fault and per recovery: t,event,target,detail.
   /// A fault counts as recovered once the team has stayed converged for hold_s.
-  FaultInjector(const Scenario& scenario, Fleet& fleet, TeamMonitor& monitor, report::CsvLog& events,
+  FaultInjector(const Scenario& scenario, FleetControl& fleet, SendLoss send_loss, report::CsvLog& events,
                 double hold_s);
 
   /// Executes the faults due at t_s and records recoveries.
@@ -33,8 +38,8 @@ class FaultInjector {
   void Log(double t_s, const std::string& event, const std::string& target, const std::string& detail);
 
   std::vector<Fault> faults_;
-  Fleet& fleet_;
-  TeamMonitor& monitor_;
+  FleetControl& fleet_;
+  SendLoss send_loss_;
   report::CsvLog& events_;
   double hold_s_;
   double streak_start_s_ = -1.0;  ///< start of the current converged streak

@@ -60,6 +60,18 @@ ChildProcess* Fleet::agent(RobotId id) {
   return it == agents_.end() ? nullptr : it->second.get();
 }
 
+void Fleet::SignalAgent(RobotId id, int signal) {
+  if (ChildProcess* child = agent(id)) child->Signal(signal);
+}
+
+void Fleet::TerminateAgent(RobotId id, std::chrono::milliseconds grace) {
+  if (ChildProcess* child = agent(id)) child->Terminate(grace);
+}
+
+void Fleet::SignalSim(int signal) {
+  if (sim_) sim_->Signal(signal);
+}
+
 std::map<RobotId, pid_t> Fleet::AgentPids() const {
   std::map<RobotId, pid_t> pids;
   for (const auto& [id, child] : agents_) pids[id] = child->pid();

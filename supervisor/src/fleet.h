@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "fleet_control.h"
 #include "umbra/core/scenario.h"
 #include "umbra/supervisor/child_process.h"
 #include "umbra/supervisor/team_monitor.h"
@@ -29,13 +30,16 @@ struct FleetOptions {
   bool tile_partitions = true;
 };
 
-class Fleet {
+class Fleet final : public FleetControl {
  public:
   /// Finds umbra-sim and umbra-agent (see FindProgram). Throws std::runtime_error.
   explicit Fleet(FleetOptions options);
 
-  void StartSim();
-  void StartAgent(RobotId id);
+  void StartSim() override;
+  void StartAgent(RobotId id) override;
+  void SignalAgent(RobotId id, int signal) override;
+  void TerminateAgent(RobotId id, std::chrono::milliseconds grace) override;
+  void SignalSim(int signal) override;
   /// Starts `fast-discovery-server` listening on address:port (server 0 of
   /// ROS_DISCOVERY_SERVER), beside the launcher. Throws if it is not installed.
   void StartDiscoveryServer(const std::string& address, int port);

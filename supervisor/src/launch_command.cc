@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <set>
 #include <thread>
 
 #include "fault_injector.h"
@@ -170,12 +171,19 @@ int RunLaunch(const LaunchOptions& o) {
   HoldTeam(monitor, scenario, holding);
   fleet.StartSim();
   for (const RobotSpec& robot : scenario.robots) fleet.StartAgent(robot.id);
-  FaultInjector faults(scenario, fleet, monitor, events, o.hold_s);
+  FaultInjector faults(scenario, fleet, [&monitor](double cmd_loss, double pose_loss) {
+    monitor.SendLoss(cmd_loss, pose_loss, std::chrono::seconds(1));
+  }, events, o.hold_s);
   const double robots = static_cast<double>(scenario.robots.size());
   // Secure discovery does a handshake per pair: restarting an agent that is
   // still handshaking adds a participant to the storm.
   const double silent_default_s = participant.secure_dir ? 60.0 + 1.0 * robots : 20.0 + 0.2 * robots;
-  SilentAgentRestarter silent(scenario, fleet, monitor, events, o.restart_silent_after_s.value_or(silent_default_s));
+  const auto heard = [&monitor] {
+    std::set<RobotId> ids;
+    for (const auto& [id, record] : monitor.Agents()) ids.insert(id);
+    return ids;
+  };
+  SilentAgentRestarter silent(scenario, fleet, heard, events, o.restart_silent_after_s.value_or(silent_default_s));
   TeamStartOptions start_options;
   start_options.delay_s = o.start_delay_s;
   start_options.on_tick = [&silent] { silent.OnTick(0.0); };

@@ -2,11 +2,23 @@
 
 #include <spdlog/spdlog.h>
 
+#include <chrono>
+#include <utility>
+
 namespace umbra::supervisor {
 
-SilentAgentRestarter::SilentAgentRestarter(const Scenario& scenario, Fleet& fleet, TeamMonitor& monitor,
-                                           report::CsvLog& events, double after_s, int max_restarts)
-    : fleet_(fleet), monitor_(monitor), events_(events), after_s_(after_s), max_restarts_(max_restarts) {
+namespace {
+
+double SteadySeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+}  // namespace
+
+SilentAgentRestarter::SilentAgentRestarter(const Scenario& scenario, FleetControl& fleet, Heard heard,
+                                           report::CsvLog& events, double after_s, int max_restarts, Clock clock_s)
+    : fleet_(fleet), heard_(std::move(heard)), clock_s_(clock_s ? std::move(clock_s) : Clock(SteadySeconds)),
+      events_(events), after_s_(after_s), max_restarts_(max_restarts), epoch_s_(clock_s_()) {
   std::set<RobotId> faulted;
   for (const Fault& f : scenario.faults) faulted.insert(f.robot);
   for (const RobotSpec& r : scenario.robots) {
@@ -19,8 +31,8 @@ SilentAgentRestarter::SilentAgentRestarter(const Scenario& scenario, Fleet& flee
 
 void SilentAgentRestarter::OnTick(double t_s) {
   if (watched_.empty()) return;
-  const double now_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - epoch_).count();
-  const std::map<RobotId, AgentRecord> heard = monitor_.Agents();
+  const double now_s = clock_s_() - epoch_s_;
+  const std::set<RobotId> heard = heard_();
   for (auto it = watched_.begin(); it != watched_.end();) {
     const RobotId id = *it;
     if (heard.contains(id) || restarts_[id] >= max_restarts_) {
@@ -34,7 +46,7 @@ void SilentAgentRestarter::OnTick(double t_s) {
                    restarts_[id], max_restarts_);
       events_.row() << t_s << ",restart_silent," << id.value() << ",not heard " << after_s_ << " s after start\n";
       events_.Flush();
-      if (ChildProcess* stuck = fleet_.agent(id)) stuck->Terminate(std::chrono::seconds(1));
+      fleet_.TerminateAgent(id, std::chrono::seconds(1));
       fleet_.StartAgent(id);
     }
     ++it;

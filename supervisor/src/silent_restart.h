@@ -1,11 +1,12 @@
 // Restarts agents `umbra launch` started that are never heard from.
 #pragma once
 
-#include <chrono>
+#include <functional>
 #include <map>
 #include <set>
 
-#include "fleet.h"
+#include "fleet_control.h"
+#include "umbra/core/scenario.h"
 #include "umbra/report/run_directory.h"
 
 namespace umbra::supervisor {
@@ -18,24 +19,31 @@ namespace umbra::supervisor {
 /// a kill silences them on purpose).
 class SilentAgentRestarter {
  public:
-  SilentAgentRestarter(const Scenario& scenario, Fleet& fleet, TeamMonitor& monitor, report::CsvLog& events,
-                       double after_s, int max_restarts = 2);
+  /// The robots whose agents the supervisor has heard at least once.
+  using Heard = std::function<std::set<RobotId>()>;
+  /// A monotonic clock, s.
+  using Clock = std::function<double()>;
+
+  /// `clock_s`: the ages' clock, a steady clock by default.
+  SilentAgentRestarter(const Scenario& scenario, FleetControl& fleet, Heard heard, report::CsvLog& events,
+                       double after_s, int max_restarts = 2, Clock clock_s = {});
 
   /// Restarts the agents due. t_s (seconds since supervision started, 0
-  /// before) is only the time written to events.csv; ages come from a
-  /// monotonic clock started with this object.
+  /// before) is only the time written to events.csv; ages come from clock_s,
+  /// counted from this object's construction.
   void OnTick(double t_s);
 
  private:
-  Fleet& fleet_;
-  TeamMonitor& monitor_;
+  FleetControl& fleet_;
+  Heard heard_;
+  Clock clock_s_;
   report::CsvLog& events_;
   double after_s_;
   int max_restarts_;
   std::set<RobotId> watched_;
   std::map<RobotId, int> restarts_;
   std::map<RobotId, double> started_s_;  ///< when each watched agent was last (re)started
-  std::chrono::steady_clock::time_point epoch_ = std::chrono::steady_clock::now();
+  double epoch_s_ = 0.0;
 };
 
 }  // namespace umbra::supervisor
