@@ -1,6 +1,8 @@
 # umbra_add_test(NAME SOURCES... [LIBS ...] [LABELS ...] [ENV VAR=VALUE ...] [SERIAL])
 # One GoogleTest executable, registered with ctest by gtest_discover_tests.
-# ENV sets environment variables for every test case of the executable;
+# ENV sets environment variables for every test case of the executable, on
+# top of a pinned environment (transport local, no inherited profile, bundle
+# or Discovery Server);
 # SERIAL runs each case alone (RUN_SERIAL), for runs whose result depends on
 # the CPU they get.
 include(GoogleTest)
@@ -27,14 +29,22 @@ function(umbra_add_test name)
     TEST_LIST ${name}_TESTS
     PROPERTIES LABELS "${labels}" RUN_SERIAL ${serial}
     DISCOVERY_TIMEOUT 60)
-  if(ARG_ENV)
-    # gtest_discover_tests' PROPERTIES flattens a list-valued ENVIRONMENT, so
-    # set it on the discovered tests from a ctest include file instead.
-    set(env_file ${CMAKE_CURRENT_BINARY_DIR}/${name}_test_env.cmake)
-    file(WRITE ${env_file}
-      "if(${name}_TESTS)\n"
-      "  set_tests_properties(\${${name}_TESTS} PROPERTIES ENVIRONMENT \"${ARG_ENV}\")\n"
-      "endif()\n")
-    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${env_file})
-  endif()
+  # Every test runs in a pinned environment: DDS on this machine only (shared
+  # memory and loopback), no default XML profile, no security bundle or
+  # Discovery Server inherited from the user's shell; then the test's own ENV.
+  # gtest_discover_tests' PROPERTIES flattens list values, so these are set on
+  # the discovered tests from a ctest include file.
+  set(env_changes
+    "UMBRA_TRANSPORT=set:local" "SKIP_DEFAULT_XML_FILE=set:1" "UMBRA_SECURE=unset:"
+    "ROS_DISCOVERY_SERVER=unset:" "FASTRTPS_DEFAULT_PROFILES_FILE=unset:" "FASTDDS_DEFAULT_PROFILES_FILE=unset:")
+  foreach(assignment ${ARG_ENV})
+    string(REGEX REPLACE "^([^=]+)=(.*)$" "\\1=set:\\2" change "${assignment}")
+    list(APPEND env_changes "${change}")
+  endforeach()
+  set(env_file ${CMAKE_CURRENT_BINARY_DIR}/${name}_test_env.cmake)
+  file(WRITE ${env_file}
+    "if(${name}_TESTS)\n"
+    "  set_tests_properties(\${${name}_TESTS} PROPERTIES ENVIRONMENT_MODIFICATION \"${env_changes}\")\n"
+    "endif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${env_file})
 endfunction()

@@ -19,7 +19,7 @@ cmake --build "$build" -j "$(nproc)" --target "${targets[@]}"
 # Fast DDS 2.9's own RTPSWriter destructor trips new-delete-type-mismatch (not our code).
 export ASAN_OPTIONS=new_delete_type_mismatch=0:detect_leaks=1
 export UBSAN_OPTIONS=print_stacktrace=1
-(cd "$build" && ctest --output-on-failure -L unit -j "$(nproc)")
+(cd "$build" && ctest --output-on-failure -L unit --no-tests=error -j "$(nproc)")
 for target in scenario samples; do
   corpus="$root/fuzz/corpus/$target"
   work=$(mktemp -d)

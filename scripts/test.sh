@@ -9,29 +9,49 @@
 #      (default 1200 s).
 # UMBRA_SKIP_SANITIZE=1 or UMBRA_SKIP_CONTAINER=1 skip stages 2 or 3;
 # UMBRA_CTEST_ARGS adds ctest arguments, e.g. "-L unit" for the quick suite.
+# A test that did not run (netns without root, no chromium) fails the run, as
+# do zero tests and a container stage stopped by its time box;
+# UMBRA_ALLOW_SKIPS=1 accepts skipped tests. The last lines say what ran.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 UMBRA_EXTRA_DEPS=1 "$root/scripts/build.sh" "$@"
 build_dir=${UMBRA_BUILD_DIR:-$root/build}
 status=0
+stages=()
+junit="$build_dir/ctest-junit.xml"
+rm -f "$junit"
+ctest_status=0
 (
   cd "$build_dir"
   # shellcheck disable=SC2086
-  ctest --output-on-failure --timeout 900 -j "$(nproc)" -LE container ${UMBRA_CTEST_ARGS:-}
-) || status=1
+  ctest --output-on-failure --timeout 900 -j "$(nproc)" --no-tests=error --output-junit "$junit" \
+    -LE container ${UMBRA_CTEST_ARGS:-}
+) || ctest_status=1
+verdict=$(python3 "$root/scripts/ctest-verdict.py" "$junit") || ctest_status=1
+stages+=("$verdict")
+((ctest_status == 0)) || status=1
 if [[ "${UMBRA_SKIP_SANITIZE:-0}" != 1 ]]; then
-  "$root/scripts/sanitize-fuzz.sh" || status=1
+  if "$root/scripts/sanitize-fuzz.sh"; then stages+=("sanitizers and fuzzers: passed")
+  else stages+=("sanitizers and fuzzers: FAILED"); status=1; fi
+else
+  stages+=("sanitizers and fuzzers: skipped (UMBRA_SKIP_SANITIZE=1)")
 fi
 if [[ "${UMBRA_SKIP_CONTAINER:-0}" != 1 && -x "$root/scripts/container-test.sh" ]]; then
   # The image build compiles Umbra inside the container; its time box keeps CI
-  # inside its budget. Running past the box is reported, not counted as a failure.
+  # inside its budget. A run stopped by the box did not pass.
   box_s=${UMBRA_CONTAINER_TIMEOUT_S:-1200}
   container_status=0
   timeout --kill-after=30 "$box_s" "$root/scripts/container-test.sh" || container_status=$?
   if [[ $container_status == 124 || $container_status == 137 ]]; then
-    echo "test.sh: container test stopped at its ${box_s} s time box (not counted)"
+    stages+=("container test: FAILED, stopped at its ${box_s} s time box"); status=1
   elif [[ $container_status != 0 ]]; then
-    status=1
+    stages+=("container test: FAILED (exit $container_status)"); status=1
+  else
+    stages+=("container test: passed")
   fi
+else
+  stages+=("container test: skipped (UMBRA_SKIP_CONTAINER=1)")
 fi
+echo "test.sh summary:"
+printf '  %s\n' "${stages[@]}"
 exit "$status"
