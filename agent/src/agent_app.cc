@@ -115,8 +115,10 @@ void AgentApp::CreateEndpoints() {
         stats_.RecordSpuriousUnmatch();
         continue;
       }
-      core_.peers().Remove(id);
-      spdlog::info("peer {} lost ({})", id.value(), unmatched ? "unmatched" : "liveliness");
+      // Another writer claiming this id (a restart, an impostor) keeps the state it sent.
+      if (core_.peers().ForgetWriter(id, loss.writer_guid)) {
+        spdlog::info("peer {} lost ({})", id.value(), unmatched ? "unmatched" : "liveliness");
+      }
     }
   };
   // Neighbours only: wide open until the first cell says how far to listen.
@@ -196,9 +198,9 @@ void AgentApp::OnPeerState(const msg::AgentState& state, const transport::Sample
   std::lock_guard lock(mutex_);
   stats_.RecordSamplesReceived(1);
   if (state.id() != options_.id.value()) stats_.RecordPeerStateReceived();
-  const PeerRejection rejection =
-      core_.peers().Update(RobotId(state.id()), Vec2(state.x(), state.y()), state.seq(),
-                           state.mission_version(), core_.mission_version(), state.converged(), NowS(), motion);
+  const PeerSample sample{RobotId(state.id()), meta.writer_guid, Vec2(state.x(), state.y()), state.seq(),
+                          state.mission_version(), state.converged(), motion};
+  const PeerRejection rejection = core_.peers().Update(sample, core_.mission_version(), NowS());
   if (rejection == PeerRejection::kNone && options_.tile_partitions) {
     peer_writers_[RobotId(state.id())] = meta.writer_guid;
   }

@@ -65,8 +65,8 @@ TEST(AgentCoreTiles, AWriterThatMovesOnKeepsTheTileItLeftForTheHold) {
 TEST(AgentCoreTiles, AReaderKeepsThePartitionItsDiscoveryKnowsANeighbourBy) {
   AgentCore core(RobotId(1), /*neighbour_filter=*/true, /*startup_wait_s=*/0.0);
   ASSERT_TRUE(core.SetMission(FourRobots(), 1, 0.0));
-  core.peers().Update(RobotId(2), Vec2(20, 10), 1, 1, 1, false, 0.0);  // near, in tile (0, 0)
-  core.peers().Update(RobotId(4), Vec2(90, 90), 1, 1, 1, false, 0.0);  // far
+  core.peers().Update({RobotId(2), "", Vec2(20, 10), 1, 1, false, {}}, 1, 0.0);  // near, in tile (0, 0)
+  core.peers().Update({RobotId(4), "", Vec2(90, 90), 1, 1, false, {}}, 1, 0.0);  // far
   const Box box{Vec2(0, 0), Vec2(30, 30)};
   const Names tiles = core.ReaderPartitions(box);
   ASSERT_THAT(tiles, Contains(TileName(0, 0)));

@@ -99,7 +99,7 @@ TEST(AgentCoreUnmatch, APeerUnmatchedInsideTheBoxReopensItAndIsKept) {
   std::optional<Box> box;
   double t = 0.0;
   for (std::uint64_t seq = 1; seq <= 10; ++seq, t += 0.1) {
-    for (const auto& [id, p] : at) core.peers().Update(RobotId(id), p, seq, 1, 1, false, t);
+    for (const auto& [id, p] : at) core.peers().Update({RobotId(id), "", p, seq, 1, false, {}}, 1, t);
     core.SetPose(Vec2(12, 10), t);
     ASSERT_TRUE(core.Step(t, 1.0).has_value());
     if (auto change = core.TakeFilterChange()) box = change;
@@ -238,7 +238,7 @@ TEST(NeighbourFilterTeam, CertifiedCellsEqualFullInformationCellsDuringARun) {
     for (std::size_t i = 0; i < agents.size(); ++i) {
       for (std::size_t j = 0; j < agents.size(); ++j) {
         if (j == i || !Contains(boxes[i], published[j])) continue;
-        agents[i].peers().Update(scenario.robots[j].id, published[j], step, 1, 1, false, now_s);
+        agents[i].peers().Update({scenario.robots[j].id, "", published[j], static_cast<std::uint64_t>(step), 1, false, {}}, 1, now_s);
         ++heard;
       }
       agents[i].SetPose(published[i], now_s);

@@ -59,7 +59,7 @@ inline LockstepResult RunLockstepTeam(const Scenario& scenario, double loss = 0.
         if (j == i) continue;
         agent::PeerMotion motion = published[j].motion;
         motion.age_when_heard_s = dt_s;
-        agents[i].peers().Update(scenario.robots[j].id, published[j].position, step, 1, 1, false, now_s, motion);
+        agents[i].peers().Update({scenario.robots[j].id, "", published[j].position, static_cast<std::uint64_t>(step), 1, false, motion}, 1, now_s);
       }
       const sim::SimRobot& robot = bridge.robots()[i];
       if (!bridge.DropPose()) agents[i].SetPose(robot.position, now_s, robot.velocity.norm(), 0.0);

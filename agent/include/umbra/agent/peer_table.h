@@ -28,6 +28,21 @@ struct PeerEntry {
   double heard_s = 0.0;          ///< local monotonic time of reception
   bool converged = false;
   PeerMotion motion;
+  std::string writer;            ///< the DataWriter it came from
+};
+
+/// One AgentState as received.
+struct PeerSample {
+  RobotId id;
+  /// The DataWriter's GUID (transport::SampleMeta::writer_guid). Sequence
+  /// numbers are counted per writer: a restarted agent is a new writer, and a
+  /// second writer claiming the id cannot block the first with a large seq.
+  std::string writer;
+  Vec2 position = Vec2::Zero();  ///< m
+  std::uint64_t seq = 0;
+  std::uint32_t mission_version = 0;
+  bool converged = false;
+  PeerMotion motion;
 };
 
 /// Why an update was refused.
@@ -38,15 +53,17 @@ class PeerTable {
  public:
   explicit PeerTable(RobotId self) : self_(self) {}
 
-  /// Records a state. Refuses the agent's own id, a sequence number not newer
-  /// than the last one from that peer (unless the peer restarted: seq == 1),
-  /// a mission version older than `current_mission`, and non-finite positions.
-  PeerRejection Update(RobotId id, const Vec2& position, std::uint64_t seq,
-                       std::uint32_t mission_version, std::uint32_t current_mission,
-                       bool converged, double now_s, const PeerMotion& motion = {});
+  /// Records a state heard at now_s (local monotonic, s). Refuses the agent's
+  /// own id, non-finite positions, a mission version older than
+  /// `current_mission`, and a seq not newer than the last one from the same
+  /// writer.
+  PeerRejection Update(const PeerSample& sample, std::uint32_t current_mission, double now_s);
 
-  /// Forgets a peer (liveliness lost or writer unmatched).
+  /// Forgets a peer.
   void Remove(RobotId id);
+  /// Forgets what `writer` said as robot `id` (its writer was lost): its seq,
+  /// and the peer's state when that came from it. Returns whether it did.
+  bool ForgetWriter(RobotId id, const std::string& writer);
   /// Forgets peers not heard for longer than timeout_s. Returns their ids.
   std::vector<RobotId> ExpireOlderThan(double now_s, double timeout_s);
 
@@ -57,6 +74,8 @@ class PeerTable {
  private:
   RobotId self_;
   std::map<RobotId, PeerEntry> peers_;
+  /// Last accepted seq per robot and writer; a robot's writers go with Remove.
+  std::map<RobotId, std::map<std::string, std::uint64_t>> last_seq_;
 };
 
 }  // namespace umbra::agent
