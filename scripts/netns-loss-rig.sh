@@ -173,12 +173,16 @@ def check(scenario, out, start_tod):
         mission = f"mission_s={delays[slowest]:.1f}({slowest})"
     else:
         mission = "mission_s=n/a"
-    # When the supervisor first heard each robot's agent (states.csv t: s since its start).
+    # When the supervisor first heard each robot's agent, s since its start
+    # (states.csv t counts from the end of the start-up, summary startup_s later).
+    startup_s = 0.0
+    if (out / "summary.json").exists():
+        startup_s = json.loads((out / "summary.json").read_text()).get("startup_s", 0.0)
     first_heard = {}
     if (out / "states.csv").exists():
         with open(out / "states.csv", newline="") as f:
             for row in csv.DictReader(f):
-                first_heard.setdefault(int(row["id"]), float(row["t"]))
+                first_heard.setdefault(int(row["id"]), startup_s + float(row["t"]))
     robots = [int(r["id"]) for r in load(scenario)["robots"]]
     team = (f"team_s={max(first_heard[i] for i in robots):.1f}"
             if all(i in first_heard for i in robots) else "team_s=n/a")

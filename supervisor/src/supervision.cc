@@ -31,18 +31,21 @@ std::vector<std::pair<RobotId, Vec2>> TeamPositions(const Scenario& scenario,
   return team;
 }
 
-void Record(TeamMonitor& monitor, report::RunDirectory* run, SupervisionResult& result,
+// Rows carry seconds since supervision started (start_s on the monitor's
+// clock), as objective.csv and events.csv do; samples from the start-up hold
+// before it get negative times.
+void Record(TeamMonitor& monitor, double start_s, report::RunDirectory* run, SupervisionResult& result,
             std::map<RobotId, std::size_t>& track_index) {
   for (const PoseSample& p : monitor.DrainPoses()) {
     auto [it, inserted] = track_index.emplace(p.id, result.tracks.size());
     if (inserted) result.tracks.push_back({p.id, {}});
     result.tracks[it->second].path.push_back(p.position);
-    if (run) run->AppendPose(p.t_s, p.id, p.position);
+    if (run) run->AppendPose(p.t_s - start_s, p.id, p.position);
   }
   const std::vector<AgentRecord> states = monitor.DrainStates();
   if (!run) return;
   for (const AgentRecord& s : states) {
-    run->states().row() << s.heard_s << ',' << s.id.value() << ',' << s.position.x() << ','
+    run->states().row() << s.heard_s - start_s << ',' << s.id.value() << ',' << s.position.x() << ','
                         << s.position.y() << ',' << s.velocity_mps.x() << ',' << s.velocity_mps.y()
                         << ',' << s.mass1 << ',' << s.mass2 << ',' << s.direction_m << ','
                         << s.converged << ',' << s.kkt << ',' << s.seq << '\n';
@@ -80,7 +83,7 @@ SupervisionResult Supervise(const Scenario& scenario, std::uint32_t mission_vers
     const double now_s = monitor.NowS();
     result.time_s = now_s - start_s;
     if (options.expected_now) expected = options.expected_now();
-    Record(monitor, run, result, track_index);
+    Record(monitor, start_s, run, result, track_index);
     result.agents = monitor.Agents();
     std::vector<Vec2> positions;
     for (const auto& [id, x] : TeamPositions(scenario, monitor.LatestPoses(), result.agents, now_s,
@@ -128,7 +131,7 @@ SupervisionResult Supervise(const Scenario& scenario, std::uint32_t mission_vers
   }
   result.interrupted = stop.load();
   if (options.progress) std::fprintf(stderr, "\n");
-  Record(monitor, run, result, track_index);
+  Record(monitor, start_s, run, result, track_index);
   if (run) run->Flush();
   result.final_positions = monitor.LatestPoses();
   return result;
