@@ -3,7 +3,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -40,6 +43,62 @@ std::string ReadText(const std::filesystem::path& path) {
   return all.str();
 }
 
+// t, id and position of one row of trajectory.csv or states.csv.
+struct Row {
+  double t_s = 0.0;
+  int id = 0;
+  Vec2 xy = Vec2::Zero();
+};
+
+// Every row of a CSV whose first four columns are t,id,x,y; fails the test on
+// a malformed or non-finite cell of any of the `columns`.
+std::vector<Row> ReadRows(const std::filesystem::path& path, std::size_t columns) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  std::vector<Row> rows;
+  while (std::getline(in, line)) {
+    std::vector<double> cells;
+    std::stringstream fields(line);
+    for (std::string cell; std::getline(fields, cell, ',');) {
+      std::size_t used = 0;
+      double value = std::nan("");
+      try { value = std::stod(cell, &used); } catch (const std::exception&) {}
+      EXPECT_TRUE(used == cell.size() && std::isfinite(value)) << path.filename() << ": " << line;
+      cells.push_back(value);
+    }
+    EXPECT_EQ(cells.size(), columns) << path.filename() << ": " << line;
+    if (cells.size() < 4) continue;
+    rows.push_back({cells[0], static_cast<int>(cells[1]), Vec2(cells[2], cells[3])});
+  }
+  return rows;
+}
+
+int Count(const std::vector<Row>& rows, int id, double from_s, double to_s) {
+  return static_cast<int>(std::count_if(rows.begin(), rows.end(), [&](const Row& r) {
+    return r.id == id && r.t_s > from_s && r.t_s < to_s;
+  }));
+}
+
+std::vector<Row> Between(const std::vector<Row>& rows, int id, double from_s, double to_s) {
+  std::vector<Row> out;
+  std::copy_if(rows.begin(), rows.end(), std::back_inserter(out),
+               [&](const Row& r) { return r.id == id && r.t_s > from_s && r.t_s < to_s; });
+  return out;
+}
+
+// When events.csv says the fault described by `what` ran.
+double FaultTime(const std::filesystem::path& events, const std::string& what) {
+  std::ifstream in(events);
+  for (std::string line; std::getline(in, line);) {
+    if (line.find(",fault,") != std::string::npos && line.find(what) != std::string::npos) {
+      return std::stod(line.substr(0, line.find(',')));
+    }
+  }
+  ADD_FAILURE() << "no fault '" << what << "' in " << events;
+  return std::nan("");
+}
+
 TEST(Faults, LaunchExecutesTheScheduleAndTheTeamRecoversFromEachFault) {
   const std::filesystem::path dir = TestDir("schedule");
   const auto scenario_file = WriteFile(dir / "faults.yaml", std::string(kFourRobots) + kSchedule);
@@ -62,21 +121,30 @@ TEST(Faults, LaunchExecutesTheScheduleAndTheTeamRecoversFromEachFault) {
   }
   // Robots stayed in E and nothing recorded is NaN.
   const Scenario scenario = ParseScenario(kFourRobots, "faults");
-  std::ifstream trajectory(dir / "run/trajectory.csv");
-  std::string line;
-  std::getline(trajectory, line);
-  int rows = 0;
-  while (std::getline(trajectory, line)) {
-    double t, x, y;
-    int id;
-    char c;
-    std::istringstream(line) >> t >> c >> id >> c >> x >> c >> y;
-    ASSERT_TRUE(std::isfinite(x) && std::isfinite(y)) << line;
-    ASSERT_TRUE(scenario.region.Contains({x, y}, 1e-9)) << line;
-    ++rows;
+  const std::vector<Row> poses = ReadRows(dir / "run/trajectory.csv", 4);
+  ASSERT_GT(poses.size(), 1000u);
+  for (const Row& r : poses) ASSERT_TRUE(scenario.region.Contains(r.xy, 1e-9)) << r.t_s << " robot " << r.id;
+  const std::vector<Row> states = ReadRows(dir / "run/states.csv", 12);
+  // Each fault did what it says, seen in what the supervisor recorded.
+  const auto at = [&](const std::string& what) { return FaultTime(dir / "run/events.csv", what); };
+  const double pause_s = at("pause robot 2"), kill_s = at("kill robot 3"), restart_s = at("restart robot 3");
+  const double kill_sim_s = at("kill_sim"), restart_sim_s = at("restart_sim");
+  EXPECT_EQ(Count(states, 2, pause_s + 0.5, pause_s + 1.9), 0) << "paused agent 2 published";
+  EXPECT_GT(Count(states, 2, pause_s + 2.5, pause_s + 5.0), 0) << "agent 2 did not resume";
+  EXPECT_EQ(Count(states, 3, kill_s + 0.5, restart_s), 0) << "killed agent 3 published";
+  EXPECT_GT(Count(states, 3, restart_s, restart_s + 15.0), 0) << "restarted agent 3 not heard";
+  const std::vector<Row> idle = Between(poses, 3, kill_s + 1.5, restart_s);
+  ASSERT_FALSE(idle.empty());
+  EXPECT_LT((idle.back().xy - idle.front().xy).norm(), 1e-9) << "the bridge's watchdog did not stop robot 3";
+  for (int id = 1; id <= 4; ++id) {
+    EXPECT_EQ(Count(poses, id, kill_sim_s + 0.3, restart_sim_s), 0) << "poses of robot " << id << " without a bridge";
+    const std::vector<Row> before = Between(poses, id, kill_sim_s - 1.0, kill_sim_s);
+    const std::vector<Row> after = Between(poses, id, restart_sim_s, restart_sim_s + 10.0);
+    ASSERT_FALSE(before.empty() || after.empty()) << "robot " << id;
+    // Robots move at most 1 m/s while the bridge dies: ~2 cm between poses.
+    EXPECT_LT((after.front().xy - before.back().xy).norm(), 0.05)
+        << "robot " << id << " did not resume where it stood";
   }
-  EXPECT_GT(rows, 1000);
-  EXPECT_THAT(ReadText(dir / "run/states.csv"), ::testing::Not(HasSubstr("nan")));
 }
 
 // Starts the bridge and agents without a launcher (they outlive supervisors).
