@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
@@ -299,6 +301,55 @@ TEST(CellIntegrals, CentroidIsFirstMomentOverMassAndNulloptWithoutMass) {
       IntegrateGaussian(far, Prepare(Vec2::Zero(), Eigen::Matrix2d::Identity(), 1.0), Vec2::Zero());
   EXPECT_EQ(none.mass, 0.0);
   EXPECT_FALSE(none.Centroid().has_value());
+}
+
+}  // namespace
+}  // namespace umbra
+
+namespace umbra {
+namespace {
+
+// Far from the mean the mass is tiny (e^-d²/2), so an absolute bound of
+// 1e-12·w would accept zero. Each moment must be within 1e-9 of its own size,
+// or within the round-off of the O(w) Owen's T terms whose difference it is
+// (64ε·w, measured ~3e-17·w): zero fails wherever the mass exceeds 1.4e-14·w,
+// i.e. out to about 7.5σ. Measured worst relative errors: 7e-8 at 6σ (mass
+// 8e-10·w), 7% at 8σ (mass 5e-16·w, absolute error 3.6e-17·w).
+TEST(CellIntegrals, TailCellsAreAccurateRelativeToTheirSizeDownToRoundOff) {
+  constexpr double kRelative = 1e-9;
+  constexpr double kRoundoffOfTerms = 64.0 * std::numeric_limits<double>::epsilon();
+  double worst_relative_mass = 0.0;
+  for (double distance_sigma : {1.0, 2.0, 4.0, 6.0, 7.0, 8.0}) {
+    for (double angle : {0.0, 0.4, 1.3}) {
+      for (double sigma : {0.05, 0.5, 3.0}) {
+        // A rectangle 2σ wide whose nearest edge is `distance_sigma` σ from the mean.
+        reference::RotatedRectangleCase c;
+        c.centre = Vec2(1.0, 2.0);
+        c.angle_rad = angle;
+        c.sigma_x = sigma;
+        c.sigma_y = 0.7 * sigma;
+        c.lo_local = Vec2(distance_sigma * sigma, -sigma);
+        c.hi_local = Vec2((distance_sigma + 2.0) * sigma, sigma);
+        c.weight = 1.7;
+        c.p = c.centre;
+        const Moments want = reference::IntegrateRectangleExactly(c);
+        const ConvexPolygon cell = ConvexPolygon::FromVertices(c.Vertices());
+        const Moments got =
+            FromLibrary(IntegrateGaussian(cell, Prepare(c.Mean(), c.Covariance(), c.weight), c.p));
+        const double scale = MomentScale(c.Vertices(), c.Mean(), c.p);
+        const double floor = kRoundoffOfTerms * c.weight;
+        const std::string where = std::to_string(distance_sigma) + "σ away, σ " + std::to_string(sigma) +
+                                  ", angle " + std::to_string(angle);
+        EXPECT_LE(std::abs(got.mass - want.mass), kRelative * want.mass + floor) << where;
+        EXPECT_LE((got.first_moment - want.first_moment).norm(),
+                  kRelative * want.first_moment.norm() + floor * scale) << where;
+        EXPECT_LE(std::abs(got.second_moment - want.second_moment),
+                  kRelative * want.second_moment + floor * scale * scale) << where;
+        worst_relative_mass = MaxOrNan(worst_relative_mass, std::abs(got.mass / want.mass - 1.0));
+      }
+    }
+  }
+  RecordProperty("max_relative_mass_error", Scientific(worst_relative_mass));
 }
 
 }  // namespace
