@@ -42,24 +42,50 @@ Scenario MakeScenario(std::string name, double k2, std::vector<GaussianComponent
   return s;
 }
 
-// Runs to convergence, checking at every step that H does not decrease (by an
-// independent Evaluate) and that every robot is inside E.
+// Σ_i ∇_iH(x)·(y_i - x_i), from a fresh Evaluate at x.
+double DirectionalRise(const CoverageProblem& problem, const std::vector<Vec2>& x, const std::vector<Vec2>& y) {
+  const Evaluation eval = Evaluate(problem, x);
+  double rise = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) rise += eval.agents[i].gradient.dot(y[i] - x[i]);
+  return rise;
+}
+
+// Runs to convergence, checking at every step, by independent Evaluates and
+// not by the simulator's own acceptance rule: each move is an ascent direction
+// (Σ∇_iH·Δx_i >= 0), H rises along it as that first-order rise predicts (a
+// step of 1e-4 of the move, against the gradient), H does not decrease, and
+// every robot is inside E.
 void RunChecked(const Scenario& scenario, Simulation& sim) {
   const CoverageProblem problem = MakeProblem(scenario);
   const double inside = kInsideTolerance * scenario.region.Diameter();
   const int max_steps =
       static_cast<int>(scenario.controller.max_time_s * scenario.controller.rate_hz);
   double previous_h = Evaluate(problem, sim.positions()).H;
-  while (sim.steps() < max_steps && sim.Step()) {
-    const double h = Evaluate(problem, sim.positions()).H;
-    ASSERT_GE(h, previous_h - kHRoundoff * std::max(1.0, std::abs(previous_h)))
-        << "step " << sim.steps();
-    for (std::size_t i = 0; i < sim.positions().size(); ++i) {
-      ASSERT_TRUE(scenario.region.Contains(sim.positions()[i], inside))
-          << "robot " << i << " at " << sim.positions()[i].transpose() << ", step " << sim.steps();
+  int checked_rises = 0;
+  while (sim.steps() < max_steps) {
+    const std::vector<Vec2> before = sim.positions();
+    if (!sim.Step()) break;
+    const std::vector<Vec2>& after = sim.positions();
+    const double roundoff = kHRoundoff * std::max(1.0, std::abs(previous_h));
+    const double rise = DirectionalRise(problem, before, after);
+    ASSERT_GE(rise, -roundoff) << "step " << sim.steps() << " moves downhill";
+    constexpr double kSmall = 1e-4;
+    if (rise > 1e3 * roundoff / kSmall) {
+      std::vector<Vec2> nudged = before;
+      for (std::size_t i = 0; i < before.size(); ++i) nudged[i] += kSmall * (after[i] - before[i]);
+      const double small_step_rise = (Evaluate(problem, nudged).H - previous_h) / kSmall;
+      EXPECT_NEAR(small_step_rise, rise, 1e-2 * rise) << "step " << sim.steps();
+      ++checked_rises;
+    }
+    const double h = Evaluate(problem, after).H;
+    ASSERT_GE(h, previous_h - roundoff) << "step " << sim.steps();
+    for (std::size_t i = 0; i < after.size(); ++i) {
+      ASSERT_TRUE(scenario.region.Contains(after[i], inside))
+          << "robot " << i << " at " << after[i].transpose() << ", step " << sim.steps();
     }
     previous_h = h;
   }
+  EXPECT_GT(checked_rises, sim.steps() / 4) << "too few steps with a measurable rise to check";
   EXPECT_TRUE(sim.converged()) << "after " << sim.steps() << " steps, max |d| "
                                << sim.max_normalized_direction_m();
 }
