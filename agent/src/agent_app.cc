@@ -204,7 +204,11 @@ void AgentApp::OnPeerState(const msg::AgentState& state, const transport::Sample
   if (rejection == PeerRejection::kNone && options_.tile_partitions) {
     peer_writers_[RobotId(state.id())] = meta.writer_guid;
   }
-  if (rejection == PeerRejection::kOwnId && !FromParticipant(meta.writer_guid, participant_.guid())) {
+  const bool foreign_claim = rejection == PeerRejection::kOwnId && !FromParticipant(meta.writer_guid, participant_.guid());
+  if (rejection != PeerRejection::kNone && (rejection != PeerRejection::kOwnId || foreign_claim)) {
+    stats_.RecordPeerRejection(rejection);
+  }
+  if (foreign_claim) {
     // Two agents with one id: during our start-up, the one that has run longer
     // (larger seq) keeps it. Once we have run a while, a foreign claim is
     // ignored: it is a misbehaving peer or a newcomer that will yield.

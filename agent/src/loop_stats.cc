@@ -50,6 +50,11 @@ nlohmann::json LoopStats::ToJson() const {
           {"spurious_unmatches", spurious_unmatches_},
           {"uncertified_steps", uncertified_steps_},
           {"samples_rejected", samples_rejected_},
+          {"peer_rejections",
+           {{"own_id", peer_rejections_[static_cast<std::size_t>(PeerRejection::kOwnId)]},
+            {"out_of_order", peer_rejections_[static_cast<std::size_t>(PeerRejection::kOutOfOrder)]},
+            {"old_mission", peer_rejections_[static_cast<std::size_t>(PeerRejection::kOldMission)]},
+            {"not_finite", peer_rejections_[static_cast<std::size_t>(PeerRejection::kNotFinite)]}}},
           {"team_heard_s", team_heard_s_ >= 0 ? nlohmann::json(team_heard_s_) : nlohmann::json(nullptr)}};
 }
 

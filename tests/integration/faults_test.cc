@@ -286,15 +286,22 @@ TEST(Faults, MisbehavingPeerSamplesAreIgnoredWithoutCrashOrNaN) {
   }
   missions->Write(transport::ToMessage(scenario, 3));  // older than the team's version 7
   // Every agent keeps running (its own writer's sequence goes on), keeps its
-  // place and stays converged.
+  // place during the attack and stays converged.
+  double moved_m = 0.0;
   ASSERT_TRUE(WaitUntil([&] {
     const auto agents = team.monitor().Agents();
-    for (RobotId id : ids) {
-      const auto& r = agents.at(id);
-      if (r.writer_guid != legit.at(id).first || r.seq < legit.at(id).second + 40) return false;
+    bool all_went_on = true;
+    for (std::size_t i = 0; i < ids.size(); ++i) {
+      const auto& r = agents.at(ids[i]);
+      if (r.writer_guid == legit.at(ids[i]).first) moved_m = std::max(moved_m, (r.position - before[i]).norm());
+      all_went_on = all_went_on && r.writer_guid == legit.at(ids[i]).first && r.seq >= legit.at(ids[i]).second + 40;
     }
-    return true;
+    return all_went_on;
   }, 20s));
+  // Plain DDS authenticates nobody: a forged in-region state is taken for a
+  // period, until the real robot's next one (DDS Security binds ids).
+  EXPECT_LT(moved_m, 5e-2) << "an agent was moved during the attack";
+  RecordProperty("moved_during_attack_m", std::to_string(moved_m));
   for (RobotId id : ids) EXPECT_TRUE(team.agent(id).running()) << "agent " << id.value() << " died";
   EXPECT_TRUE(team.WaitConverged(ids, 10s));
   const std::vector<Vec2> after = team.Positions(ids);
@@ -302,6 +309,34 @@ TEST(Faults, MisbehavingPeerSamplesAreIgnoredWithoutCrashOrNaN) {
     EXPECT_TRUE(after[i].allFinite());
     EXPECT_LT((after[i] - before[i]).norm(), 1e-2) << "agent " << ids[i].value() << " was moved";
   }
+  // The forged states were delivered and refused for what they are (every
+  // forged position but the non-finite and huge ones lies inside each
+  // agent's neighbourhood, (3, 3) being the cells' common corner). Readers
+  // keep the last samples of each robot, so of a burst of 20 rounds an agent
+  // sees some, not all.
+  std::map<int, nlohmann::json> rejected;
+  for (RobotId id : ids) {
+    ASSERT_EQ(team.agent(id).Terminate(10s), 0) << "agent " << id.value() << " did not shut down cleanly";
+    nlohmann::json stats;
+    std::ifstream(team.StatsFile(id)) >> stats;
+    rejected[id.value()] = stats.at("peer_rejections");
+    RecordProperty("agent_" + id.ToString() + "_rejections", rejected[id.value()].dump());
+  }
+  for (int id : {1, 3, 4}) {
+    EXPECT_GE(rejected[id]["own_id"].get<int>(), 1) << "agent " << id;
+    EXPECT_LE(rejected[id]["own_id"].get<int>(), 20) << "agent " << id << ": its own states counted";
+  }
+  EXPECT_EQ(rejected[2]["own_id"].get<int>(), 0) << "nobody forged robot 2 in range";
+  for (int id : {1, 2, 3}) EXPECT_GE(rejected[id]["old_mission"].get<int>(), 1) << "agent " << id;
+  EXPECT_EQ(rejected[4]["old_mission"].get<int>(), 0) << "agent 4 refuses its own id first";
+  for (int id : {1, 2, 4}) EXPECT_GE(rejected[id]["out_of_order"].get<int>(), 1) << "agent " << id;
+  // Sequence numbers count per writer: only the rogue's own repeats of robots
+  // 1 and 3 (19 each) are out of order, never the real robots' states, which
+  // the rogue's seq 2^30 for robot 1 used to block until it timed out.
+  for (const auto& [id, most] : std::map<int, int>{{1, 19}, {2, 38}, {3, 19}, {4, 38}}) {
+    EXPECT_LE(rejected[id]["out_of_order"].get<int>(), most) << "agent " << id << " refused real states";
+  }
+  for (int id : {1, 2, 3, 4}) EXPECT_LE(rejected[id]["not_finite"].get<int>(), 40) << "agent " << id;
 }
 
 }  // namespace

@@ -106,7 +106,8 @@ class ManualTeam {
   }
 
   void StartAgent(RobotId id) {
-    std::vector<std::string> args{(BinDir() / "umbra-agent").string(), "--id", id.ToString()};
+    std::vector<std::string> args{(BinDir() / "umbra-agent").string(), "--id", id.ToString(), "--stats",
+                                  StatsFile(id).string()};
     for (const std::string& a : DdsArgs(domain_)) args.push_back(a);
     agents_[id] = std::make_unique<supervisor::ChildProcess>(args, dir_ / ("agent-" + id.ToString() + ".log"));
   }
@@ -124,6 +125,8 @@ class ManualTeam {
   }
 
   supervisor::ChildProcess& agent(RobotId id) { return *agents_.at(id); }
+  /// Where robot id's agent writes its stats when it stops (SIGTERM, SHUTDOWN).
+  std::filesystem::path StatsFile(RobotId id) const { return dir_ / ("agent-" + id.ToString() + ".stats.json"); }
   supervisor::TeamMonitor& monitor() { return *monitor_; }
 
   /// Waits until exactly the agents `live` are live and all converged.

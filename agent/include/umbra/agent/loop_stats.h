@@ -1,9 +1,12 @@
 // Timing of an agent's control loop, for logs and benchmarks.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <vector>
+
+#include "umbra/agent/peer_table.h"
 
 namespace umbra::agent {
 
@@ -23,6 +26,9 @@ class LoopStats {
   /// A sample dropped unread: invalid, or (DDS Security) written by another
   /// robot than the one it names.
   void RecordSampleRejected() { ++samples_rejected_; }
+  /// A peer's AgentState the peer table refused, by reason (never kNone);
+  /// kOwnId only for states from another participant.
+  void RecordPeerRejection(PeerRejection reason) { ++peer_rejections_[static_cast<std::size_t>(reason)]; }
   /// When the agent had heard every robot of its mission, s since it started.
   void RecordTeamHeard(double since_start_s) { team_heard_s_ = since_start_s; }
   /// The start-up hold ended at now_s (monotonic): the team runs. Later calls
@@ -35,7 +41,8 @@ class LoopStats {
   std::uint64_t missed_periods() const { return missed_; }
   /// {steps, rate_hz, missed_periods, latency_p50_ms, latency_p99_ms,
   /// samples_received, peer_states_per_s, peer_states_per_s_running,
-  /// filter_changes, partition_changes, ...}
+  /// filter_changes, partition_changes, peer_rejections {own_id, out_of_order,
+  /// old_mission, not_finite}, ...}
   nlohmann::json ToJson() const;
 
  private:
@@ -47,6 +54,7 @@ class LoopStats {
   std::uint64_t partition_changes_ = 0;
   std::uint64_t spurious_unmatches_ = 0;
   std::uint64_t samples_rejected_ = 0;
+  std::array<std::uint64_t, 5> peer_rejections_{};  ///< by PeerRejection
   std::uint64_t uncertified_steps_ = 0;
   double team_heard_s_ = -1.0;
   double released_s_ = -1.0;
