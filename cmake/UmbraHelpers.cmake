@@ -1,13 +1,15 @@
-# umbra_add_test(NAME SOURCES... [LIBS ...] [LABELS ...] [ENV VAR=VALUE ...] [SERIAL])
+# umbra_add_test(NAME SOURCES... [LIBS ...] [LABELS ...] [ENV VAR=VALUE ...] [SERIAL] [TEAM])
 # One GoogleTest executable, registered with ctest by gtest_discover_tests.
 # ENV sets environment variables for every test case of the executable, on
 # top of a pinned environment (transport local, no inherited profile, bundle
 # or Discovery Server);
 # SERIAL runs each case alone (RUN_SERIAL), for runs whose result depends on
-# the CPU they get.
+# the CPU they get; TEAM marks cases that run a team of processes: they take
+# the lock `umbra_team`, so two teams never share the 2 cores, while light
+# tests still run beside them.
 include(GoogleTest)
 function(umbra_add_test name)
-  cmake_parse_arguments(ARG "SERIAL" "" "SOURCES;LIBS;LABELS;ENV" ${ARGN})
+  cmake_parse_arguments(ARG "SERIAL;TEAM" "" "SOURCES;LIBS;LABELS;ENV" ${ARGN})
   if(NOT ARG_SOURCES)
     set(ARG_SOURCES ${name}_test.cc)
   endif()
@@ -25,9 +27,13 @@ function(umbra_add_test name)
   if(ARG_SERIAL)
     set(serial TRUE)
   endif()
+  set(lock "")
+  if(ARG_TEAM)
+    set(lock umbra_team)
+  endif()
   gtest_discover_tests(${name}_test
     TEST_LIST ${name}_TESTS
-    PROPERTIES LABELS "${labels}" RUN_SERIAL ${serial}
+    PROPERTIES LABELS "${labels}" RUN_SERIAL ${serial} RESOURCE_LOCK "${lock}"
     DISCOVERY_TIMEOUT 60)
   # Every test runs in a pinned environment: DDS on this machine only (shared
   # memory and loopback), no default XML profile, no security bundle or

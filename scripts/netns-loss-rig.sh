@@ -417,5 +417,14 @@ shutdown=clean
 line="P=$P% converged=$converged time_s=$time_s $inside $nan_free dropped=$loss wall_s=$WALL_S"
 line+=" ($details shutdown=$shutdown)"
 ((${#why[@]} == 0)) || line+=" why: $(IFS=';'; echo "${why[*]}")"
+# The loss really happened: traffic went through the loss chains and the
+# measured drop rate is within 3σ of P (binomial over the datagrams seen).
+loss_ok=no
+if ((sent > 0)) && awk -v d="$dropped" -v s="$sent" -v p="$P" 'BEGIN {
+      q = p / 100; sigma = sqrt(q * (1 - q) / s); exit !(d / s >= q - 3 * sigma && d / s <= q + 3 * sigma) }'; then
+  loss_ok=yes
+fi
+[[ $loss_ok == yes ]] || line+=" loss_check=failed(expected P=$P% within 3 sigma of ${sent} datagrams)"
 echo "$line" | tee -a "$OUT/$MARKER"
-[[ $converged == yes && $inside == inside_region=yes && $nan_free == nan_free=yes ]]
+[[ $converged == yes && $inside == inside_region=yes && $nan_free == nan_free=yes && $loss_ok == yes &&
+   $shutdown == clean ]]

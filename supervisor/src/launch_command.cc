@@ -199,7 +199,6 @@ int RunLaunch(const LaunchOptions& o) {
   run.WriteSummary(RunSummary(scenario, "launch", initial, fleet.AgentPids()));
   std::map<pid_t, bool> reported;
   const double supervised_since_unix_s = 1e-9 * static_cast<double>(transport::NowNs());
-  const double startup_s = monitor.NowS();  // the CSVs' t = 0, on the supervisor's clock
   const SupervisionResult result =
       Supervise(scenario, start.version, monitor, &run, options, stop, [&](const Tick& tick) {
         WatchChildren(fleet, reported);
@@ -212,8 +211,6 @@ int RunLaunch(const LaunchOptions& o) {
   // Wall-clock bounds of the run proper, to cut traffic counters to it.
   summary["started_unix_s"] = 1e-9 * static_cast<double>(start.start_ns);
   summary["finished_unix_s"] = 1e-9 * static_cast<double>(finished_ns);
-  // From the supervisor's start to t = 0 of the run's files: discovery and the start-up hold.
-  summary["startup_s"] = startup_s;
   summary["domain"] = participant.domain_id;
   summary["hosts"] = o.hosts;
   summary["discovery_server"] = o.discovery_server;

@@ -77,6 +77,7 @@ SupervisionResult Supervise(const Scenario& scenario, std::uint32_t mission_vers
   std::size_t expected = options.expected_agents ? options.expected_agents : scenario.robots.size();
   std::map<RobotId, std::size_t> track_index;
   const double start_s = monitor.NowS();
+  result.startup_s = start_s;
   double converged_since_s = -1.0;
   auto next_tick = std::chrono::steady_clock::now();
   while (!stop) {

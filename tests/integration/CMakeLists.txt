@@ -1,24 +1,23 @@
 # Integration tests: real processes on private DDS domains (loopback + SHM only).
-umbra_add_test(runtime LIBS umbra::supervisor umbra::core LABELS integration)
+# TEAM: one team of processes at a time (RESOURCE_LOCK umbra_team).
+umbra_add_test(runtime LIBS umbra::supervisor umbra::core LABELS integration TEAM)
 target_compile_definitions(runtime_test PRIVATE
   UMBRA_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   UMBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # umbra-agent without --id: ten agents claim ten ids, an eleventh exits (domains 101-102).
-umbra_add_test(id_claim LIBS umbra::supervisor umbra::core LABELS integration
-  ENV SKIP_DEFAULT_XML_FILE=1 UMBRA_TRANSPORT=local)
+umbra_add_test(id_claim LIBS umbra::supervisor umbra::core LABELS integration TEAM)
 target_compile_definitions(id_claim_test PRIVATE
   UMBRA_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   UMBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(id_claim_test umbra-agent umbra-sim)
-umbra_add_test(faults LIBS umbra::supervisor umbra::core LABELS integration)
+umbra_add_test(faults LIBS umbra::supervisor umbra::core LABELS integration TEAM)
 target_compile_definitions(faults_test PRIVATE
   UMBRA_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   UMBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Carpin's Fig. 3 analogues: simulate (in-process) and `umbra launch` (domains 93-95).
-umbra_add_test(paper LIBS umbra::supervisor umbra::core LABELS integration
-  ENV SKIP_DEFAULT_XML_FILE=1)
+umbra_add_test(paper LIBS umbra::supervisor umbra::core LABELS integration TEAM)
 target_compile_definitions(paper_test PRIVATE
   UMBRA_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   UMBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -33,14 +32,14 @@ set_tests_properties(replay_browser PROPERTIES LABELS integration SKIP_RETURN_CO
 # Robots with bodies on a pile-up mission with 10% loss, through umbra launch (domain 70).
 # Alone: under a second launch's load the default mission's team once ended in
 # another local optimum (H -4.09 against simulate's -2.68).
-umbra_add_test(bodies LIBS umbra::supervisor umbra::core LABELS integration ENV SKIP_DEFAULT_XML_FILE=1 SERIAL)
+umbra_add_test(bodies LIBS umbra::supervisor umbra::core LABELS integration SERIAL)
 target_compile_definitions(bodies_test PRIVATE
   UMBRA_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   UMBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(bodies_test umbra umbra-agent umbra-sim)
 
 # DDS Security: umbra keys, a secure team, an outsider, refused identities (domains 131-132).
-umbra_add_test(security LIBS umbra::supervisor umbra::core LABELS integration ENV SKIP_DEFAULT_XML_FILE=1)
+umbra_add_test(security LIBS umbra::supervisor umbra::core LABELS integration TEAM)
 target_compile_definitions(security_test PRIVATE
   UMBRA_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   UMBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # ctest driver of netns_loss: runs scripts/netns-loss-rig.sh at P = 0, 10, 30
 # and 50 % on a scenario (tests/netns/four-robots.yaml by default), one run
-# after the other, and fails if any run did not converge, left the region or
-# wrote a NaN. Exit 77 (ctest SKIP_RETURN_CODE) when not root or when `ip netns`
+# after the other, and fails if any run did not converge, left the region,
+# wrote a NaN, sent no traffic through the loss chains, measured a drop rate
+# more than 3σ from P, or did not shut down cleanly (every process exit 0). Exit 77 (ctest SKIP_RETURN_CODE) when not root or when `ip netns`
 # is unavailable.
 #
 #   loss_test.sh BIN_DIR [SCENARIO.yaml] [WORK_DIR] [DOMAIN]
@@ -55,4 +56,4 @@ if ((failed)); then
   echo "netns_loss: FAILED (logs in $work/p*/logs)"
   exit 1
 fi
-echo "netns_loss: all ${#losses[@]} runs converged inside the region, NaN-free"
+echo "netns_loss: all ${#losses[@]} runs converged inside the region, NaN-free, at the loss asked, shut down cleanly"

@@ -49,6 +49,9 @@ struct SupervisionResult {
   bool converged = false;
   bool interrupted = false;
   double time_s = 0.0;
+  /// Seconds from the monitor's creation (the supervisor's start) to t = 0 of
+  /// the run's files: discovery and the start-up hold.
+  double startup_s = 0.0;
   double h_initial = 0.0;
   double h_final = 0.0;
   std::map<RobotId, AgentRecord> agents;      ///< last state of every agent heard
