@@ -3,9 +3,13 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
+#include <random>
+#include <tuple>
 
 #include "umbra/agent/agent_core.h"
+#include "umbra/core/controller.h"
 #include "umbra/core/voronoi.h"
 
 namespace umbra::agent {
@@ -258,6 +262,104 @@ TEST(NeighbourFilterTeam, CertifiedCellsEqualFullInformationCellsDuringARun) {
   EXPECT_GT(certified, 49 * 140);
   // Each agent heard a neighbourhood, not the team: far fewer than 48 a step.
   EXPECT_LT(heard / (49.0 * 150.0), 30.0);
+}
+
+}  // namespace
+}  // namespace umbra::agent
+
+namespace umbra::agent {
+namespace {
+
+// Whether the bisector of `site` and `other` cuts `cell`: some vertex is
+// nearer `other` (the cell is convex, so checking vertices is enough).
+bool CutsCell(const ConvexPolygon& cell, const Vec2& site, const Vec2& other) {
+  for (const Vec2& v : cell.vertices()) {
+    if ((v - other).norm() < (v - site).norm() - kLengthTolerance) return true;
+  }
+  return false;
+}
+
+// The filter's promise under the network's faults: a lock-step team whose
+// states are each lost with probability 0.2 or arrive 1–3 periods late (the
+// box applied is the one the reader had when the state was sent), while every
+// sixth robot ignores its controller and crosses the region at top speed.
+// Whenever an agent certifies its cell, every robot whose true position's
+// bisector cuts that cell is one the agent trusts (heard, not timed out, not
+// near its box's rim).
+TEST(NeighbourFilterTeam, CertifiedCellsMissNoRobotUnderLossDelayAndFullSpeedCrossings) {
+  const Scenario scenario = TeamScenario(6);
+  const double dt_s = scenario.controller.period_s();
+  const double top_speed_mps = scenario.hardware.max_speed_mps;
+  const std::size_t n = scenario.robots.size();
+  std::vector<AgentCore> agents;
+  std::vector<std::vector<Vec2>> published;  // published[step][robot], true positions
+  std::vector<std::vector<Box>> boxes;       // boxes[step][robot], as DDS had them
+  published.push_back({});
+  boxes.push_back({});
+  for (const RobotSpec& r : scenario.robots) {
+    agents.emplace_back(r.id, true, -1.0);  // the agents' start-up hold: until the team is heard
+    ASSERT_TRUE(agents.back().SetMission(scenario, 1, 0.0));
+    agents.back().SetPose(r.start, 0.0);
+    published.back().push_back(r.start);
+    boxes.back().push_back(UnboundedBox());
+  }
+  std::mt19937_64 rng(2026);
+  std::bernoulli_distribution lost(0.2);
+  std::uniform_int_distribution<int> delay_periods(1, 3);
+  // arrivals[step] = (reader, writer, sent step)
+  std::map<int, std::vector<std::tuple<std::size_t, std::size_t, int>>> arrivals;
+  const Vec2 centre = scenario.region.Centroid();
+  int certified = 0;
+  int checked_pairs = 0;
+  int crossers_in_cells = 0;
+  constexpr int kSteps = 200;
+  for (int step = 1; step <= kSteps; ++step) {
+    const double now_s = step * dt_s;
+    // Last step's states leave now, each with its own fate.
+    for (std::size_t j = 0; j < n; ++j) {
+      for (std::size_t i = 0; i < n; ++i) {
+        if (i == j || !Contains(boxes[step - 1][i], published[step - 1][j]) || lost(rng)) continue;
+        arrivals[step - 1 + delay_periods(rng)].emplace_back(i, j, step - 1);
+      }
+    }
+    for (const auto& [i, j, sent] : arrivals[step]) {
+      PeerMotion motion;
+      motion.age_when_heard_s = (step - sent) * dt_s;
+      agents[i].peers().Update({scenario.robots[j].id, "", published[sent][j], static_cast<std::uint64_t>(sent + 1),
+                                1, false, motion}, 1, now_s);
+    }
+    arrivals.erase(step);
+    const std::vector<Vec2>& now = published[step - 1];
+    std::vector<Vec2> next = now;
+    std::vector<Box> next_boxes = boxes[step - 1];
+    for (std::size_t i = 0; i < n; ++i) {
+      agents[i].SetPose(now[i], now_s);
+      const std::optional<StepOutput> out = agents[i].Step(now_s, 10.0);
+      ASSERT_TRUE(out.has_value());
+      if (out->certified) {
+        ++certified;
+        const std::vector<RobotId> trusted = agents[i].TrustedPeerIds(now_s);
+        for (std::size_t j = 0; j < n; ++j) {
+          if (j == i || !CutsCell(out->terms.cell, now[i], now[j])) continue;
+          ++checked_pairs;
+          if (j % 6 == 0) ++crossers_in_cells;
+          EXPECT_NE(std::find(trusted.begin(), trusted.end(), scenario.robots[j].id), trusted.end())
+              << "robot " << j << " at " << now[j].transpose() << " cuts robot " << i << "'s certified cell at step "
+              << step << " and is not trusted";
+        }
+      }
+      if (const std::optional<Box> change = agents[i].TakeFilterChange()) next_boxes[i] = *change;
+      const Vec2 velocity = i % 6 == 0 ? Vec2(top_speed_mps * (centre - scenario.robots[i].start).normalized())
+                                       : out->velocity_mps;
+      next[i] = StepInside(scenario.region, now[i], velocity, dt_s, {}, 0.0);
+    }
+    published.push_back(next);
+    boxes.push_back(next_boxes);
+  }
+  RecordProperty("certified_steps", certified);
+  RecordProperty("checked_pairs", checked_pairs);
+  EXPECT_GT(certified, static_cast<int>(n) * kSteps / 2) << "the property was hardly exercised";
+  EXPECT_GT(crossers_in_cells, 100) << "the crossing robots rarely met a certified cell";
 }
 
 }  // namespace

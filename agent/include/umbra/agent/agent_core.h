@@ -108,6 +108,9 @@ class AgentCore {
   /// When, since the mission arrived, a state of every robot it lists had
   /// been heard (not just waited for); monotonic time, s.
   std::optional<double> team_heard_at_s() const { return team_heard_at_s_; }
+  /// The peers a step at now_s builds its cell from: heard, not timed out,
+  /// and trusted by the neighbour filter.
+  std::vector<RobotId> TrustedPeerIds(double now_s) const;
 
  private:
   /// Positions of the peers the neighbour filter still trusts.
