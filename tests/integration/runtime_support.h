@@ -124,6 +124,12 @@ class ManualTeam {
         std::chrono::seconds(30));
   }
 
+  /// Publishes `scenario` as mission `version`; WaitConverged then waits
+  /// for that version when it is newer than the current one.
+  void PublishMission(const Scenario& scenario, std::uint32_t version) {
+    monitor_->PublishMission(scenario, version);
+    version_ = std::max(version_, version);
+  }
   supervisor::ChildProcess& agent(RobotId id) { return *agents_.at(id); }
   /// Where robot id's agent writes its stats when it stops (SIGTERM, SHUTDOWN).
   std::filesystem::path StatsFile(RobotId id) const { return dir_ / ("agent-" + id.ToString() + ".stats.json"); }

@@ -91,6 +91,48 @@ TEST(Runtime, LateAgentJoinsAndTheTeamConvergesAgain) {
   EXPECT_GT(MatchedDistance(before, {after[0], after[1], after[2]}), 0.05);
 }
 
+// The supervisor changes the mission of a running team (version 7 -> 8: the
+// observer moves onto the lower-left peak and that peak goes): every agent
+// adopts it and the team re-deploys to a KKT point of the new mission. A
+// mission older than the one running (version 5) changes nothing.
+TEST(Runtime, ANewMissionVersionRedeploysARunningTeamAndAnOlderOneIsIgnored) {
+  const Scenario scenario = ParseScenario(kFourRobots, "four-robots");
+  const std::filesystem::path dir = TestDir("mission-update");
+  ManualTeam team(scenario, 162, dir);
+  const std::vector<RobotId> all{RobotId(1), RobotId(2), RobotId(3), RobotId(4)};
+  for (RobotId id : all) team.StartAgent(id);
+  ASSERT_TRUE(team.WaitConverged(all, 90s)) << "logs in " << dir;
+  const std::vector<Vec2> before = team.Positions(all);
+
+  Scenario moved = scenario;
+  moved.interest.components.erase(moved.interest.components.begin());
+  moved.avoid.components.front().mean = Vec2(1.5, 1.5);
+  moved.avoid.components.front().weight = 1.0;
+  moved.Validate();
+  team.PublishMission(moved, 8);
+  ASSERT_TRUE(WaitUntil([&] {
+    for (const auto& [id, r] : team.monitor().Agents()) {
+      if (r.mission_version != 8) return false;
+    }
+    return true;
+  }, 20s)) << "not every agent adopted version 8";
+  ASSERT_TRUE(team.WaitConverged(all, 120s)) << "no convergence on version 8; logs in " << dir;
+  const std::vector<Vec2> after = team.Positions(all);
+  EXPECT_TRUE(IsKktPoint(moved, after, 10.0));
+  EXPECT_FALSE(IsKktPoint(scenario, after, 10.0)) << "the team still sits where the old mission wanted it";
+  EXPECT_GT(MatchedDistance(before, after), 0.3);
+
+  team.PublishMission(scenario, 5);
+  const bool adopted_old = WaitUntil([&] {
+    for (const auto& [id, r] : team.monitor().Agents()) {
+      if (r.mission_version != 8) return true;
+    }
+    return false;
+  }, 3s);
+  EXPECT_FALSE(adopted_old) << "an agent went back to an older mission";
+  EXPECT_LT(MatchedDistance(after, team.Positions(all)), 1e-2);
+}
+
 TEST(Runtime, AgentStoppedWithSigtermLeavesAndNeighboursTakeOver) {
   const Scenario scenario = ParseScenario(kFourRobots, "four-robots");
   const std::filesystem::path dir = TestDir("leave");
