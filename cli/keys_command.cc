@@ -86,9 +86,14 @@ void AddKeysCommand(CLI::App& app, int* exit_code) {
   CLI::App* init = keys->add_subcommand("init", "Create a CA, signed governance and an empty CRL in DIR");
   init->add_option("DIR", *dir, "Keystore directory (must not hold one)")->required();
   init->add_option("--days", *init_days, "CA validity, days");
+  auto split_ca = std::make_shared<bool>(false);
+  init->add_flag("--split-ca", *split_ca,
+                 "Two CAs: one for identities (certificates, CRL), one for permissions (governance, grants)");
   init->callback(Guarded("init", exit_code, [=] {
-    security::InitKeystore(*dir, {*init_days});
-    std::cout << "keystore in " << *dir << " (CA key: " << *dir << "/private/ca.key.pem, keep it off the robots)\n";
+    security::InitKeystore(*dir, {*init_days, *split_ca});
+    std::cout << "keystore in " << *dir << " (CA key" << (*split_ca ? "s: " : ": ") << *dir << "/private/ca.key.pem"
+              << (*split_ca ? " and " + *dir + "/private/permissions-ca.key.pem" : std::string())
+              << ", keep " << (*split_ca ? "them" : "it") << " off the robots)\n";
     return kConverged;
   }));
 

@@ -20,6 +20,15 @@ namespace {
 fs::path CaKeyPath(const fs::path& dir) { return dir / "private/ca.key.pem"; }
 fs::path IndexPath(const fs::path& dir) { return dir / "private/index.txt"; }
 fs::path CaCertPath(const fs::path& dir) { return dir / "public/ca.cert.pem"; }
+fs::path PermissionsCaKeyPath(const fs::path& dir) { return dir / "private/permissions-ca.key.pem"; }
+fs::path PermissionsCaCertPath(const fs::path& dir) { return dir / "public/permissions-ca.cert.pem"; }
+bool SplitCa(const fs::path& dir) { return fs::exists(PermissionsCaCertPath(dir)); }
+
+// The CA that signs governance and grants, with its key.
+std::pair<Cert, Key> PermissionsSigner(const fs::path& dir) {
+  if (SplitCa(dir)) return {ReadCert(PermissionsCaCertPath(dir)), ReadKey(PermissionsCaKeyPath(dir))};
+  return {ReadCert(CaCertPath(dir)), ReadKey(CaKeyPath(dir))};
+}
 
 // One line per certificate issued: "NAME SERIAL revoked|valid".
 struct IndexEntry {
@@ -103,8 +112,9 @@ std::optional<int> RobotOfIdentityPartition(std::string_view partition) {
 
 IdentityFiles IdentityFiles::In(const fs::path& dir, const IdentityName& name) {
   const fs::path own = dir / "identities" / name.ToString();
-  return {dir / "public/ca.cert.pem", dir / "public/governance.p7s", dir / "public/crl.pem",
-          own / "cert.pem",           own / "key.pem",               own / "permissions.p7s"};
+  const fs::path permissions_ca = SplitCa(dir) ? PermissionsCaCertPath(dir) : CaCertPath(dir);
+  return {CaCertPath(dir), permissions_ca, dir / "public/governance.p7s", dir / "public/crl.pem",
+          own / "cert.pem", own / "key.pem", own / "permissions.p7s"};
 }
 
 void InitOptions::Validate() const {
@@ -133,12 +143,21 @@ void InitKeystore(const fs::path& dir, const InitOptions& options) {
   fs::create_directories(dir / "private");
   fs::permissions(dir / "private", fs::perms::owner_all, fs::perm_options::replace);
   const Key ca_key = NewP256Key();
-  const Cert ca = MakeCertificate({"Umbra CA", 1, options.days, true, std::nullopt}, ca_key.get(), nullptr, nullptr);
+  const std::string ca_name = options.split_ca ? "Umbra identity CA" : "Umbra CA";
+  const Cert ca = MakeCertificate({ca_name, 1, options.days, true, std::nullopt}, ca_key.get(), nullptr, nullptr);
   WriteKey(CaKeyPath(dir), ca_key.get());
   WriteCert(CaCertPath(dir), ca.get());
+  if (options.split_ca) {
+    const Key key = NewP256Key();
+    const Cert cert = MakeCertificate({"Umbra permissions CA", 1, options.days, true, std::nullopt}, key.get(),
+                                      nullptr, nullptr);
+    WriteKey(PermissionsCaKeyPath(dir), key.get());
+    WriteCert(PermissionsCaCertPath(dir), cert.get());
+  }
+  const auto [signer, signer_key] = PermissionsSigner(dir);
   const std::string governance = GovernanceXml();
   WriteText(dir / "public/governance.xml", governance);
-  WriteText(dir / "public/governance.p7s", SmimeSign(governance, ca.get(), ca_key.get()));
+  WriteText(dir / "public/governance.p7s", SmimeSign(governance, signer.get(), signer_key.get()));
   WriteIndex(dir, {{"ca", 1, false}});
   WriteCrlFor(dir, {});
 }
@@ -166,9 +185,17 @@ void IssueIdentity(const fs::path& dir, const IdentityName& name, const IssueOpt
   // The grant lives exactly as long as the certificate.
   const std::string permissions = PermissionsXml(name, NotBefore(cert.get()), NotAfter(cert.get()));
   WriteText(files.permissions.parent_path() / "permissions.xml", permissions);
-  WriteText(files.permissions, SmimeSign(permissions, ca.get(), ca_key.get()));
+  const auto [signer, signer_key] = PermissionsSigner(dir);
+  WriteText(files.permissions, SmimeSign(permissions, signer.get(), signer_key.get()));
+  // Re-issuing rotates: the identity's earlier certificates are revoked, so a
+  // lost or replaced key stops working at its next handshake.
+  bool revoked_earlier = false;
+  for (IndexEntry& e : index) {
+    if (e.name == name.ToString() && !e.revoked) revoked_earlier = e.revoked = true;
+  }
   index.push_back({name.ToString(), serial, false});
   WriteIndex(dir, index);
+  if (revoked_earlier) WriteCrlFor(dir, index);
 }
 
 void RevokeIdentity(const fs::path& dir, const IdentityName& name) {
@@ -186,13 +213,15 @@ void RevokeIdentity(const fs::path& dir, const IdentityName& name) {
 void ExportIdentity(const fs::path& dir, const IdentityName& name, const fs::path& out) {
   const IdentityFiles from = IdentityFiles::In(dir, name);
   const IdentityFiles to = IdentityFiles::In(out, name);
-  for (const fs::path& file : {from.ca_certificate, from.governance, from.crl, from.certificate, from.private_key, from.permissions}) {
+  for (const fs::path& file : {from.ca_certificate, from.permissions_ca_certificate, from.governance, from.crl,
+                               from.certificate, from.private_key, from.permissions}) {
     if (!fs::exists(file)) throw std::runtime_error("cannot export " + name.ToString() + ": " + file.string() + " is missing");
   }
   fs::create_directories(to.ca_certificate.parent_path());
   fs::create_directories(to.certificate.parent_path());
   const auto copy = [](const fs::path& a, const fs::path& b) { fs::copy_file(a, b, fs::copy_options::overwrite_existing); };
   copy(from.ca_certificate, to.ca_certificate);
+  if (SplitCa(dir)) copy(from.permissions_ca_certificate, PermissionsCaCertPath(out));
   copy(from.governance, to.governance);
   copy(from.crl, to.crl);
   copy(from.certificate, to.certificate);

@@ -44,14 +44,17 @@ std::vector<CheckProblem> CheckIdentity(const fs::path& dir, const IdentityName&
   const IdentityFiles files = IdentityFiles::In(dir, name);
   std::vector<CheckProblem> problems;
   const auto problem = [&](const fs::path& file, const std::string& what) { problems.push_back({file, what}); };
-  for (const fs::path& file : {files.ca_certificate, files.governance, files.crl, files.certificate, files.private_key, files.permissions}) {
+  for (const fs::path& file : {files.ca_certificate, files.permissions_ca_certificate, files.governance, files.crl,
+                               files.certificate, files.private_key, files.permissions}) {
     if (!fs::exists(file)) problem(file, "missing");
   }
   if (!problems.empty()) return problems;
   try {
     const Cert ca = ReadCert(files.ca_certificate);
-    if ((X509_get_key_usage(ca.get()) & KU_DIGITAL_SIGNATURE) == 0) {
-      problem(files.ca_certificate, "the CA lacks keyUsage digitalSignature (Fast DDS's S/MIME check needs it)");
+    const Cert permissions_ca = ReadCert(files.permissions_ca_certificate);
+    if ((X509_get_key_usage(permissions_ca.get()) & KU_DIGITAL_SIGNATURE) == 0) {
+      problem(files.permissions_ca_certificate,
+              "the CA lacks keyUsage digitalSignature (Fast DDS's S/MIME check needs it)");
     }
     const Crl crl = ReadCrl(files.crl);
     if (X509_CRL_verify(crl.get(), X509_get0_pubkey(ca.get())) != 1) problem(files.crl, "not signed by the CA");
@@ -72,12 +75,12 @@ std::vector<CheckProblem> CheckIdentity(const fs::path& dir, const IdentityName&
       problem(files.private_key, "readable by others (chmod 600)");
     }
     try {
-      SmimeVerify(ReadText(files.governance), ca.get());
+      SmimeVerify(ReadText(files.governance), permissions_ca.get());
     } catch (const std::runtime_error& e) {
       problem(files.governance, e.what());
     }
     try {
-      const std::string grant = SmimeVerify(ReadText(files.permissions), ca.get());
+      const std::string grant = SmimeVerify(ReadText(files.permissions), permissions_ca.get());
       const std::string subject = Between(grant, "<subject_name>", "</subject_name>");
       if (subject != SubjectOf(cert.get())) {
         problem(files.permissions, "grant for '" + subject + "', certificate is '" + SubjectOf(cert.get()) + "'");

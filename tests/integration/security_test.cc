@@ -1,4 +1,4 @@
-// DDS Security through real processes (domains 131-133, 135, 136): `umbra keys` outputs
+// DDS Security through real processes (domains 131-133, 135-137): `umbra keys` outputs
 // that OpenSSL accepts, a secure team that converges where simulate ends and
 // ignores an uncredentialed outsider, and identities that must be refused.
 #include <gmock/gmock.h>
@@ -284,6 +284,48 @@ TEST_F(Security, ARobotSpeaksOnlyForItself) {
   const std::vector<std::string> dropped = commands.Rejected();
   EXPECT_THAT(dropped, ::testing::Contains(::testing::HasSubstr("a sample of robot 1 from writer")));
   EXPECT_THAT(dropped, ::testing::Each(::testing::HasSubstr("of robot-2")));
+}
+
+// Split CAs (`umbra keys init --split-ca`): Fast DDS authenticates with the
+// identity CA and checks governance and grants against the permissions CA.
+// Each CA's signatures verify with OpenSSL against it and not the other; a
+// bundle's robots talk and the roles hold (domain 137).
+TEST(SecuritySplitCa, IdentitiesAndPermissionsFromTwoCasWork) {
+  const fs::path dir = TestDir("split-ca");
+  const fs::path keys = dir / "keys";
+  ASSERT_EQ(Umbra({"keys", "init", keys.string(), "--split-ca"}, dir / "init.log").status, 0);
+  ASSERT_EQ(Umbra({"keys", "issue", keys.string(), "--robots", "1-2"}, dir / "issue.log").status, 0);
+  const fs::path identity_ca = keys / "public/ca.cert.pem";
+  const fs::path permissions_ca = keys / "public/permissions-ca.cert.pem";
+  const fs::path grant = keys / "identities/robot-1/permissions.p7s";
+  const auto smime = [&](const fs::path& ca) {
+    return RunToEnd({"/usr/bin/openssl", "smime", "-verify", "-in", grant.string(), "-CAfile", ca.string(), "-out",
+                     (dir / "grant.xml").string()},
+                    dir / "smime.log")
+        .status;
+  };
+  EXPECT_EQ(smime(permissions_ca), 0);
+  EXPECT_NE(smime(identity_ca), 0) << "the identity CA signed a grant";
+  const auto verify = [&](const fs::path& ca) {
+    return RunToEnd({"/usr/bin/openssl", "verify", "-CAfile", ca.string(),
+                     (keys / "identities/robot-1/cert.pem").string()}, dir / "verify.log").status;
+  };
+  EXPECT_EQ(verify(identity_ca), 0);
+  EXPECT_NE(verify(permissions_ca), 0) << "the permissions CA signed a certificate";
+  for (const char* robot : {"robot-1", "robot-2"}) {
+    ASSERT_EQ(Umbra({"keys", "export", keys.string(), robot, (dir / robot).string()}, dir / "export.log").status, 0);
+    EXPECT_EQ(Umbra({"keys", "check", (dir / robot).string(), robot}, dir / "check.log").status, 0) << Slurp(dir / "check.log");
+  }
+  transport::Participant robot1(As(dir / "robot-1", {security::Role::kRobot, 1}, 137));
+  transport::Participant robot2(As(dir / "robot-2", {security::Role::kRobot, 2}, 137));
+  EXPECT_THROW(robot1.CreateWriter<msg::Mission>(), std::runtime_error);
+  Heard<msg::AgentState> states;
+  const auto reader = robot2.CreateReader<msg::AgentState>(states.Callbacks());
+  const auto writer = robot1.CreateWriter<msg::AgentState>();
+  EXPECT_TRUE(WaitUntil([&] {
+    writer->Write(StateOf(1));
+    return states.Of(1) >= 3;
+  }, 60s)) << "robot 2 never heard robot 1 through the split CAs";
 }
 
 // An identity whose certificate has expired (issued with --valid-from in

@@ -133,6 +133,18 @@ TEST_F(Keystore, AGrantForAnotherSubjectIsFound) {
   EXPECT_THAT(Problems(), HasSubstr("permissions.p7s: grant for 'CN=robot-5,O=Umbra'"));
 }
 
+TEST_F(Keystore, ReissuingRevokesTheEarlierCertificate) {
+  const fs::path old_bundle = dir_ / "old";
+  ExportIdentity(dir_, kRobot3, old_bundle);
+  IssueIdentity(dir_, kRobot3, {30, std::nullopt});
+  EXPECT_EQ(Problems(), "") << "the new certificate is valid";
+  // The old bundle's certificate against the keystore's new CRL.
+  fs::copy_file(dir_ / "public/crl.pem", old_bundle / "public/crl.pem", fs::copy_options::overwrite_existing);
+  std::string problems;
+  for (const CheckProblem& p : CheckIdentity(old_bundle, kRobot3)) problems += p.what + "\n";
+  EXPECT_THAT(problems, HasSubstr("certificate revoked"));
+}
+
 TEST_F(Keystore, RevocationReachesTheCrlAndExportLeavesTheCaKeyBehind) {
   RevokeIdentity(dir_, kRobot3);
   EXPECT_THAT(Problems(), HasSubstr("certificate revoked"));
@@ -142,6 +154,38 @@ TEST_F(Keystore, RevocationReachesTheCrlAndExportLeavesTheCaKeyBehind) {
   ExportIdentity(dir_, kRobot3, out);
   EXPECT_FALSE(fs::exists(out / "private"));
   EXPECT_TRUE(CheckIdentity(out, kRobot3).empty());
+}
+
+// Split CAs: the identity CA signs certificates and the CRL, the permissions
+// CA governance and grants. Each signature checks only against its own CA.
+TEST(SplitKeystore, EachCaSignsOnlyItsOwnDocumentsAndABundleCarriesBoth) {
+  const fs::path dir = fs::temp_directory_path() / ("umbra-split-keystore-test-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  InitKeystore(dir, {30, true});
+  IssueIdentity(dir, kRobot3, {10, std::nullopt});
+  const IdentityFiles files = IdentityFiles::In(dir, kRobot3);
+  EXPECT_EQ(files.permissions_ca_certificate, dir / "public/permissions-ca.cert.pem");
+  EXPECT_NE(Slurp(files.permissions_ca_certificate), Slurp(files.ca_certificate));
+  EXPECT_TRUE(fs::exists(dir / "private/permissions-ca.key.pem"));
+  EXPECT_TRUE(CheckIdentity(dir, kRobot3).empty());
+  // A grant signed by the identity CA (as an unsplit keystore would) is found.
+  const fs::path single = dir.string() + "-single";
+  fs::remove_all(single);
+  InitKeystore(single, {30, false});
+  IssueIdentity(single, kRobot3, {10, std::nullopt});
+  EXPECT_EQ(IdentityFiles::In(single, kRobot3).permissions_ca_certificate, single / "public/ca.cert.pem");
+  fs::copy_file(single / "identities/robot-3/permissions.p7s", files.permissions, fs::copy_options::overwrite_existing);
+  std::string problems;
+  for (const CheckProblem& p : CheckIdentity(dir, kRobot3)) problems += p.file.filename().string() + ": " + p.what + "\n";
+  EXPECT_THAT(problems, HasSubstr("permissions.p7s"));
+  IssueIdentity(dir, kRobot3, {10, std::nullopt});
+  const fs::path bundle = dir / "bundle";
+  ExportIdentity(dir, kRobot3, bundle);
+  EXPECT_TRUE(fs::exists(bundle / "public/permissions-ca.cert.pem"));
+  EXPECT_FALSE(fs::exists(bundle / "private"));
+  EXPECT_TRUE(CheckIdentity(bundle, kRobot3).empty());
+  fs::remove_all(dir);
+  fs::remove_all(single);
 }
 
 }  // namespace

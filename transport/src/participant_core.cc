@@ -152,7 +152,7 @@ void AddSecurityProperties(const security::IdentityFiles& files, dds::DomainPart
   add("dds.sec.auth.builtin.PKI-DH.identity_crl", file(files.crl));
   add("dds.sec.auth.builtin.PKI-DH.private_key", file(files.private_key));
   add("dds.sec.access.plugin", "builtin.Access-Permissions");
-  add("dds.sec.access.builtin.Access-Permissions.permissions_ca", file(files.ca_certificate));
+  add("dds.sec.access.builtin.Access-Permissions.permissions_ca", file(files.permissions_ca_certificate));
   add("dds.sec.access.builtin.Access-Permissions.governance", file(files.governance));
   add("dds.sec.access.builtin.Access-Permissions.permissions", file(files.permissions));
   add("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");

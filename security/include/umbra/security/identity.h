@@ -37,10 +37,14 @@ std::optional<int> RobotOfIdentityPartition(std::string_view partition);
 
 /// The files of one identity under a keystore or bundle directory:
 ///   public/ca.cert.pem, public/governance.p7s, public/crl.pem  (shared)
+///   public/permissions-ca.cert.pem                             (split CAs only)
 ///   identities/NAME/cert.pem, key.pem, permissions.p7s         (per identity)
-/// A keystore also has private/ (the CA key: never exported).
+/// A keystore also has private/ (the CA keys: never exported).
 struct IdentityFiles {
-  std::filesystem::path ca_certificate;
+  std::filesystem::path ca_certificate;  ///< the identity CA
+  /// Signs governance and permissions: public/permissions-ca.cert.pem when
+  /// the directory has one (split CAs), else the identity CA.
+  std::filesystem::path permissions_ca_certificate;
   std::filesystem::path governance;   ///< signed (S/MIME)
   std::filesystem::path crl;
   std::filesystem::path certificate;

@@ -1,8 +1,9 @@
 // `umbra keys`: a keystore of one CA and the team's identities.
 //
-// Keys are P-256; private keys are written 0600; the CA key stays in
-// DIR/private and is never copied by Export. Governance and permissions are
-// S/MIME-signed by the CA (what Fast DDS's Access-Permissions plugin checks);
+// Keys are P-256; private keys are written 0600; CA keys stay in
+// DIR/private and are never copied by Export. Governance and permissions are
+// S/MIME-signed by the permissions CA (the CA itself unless the keystore was
+// made with split CAs; what Fast DDS's Access-Permissions plugin checks);
 // a grant is valid exactly as long as its certificate.
 #pragma once
 
@@ -18,10 +19,16 @@ namespace umbra::security {
 
 struct InitOptions {
   int days = 3650;  ///< CA validity, days (>= 1)
+  /// Two CAs: the identity CA signs certificates and the CRL, the permissions
+  /// CA the governance and every grant, each key in DIR/private. Whoever holds
+  /// one key cannot do the other's job (e.g. an identity officer cannot grant
+  /// topics). false: one CA does both.
+  bool split_ca = false;
   void Validate() const;
 };
 
-/// Creates DIR (must not hold a keystore already): CA, signed governance, empty CRL.
+/// Creates DIR (must not hold a keystore already): CA (or identity and
+/// permissions CAs), signed governance, empty CRL.
 /// Throws std::runtime_error naming the path on any failure.
 void InitKeystore(const std::filesystem::path& dir, const InitOptions& options);
 
@@ -39,6 +46,7 @@ struct IssueOptions {
 std::int64_t ParseUtcDate(const std::string& text);
 
 /// Issues (or re-issues) `name`: key, certificate, permissions and signature.
+/// Re-issuing revokes the identity's earlier certificates (CRL re-signed).
 void IssueIdentity(const std::filesystem::path& dir, const IdentityName& name, const IssueOptions& options);
 
 /// Adds `name`'s current certificate to the CRL and re-signs it.
@@ -53,8 +61,9 @@ struct CheckProblem {
   std::string what;
 };
 
-/// Checks `name` under DIR (keystore or bundle): chain to the CA, not revoked,
-/// the CA's key usage, both signatures, grant subject = certificate subject,
+/// Checks `name` under DIR (keystore or bundle): chain to the identity CA, not
+/// revoked, the CAs' key usage, both signatures by the permissions CA, grant
+/// subject = certificate subject,
 /// validity covering [now, now + valid_for_s]. Empty when all is well.
 std::vector<CheckProblem> CheckIdentity(const std::filesystem::path& dir, const IdentityName& name,
                                         double valid_for_s = 0.0);
