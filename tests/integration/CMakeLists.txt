@@ -1,12 +1,15 @@
 # Integration tests: real processes on private DDS domains (loopback + SHM only).
-# TEAM: one team of processes at a time (RESOURCE_LOCK umbra_team).
+# TEAM: one team of processes at a time (RESOURCE_LOCK umbra_team), for the
+# suites whose teams run longest with timing windows (runtime, faults); the
+# others may share the cores with one of them (CI near 45 minutes).
 umbra_add_test(runtime LIBS umbra::supervisor umbra::core LABELS integration TEAM)
 target_compile_definitions(runtime_test PRIVATE
   UMBRA_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   UMBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # umbra-agent without --id: ten agents claim ten ids, an eleventh exits (domains 101-102).
-umbra_add_test(id_claim LIBS umbra::supervisor umbra::core LABELS integration TEAM)
+umbra_add_test(id_claim LIBS umbra::supervisor umbra::core LABELS integration
+  ENV SKIP_DEFAULT_XML_FILE=1 UMBRA_TRANSPORT=local)
 target_compile_definitions(id_claim_test PRIVATE
   UMBRA_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   UMBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -17,7 +20,7 @@ target_compile_definitions(faults_test PRIVATE
   UMBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Carpin's Fig. 3 analogues: simulate (in-process) and `umbra launch` (domains 93-95).
-umbra_add_test(paper LIBS umbra::supervisor umbra::core LABELS integration TEAM)
+umbra_add_test(paper LIBS umbra::supervisor umbra::core LABELS integration)
 target_compile_definitions(paper_test PRIVATE
   UMBRA_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   UMBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -39,7 +42,7 @@ target_compile_definitions(bodies_test PRIVATE
 add_dependencies(bodies_test umbra umbra-agent umbra-sim)
 
 # DDS Security: umbra keys, a secure team, an outsider, refused identities (domains 131-132).
-umbra_add_test(security LIBS umbra::supervisor umbra::core LABELS integration TEAM)
+umbra_add_test(security LIBS umbra::supervisor umbra::core LABELS integration)
 target_compile_definitions(security_test PRIVATE
   UMBRA_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   UMBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
