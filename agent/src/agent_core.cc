@@ -201,10 +201,14 @@ std::optional<StepOutput> AgentCore::Step(double now_s, double peer_timeout_s) {
   return out;
 }
 
+bool AgentCore::Trusted(double now_s, const PeerEntry& peer) const {
+  return !filter_ || filter_->Trusts(now_s, peer.position, now_s - peer.heard_s);
+}
+
 std::vector<RobotId> AgentCore::TrustedPeerIds(double now_s) const {
   std::vector<RobotId> ids;
   for (const auto& [id, peer] : peers_.entries()) {
-    if (!filter_ || filter_->Trusts(now_s, peer.position, now_s - peer.heard_s)) ids.push_back(id);
+    if (Trusted(now_s, peer)) ids.push_back(id);
   }
   return ids;
 }
@@ -212,7 +216,7 @@ std::vector<RobotId> AgentCore::TrustedPeerIds(double now_s) const {
 std::vector<Vec2> AgentCore::TrustedPeers(double now_s) const {
   std::vector<Vec2> others;
   for (const auto& [id, peer] : peers_.entries()) {
-    if (!filter_ || filter_->Trusts(now_s, peer.position, now_s - peer.heard_s)) others.push_back(peer.position);
+    if (Trusted(now_s, peer)) others.push_back(peer.position);
   }
   return others;
 }

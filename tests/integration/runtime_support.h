@@ -112,6 +112,12 @@ class ManualTeam {
     agents_[id] = std::make_unique<supervisor::ChildProcess>(args, dir_ / ("agent-" + id.ToString() + ".log"));
   }
 
+  /// Starts the agents of `ids` and waits until exactly they are live and converged.
+  bool StartConverged(const std::vector<RobotId>& ids, std::chrono::seconds deadline) {
+    for (RobotId id : ids) StartAgent(id);
+    return WaitConverged(ids, deadline);
+  }
+
   /// Waits until every agent in `ids` has been heard at least once.
   bool WaitHeard(const std::vector<RobotId>& ids) {
     return umbra::testing::WaitUntil(

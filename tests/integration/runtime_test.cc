@@ -100,8 +100,7 @@ TEST(Runtime, ANewMissionVersionRedeploysARunningTeamAndAnOlderOneIsIgnored) {
   const std::filesystem::path dir = TestDir("mission-update");
   ManualTeam team(scenario, 162, dir);
   const std::vector<RobotId> all{RobotId(1), RobotId(2), RobotId(3), RobotId(4)};
-  for (RobotId id : all) team.StartAgent(id);
-  ASSERT_TRUE(team.WaitConverged(all, 90s)) << "logs in " << dir;
+  ASSERT_TRUE(team.StartConverged(all, 90s)) << "logs in " << dir;
   const std::vector<Vec2> before = team.Positions(all);
 
   Scenario moved = scenario;
@@ -138,8 +137,7 @@ TEST(Runtime, AgentStoppedWithSigtermLeavesAndNeighboursTakeOver) {
   const std::filesystem::path dir = TestDir("leave");
   ManualTeam team(scenario, 63, dir);
   const std::vector<RobotId> all{RobotId(1), RobotId(2), RobotId(3), RobotId(4)};
-  for (RobotId id : all) team.StartAgent(id);
-  ASSERT_TRUE(team.WaitConverged(all, 90s)) << "logs in " << dir;
+  ASSERT_TRUE(team.StartConverged(all, 90s)) << "logs in " << dir;
   team.agent(RobotId(2)).Signal(SIGTERM);
   ASSERT_EQ(team.agent(RobotId(2)).WaitFor(10s).value_or(-1), 0) << "agent 2 did not exit cleanly";
   const std::vector<RobotId> rest{RobotId(1), RobotId(3), RobotId(4)};

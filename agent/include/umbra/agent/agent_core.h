@@ -113,6 +113,8 @@ class AgentCore {
   std::vector<RobotId> TrustedPeerIds(double now_s) const;
 
  private:
+  /// Whether the neighbour filter still trusts `peer` at now_s.
+  bool Trusted(double now_s, const PeerEntry& peer) const;
   /// Positions of the peers the neighbour filter still trusts.
   std::vector<Vec2> TrustedPeers(double now_s) const;
   /// This robot (first) and every peer heard, for the joint projection.
