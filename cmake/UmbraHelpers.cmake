@@ -23,6 +23,10 @@ function(umbra_add_test name)
     # The `unit_tests` target builds these alone (the sanitizer stage uses it).
     set_property(GLOBAL APPEND PROPERTY UMBRA_UNIT_TESTS ${name}_test)
   endif()
+  # A label and a list per test folder, for the sanitizer stages' selections.
+  get_filename_component(folder "${CMAKE_CURRENT_SOURCE_DIR}" NAME)
+  list(APPEND labels "dir:${folder}")
+  set_property(GLOBAL APPEND PROPERTY UMBRA_${folder}_TESTS ${name}_test)
   set(serial FALSE)
   if(ARG_SERIAL)
     set(serial TRUE)
@@ -33,13 +37,13 @@ function(umbra_add_test name)
   endif()
   gtest_discover_tests(${name}_test
     TEST_LIST ${name}_TESTS
-    PROPERTIES LABELS "${labels}" RUN_SERIAL ${serial} RESOURCE_LOCK "${lock}"
+    PROPERTIES RUN_SERIAL ${serial} RESOURCE_LOCK "${lock}"
     DISCOVERY_TIMEOUT 60)
   # Every test runs in a pinned environment: DDS on this machine only (shared
   # memory and loopback), no default XML profile, no security bundle or
   # Discovery Server inherited from the user's shell; then the test's own ENV.
-  # gtest_discover_tests' PROPERTIES flattens list values, so these are set on
-  # the discovered tests from a ctest include file.
+  # gtest_discover_tests' PROPERTIES flattens list values, so these and the
+  # labels are set on the discovered tests from a ctest include file.
   set(env_changes
     "UMBRA_TRANSPORT=set:local" "SKIP_DEFAULT_XML_FILE=set:1" "UMBRA_SECURE=unset:"
     "ROS_DISCOVERY_SERVER=unset:" "FASTRTPS_DEFAULT_PROFILES_FILE=unset:" "FASTDDS_DEFAULT_PROFILES_FILE=unset:")
@@ -50,7 +54,7 @@ function(umbra_add_test name)
   set(env_file ${CMAKE_CURRENT_BINARY_DIR}/${name}_test_env.cmake)
   file(WRITE ${env_file}
     "if(${name}_TESTS)\n"
-    "  set_tests_properties(\${${name}_TESTS} PROPERTIES ENVIRONMENT_MODIFICATION \"${env_changes}\")\n"
+    "  set_tests_properties(\${${name}_TESTS} PROPERTIES ENVIRONMENT_MODIFICATION \"${env_changes}\" LABELS \"${labels}\")\n"
     "endif()\n")
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${env_file})
 endfunction()

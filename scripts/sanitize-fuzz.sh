@@ -1,8 +1,12 @@
 #!/usr/bin/env bash
 # Hardening: builds a clang tree with AddressSanitizer + UBSan (and libFuzzer
-# coverage), runs the unit tests in it, then runs each fuzzer for a bounded
-# time on its corpus. Crashes are saved in fuzz/corpus/<target>/ as
-# regression cases (and fail this script).
+# coverage), runs the unit tests in it, then the DDS integration suites whose
+# processes run threads (UMBRA_ASAN_TESTS, a ctest regex: the transport's, and
+# teams of sanitized umbra-agent and umbra-sim processes), then each fuzzer for
+# a bounded time on its corpus. Crashes are saved in fuzz/corpus/<target>/ as
+# regression cases (and fail this script). Every process logs its reports to
+# one directory; any report fails the script, even from a child process whose
+# exit the test tolerated.
 # UMBRA_FUZZ_SECONDS (default 60) bounds each fuzzer.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -13,13 +17,30 @@ generator=()
 if [[ ! -f "$build/CMakeCache.txt" ]] && command -v ninja >/dev/null; then generator=(-G Ninja); fi
 CC=clang CXX=clang++ cmake -S "$root" -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DUMBRA_BUILD_FUZZ=ON -DUMBRA_BUILD_BENCH=OFF >/dev/null
+dds=0
+grep -q "^UMBRA_BUILD_DDS:BOOL=ON" "$build/CMakeCache.txt" && dds=1
 targets=(unit_tests)
-if grep -q "^UMBRA_BUILD_DDS:BOOL=ON" "$build/CMakeCache.txt"; then targets+=(scenario_fuzzer samples_fuzzer); fi
+((dds)) && targets=(asan_tests scenario_fuzzer samples_fuzzer)
 cmake --build "$build" -j "$(nproc)" --target "${targets[@]}"
+logs=$(mktemp -d)
 # Fast DDS 2.9's own RTPSWriter destructor trips new-delete-type-mismatch (not our code).
-export ASAN_OPTIONS=new_delete_type_mismatch=0:detect_leaks=1
-export UBSAN_OPTIONS=print_stacktrace=1
-(cd "$build" && ctest --output-on-failure -L unit --no-tests=error -j "$(nproc)")
+export ASAN_OPTIONS=new_delete_type_mismatch=0:detect_leaks=1:log_path=$logs/asan
+export UBSAN_OPTIONS=print_stacktrace=1:log_path=$logs/ubsan
+status=0
+(cd "$build" && ctest --output-on-failure -L unit --no-tests=error -j "$(nproc)") || status=1
+if ((dds)); then
+  tests=${UMBRA_ASAN_TESTS:-'^(PubSub\.|Participant\.|Liveliness\.|Runtime\.(LaunchReachesTheConfigurationOfSimulate|AgentStoppedWithSigterm)|Faults\.(MisbehavingPeer|SecondAgentWithTheSameId)|IdClaim\.)'}
+  (cd "$build" && ctest --output-on-failure --timeout 900 --no-tests=error -j "$(nproc)" -R "$tests") || status=1
+fi
+reports=("$logs"/*)
+if [[ -e "${reports[0]}" ]]; then
+  echo "sanitizers: ${#reports[@]} processes reported:"
+  for report in "${reports[@]}"; do echo "== $report"; head -60 "$report"; done
+  exit 1
+fi
+rm -rf "$logs"
+echo "sanitizers: no report"
+((status == 0)) || exit 1
 for target in scenario samples; do
   corpus="$root/fuzz/corpus/$target"
   work=$(mktemp -d)

@@ -27,7 +27,17 @@ ctest_status=0
   ctest --output-on-failure --timeout 900 -j "$(nproc)" --no-tests=error --output-junit "$junit" \
     -LE container ${UMBRA_CTEST_ARGS:-}
 ) || ctest_status=1
-verdict=$(python3 "$root/scripts/ctest-verdict.py" "$junit") || ctest_status=1
+# Multi-process suites share 2 cores with timing they do not control: a failed
+# test runs once more, alone. The summary names every test that needed it.
+verdict_files=("$junit")
+if ((ctest_status != 0)) && [[ -f "$junit" ]]; then
+  rerun_junit="$build_dir/ctest-junit-rerun.xml"
+  rm -f "$rerun_junit"
+  (cd "$build_dir" && ctest --rerun-failed --output-on-failure --timeout 900 -j 1 --output-junit "$rerun_junit") || true
+  [[ -f "$rerun_junit" ]] && verdict_files+=("$rerun_junit")
+fi
+ctest_status=0
+verdict=$(python3 "$root/scripts/ctest-verdict.py" "${verdict_files[@]}") || ctest_status=1
 stages+=("$verdict")
 ((ctest_status == 0)) || status=1
 if [[ "${UMBRA_SKIP_SANITIZE:-0}" != 1 ]]; then

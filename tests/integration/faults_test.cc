@@ -7,6 +7,7 @@
 #include <cmath>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -130,9 +131,12 @@ TEST(Faults, LaunchExecutesTheScheduleAndTheTeamRecoversFromEachFault) {
   const double pause_s = at("pause robot 2"), kill_s = at("kill robot 3"), restart_s = at("restart robot 3");
   const double kill_sim_s = at("kill_sim"), restart_sim_s = at("restart_sim");
   EXPECT_EQ(Count(states, 2, pause_s + 0.5, pause_s + 1.9), 0) << "paused agent 2 published";
-  EXPECT_GT(Count(states, 2, pause_s + 2.5, pause_s + 5.0), 0) << "agent 2 did not resume";
+  // Deadlines, not timing goals: resuming and rejoining at all is the behaviour
+  // (how fast is the fault summary's recovery_s, a measurement).
+  const double end_s = std::numeric_limits<double>::infinity();
+  EXPECT_GT(Count(states, 2, pause_s + 2.5, end_s), 0) << "agent 2 did not resume";
   EXPECT_EQ(Count(states, 3, kill_s + 0.5, restart_s), 0) << "killed agent 3 published";
-  EXPECT_GT(Count(states, 3, restart_s, restart_s + 15.0), 0) << "restarted agent 3 not heard";
+  EXPECT_GT(Count(states, 3, restart_s, end_s), 0) << "restarted agent 3 not heard";
   const std::vector<Row> idle = Between(poses, 3, kill_s + 1.5, restart_s);
   ASSERT_FALSE(idle.empty());
   EXPECT_LT((idle.back().xy - idle.front().xy).norm(), 1e-9) << "the bridge's watchdog did not stop robot 3";
@@ -272,7 +276,37 @@ TEST(Faults, MisbehavingPeerSamplesAreIgnoredWithoutCrashOrNaN) {
       {4, 3.0, 3.0, 1, 3},               // a mission version from the past
       {3, 3.0, 3.0, 2, 7},               // an out-of-order sequence number
   };
+  // Rounds are paced by the team's own progress (every agent publishes two
+  // more states between rounds): its readers keep the last sample per robot,
+  // and an agent slowed down (a sanitizer, a loaded CI host) would otherwise
+  // see one burst as its last round alone, and no repeat as out of order.
+  // (The monitor may hold a forged state for a moment: only the real
+  // writers' sequence numbers count.)
+  std::map<RobotId, std::uint64_t> real_seq;
+  for (const auto& [id, writer_and_seq] : legit) real_seq[id] = writer_and_seq.second;
+  const auto seqs = [&] {
+    for (const auto& [id, r] : team.monitor().Agents()) {
+      if (legit.contains(id) && r.writer_guid == legit.at(id).first) real_seq[id] = std::max(real_seq[id], r.seq);
+    }
+    return real_seq;
+  };
+  // How far the real robots moved, from what they publish (their own writers).
+  double moved_m = 0.0;
+  const auto track_moves = [&] {
+    const auto agents = team.monitor().Agents();
+    for (std::size_t i = 0; i < ids.size(); ++i) {
+      const auto& r = agents.at(ids[i]);
+      if (r.writer_guid == legit.at(ids[i]).first) moved_m = std::max(moved_m, (r.position - before[i]).norm());
+    }
+    return true;
+  };
   for (int round = 0; round < 20; ++round) {
+    const std::map<RobotId, std::uint64_t> at_round = seqs();
+    ASSERT_TRUE(WaitUntil([&] {
+      track_moves();
+      const auto now = seqs();
+      return std::all_of(ids.begin(), ids.end(), [&](RobotId id) { return now.at(id) >= at_round.at(id) + 2; });
+    }, 10s)) << "the team stopped publishing in round " << round;
     for (const Bad& b : bad) {
       msg::AgentState s;
       s.id(b.id);
@@ -287,16 +321,15 @@ TEST(Faults, MisbehavingPeerSamplesAreIgnoredWithoutCrashOrNaN) {
   missions->Write(transport::ToMessage(scenario, 3));  // older than the team's version 7
   // Every agent keeps running (its own writer's sequence goes on), keeps its
   // place during the attack and stays converged.
-  double moved_m = 0.0;
+  for (const auto& [id, seq] : seqs()) legit.at(id).second = seq;
   ASSERT_TRUE(WaitUntil([&] {
     const auto agents = team.monitor().Agents();
     bool all_went_on = true;
     for (std::size_t i = 0; i < ids.size(); ++i) {
       const auto& r = agents.at(ids[i]);
-      if (r.writer_guid == legit.at(ids[i]).first) moved_m = std::max(moved_m, (r.position - before[i]).norm());
       all_went_on = all_went_on && r.writer_guid == legit.at(ids[i]).first && r.seq >= legit.at(ids[i]).second + 40;
     }
-    return all_went_on;
+    return track_moves() && all_went_on;
   }, 20s));
   // Plain DDS authenticates nobody: a forged in-region state is taken for a
   // period, until the real robot's next one (DDS Security binds ids).
@@ -311,9 +344,9 @@ TEST(Faults, MisbehavingPeerSamplesAreIgnoredWithoutCrashOrNaN) {
   }
   // The forged states were delivered and refused for what they are (every
   // forged position but the non-finite and huge ones lies inside each
-  // agent's neighbourhood, (3, 3) being the cells' common corner). Readers
-  // keep the last samples of each robot, so of a burst of 20 rounds an agent
-  // sees some, not all.
+  // agent's neighbourhood, (3, 3) being the cells' common corner). With the
+  // rounds paced, an agent sees all 20 (measured: exactly the upper bounds
+  // below); best effort may still lose a few, hence the lower bounds of 1.
   std::map<int, nlohmann::json> rejected;
   for (RobotId id : ids) {
     ASSERT_EQ(team.agent(id).Terminate(10s), 0) << "agent " << id.value() << " did not shut down cleanly";

@@ -1,12 +1,9 @@
 # Tests of umbra::transport. The DDS tests use the loopback-only profile and
 # their own domain ids (40-59); see transport/README.md.
-# ASAN_OPTIONS: under UMBRA_SANITIZE, Fast DDS 2.9's own RTPSWriter destructor
-# trips AddressSanitizer's new-delete-type-mismatch check (not our code).
 set(umbra_transport_test_env
   SKIP_DEFAULT_XML_FILE=1
   UMBRA_PROFILES=${UMBRA_PROFILES_FILE}
-  UMBRA_TRANSPORT=local
-  ASAN_OPTIONS=new_delete_type_mismatch=0)
+  UMBRA_TRANSPORT=local)
 
 umbra_add_test(transport_convert SOURCES convert_test.cc LIBS umbra::transport)
 umbra_add_test(transport_options SOURCES options_test.cc LIBS umbra::transport

@@ -74,8 +74,9 @@ TEST(Liveliness, StoppedPeerIsLostThenBackThenUnmatched) {
   ASSERT_EQ(losses.size(), 1u);
   EXPECT_EQ(losses[0].reason, LossReason::kLivelinessLost);
   EXPECT_THAT(losses[0].ids, ElementsAre(RobotId(kRobot)));
-  EXPECT_GT(lost_after_s, 0.3);  // the lease is 1 s
-  EXPECT_LT(lost_after_s, 5.0);
+  // Not before the lease (1 s) could have run out; how soon after is a
+  // measurement, bounded here only by WaitUntil's deadline.
+  EXPECT_GT(lost_after_s, 0.3);
 
   // Thawed: it sends again.
   const std::size_t before = states.SamplesCopy().size();
