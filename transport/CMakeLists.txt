@@ -3,6 +3,7 @@
 add_library(umbra_transport
   src/convert.cc
   src/dds_flags.cc
+  src/stop_signals.cc
   src/field_filter.cc
   src/options.cc
   src/participant.cc

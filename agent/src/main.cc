@@ -3,7 +3,6 @@
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
-#include <atomic>
 #include <fstream>
 #include <iostream>
 #include <sys/resource.h>
@@ -13,18 +12,9 @@
 #include "umbra/agent/id_claim.h"
 #include "umbra/security/keystore.h"
 #include "umbra/transport/dds_flags.h"
+#include "umbra/transport/stop_signals.h"
 
 namespace {
-
-std::atomic<umbra::agent::AgentApp*> g_app{nullptr};
-std::atomic<umbra::agent::IdClaimer*> g_claimer{nullptr};
-std::atomic<bool> g_stopping{false};
-
-void OnStopSignal(int /*signal*/) {
-  g_stopping = true;
-  if (auto* claimer = g_claimer.load()) claimer->Cancel();
-  if (auto* app = g_app.load()) app->Stop();
-}
 
 std::string HostName() {
   char name[256] = {};
@@ -68,7 +58,7 @@ int main(int argc, char** argv) {
   }
   spdlog::set_level(spdlog::level::from_str(log_level));
   spdlog::set_pattern("[%H:%M:%S.%e] [agent " + (id ? std::to_string(*id) : "?") + "] [%l] %v");
-  umbra::transport::OnStopSignals(OnStopSignal);
+  umbra::transport::WatchStopSignals();
   try {
     umbra::agent::AgentOptions options;
     // Secure: the identity is the robot's certificate. Without --id, the
@@ -102,11 +92,7 @@ int main(int argc, char** argv) {
       umbra::agent::IdClaimResult claim;
       {
         umbra::agent::IdClaimer claimer(claim_options);
-        g_claimer = &claimer;
-        struct ClearClaimer {
-          ~ClearClaimer() { g_claimer = nullptr; }
-        } clear_claimer;
-        if (g_stopping) claimer.Cancel();
+        const umbra::transport::StopTarget cancel_on_signal([&claimer](int) { claimer.Cancel(); });
         claim = claimer.Claim();
       }
       if (claim.status == umbra::agent::IdClaimResult::Status::kCancelled) return 0;
@@ -124,10 +110,8 @@ int main(int argc, char** argv) {
     options.participant.name = "umbra-agent-" + std::to_string(*id);
     options.Validate();
     umbra::agent::AgentApp app(options);
-    g_app = &app;
-    if (g_stopping) app.Stop();
+    const umbra::transport::StopTarget stop_on_signal([&app](int) { app.Stop(); });
     app.Run();
-    g_app = nullptr;
     if (!stats_file.empty()) {
       nlohmann::json stats = app.stats().ToJson();
       rusage usage{};
@@ -138,7 +122,6 @@ int main(int argc, char** argv) {
       std::ofstream(stats_file) << stats.dump(2) << '\n';
     }
   } catch (const std::exception& e) {
-    g_app = nullptr;
     spdlog::error("{}", e.what());
     return 2;
   }

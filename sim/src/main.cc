@@ -3,23 +3,10 @@
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
-#include <atomic>
 
 #include "umbra/sim/sim_app.h"
 #include "umbra/transport/dds_flags.h"
-
-namespace {
-
-std::atomic<umbra::sim::SimApp*> g_app{nullptr};
-std::atomic<bool> g_stopping{false};
-
-void OnStopSignal(int signal) {
-  spdlog::info("signal {}: stopping", signal);
-  g_stopping = true;
-  if (auto* app = g_app.load()) app->Stop();
-}
-
-}  // namespace
+#include "umbra/transport/stop_signals.h"
 
 int main(int argc, char** argv) {
   CLI::App cli{"umbra-sim: simulated hardware for every robot of the mission"};
@@ -40,7 +27,7 @@ int main(int argc, char** argv) {
   }
   spdlog::set_level(spdlog::level::from_str(log_level));
   spdlog::set_pattern("[%H:%M:%S.%e] [sim] [%l] %v");
-  umbra::transport::OnStopSignals(OnStopSignal);
+  umbra::transport::WatchStopSignals();
   try {
     umbra::sim::SimOptions options;
     options.participant = dds.Resolve("umbra-sim", {umbra::security::Role::kBridge, 0});
@@ -48,10 +35,12 @@ int main(int argc, char** argv) {
     options.state_file = state_file;
     options.events_file = events_file;
     umbra::sim::SimApp app(options);
-    g_app = &app;
-    if (g_stopping) app.Stop();  // a signal before the app existed
+    // A signal before the app existed stops it at once.
+    const umbra::transport::StopTarget stop_on_signal([&app](int signal) {
+      spdlog::info("signal {}: stopping", signal);
+      app.Stop();
+    });
     app.Run();
-    g_app = nullptr;
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 2;

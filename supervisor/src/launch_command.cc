@@ -21,6 +21,7 @@
 #include "umbra/supervisor/commands.h"
 #include "umbra/transport/convert.h"
 #include "umbra/transport/dds_flags.h"
+#include "umbra/transport/stop_signals.h"
 #include "umbra/supervisor/supervision.h"
 #include "umbra/transport/shm_cleanup.h"
 
@@ -28,7 +29,6 @@ namespace umbra::supervisor {
 namespace {
 
 using transport::DdsFlags;
-using transport::StopOnSignals;
 
 struct LaunchOptions {
   std::string scenario;
@@ -154,7 +154,7 @@ int RunLaunch(const LaunchOptions& o) {
   std::filesystem::remove(logs / "sim-events.csv");
   report::CsvLog events(out / "events.csv", "t,event,target,detail");
   std::atomic<bool> stop{false};
-  StopOnSignals(&stop);
+  const transport::StopTarget stop_on_signal([&stop](int) { stop = true; });
   // Killed runs leave Fast DDS segments in /dev/shm; clear the dead ones first.
   const transport::ShmCleanReport cleaned = transport::CleanZombieShmFiles();
   if (cleaned.segments_removed + cleaned.ports_removed > 0) {

@@ -14,13 +14,13 @@
 #include "umbra/report/exit_codes.h"
 #include "umbra/supervisor/commands.h"
 #include "umbra/transport/dds_flags.h"
+#include "umbra/transport/stop_signals.h"
 #include "umbra/supervisor/supervision.h"
 
 namespace umbra::supervisor {
 namespace {
 
 using transport::DdsFlags;
-using transport::StopOnSignals;
 
 template <class Options, class Fn>
 void SetCallback(CLI::App* cmd, const char* verb, std::shared_ptr<Options> o, int* exit_code, Fn run) {
@@ -50,7 +50,7 @@ int RunSupervise(const SuperviseOptions& o) {
   std::unique_ptr<report::RunDirectory> run;
   if (!o.out.empty()) run = std::make_unique<report::RunDirectory>(o.out);
   std::atomic<bool> stop{false};
-  StopOnSignals(&stop);
+  const transport::StopTarget stop_on_signal([&stop](int) { stop = true; });
   TeamMonitor monitor(o.dds.Resolve("umbra-supervisor", kSupervisorIdentity));
   // Like `umbra launch`: hold the team until it is heard, then start it at one instant.
   const auto holding = static_cast<std::uint32_t>(std::time(nullptr));
@@ -95,7 +95,7 @@ void PrintTable(const TeamMonitor& monitor) {
 int RunStatus(const StatusOptions& o) {
   TeardownWatchdog watchdog;
   std::atomic<bool> stop{false};
-  StopOnSignals(&stop);
+  const transport::StopTarget stop_on_signal([&stop](int) { stop = true; });
   TeamMonitor monitor(o.dds.Resolve("umbra-status", {security::Role::kMonitor, 0}), TeamMonitor::Access::kReadOnly);
   const bool live = !o.once && ::isatty(STDOUT_FILENO);
   auto next = std::chrono::steady_clock::now();

@@ -31,4 +31,6 @@ add_dependencies(transport_liveliness_test transport_test_peer)
 umbra_add_test(transport_profiles SOURCES profiles_test.cc LIBS umbra::transport
   ENV ${umbra_transport_test_env})
 
+# Signals sent to the test process itself (each test is its own process).
+umbra_add_test(transport_stop_signals SOURCES stop_signals_test.cc LIBS umbra::transport)
 umbra_add_test(transport_shm_cleanup SOURCES shm_cleanup_test.cc LIBS umbra::transport)

@@ -2,9 +2,7 @@
 
 #include "umbra/security/keystore.h"
 
-#include <csignal>
 #include <cstdlib>
-#include <thread>
 
 namespace umbra::transport {
 
@@ -41,22 +39,6 @@ ParticipantOptions DdsFlags::Resolve(const std::string& participant_name, const 
     }
   }
   return options;
-}
-
-void OnStopSignals(std::function<void(int signal)> on_signal) {
-  sigset_t set;
-  sigemptyset(&set);
-  sigaddset(&set, SIGINT);
-  sigaddset(&set, SIGTERM);
-  pthread_sigmask(SIG_BLOCK, &set, nullptr);
-  std::thread([set, on_signal = std::move(on_signal)] {
-    int signal = 0;
-    while (sigwait(&set, &signal) == 0) on_signal(signal);
-  }).detach();
-}
-
-void StopOnSignals(std::atomic<bool>* stop) {
-  OnStopSignals([stop](int) { *stop = true; });
 }
 
 }  // namespace umbra::transport

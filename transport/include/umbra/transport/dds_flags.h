@@ -2,8 +2,6 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
-#include <atomic>
-#include <functional>
 #include <optional>
 #include <string>
 
@@ -28,13 +26,5 @@ struct DdsFlags {
   transport::ParticipantOptions Resolve(const std::string& participant_name,
                                         const security::IdentityName& identity) const;
 };
-
-/// Blocks SIGINT and SIGTERM in this thread (and the threads it creates
-/// afterwards) and calls `on_signal(signal)` from a dedicated thread each
-/// time one arrives, so it may do what a signal handler may not (log, lock).
-/// Call before creating any DDS entity so that no DDS thread takes them.
-void OnStopSignals(std::function<void(int signal)> on_signal);
-/// OnStopSignals that sets *stop.
-void StopOnSignals(std::atomic<bool>* stop);
 
 }  // namespace umbra::transport
