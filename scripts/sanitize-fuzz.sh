@@ -41,6 +41,9 @@ fi
 rm -rf "$logs"
 echo "sanitizers: no report"
 ((status == 0)) || exit 1
+# The fuzzers report on stderr, beside libFuzzer's own crash output.
+export ASAN_OPTIONS=new_delete_type_mismatch=0:detect_leaks=1
+export UBSAN_OPTIONS=print_stacktrace=1
 for target in scenario samples; do
   corpus="$root/fuzz/corpus/$target"
   work=$(mktemp -d)

@@ -3,11 +3,13 @@
 #   1. build (warnings as errors with -DUMBRA_WERROR=ON) and run ctest: unit,
 #      integration (real processes on loopback) and netns (packet loss in
 #      network namespaces, root only);
-#   2. the unit tests again under AddressSanitizer + UBSan, and each fuzzer
-#      for UMBRA_FUZZ_SECONDS (scripts/sanitize-fuzz.sh);
-#   3. the container test (podman), time-boxed by UMBRA_CONTAINER_TIMEOUT_S
+#   2. the unit tests and the DDS suites again under AddressSanitizer + UBSan,
+#      and each fuzzer for UMBRA_FUZZ_SECONDS (scripts/sanitize-fuzz.sh);
+#   3. the transport and agent suites and two teams under ThreadSanitizer
+#      (scripts/sanitize-threads.sh);
+#   4. the container test (podman), time-boxed by UMBRA_CONTAINER_TIMEOUT_S
 #      (default 1200 s).
-# UMBRA_SKIP_SANITIZE=1 or UMBRA_SKIP_CONTAINER=1 skip stages 2 or 3;
+# UMBRA_SKIP_SANITIZE=1, UMBRA_SKIP_TSAN=1 or UMBRA_SKIP_CONTAINER=1 skip stages 2, 3 or 4;
 # UMBRA_CTEST_ARGS adds ctest arguments, e.g. "-L unit" for the quick suite.
 # A test that did not run (netns without root, no chromium) fails the run, as
 # do zero tests and a container stage stopped by its time box;
@@ -45,6 +47,12 @@ if [[ "${UMBRA_SKIP_SANITIZE:-0}" != 1 ]]; then
   else stages+=("sanitizers and fuzzers: FAILED"); status=1; fi
 else
   stages+=("sanitizers and fuzzers: skipped (UMBRA_SKIP_SANITIZE=1)")
+fi
+if [[ "${UMBRA_SKIP_TSAN:-0}" != 1 ]]; then
+  if "$root/scripts/sanitize-threads.sh"; then stages+=("thread sanitizer: passed")
+  else stages+=("thread sanitizer: FAILED"); status=1; fi
+else
+  stages+=("thread sanitizer: skipped (UMBRA_SKIP_TSAN=1)")
 fi
 if [[ "${UMBRA_SKIP_CONTAINER:-0}" != 1 && -x "$root/scripts/container-test.sh" ]]; then
   # The image build compiles Umbra inside the container; its time box keeps CI

@@ -1,7 +1,8 @@
 # Integration tests: real processes on private DDS domains (loopback + SHM only).
 # TEAM: one team of processes at a time (RESOURCE_LOCK umbra_team), for the
-# suites whose teams run longest with timing windows (runtime, faults); the
-# others may share the cores with one of them (CI near 45 minutes).
+# suites whose teams run longest (runtime, faults, bodies); the others may
+# share the cores with one of them (CI near 45 minutes). A test that fails in
+# scripts/test.sh runs once more, alone, and is named in its summary.
 umbra_add_test(runtime LIBS umbra::supervisor umbra::core LABELS integration TEAM)
 target_compile_definitions(runtime_test PRIVATE
   UMBRA_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
@@ -32,10 +33,11 @@ add_test(NAME replay_browser
           ${PROJECT_SOURCE_DIR}/scenarios/paper-fig3a.yaml)
 set_tests_properties(replay_browser PROPERTIES LABELS integration SKIP_RETURN_CODE 77 TIMEOUT 300)
 
-# Robots with bodies on a pile-up mission with 10% loss, through umbra launch (domain 70).
-# Alone: under a second launch's load the default mission's team once ended in
-# another local optimum (H -4.09 against simulate's -2.68).
-umbra_add_test(bodies LIBS umbra::supervisor umbra::core LABELS integration SERIAL)
+# Robots with bodies on a pile-up mission with 10% loss, through umbra launch (domains 70-72).
+# One team at a time (they ran alone, RUN_SERIAL, until the default mission's
+# test accepted every end simulate reaches from starts within 1 cm: under a
+# second launch's load it had once ended at H -4.09, one of those ends).
+umbra_add_test(bodies LIBS umbra::supervisor umbra::core LABELS integration TEAM)
 target_compile_definitions(bodies_test PRIVATE
   UMBRA_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   UMBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
