@@ -16,10 +16,14 @@
 # UMBRA_ALLOW_SKIPS=1 accepts skipped tests. The last lines say what ran.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
+# Each stage's wall time goes into the summary (CI has a budget).
+stage_start=$SECONDS
+lap() { lap_s="$((SECONDS - stage_start)) s"; stage_start=$SECONDS; }
 UMBRA_EXTRA_DEPS=1 "$root/scripts/build.sh" "$@"
 build_dir=${UMBRA_BUILD_DIR:-$root/build}
 status=0
-stages=()
+lap
+stages=("build: $lap_s")
 junit="$build_dir/ctest-junit.xml"
 rm -f "$junit"
 ctest_status=0
@@ -40,17 +44,18 @@ if ((ctest_status != 0)) && [[ -f "$junit" ]]; then
 fi
 ctest_status=0
 verdict=$(python3 "$root/scripts/ctest-verdict.py" "${verdict_files[@]}") || ctest_status=1
-stages+=("$verdict")
+lap
+stages+=("ctest, $lap_s: $verdict")
 ((ctest_status == 0)) || status=1
 if [[ "${UMBRA_SKIP_SANITIZE:-0}" != 1 ]]; then
-  if "$root/scripts/sanitize-fuzz.sh"; then stages+=("sanitizers and fuzzers: passed")
-  else stages+=("sanitizers and fuzzers: FAILED"); status=1; fi
+  if "$root/scripts/sanitize-fuzz.sh"; then lap; stages+=("sanitizers and fuzzers: passed, $lap_s")
+  else lap; stages+=("sanitizers and fuzzers: FAILED, $lap_s"); status=1; fi
 else
   stages+=("sanitizers and fuzzers: skipped (UMBRA_SKIP_SANITIZE=1)")
 fi
 if [[ "${UMBRA_SKIP_TSAN:-0}" != 1 ]]; then
-  if "$root/scripts/sanitize-threads.sh"; then stages+=("thread sanitizer: passed")
-  else stages+=("thread sanitizer: FAILED"); status=1; fi
+  if "$root/scripts/sanitize-threads.sh"; then lap; stages+=("thread sanitizer: passed, $lap_s")
+  else lap; stages+=("thread sanitizer: FAILED, $lap_s"); status=1; fi
 else
   stages+=("thread sanitizer: skipped (UMBRA_SKIP_TSAN=1)")
 fi
@@ -60,12 +65,13 @@ if [[ "${UMBRA_SKIP_CONTAINER:-0}" != 1 && -x "$root/scripts/container-test.sh" 
   box_s=${UMBRA_CONTAINER_TIMEOUT_S:-1200}
   container_status=0
   timeout --kill-after=30 "$box_s" "$root/scripts/container-test.sh" || container_status=$?
+  lap
   if [[ $container_status == 124 || $container_status == 137 ]]; then
-    stages+=("container test: FAILED, stopped at its ${box_s} s time box"); status=1
+    stages+=("container test: FAILED, stopped at its ${box_s} s time box, $lap_s"); status=1
   elif [[ $container_status != 0 ]]; then
-    stages+=("container test: FAILED (exit $container_status)"); status=1
+    stages+=("container test: FAILED (exit $container_status), $lap_s"); status=1
   else
-    stages+=("container test: passed")
+    stages+=("container test: passed, $lap_s")
   fi
 else
   stages+=("container test: skipped (UMBRA_SKIP_CONTAINER=1)")
