@@ -2,7 +2,8 @@
 # Hardening: builds a clang tree with AddressSanitizer + UBSan (and libFuzzer
 # coverage), runs the unit tests in it, then the DDS integration suites whose
 # processes run threads (UMBRA_ASAN_TESTS, a ctest regex: the transport's, and
-# teams of sanitized umbra-agent and umbra-sim processes), then each fuzzer for
+# teams of sanitized umbra-agent and umbra-sim processes, and the secure
+# participants and `umbra keys` of the short Security tests), then each fuzzer for
 # a bounded time on its corpus. Crashes are saved in fuzz/corpus/<target>/ as
 # regression cases (and fail this script). Every process logs its reports to
 # one directory; any report fails the script, even from a child process whose
@@ -29,7 +30,7 @@ export UBSAN_OPTIONS=print_stacktrace=1:log_path=$logs/ubsan
 status=0
 (cd "$build" && ctest --output-on-failure -L unit --no-tests=error -j "$(nproc)") || status=1
 if ((dds)); then
-  tests=${UMBRA_ASAN_TESTS:-'^(PubSub\.|Participant\.|Liveliness\.|Runtime\.(LaunchReachesTheConfigurationOfSimulate|AgentStoppedWithSigterm)|Faults\.(MisbehavingPeer|SecondAgentWithTheSameId)|IdClaim\.)'}
+  tests=${UMBRA_ASAN_TESTS:-'^(PubSub\.|Participant\.|Liveliness\.|Runtime\.(LaunchReachesTheConfigurationOfSimulate|AgentStoppedWithSigterm)|Faults\.(MisbehavingPeer|SecondAgentWithTheSameId)|IdClaim\.|Security\.(KeysOutputs|FaultyIdentities|EachRole|ARobotSpeaks|AnExpiredIdentity)|SecuritySplitCa\.)'}
   (cd "$build" && ctest --output-on-failure --timeout 900 --no-tests=error -j "$(nproc)" -R "$tests") || status=1
 fi
 reports=("$logs"/*)

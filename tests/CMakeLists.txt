@@ -21,5 +21,5 @@ if(UMBRA_BUILD_DDS)
   # The address-sanitizer stage (scripts/sanitize-fuzz.sh): unit tests, and
   # the integration suites that run teams of processes.
   add_custom_target(asan_tests DEPENDS unit_tests ${umbra_transport_tests} transport_test_peer
-    runtime_test faults_test id_claim_test umbra umbra-agent umbra-sim)
+    runtime_test faults_test id_claim_test security_test umbra umbra-agent umbra-sim)
 endif()
