@@ -32,12 +32,15 @@ function(umbra_add_test name)
     set(serial TRUE)
   endif()
   set(lock "")
+  set(cost 0)
   if(ARG_TEAM)
+    # Started first: the locked suites run one after another, the longest chain.
     set(lock umbra_team)
+    set(cost 100)
   endif()
   gtest_discover_tests(${name}_test
     TEST_LIST ${name}_TESTS
-    PROPERTIES RUN_SERIAL ${serial} RESOURCE_LOCK "${lock}"
+    PROPERTIES RUN_SERIAL ${serial} RESOURCE_LOCK "${lock}" COST ${cost}
     DISCOVERY_TIMEOUT 60)
   # Every test runs in a pinned environment: DDS on this machine only (shared
   # memory and loopback), no default XML profile, no security bundle or
