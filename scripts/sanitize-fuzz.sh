@@ -13,14 +13,9 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${UMBRA_SANITIZE_BUILD_DIR:-$root/build-sanitize}
 seconds=${UMBRA_FUZZ_SECONDS:-60}
-UMBRA_EXTRA_DEPS=1 "$root/scripts/install-deps.sh"
-# Line tables are all a report needs (file:line); full debug info would
-# add a third to the compile time.
-generator=()
-if [[ ! -f "$build/CMakeCache.txt" ]] && command -v ninja >/dev/null; then generator=(-G Ninja); fi
-CC=clang CXX=clang++ cmake -S "$root" -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DUMBRA_BUILD_FUZZ=ON -DUMBRA_BUILD_BENCH=OFF \
-  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -gline-tables-only -DNDEBUG" >/dev/null
+# shellcheck source=lib/clang_tree.sh
+source "$root/scripts/lib/clang_tree.sh"
+configure_clang_tree "$root" "$build" -DUMBRA_BUILD_FUZZ=ON
 dds=0
 grep -q "^UMBRA_BUILD_DDS:BOOL=ON" "$build/CMakeCache.txt" && dds=1
 targets=(unit_tests)

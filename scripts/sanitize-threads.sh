@@ -11,14 +11,9 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${UMBRA_TSAN_BUILD_DIR:-$root/build-tsan}
 teams=${UMBRA_TSAN_TESTS:-'^Runtime\.(LaunchReachesTheConfigurationOfSimulate|AgentStoppedWithSigterm)'}
-UMBRA_EXTRA_DEPS=1 "$root/scripts/install-deps.sh"
-# Line tables are all a report needs (file:line); full debug info would
-# add a third to the compile time.
-generator=()
-if [[ ! -f "$build/CMakeCache.txt" ]] && command -v ninja >/dev/null; then generator=(-G Ninja); fi
-CC=clang CXX=clang++ cmake -S "$root" -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DUMBRA_SANITIZE_THREADS=ON -DUMBRA_BUILD_BENCH=OFF \
-  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -gline-tables-only -DNDEBUG" >/dev/null
+# shellcheck source=lib/clang_tree.sh
+source "$root/scripts/lib/clang_tree.sh"
+configure_clang_tree "$root" "$build" -DUMBRA_SANITIZE_THREADS=ON
 cmake --build "$build" -j "$(nproc)" --target tsan_tests
 logs=$(mktemp -d)
 export TSAN_OPTIONS="suppressions=$root/scripts/tsan.supp:log_path=$logs/tsan:second_deadlock_stack=1:history_size=4"

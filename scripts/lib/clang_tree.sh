@@ -1,0 +1,14 @@
+# The clang trees of the sanitizer stages (sanitize-fuzz.sh, sanitize-threads.sh).
+# configure_clang_tree ROOT BUILD_DIR CMAKE_ARG...: installs what is missing
+# and configures BUILD_DIR (RelWithDebInfo, no benchmarks). Line tables are
+# all a report needs (file:line); full debug info would add a third to the
+# compile time.
+configure_clang_tree() {
+  local root=$1 build=$2
+  shift 2
+  UMBRA_EXTRA_DEPS=1 "$root/scripts/install-deps.sh"
+  local generator=()
+  if [[ ! -f "$build/CMakeCache.txt" ]] && command -v ninja >/dev/null; then generator=(-G Ninja); fi
+  CC=clang CXX=clang++ cmake -S "$root" -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DUMBRA_BUILD_BENCH=OFF "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -gline-tables-only -DNDEBUG" "$@" >/dev/null
+}
