@@ -391,6 +391,11 @@ void AgentApp::Run() {
   spdlog::info("umbra-agent {} done: {}", options_.id.value(), stats_.ToJson().dump());
 }
 
+LoopStats AgentApp::stats() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return stats_;
+}
+
 void AgentApp::Stop() {
   stop_ = true;
   wake_.notify_all();

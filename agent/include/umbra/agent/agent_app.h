@@ -51,7 +51,9 @@ class AgentApp {
 
   void Run();
   void Stop();
-  const LoopStats& stats() const { return stats_; }
+  /// A copy taken under the app's lock: the DDS listeners still count
+  /// samples after Run() returns, until the app is destroyed.
+  LoopStats stats() const;
 
  private:
   void CreateEndpoints();
@@ -86,7 +88,7 @@ class AgentApp {
   std::unique_ptr<transport::Reader<msg::SupervisorCommand>> supervisor_reader_;
   std::unique_ptr<transport::Writer<msg::IdClaim>> claim_writer_;
 
-  std::mutex mutex_;
+  mutable std::mutex mutex_;
   std::condition_variable wake_;
   AgentCore core_;
   bool fresh_pose_ = false;
