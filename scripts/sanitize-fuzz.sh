@@ -31,14 +31,8 @@ if ((dds)); then
   tests=${UMBRA_ASAN_TESTS:-'^(PubSub\.|Participant\.|Liveliness\.|Runtime\.(LaunchReachesTheConfigurationOfSimulate|AgentStoppedWithSigterm)|Faults\.(MisbehavingPeer|SecondAgentWithTheSameId)|IdClaim\.|Security\.(KeysOutputs|FaultyIdentities|EachRole|ARobotSpeaks|AnExpiredIdentity)|SecuritySplitCa\.)'}
   (cd "$build" && ctest --output-on-failure --timeout 900 --no-tests=error -j "$(nproc)" -R "$tests") || status=1
 fi
-reports=("$logs"/*)
-if [[ -e "${reports[0]}" ]]; then
-  echo "sanitizers: ${#reports[@]} processes reported:"
-  for report in "${reports[@]}"; do echo "== $report"; head -60 "$report"; done
-  exit 1
-fi
+print_sanitizer_reports sanitizers "$logs" || exit 1
 rm -rf "$logs"
-echo "sanitizers: no report"
 ((status == 0)) || exit 1
 # The fuzzers report on stderr, beside libFuzzer's own crash output.
 export ASAN_OPTIONS=new_delete_type_mismatch=0:detect_leaks=1

@@ -21,13 +21,6 @@ status=0
 cd "$build"
 ctest --output-on-failure --timeout 900 -j "$(nproc)" --no-tests=error -L '^dir:(transport|agent)$' -LE loop || status=1
 ctest --output-on-failure --timeout 900 --no-tests=error -R "$teams" || status=1
-reports=("$logs"/tsan.*)
-if [[ -e "${reports[0]}" ]]; then
-  echo "ThreadSanitizer: ${#reports[@]} processes reported:"
-  for report in "${reports[@]}"; do echo "== $report"; head -60 "$report"; done
-  status=1
-else
-  echo "ThreadSanitizer: no report"
-fi
+print_sanitizer_reports ThreadSanitizer "$logs" || status=1
 rm -rf "$logs"
 exit "$status"

@@ -12,3 +12,15 @@ configure_clang_tree() {
   CC=clang CXX=clang++ cmake -S "$root" -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DUMBRA_BUILD_BENCH=OFF "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -gline-tables-only -DNDEBUG" "$@" >/dev/null
 }
+
+# print_sanitizer_reports LABEL DIR: prints every report file in DIR (one per
+# process that reported) and returns 1 if there was any.
+print_sanitizer_reports() {
+  local label=$1 dir=$2
+  local reports=("$dir"/*)
+  if [[ ! -e "${reports[0]}" ]]; then echo "$label: no report"; return 0; fi
+  echo "$label: ${#reports[@]} processes reported:"
+  local report
+  for report in "${reports[@]}"; do echo "== $report"; head -60 "$report"; done
+  return 1
+}

@@ -298,7 +298,6 @@ TEST(Faults, MisbehavingPeerSamplesAreIgnoredWithoutCrashOrNaN) {
       const auto& r = agents.at(ids[i]);
       if (r.writer_guid == legit.at(ids[i]).first) moved_m = std::max(moved_m, (r.position - before[i]).norm());
     }
-    return true;
   };
   for (int round = 0; round < 20; ++round) {
     const std::map<RobotId, std::uint64_t> at_round = seqs();
@@ -329,7 +328,8 @@ TEST(Faults, MisbehavingPeerSamplesAreIgnoredWithoutCrashOrNaN) {
       const auto& r = agents.at(ids[i]);
       all_went_on = all_went_on && r.writer_guid == legit.at(ids[i]).first && r.seq >= legit.at(ids[i]).second + 40;
     }
-    return track_moves() && all_went_on;
+    track_moves();
+    return all_went_on;
   }, 20s));
   // Plain DDS authenticates nobody: a forged in-region state is taken for a
   // period, until the real robot's next one (DDS Security binds ids).
