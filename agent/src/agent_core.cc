@@ -55,6 +55,7 @@ bool AgentCore::SetMission(const Scenario& scenario, std::uint32_t version, doub
     robot_limits_[scenario.robots[i].id] = {scenario.RadiusOf(i), scenario.MaxSpeedOf(i)};
   }
   peers_ = PeerTable(self_);
+  heard_this_mission_.clear();
   mission_s_ = now_s;
   start_s_ = -1e300;
   team_heard_ = false;
@@ -126,6 +127,56 @@ std::vector<NeighbourMotion> AgentCore::NeighbourMotions(double now_s, const std
   return neighbours;
 }
 
+double AgentCore::UnheardSince_s() const { return start_s_ > -1e299 ? std::min(mission_s_, start_s_) : mission_s_; }
+
+std::vector<NeighbourMotion> AgentCore::UnheardRobots(double now_s) const {
+  std::vector<NeighbourMotion> unheard;
+  for (std::size_t i = 0; i < scenario_->robots.size(); ++i) {
+    const RobotSpec& robot = scenario_->robots[i];
+    if (robot.id == self_ || heard_this_mission_.count(robot.id) || silent_.count(robot.id)) continue;
+    const auto known = last_known_.find(robot.id);
+    const LastKnown where = known != last_known_.end() ? known->second : LastKnown{robot.start, UnheardSince_s()};
+    // It may be anywhere it could have driven to since: a disc that grows.
+    const double max_speed_mps = scenario_->MaxSpeedOf(i);
+    const double reach_m = max_speed_mps * std::max(0.0, now_s - where.at_s);
+    unheard.push_back({where.position, scenario_->RadiusOf(i) + reach_m, 0.0, 0.0, max_speed_mps});
+  }
+  return unheard;
+}
+
+std::vector<NeighbourMotion> AgentCore::SilentRobots() const {
+  const SafetyOptions options = SafetyOptionsFor(*scenario_);
+  std::vector<NeighbourMotion> silent;
+  for (const auto& [id, peer] : silent_) {
+    const auto limits = robot_limits_.find(id);
+    if (limits == robot_limits_.end()) continue;  // not a robot of this mission
+    // Its last commands may have sped it up until they ran out (from the
+    // measurement on), then it brakes: a still disc that large covers
+    // wherever it came to rest.
+    const double max_speed_mps = limits->second.second;
+    const double driven_s = std::max(peer.age_s, options.min_neighbour_age_s) + options.command_valid_s;
+    const double end_speed_mps = std::min(max_speed_mps, peer.speed_mps + options.max_accel_mps2 * driven_s);
+    const double coast_m = std::min(max_speed_mps * driven_s, peer.speed_mps * driven_s +
+                                                                  0.5 * options.max_accel_mps2 * driven_s * driven_s) +
+                           end_speed_mps * end_speed_mps / (2.0 * options.max_accel_mps2);
+    silent.push_back({peer.position, limits->second.first + coast_m, 0.0, 0.0, max_speed_mps});
+  }
+  return silent;
+}
+
+void AgentCore::RecordHeard(double now_s, double peer_timeout_s) {
+  for (const auto& [id, peer] : peers_.entries()) {
+    heard_this_mission_.insert(id);
+    last_known_[id] = {peer.position, peer.heard_s - peer.motion.age_when_heard_s};
+    if (!bodies_) continue;
+    if (now_s - peer.heard_s > peer_timeout_s) {
+      silent_[id] = {peer.position, peer.motion.speed_mps, peer.motion.age_when_heard_s};
+    } else {
+      silent_.erase(id);
+    }
+  }
+}
+
 OwnMotion AgentCore::SelfMotion(double now_s, const TeamMemberState& self) const {
   OwnMotion motion{self.position, radius_m_, now_s - pose_heard_s_ + pose_age_when_heard_s_, pose_speed_mps_,
                    max_speed_mps_, {}};
@@ -136,8 +187,13 @@ OwnMotion AgentCore::SelfMotion(double now_s, const TeamMemberState& self) const
 }
 
 void AgentCore::KeepClear(double now_s, const std::vector<TeamMemberState>& view, StepOutput& out) const {
-  const SafeVelocity safe = LimitApproach(SelfMotion(now_s, view[0]), out.velocity_mps, NeighbourMotions(now_s, view),
-                                          SafetyOptionsFor(*scenario_));
+  std::vector<NeighbourMotion> neighbours = NeighbourMotions(now_s, view);
+  const std::vector<NeighbourMotion> unheard = UnheardRobots(now_s);
+  neighbours.insert(neighbours.end(), unheard.begin(), unheard.end());
+  const std::vector<NeighbourMotion> silent = SilentRobots();
+  neighbours.insert(neighbours.end(), silent.begin(), silent.end());
+  const SafeVelocity safe =
+      LimitApproach(SelfMotion(now_s, view[0]), out.velocity_mps, neighbours, SafetyOptionsFor(*scenario_));
   // Alone and turned against its gradient by the bounds: hold, as umbra
   // simulate does. (In a cluster a robot may move against its own gradient:
   // the joint step pushes it.)
@@ -148,6 +204,7 @@ void AgentCore::KeepClear(double now_s, const std::vector<TeamMemberState>& view
 
 std::optional<StepOutput> AgentCore::Step(double now_s, double peer_timeout_s) {
   if (!problem_ || !pose_) return std::nullopt;
+  RecordHeard(now_s, peer_timeout_s);
   peers_.ExpireOlderThan(now_s, peer_timeout_s);
   StepOutput out;
   out.position = *pose_;
@@ -240,8 +297,9 @@ bool AgentCore::OnPeerUnmatched(RobotId id, double now_s, double hold_wide_s) {
   const auto it = peers_.entries().find(id);
   const bool inside = it != peers_.entries().end() && filter_ && team_heard_ &&
                       !Contains(filter_->box(), UnboundedBox()) && Contains(filter_->box(), it->second.position);
-  if (!inside) {
+  if (!inside) {  // it left the box: the box's business, not a silent robot
     peers_.Remove(id);
+    silent_.erase(id);
     return false;
   }
   filter_->Reopen(now_s, hold_wide_s);

@@ -63,5 +63,37 @@ TEST(AgentBodies, PileUpMissionConvergesWithoutOverlapToAJointKktPoint) {
   RecordProperty("from_simulate_m", std::to_string(from_simulate_m));
 }
 
+// A robot whose agent never ran (crashed at start-up, never matched) still
+// has a body where it started: the others, who never hear it, must not drive
+// into it. Each robot of the pile-up mission in turn is the dead one.
+TEST(AgentBodies, NoRobotDrivesIntoOneWhoseAgentNeverRan) {
+  Scenario scenario = RandomMission(kPileUpSeed, RandomMissionOptions{});
+  scenario.controller.max_time_s = 60.0;
+  for (std::size_t dead = 0; dead < scenario.robots.size(); ++dead) {
+    const test::LockstepResult run = test::RunLockstepTeam(scenario, 0.0, 1, {}, {{dead, 0.0}});
+    EXPECT_EQ(run.separations.overlaps, 0u) << "robot " << scenario.robots[dead].id.value() << " dead";
+    EXPECT_GE(run.separations.min_separation_m, 0.0) << "robot " << scenario.robots[dead].id.value() << " dead";
+    double moved_m = 0.0;  // the live ones still cover: they are not frozen
+    for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
+      if (i != dead) moved_m = std::max(moved_m, (run.positions[i] - scenario.robots[i].start).norm());
+    }
+    EXPECT_GT(moved_m, 0.1) << "robot " << scenario.robots[dead].id.value() << " dead";
+  }
+}
+
+// An agent that dies while its robot moves: the bridge stops the robot, and
+// the others, who stop hearing it, must not drive into it either.
+TEST(AgentBodies, NoRobotDrivesIntoOneWhoseAgentDied) {
+  Scenario scenario = RandomMission(kPileUpSeed, RandomMissionOptions{});
+  scenario.controller.max_time_s = 60.0;
+  for (std::size_t dead = 0; dead < scenario.robots.size(); ++dead) {
+    for (const double death_s : {1.0, 3.0, 6.0}) {
+      const test::LockstepResult run = test::RunLockstepTeam(scenario, 0.0, 1, {}, {{dead, death_s}});
+      EXPECT_EQ(run.separations.overlaps, 0u) << "robot " << scenario.robots[dead].id.value() << " dead at " << death_s;
+      EXPECT_GE(run.separations.min_separation_m, 0.0) << "robot " << scenario.robots[dead].id.value() << " dead at " << death_s;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace umbra::agent

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <functional>
+#include <map>
 #include <optional>
 #include <vector>
 
@@ -25,10 +26,13 @@ struct LockstepResult {
 /// Runs until every agent reports KKT for 20 consecutive periods or
 /// controller.max_time_s passes. `loss` is the bridge's command and pose loss.
 /// `observe` (optional) sees every agent's step: time, robot index, output.
+/// The robots (indices) in `dead_at_s` lose their agent at that time (0: it
+/// never ran): from then on nobody hears them, and the bridge stops them
+/// when their last command expires (they do not count for convergence).
 using StepObserver = std::function<void(double, std::size_t, const agent::StepOutput&)>;
 
 inline LockstepResult RunLockstepTeam(const Scenario& scenario, double loss = 0.0, std::uint64_t seed = 1,
-                                      const StepObserver& observe = {}) {
+                                      const StepObserver& observe = {}, const std::map<std::size_t, double>& dead_at_s = {}) {
   struct Published {
     Vec2 position;
     agent::PeerMotion motion;
@@ -49,14 +53,19 @@ inline LockstepResult RunLockstepTeam(const Scenario& scenario, double loss = 0.
   const int substeps = static_cast<int>(std::round(scenario.hardware.rate_hz * dt_s));
   const int last_step = static_cast<int>(scenario.controller.max_time_s / dt_s);
   LockstepResult result;
+  const auto is_dead = [&](std::size_t i, double now_s) {
+    const auto death = dead_at_s.find(i);
+    return death != dead_at_s.end() && now_s >= death->second;
+  };
   int step = 1;
   for (; step <= last_step && converged_steps < 20; ++step) {
     const double now_s = step * dt_s;
     std::vector<Published> next = published;
     bool all_converged = true;
     for (std::size_t i = 0; i < n; ++i) {
+      if (is_dead(i, now_s)) continue;
       for (std::size_t j = 0; j < n; ++j) {
-        if (j == i) continue;
+        if (j == i || is_dead(j, now_s)) continue;
         agent::PeerMotion motion = published[j].motion;
         motion.age_when_heard_s = dt_s;
         agents[i].peers().Update({scenario.robots[j].id, "", published[j].position, static_cast<std::uint64_t>(step), 1, false, motion}, 1, now_s);

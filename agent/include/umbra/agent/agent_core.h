@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <set>
 
 #include "umbra/agent/neighbour_filter.h"
 #include "umbra/agent/peer_table.h"
@@ -124,6 +125,23 @@ class AgentCore {
   void KeepClear(double now_s, const std::vector<TeamMemberState>& view, StepOutput& out) const;
   /// The peers in `view` as this robot's neighbours (ages now).
   std::vector<NeighbourMotion> NeighbourMotions(double now_s, const std::vector<TeamMemberState>& view) const;
+  /// The robots of the mission not heard since it arrived, where they were
+  /// last known: the position last heard in an earlier mission, else their
+  /// start, with an age that keeps growing and any speed up to their limit.
+  /// A robot whose agent is dead or unmatched still has a body.
+  std::vector<NeighbourMotion> UnheardRobots(double now_s) const;
+  /// Since when a robot never heard may have moved from its start: the run's
+  /// start, or the mission's arrival if that came later (a restarted agent).
+  double UnheardSince_s() const;
+  /// The robots heard in this or an earlier mission and then lost (timed
+  /// out): their agent died or no longer reaches this one. The bridge stops a
+  /// robot whose commands expire, so each is held where it could have come
+  /// to a stop. (Silence cannot tell a dead agent from one whose states are
+  /// lost; a robot that is heard again leaves this list.)
+  std::vector<NeighbourMotion> SilentRobots() const;
+  /// Notes every peer heard (for UnheardRobots) and, with bodies, every peer
+  /// about to time out at now_s (for SilentRobots).
+  void RecordHeard(double now_s, double peer_timeout_s);
   OwnMotion SelfMotion(double now_s, const TeamMemberState& self) const;
   /// The box the robots that share this robot's contact cluster (and any
   /// that can join it within a step) are in, or nullopt when it is alone.
@@ -144,6 +162,18 @@ class AgentCore {
   bool bodies_ = false;                ///< some robot of the mission has a radius
   ContactKeeping keeping_;             ///< ContactKeepingFor the mission
   std::map<RobotId, std::pair<double, double>> robot_limits_;  ///< id -> radius, speed limit
+  struct LastKnown {
+    Vec2 position;
+    double at_s;  ///< when it was there (monotonic), s
+  };
+  std::map<RobotId, LastKnown> last_known_;    ///< every robot ever heard, over missions
+  std::set<RobotId> heard_this_mission_;
+  struct SilentPeer {
+    Vec2 position;       ///< where it was last measured, m
+    double speed_mps;    ///< its speed then
+    double age_s;        ///< how old that measurement was when heard, s
+  };
+  std::map<RobotId, SilentPeer> silent_;  ///< heard, then timed out (SilentRobots)
   std::optional<Vec2> pose_;
   double pose_heard_s_ = 0.0;
   double pose_speed_mps_ = 0.0;
