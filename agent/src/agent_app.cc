@@ -147,6 +147,15 @@ double AgentApp::NowS() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - epoch_).count();
 }
 
+void AgentApp::ReportUnheard(const StepOutput& out) {
+  const double now_s = NowS();
+  if (out.unheard.empty() || now_s - last_unheard_report_s_ < kWarningInterval_s) return;
+  last_unheard_report_s_ = now_s;
+  std::string ids;
+  for (RobotId id : out.unheard) ids += " " + id.ToString();
+  spdlog::warn("keeping clear of robots not heard (never, or silent since):{}", ids.substr(0, 200));
+}
+
 void AgentApp::WarnRateLimited(const std::string& what) {
   const double now_s = NowS();
   if (now_s - last_warning_s_ < kWarningInterval_s) return;
@@ -370,6 +379,7 @@ void AgentApp::Run() {
                                                   : transport::Partitions{};
     const std::optional<transport::Partitions> writer_partitions = core_.TakeWriterPartitions();
     RecordCertification(*out);
+    ReportUnheard(*out);
     // DDS may deliver our own state to our own reader on this thread: unlock first.
     lock.unlock();
     const bool writer_moved = options_.tile_partitions && writer_partitions;

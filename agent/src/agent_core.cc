@@ -129,7 +129,7 @@ std::vector<NeighbourMotion> AgentCore::NeighbourMotions(double now_s, const std
 
 double AgentCore::UnheardSince_s() const { return start_s_ > -1e299 ? std::min(mission_s_, start_s_) : mission_s_; }
 
-std::vector<NeighbourMotion> AgentCore::UnheardRobots(double now_s) const {
+std::vector<NeighbourMotion> AgentCore::UnheardRobots(double now_s, std::vector<RobotId>& ids) const {
   std::vector<NeighbourMotion> unheard;
   for (std::size_t i = 0; i < scenario_->robots.size(); ++i) {
     const RobotSpec& robot = scenario_->robots[i];
@@ -140,11 +140,12 @@ std::vector<NeighbourMotion> AgentCore::UnheardRobots(double now_s) const {
     const double max_speed_mps = scenario_->MaxSpeedOf(i);
     const double reach_m = max_speed_mps * std::max(0.0, now_s - where.at_s);
     unheard.push_back({where.position, scenario_->RadiusOf(i) + reach_m, 0.0, 0.0, max_speed_mps});
+    ids.push_back(robot.id);
   }
   return unheard;
 }
 
-std::vector<NeighbourMotion> AgentCore::SilentRobots() const {
+std::vector<NeighbourMotion> AgentCore::SilentRobots(std::vector<RobotId>& ids) const {
   const SafetyOptions options = SafetyOptionsFor(*scenario_);
   std::vector<NeighbourMotion> silent;
   for (const auto& [id, peer] : silent_) {
@@ -160,6 +161,7 @@ std::vector<NeighbourMotion> AgentCore::SilentRobots() const {
                                                                   0.5 * options.max_accel_mps2 * driven_s * driven_s) +
                            end_speed_mps * end_speed_mps / (2.0 * options.max_accel_mps2);
     silent.push_back({peer.position, limits->second.first + coast_m, 0.0, 0.0, max_speed_mps});
+    ids.push_back(id);
   }
   return silent;
 }
@@ -188,9 +190,9 @@ OwnMotion AgentCore::SelfMotion(double now_s, const TeamMemberState& self) const
 
 void AgentCore::KeepClear(double now_s, const std::vector<TeamMemberState>& view, StepOutput& out) const {
   std::vector<NeighbourMotion> neighbours = NeighbourMotions(now_s, view);
-  const std::vector<NeighbourMotion> unheard = UnheardRobots(now_s);
+  const std::vector<NeighbourMotion> unheard = UnheardRobots(now_s, out.unheard);
   neighbours.insert(neighbours.end(), unheard.begin(), unheard.end());
-  const std::vector<NeighbourMotion> silent = SilentRobots();
+  const std::vector<NeighbourMotion> silent = SilentRobots(out.unheard);
   neighbours.insert(neighbours.end(), silent.begin(), silent.end());
   const SafeVelocity safe =
       LimitApproach(SelfMotion(now_s, view[0]), out.velocity_mps, neighbours, SafetyOptionsFor(*scenario_));

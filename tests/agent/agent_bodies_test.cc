@@ -70,7 +70,12 @@ TEST(AgentBodies, NoRobotDrivesIntoOneWhoseAgentNeverRan) {
   Scenario scenario = RandomMission(kPileUpSeed, RandomMissionOptions{});
   scenario.controller.max_time_s = 60.0;
   for (std::size_t dead = 0; dead < scenario.robots.size(); ++dead) {
-    const test::LockstepResult run = test::RunLockstepTeam(scenario, 0.0, 1, {}, {{dead, 0.0}});
+    bool reported = false;  // the agents say whom they keep clear of
+    const auto observe = [&](double, std::size_t, const StepOutput& out) {
+      for (RobotId id : out.unheard) reported = reported || id == scenario.robots[dead].id;
+    };
+    const test::LockstepResult run = test::RunLockstepTeam(scenario, 0.0, 1, observe, {{dead, 0.0}});
+    EXPECT_TRUE(reported) << "robot " << scenario.robots[dead].id.value() << " dead";
     EXPECT_EQ(run.separations.overlaps, 0u) << "robot " << scenario.robots[dead].id.value() << " dead";
     EXPECT_GE(run.separations.min_separation_m, 0.0) << "robot " << scenario.robots[dead].id.value() << " dead";
     double moved_m = 0.0;  // the live ones still cover: they are not frozen

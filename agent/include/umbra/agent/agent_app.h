@@ -74,6 +74,8 @@ class AgentApp {
   std::map<RobotId, transport::Partitions> DiscoveredPartitions() const;
   double NowS() const;
   void WarnRateLimited(const std::string& what);
+  /// Says (rate-limited) which robots the command keeps clear of unheard.
+  void ReportUnheard(const StepOutput& out);
 
   AgentOptions options_;
   transport::Participant participant_;
@@ -104,6 +106,7 @@ class AgentApp {
   std::atomic<bool> stop_{false};
   LoopStats stats_;
   double last_warning_s_ = -1e9;
+  double last_unheard_report_s_ = -1e9;
   double last_waiting_log_s_ = -1e9;
   const std::chrono::steady_clock::time_point epoch_ = std::chrono::steady_clock::now();
 };

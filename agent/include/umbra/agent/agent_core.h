@@ -35,6 +35,9 @@ struct StepOutput {
   std::vector<RobotId> contacts;
   /// Neighbours whose closing-speed bound cut the command (contact_safety.h).
   int safety_limited = 0;
+  /// Robots of the mission not heard (never, or silent since) whose bodies
+  /// the command keeps clear of where they could be.
+  std::vector<RobotId> unheard;
 };
 
 enum class RunMode { kRunning, kPaused, kStopped };
@@ -129,7 +132,7 @@ class AgentCore {
   /// last known: the position last heard in an earlier mission, else their
   /// start, with an age that keeps growing and any speed up to their limit.
   /// A robot whose agent is dead or unmatched still has a body.
-  std::vector<NeighbourMotion> UnheardRobots(double now_s) const;
+  std::vector<NeighbourMotion> UnheardRobots(double now_s, std::vector<RobotId>& ids) const;
   /// Since when a robot never heard may have moved from its start: the run's
   /// start, or the mission's arrival if that came later (a restarted agent).
   double UnheardSince_s() const;
@@ -138,7 +141,7 @@ class AgentCore {
   /// robot whose commands expire, so each is held where it could have come
   /// to a stop. (Silence cannot tell a dead agent from one whose states are
   /// lost; a robot that is heard again leaves this list.)
-  std::vector<NeighbourMotion> SilentRobots() const;
+  std::vector<NeighbourMotion> SilentRobots(std::vector<RobotId>& ids) const;
   /// Notes every peer heard (for UnheardRobots) and, with bodies, every peer
   /// about to time out at now_s (for SilentRobots).
   void RecordHeard(double now_s, double peer_timeout_s);
