@@ -65,11 +65,35 @@ inline std::filesystem::path BinDir() { return UMBRA_BIN_DIR; }
 inline std::filesystem::path SourceDir() { return UMBRA_SOURCE_DIR; }
 inline std::string ProfilesFile() { return (SourceDir() / "transport/profiles/umbra_profiles.xml").string(); }
 
-/// A fresh directory under the build tree for one test.
+/// Removes the directories TestDir made for a test once it has passed; a
+/// failed test keeps them, for its logs.
+class TestDirCleaner : public ::testing::EmptyTestEventListener {
+ public:
+  static std::vector<std::filesystem::path>& Made() {
+    static std::vector<std::filesystem::path> made;
+    return made;
+  }
+  void OnTestEnd(const ::testing::TestInfo& info) override {
+    std::error_code ignored;  // a directory that cannot go stays behind
+    if (info.result()->Passed()) {
+      for (const std::filesystem::path& dir : Made()) std::filesystem::remove_all(dir, ignored);
+    }
+    Made().clear();
+  }
+};
+
+/// A fresh directory in the temporary directory for one test; removed when
+/// the test passes.
 inline std::filesystem::path TestDir(const std::string& name) {
+  static const bool cleaner_installed = [] {
+    ::testing::UnitTest::GetInstance()->listeners().Append(new TestDirCleaner);  // gtest owns it
+    return true;
+  }();
+  (void)cleaner_installed;
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("umbra-it-" + name + "-" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
+  TestDirCleaner::Made().push_back(dir);
   return dir;
 }
 
