@@ -171,10 +171,12 @@ void AgentCore::RecordHeard(double now_s, double peer_timeout_s) {
     heard_this_mission_.insert(id);
     last_known_[id] = {peer.position, peer.heard_s - peer.motion.age_when_heard_s};
     if (!bodies_) continue;
-    if (now_s - peer.heard_s > peer_timeout_s) {
-      silent_[id] = {peer.position, peer.motion.speed_mps, peer.motion.age_when_heard_s};
-    } else {
+    if (now_s - peer.heard_s <= peer_timeout_s) {
       silent_.erase(id);
+    } else if (Trusted(now_s, peer)) {
+      // Deep inside the box it cannot have left unheard: it fell silent
+      // there. (Near the rim it may simply have left the box.)
+      silent_[id] = {peer.position, peer.motion.speed_mps, peer.motion.age_when_heard_s};
     }
   }
 }

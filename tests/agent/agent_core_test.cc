@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -83,6 +84,60 @@ TEST(AgentCoreTiles, AReaderKeepsThePartitionItsDiscoveryKnowsANeighbourBy) {
   EXPECT_EQ(core.ReaderPartitions(box, discovered), tiles);
   // A box listening to every tile needs nothing more.
   EXPECT_THAT(core.ReaderPartitions(UnboundedBox(), discovered), ElementsAre("", SpatialPartitions::kEveryTile));
+}
+
+// A corridor with four robots of 0.2 m: robot 1 at the west end hears 2 and
+// 3 close by and 4 far east.
+Scenario Corridor() {
+  Scenario scenario;
+  scenario.name = "corridor";
+  scenario.region = ConvexPolygon::FromVertices({{0, 0}, {100, 0}, {100, 10}, {0, 10}});
+  scenario.interest.components.push_back({Vec2(50, 5), Eigen::Matrix2d::Identity() * 100.0, 1.0});
+  scenario.avoid.components.push_back({Vec2(95, 5), Eigen::Matrix2d::Identity(), 0.1});
+  scenario.robots.push_back({RobotId(1), Vec2(10, 5), {}, {}});
+  scenario.robots.push_back({RobotId(2), Vec2(12, 5), {}, {}});
+  scenario.robots.push_back({RobotId(3), Vec2(11, 7), {}, {}});
+  scenario.robots.push_back({RobotId(4), Vec2(60, 5), {}, {}});
+  scenario.robot_radius_m = 0.2;
+  scenario.Validate();
+  return scenario;
+}
+
+// A peer that falls silent deep inside the neighbour filter's box (its agent
+// died) is kept clear of; one last heard at the box's rim may just have left
+// the box, and is not (else every robot that ever left would stay behind as
+// an obstacle).
+TEST(AgentCoreBodies, KeepsClearOfAPeerSilentInsideItsBoxNotOfOneThatLeftIt) {
+  const Scenario scenario = Corridor();
+  AgentCore core(RobotId(1), /*neighbour_filter=*/true);
+  ASSERT_TRUE(core.SetMission(scenario, 1, 0.0));
+  core.SetStartTime(0.0);
+  std::map<int, Vec2> where{{2, {12, 5}}, {3, {11, 7}}, {4, {60, 5}}};
+  std::set<int> silent;
+  std::uint64_t seq = 0;
+  std::optional<Box> box;
+  std::optional<StepOutput> out;
+  for (int step = 1; step <= 80; ++step) {
+    const double t = step * kPeriod_s;
+    ++seq;
+    for (const auto& [id, position] : where) {
+      if (silent.count(id)) continue;
+      core.peers().Update({RobotId(id), "w" + std::to_string(id), position, seq, 1, false, {}}, 1, t);
+    }
+    core.SetPose(Vec2(10, 5), t);
+    out = core.Step(t, 1.0);
+    ASSERT_TRUE(out.has_value());
+    if (auto change = core.TakeFilterChange()) box = change;
+    if (step == 30) {  // the box has settled: robot 4 to its rim, then both go quiet
+      ASSERT_TRUE(box.has_value());
+      ASSERT_LT(box->hi.x(), 59.0) << "the box did not narrow";
+      where[4] = Vec2(box->hi.x() - 0.05, 5);
+    }
+    if (step == 31) silent = {3, 4};
+  }
+  EXPECT_THAT(out->unheard, Contains(RobotId(3)));
+  EXPECT_THAT(out->unheard, Not(Contains(RobotId(4))));
+  EXPECT_THAT(out->unheard, Not(Contains(RobotId(2))));
 }
 
 }  // namespace

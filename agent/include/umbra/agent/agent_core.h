@@ -137,10 +137,12 @@ class AgentCore {
   /// start, or the mission's arrival if that came later (a restarted agent).
   double UnheardSince_s() const;
   /// The robots heard in this or an earlier mission and then lost (timed
-  /// out): their agent died or no longer reaches this one. The bridge stops a
-  /// robot whose commands expire, so each is held where it could have come
-  /// to a stop. (Silence cannot tell a dead agent from one whose states are
-  /// lost; a robot that is heard again leaves this list.)
+  /// out) where the neighbour filter still trusts them, that is, not near the
+  /// rim of its box, which they could have left: their agent died or no
+  /// longer reaches this one. The bridge stops a robot whose commands expire,
+  /// so each is held where it could have come to a stop. (Silence cannot
+  /// tell a dead agent from one whose states are lost; a robot that is heard
+  /// again leaves this list.)
   std::vector<NeighbourMotion> SilentRobots(std::vector<RobotId>& ids) const;
   /// Notes every peer heard (for UnheardRobots) and, with bodies, every peer
   /// about to time out at now_s (for SilentRobots).
