@@ -95,7 +95,8 @@ TEST(AgentBodies, NoRobotDrivesIntoOneWhoseAgentDied) {
     for (const double death_s : {1.0, 3.0, 6.0}) {
       const test::LockstepResult run = test::RunLockstepTeam(scenario, 0.0, 1, {}, {{dead, death_s}});
       EXPECT_EQ(run.separations.overlaps, 0u) << "robot " << scenario.robots[dead].id.value() << " dead at " << death_s;
-      EXPECT_GE(run.separations.min_separation_m, 0.0) << "robot " << scenario.robots[dead].id.value() << " dead at " << death_s;
+      EXPECT_GE(run.separations.min_separation_m, 0.0)
+          << "robot " << scenario.robots[dead].id.value() << " dead at " << death_s;
     }
   }
 }

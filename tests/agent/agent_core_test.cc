@@ -8,6 +8,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace umbra::agent {
@@ -21,17 +22,24 @@ using Names = std::vector<std::string>;
 
 constexpr double kPeriod_s = 0.1;
 
+// A width x height rectangle from the origin with one interest and one avoid
+// component, and robots (id, start) of `radius_m`.
+Scenario Rectangle(const std::string& name, double width_m, double height_m, const Vec2& interest, const Vec2& avoid,
+                   const std::vector<std::pair<int, Vec2>>& robots, double radius_m = 0.0) {
+  Scenario scenario;
+  scenario.name = name;
+  scenario.region = ConvexPolygon::FromVertices({{0, 0}, {width_m, 0}, {width_m, height_m}, {0, height_m}});
+  scenario.interest.components.push_back({interest, Eigen::Matrix2d::Identity() * 100.0, 1.0});
+  scenario.avoid.components.push_back({avoid, Eigen::Matrix2d::Identity(), 0.1});
+  for (const auto& [id, start] : robots) scenario.robots.push_back({RobotId(id), start, {}, {}});
+  scenario.robot_radius_m = radius_m;
+  return scenario;
+}
+
 // A 100 m square with 4 robots: tiles of 50 m from the origin.
 Scenario FourRobots() {
-  Scenario scenario;
-  scenario.name = "tiles";
-  scenario.region = ConvexPolygon::FromVertices({{0, 0}, {100, 0}, {100, 100}, {0, 100}});
-  scenario.interest.components.push_back({Vec2(50, 50), Eigen::Matrix2d::Identity() * 100.0, 1.0});
-  scenario.avoid.components.push_back({Vec2(5, 5), Eigen::Matrix2d::Identity(), 0.1});
-  scenario.robots.push_back({RobotId(1), Vec2(10, 10), {}, {}});
-  scenario.robots.push_back({RobotId(2), Vec2(90, 10), {}, {}});
-  scenario.robots.push_back({RobotId(3), Vec2(10, 90), {}, {}});
-  scenario.robots.push_back({RobotId(4), Vec2(90, 90), {}, {}});
+  Scenario scenario = Rectangle("tiles", 100, 100, {50, 50}, {5, 5},
+                                {{1, {10, 10}}, {2, {90, 10}}, {3, {10, 90}}, {4, {90, 90}}});
   scenario.hardware.max_speed_mps = 1.0;
   scenario.Validate();
   return scenario;
@@ -89,16 +97,8 @@ TEST(AgentCoreTiles, AReaderKeepsThePartitionItsDiscoveryKnowsANeighbourBy) {
 // A corridor with four robots of 0.2 m: robot 1 at the west end hears 2 and
 // 3 close by and 4 far east.
 Scenario Corridor() {
-  Scenario scenario;
-  scenario.name = "corridor";
-  scenario.region = ConvexPolygon::FromVertices({{0, 0}, {100, 0}, {100, 10}, {0, 10}});
-  scenario.interest.components.push_back({Vec2(50, 5), Eigen::Matrix2d::Identity() * 100.0, 1.0});
-  scenario.avoid.components.push_back({Vec2(95, 5), Eigen::Matrix2d::Identity(), 0.1});
-  scenario.robots.push_back({RobotId(1), Vec2(10, 5), {}, {}});
-  scenario.robots.push_back({RobotId(2), Vec2(12, 5), {}, {}});
-  scenario.robots.push_back({RobotId(3), Vec2(11, 7), {}, {}});
-  scenario.robots.push_back({RobotId(4), Vec2(60, 5), {}, {}});
-  scenario.robot_radius_m = 0.2;
+  Scenario scenario =
+      Rectangle("corridor", 100, 10, {50, 5}, {95, 5}, {{1, {10, 5}}, {2, {12, 5}}, {3, {11, 7}}, {4, {60, 5}}}, 0.2);
   scenario.Validate();
   return scenario;
 }
