@@ -98,6 +98,9 @@ int RunEval(const EvalOptions& options) {
   }
   std::printf("H = %.12g  (coverage %.12g, exposure %.12g)\n", evaluation.H, evaluation.coverage,
               evaluation.exposure);
+  std::printf("point exposure sum phi2(x_i) = %.12g", evaluation.point_exposure);
+  if (problem.k3 > 0.0) std::printf("  J = H - %g * sum = %.12g", problem.k3, evaluation.J);
+  std::printf("\n");
   std::printf("%6s %12s %12s %12s %12s %6s\n", "id", "x", "y", "|grad|", "|d|/scale", "kkt");
   for (std::size_t i = 0; i < team.ids.size(); ++i) {
     std::printf("%6d %12.6f %12.6f %12.4e %12.4e %6s\n", team.ids[i].value(), team.positions[i].x(),

@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "commands.h"
+#include "umbra/core/path_exposure.h"
 #include "umbra/core/scenario.h"
 #include "umbra/core/simulation.h"
 #include "umbra/report/json_encoding.h"
@@ -28,13 +29,14 @@ struct SimulateOptions {
 };
 
 void Record(const Simulation& sim, const Scenario& scenario, report::RunDirectory& run,
-            std::vector<report::RobotTrack>& tracks) {
+            std::vector<report::RobotTrack>& tracks, PathExposure& exposure) {
   for (std::size_t i = 0; i < sim.positions().size(); ++i) {
     run.AppendPose(sim.time_s(), scenario.robots[i].id, sim.positions()[i]);
     tracks[i].path.push_back(sim.positions()[i]);
+    exposure.Sample(i, sim.time_s(), sim.positions()[i]);
   }
   const Evaluation& e = sim.evaluation();
-  run.AppendObjective(sim.time_s(), e.H, e.coverage, e.exposure);
+  run.AppendObjective(sim.time_s(), e.H, e.coverage, e.exposure, exposure.rate(), e.J);
   run.Flush();
 }
 
@@ -61,8 +63,8 @@ std::vector<std::pair<int, int>> FinalContacts(const Simulation& sim) {
   return contacts;
 }
 
-nlohmann::json Summary(const Scenario& scenario, const Simulation& sim, double h_initial,
-                       double wall_s, bool interrupted) {
+nlohmann::json Summary(const Scenario& scenario, const Simulation& sim, const Evaluation& initial,
+                       const PathExposure& exposure, double wall_s, bool interrupted) {
   std::vector<RobotId> ids;
   for (const RobotSpec& robot : scenario.robots) ids.push_back(robot.id);
   nlohmann::json agents = nlohmann::json::array();
@@ -77,13 +79,17 @@ nlohmann::json Summary(const Scenario& scenario, const Simulation& sim, double h
                       {"multipliers", c.projection.multipliers},
                       {"contacts", report::ContactIds(c.contacts, ids)},
                       {"constraints", report::ConstraintsToJson(c.constraints, ids)},
-                      {"normalized_direction_m", c.normalized_direction_m}});
+                      {"normalized_direction_m", c.normalized_direction_m},
+                      {"cumulative_exposure", exposure.cumulative(i)}});
   }
   nlohmann::json summary = {{"scenario", scenario.name},   {"mode", "simulate"},
                             {"outcome", Outcome(sim)},     {"converged", sim.converged()},
                             {"interrupted", interrupted},  {"time_s", sim.time_s()},
                             {"steps", sim.steps()},        {"wall_time_s", wall_s},
-                            {"H_initial", h_initial},      {"H_final", sim.evaluation().H},
+                            {"H_initial", initial.H},      {"H_final", sim.evaluation().H},
+                            {"path_exposure_weight", scenario.controller.path_exposure_weight},
+                            {"J_initial", initial.J},      {"J_final", sim.evaluation().J},
+                            {"cumulative_exposure", exposure.team_cumulative()},
                             {"min_separation_m", sim.min_separation_m()},
                             {"overlaps", sim.overlaps()},
                             {"contacts", IdPairs(scenario, FinalContacts(sim))},
@@ -117,7 +123,9 @@ int RunSimulate(const SimulateOptions& options) {
   Simulation sim(scenario);
   std::vector<report::RobotTrack> tracks;
   for (const RobotSpec& robot : scenario.robots) tracks.push_back({robot.id, {}});
-  const double h_initial = sim.evaluation().H;
+  const Evaluation initial = sim.evaluation();
+  const double h_initial = initial.H;
+  PathExposure exposure(PreparedMixture::From(scenario.avoid), scenario.robots.size());
   const auto wall_start = std::chrono::steady_clock::now();
   const auto wall_s = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -125,11 +133,11 @@ int RunSimulate(const SimulateOptions& options) {
   const bool live = !options.quiet && ::isatty(STDERR_FILENO);
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
-  Record(sim, scenario, run, tracks);
-  run.WriteSummary(Summary(scenario, sim, h_initial, 0.0, false));
+  Record(sim, scenario, run, tracks, exposure);
+  run.WriteSummary(Summary(scenario, sim, initial, exposure, 0.0, false));
   double last_progress_s = 0.0;
   while (!g_interrupted && sim.time_s() < scenario.controller.max_time_s && sim.Step()) {
-    Record(sim, scenario, run, tracks);
+    Record(sim, scenario, run, tracks, exposure);
     if (live && wall_s() - last_progress_s > 0.2) {
       ShowProgress(sim, false);
       last_progress_s = wall_s();
@@ -143,7 +151,7 @@ int RunSimulate(const SimulateOptions& options) {
   figure.title = scenario.name;
   run.WriteFileAtomically("figure.svg", report::RenderFigure(scenario, cells, tracks, figure));
   report::WriteReplay(run, scenario);
-  run.WriteSummary(Summary(scenario, sim, h_initial, wall_s(), g_interrupted != 0));
+  run.WriteSummary(Summary(scenario, sim, initial, exposure, wall_s(), g_interrupted != 0));
   if (sim.singular()) {
     std::fprintf(stderr,
                  "umbra simulate: singular: %s met on one point at t = %.2f s (point robots, radius 0: the "

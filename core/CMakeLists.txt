@@ -18,6 +18,7 @@ add_library(umbra_core
   src/geometry.cc
   src/neighbourhood.cc
   src/objective.cc
+  src/path_exposure.cc
   src/fault_schedule.cc
   src/scenario.cc
   src/scenario_yaml.cc

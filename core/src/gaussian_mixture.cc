@@ -84,4 +84,32 @@ PreparedMixture PreparedMixture::From(const GaussianMixture& mixture) {
   return prepared;
 }
 
+namespace {
+
+// N(q; μ, Σ) of a whitened component, and Σ⁻¹(q - μ).
+double ComponentDensity(const WhitenedGaussian& g, const Vec2& q, Vec2* precision_offset) {
+  const Vec2 z = g.whiten * (q - g.mean);
+  if (precision_offset) *precision_offset = g.whiten.transpose() * z;
+  const double det_l = g.chol_lower(0, 0) * g.chol_lower(1, 1);
+  return std::exp(-0.5 * z.squaredNorm()) / (2.0 * M_PI * det_l);
+}
+
+}  // namespace
+
+double PreparedMixture::Value(const Vec2& q) const {
+  double value = floor;
+  for (const WhitenedGaussian& g : components) value += g.weight * ComponentDensity(g, q, nullptr);
+  return value;
+}
+
+Vec2 PreparedMixture::Gradient(const Vec2& q) const {
+  Vec2 gradient = Vec2::Zero();
+  for (const WhitenedGaussian& g : components) {
+    Vec2 precision_offset;
+    const double density = ComponentDensity(g, q, &precision_offset);
+    gradient -= g.weight * density * precision_offset;
+  }
+  return gradient;
+}
+
 }  // namespace umbra

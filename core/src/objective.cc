@@ -14,10 +14,15 @@ AgentTerms EvaluateAgent(const CoverageProblem& problem, const Vec2& x, ConvexPo
   const Vec2 pull = terms.interest.first_moment - terms.interest.mass * x;
   const Vec2 push = terms.avoid.first_moment - terms.avoid.mass * x;
   terms.gradient = 2.0 * problem.k1 * pull - 2.0 * problem.k2 * push;
+  terms.point_exposure = problem.avoid.Value(x);
+  terms.point_exposure_gradient = problem.avoid.Gradient(x);
+  // Eq. 8 and 9 stay the paper's: the k3 term enters only the controller's gradient.
+  const Vec2 paper_gradient = terms.gradient;
+  if (problem.k3 > 0.0) terms.gradient -= problem.k3 * terms.point_exposure_gradient;
   if (terms.interest.mass > 0.0) {
     // Eq. 8 and 9: the residual is ∇_iH / (2 k1 A1).
     terms.zeta = problem.k2 * terms.avoid.mass / (problem.k1 * terms.interest.mass);
-    terms.residual = terms.gradient / (2.0 * problem.k1 * terms.interest.mass);
+    terms.residual = paper_gradient / (2.0 * problem.k1 * terms.interest.mass);
   }
   return terms;
 }
@@ -31,8 +36,10 @@ Evaluation Evaluate(const CoverageProblem& problem, std::span<const Vec2> positi
     const AgentTerms& a = eval.agents.back();
     eval.coverage += a.coverage();
     eval.exposure += a.exposure();
+    eval.point_exposure += a.point_exposure;
   }
   eval.H = problem.k1 * eval.coverage - problem.k2 * eval.exposure;
+  eval.J = problem.k3 > 0.0 ? eval.H - problem.k3 * eval.point_exposure : eval.H;
   return eval;
 }
 

@@ -27,6 +27,7 @@ constexpr NumberField<ControllerOptions> kControllerFields[] = {
     {"rate_hz", Bound::kPositive, &ControllerOptions::rate_hz},
     {"tolerance", Bound::kOpenUnit, &ControllerOptions::tolerance},
     {"max_time_s", Bound::kPositive, &ControllerOptions::max_time_s},
+    {"path_exposure_weight", Bound::kNonNegative, &ControllerOptions::path_exposure_weight},
 };
 
 // The YAML `hardware:` keys; HardwareOptions::Validate checks the same table.

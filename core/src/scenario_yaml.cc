@@ -40,7 +40,9 @@ void WriteOptions(YAML::Emitter& out, const Scenario& s) {
   out << YAML::Key << "controller" << YAML::Value << YAML::Flow << YAML::BeginMap;
   out << YAML::Key << "gain" << YAML::Value << c.gain_per_s << YAML::Key << "rate_hz" << YAML::Value << c.rate_hz;
   out << YAML::Key << "tolerance" << YAML::Value << c.tolerance << YAML::Key << "max_time_s" << YAML::Value
-      << c.max_time_s << YAML::EndMap;
+      << c.max_time_s;
+  if (c.path_exposure_weight > 0.0) out << YAML::Key << "path_exposure_weight" << YAML::Value << c.path_exposure_weight;
+  out << YAML::EndMap;
   const HardwareOptions& h = s.hardware;
   out << YAML::Key << "hardware" << YAML::Value << YAML::Flow << YAML::BeginMap;
   for (const auto& [key, value] : {std::pair{"max_speed_mps", h.max_speed_mps}, {"max_accel_mps2", h.max_accel_mps2},

@@ -16,7 +16,8 @@ constexpr int kMaxHalvings = 30;
 
 CoverageProblem MakeProblem(const Scenario& scenario) {
   return {scenario.region, PreparedMixture::From(scenario.interest),
-          PreparedMixture::From(scenario.avoid), scenario.k1, scenario.k2};
+          PreparedMixture::From(scenario.avoid), scenario.k1, scenario.k2,
+          scenario.controller.path_exposure_weight};
 }
 
 double SmallestGapAlong(const Vec2& a0, const Vec2& a1, double radius_a_m, const Vec2& b0, const Vec2& b1,
@@ -137,14 +138,14 @@ void Simulation::RecordSeparations(const std::vector<Vec2>& before) {
 bool Simulation::Step() {
   if (converged() || singular()) return false;
   const double dt_s = scenario_.controller.period_s();
-  // H is a sum of integrals of size ~|H|; below this a change is round-off.
-  const double roundoff = 1e-12 * std::max(1.0, std::abs(evaluation_.H));
+  // J (H when k3 = 0) is a sum of integrals of size ~|J|; below this a change is round-off.
+  const double roundoff = 1e-12 * std::max(1.0, std::abs(evaluation_.J));
   last_halvings_ = 0;
   const std::vector<Vec2> before = positions_;
   for (double fraction = 1.0; last_halvings_ <= kMaxHalvings; fraction *= 0.5) {
     std::vector<Vec2> next = Candidate(fraction);
     Evaluation candidate = Evaluate(problem_, next);
-    if (candidate.H >= evaluation_.H - roundoff) {
+    if (candidate.J >= evaluation_.J - roundoff) {
       positions_ = std::move(next);
       evaluation_ = std::move(candidate);
       break;

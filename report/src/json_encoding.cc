@@ -61,11 +61,15 @@ nlohmann::json EvaluationToJson(const std::vector<RobotId>& ids, const std::vect
         {"zeta", a.zeta ? nlohmann::json(*a.zeta) : nlohmann::json(nullptr)},
         {"residual", OptionalJson(a.residual)},
         {"normalized_direction_m", c.normalized_direction_m},
+        {"point_exposure", a.point_exposure},
+        {"point_exposure_gradient", ToJson(a.point_exposure_gradient)},
     });
   }
   return {{"H", evaluation.H},
           {"coverage", evaluation.coverage},
           {"exposure", evaluation.exposure},
+          {"point_exposure", evaluation.point_exposure},
+          {"J", evaluation.J},
           {"agents", agents}};
 }
 

@@ -34,7 +34,7 @@ CsvLog::CsvLog(const std::filesystem::path& file, const std::string& header)
 RunDirectory::RunDirectory(std::filesystem::path dir)
     : dir_(CreateWritable(dir)),
       trajectory_(dir_ / "trajectory.csv", "t,id,x,y"),
-      objective_(dir_ / "objective.csv", "t,H,coverage,exposure") {}
+      objective_(dir_ / "objective.csv", "t,H,coverage,exposure,exposure_rate,J") {}
 
 CsvLog& RunDirectory::states() {
   if (!states_) {
@@ -48,8 +48,10 @@ void RunDirectory::AppendPose(double t_s, RobotId id, const Vec2& position) {
   trajectory_.row() << t_s << ',' << id.value() << ',' << position.x() << ',' << position.y() << '\n';
 }
 
-void RunDirectory::AppendObjective(double t_s, double h, double coverage, double exposure) {
-  objective_.row() << t_s << ',' << h << ',' << coverage << ',' << exposure << '\n';
+void RunDirectory::AppendObjective(double t_s, double h, double coverage, double exposure, double exposure_rate,
+                                   double j) {
+  objective_.row() << t_s << ',' << h << ',' << coverage << ',' << exposure << ',' << exposure_rate << ',' << j
+                   << '\n';
 }
 
 void RunDirectory::Flush() {

@@ -1,6 +1,7 @@
 #include "run_summary.h"
 
 #include <fstream>
+#include <numeric>
 
 #include "umbra/core/contact_safety.h"
 #include "umbra/core/control_law.h"
@@ -56,6 +57,8 @@ nlohmann::json RunSummary(const Scenario& scenario, const std::string& mode,
     nlohmann::json entry = {{"id", robot.id.value()},
                             {"radius_m", scenario.RadiusOf(agents.size())},
                             {"start", report::ToJson(robot.start)}};
+    const std::size_t index = agents.size();
+    if (index < result.cumulative_exposure.size()) entry["cumulative_exposure"] = result.cumulative_exposure[index];
     const auto pose = result.final_positions.find(robot.id);
     entry["final"] = pose != result.final_positions.end() ? report::ToJson(pose->second) : nullptr;
     const auto state = result.agents.find(robot.id);
@@ -95,6 +98,11 @@ nlohmann::json RunSummary(const Scenario& scenario, const std::string& mode,
           {"steps", steps},
           {"H_initial", result.h_initial},
           {"H_final", result.h_final},
+          {"path_exposure_weight", scenario.controller.path_exposure_weight},
+          {"J_initial", result.j_initial},
+          {"J_final", result.j_final},
+          {"cumulative_exposure", std::accumulate(result.cumulative_exposure.begin(),
+                                                  result.cumulative_exposure.end(), 0.0)},
           {"contacts", contacts},
           {"agents", agents}};
 }

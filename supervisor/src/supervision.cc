@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <thread>
 
+#include "umbra/core/path_exposure.h"
 #include "umbra/core/simulation.h"
 
 namespace umbra::supervisor {
@@ -34,13 +35,17 @@ std::vector<std::pair<RobotId, Vec2>> TeamPositions(const Scenario& scenario,
 // Rows carry seconds since supervision started (start_s on the monitor's
 // clock), as objective.csv and events.csv do; samples from the start-up hold
 // before it get negative times.
+// Cumulative exposure counts from t = 0, as in umbra simulate.
 void Record(TeamMonitor& monitor, double start_s, report::RunDirectory* run, SupervisionResult& result,
-            std::map<RobotId, std::size_t>& track_index) {
+            std::map<RobotId, std::size_t>& track_index, const std::map<RobotId, std::size_t>& robot_index,
+            PathExposure& exposure) {
   for (const PoseSample& p : monitor.DrainPoses()) {
     auto [it, inserted] = track_index.emplace(p.id, result.tracks.size());
     if (inserted) result.tracks.push_back({p.id, {}});
     result.tracks[it->second].path.push_back(p.position);
     if (run) run->AppendPose(p.t_s - start_s, p.id, p.position);
+    const auto robot = robot_index.find(p.id);
+    if (robot != robot_index.end() && p.t_s >= start_s) exposure.Sample(robot->second, p.t_s - start_s, p.position);
   }
   const std::vector<AgentRecord> states = monitor.DrainStates();
   if (!run) return;
@@ -73,7 +78,12 @@ SupervisionResult Supervise(const Scenario& scenario, std::uint32_t mission_vers
   const CoverageProblem problem = MakeProblem(scenario);
   std::vector<Vec2> starts;
   for (const RobotSpec& r : scenario.robots) starts.push_back(r.start);
-  result.h_initial = result.h_final = Evaluate(problem, starts).H;
+  const Evaluation initial = Evaluate(problem, starts);
+  result.h_initial = result.h_final = initial.H;
+  result.j_initial = result.j_final = initial.J;
+  std::map<RobotId, std::size_t> robot_index;
+  for (std::size_t i = 0; i < scenario.robots.size(); ++i) robot_index[scenario.robots[i].id] = i;
+  PathExposure exposure(problem.avoid, scenario.robots.size());
   std::size_t expected = options.expected_agents ? options.expected_agents : scenario.robots.size();
   std::map<RobotId, std::size_t> track_index;
   const double start_s = monitor.NowS();
@@ -84,7 +94,9 @@ SupervisionResult Supervise(const Scenario& scenario, std::uint32_t mission_vers
     const double now_s = monitor.NowS();
     result.time_s = now_s - start_s;
     if (options.expected_now) expected = options.expected_now();
-    Record(monitor, start_s, run, result, track_index);
+    Record(monitor, start_s, run, result, track_index, robot_index, exposure);
+    result.cumulative_exposure.clear();
+    for (std::size_t i = 0; i < scenario.robots.size(); ++i) result.cumulative_exposure.push_back(exposure.cumulative(i));
     result.agents = monitor.Agents();
     std::vector<Vec2> positions;
     for (const auto& [id, x] : TeamPositions(scenario, monitor.LatestPoses(), result.agents, now_s,
@@ -102,7 +114,8 @@ SupervisionResult Supervise(const Scenario& scenario, std::uint32_t mission_vers
     if (!positions.empty()) {
       const Evaluation e = Evaluate(problem, positions);
       result.h_final = e.H;
-      if (run) run->AppendObjective(result.time_s, e.H, e.coverage, e.exposure);
+      result.j_final = e.J;
+      if (run) run->AppendObjective(result.time_s, e.H, e.coverage, e.exposure, e.point_exposure, e.J);
       result.final_cells.clear();
       for (const AgentTerms& a : e.agents) result.final_cells.push_back(a.cell);
     }
@@ -132,7 +145,9 @@ SupervisionResult Supervise(const Scenario& scenario, std::uint32_t mission_vers
   }
   result.interrupted = stop.load();
   if (options.progress) std::fprintf(stderr, "\n");
-  Record(monitor, start_s, run, result, track_index);
+  Record(monitor, start_s, run, result, track_index, robot_index, exposure);
+  result.cumulative_exposure.clear();
+  for (std::size_t i = 0; i < scenario.robots.size(); ++i) result.cumulative_exposure.push_back(exposure.cumulative(i));
   if (run) run->Flush();
   result.final_positions = monitor.LatestPoses();
   return result;

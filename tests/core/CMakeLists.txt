@@ -6,6 +6,7 @@ umbra_add_test(contact_safety LIBS umbra::core)
 # The sweep of random missions (scripts/sweep.sh runs a hundred): label sweep, outside the quick unit run.
 umbra_add_test(random_missions LIBS umbra::core LABELS sweep)
 umbra_add_test(objective SOURCES objective_test.cc reference_quadrature.cc LIBS umbra::core)
+umbra_add_test(path_exposure LIBS umbra::core)
 umbra_add_test(scenario LIBS umbra::core)
 # The shipped scenarios/*.yaml are loaded from the source tree.
 target_compile_definitions(scenario_test PRIVATE UMBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

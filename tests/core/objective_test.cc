@@ -83,6 +83,52 @@ TEST_P(Objective, GradientMatchesCentralDifferencesOfH) {
   }
 }
 
+// Beyond the paper: J = H - k3·Σ φ2(x_i) (path_exposure_weight).
+TEST_P(Objective, GradientWithPathExposureMatchesCentralDifferencesOfJ) {
+  Configuration c = MakeConfiguration(GetParam());
+  c.problem.k3 = 1.5;
+  const Evaluation eval = Evaluate(c.problem, c.positions);
+  double largest = 0.0;
+  for (const AgentTerms& a : eval.agents) largest = std::max(largest, a.gradient.norm());
+  const double h = kStepFraction * c.problem.region.Diameter();
+  for (std::size_t i = 0; i < c.positions.size(); ++i) {
+    Vec2 difference;
+    for (int axis = 0; axis < 2; ++axis) {
+      std::vector<Vec2> plus = c.positions, minus = c.positions;
+      plus[i][axis] += h;
+      minus[i][axis] -= h;
+      difference[axis] = (Evaluate(c.problem, plus).J - Evaluate(c.problem, minus).J) / (2.0 * h);
+    }
+    EXPECT_LE((difference - eval.agents[i].gradient).norm(), kGradientTolerance * largest)
+        << "robot " << i << " gradient " << eval.agents[i].gradient.transpose()
+        << " central difference " << difference.transpose();
+  }
+}
+
+TEST_P(Objective, PointExposureIsPhi2AtTheRobotWithItsGradient) {
+  Configuration c = MakeConfiguration(GetParam());
+  c.problem.k3 = 0.5;
+  const Evaluation eval = Evaluate(c.problem, c.positions);
+  const double h = kStepFraction * c.problem.region.Diameter();
+  double sum = 0.0;
+  for (std::size_t i = 0; i < c.positions.size(); ++i) {
+    const Vec2& x = c.positions[i];
+    const AgentTerms& a = eval.agents[i];
+    // GaussianMixture::Evaluate inverts each covariance: an independent path.
+    const double phi2 = c.avoid.Evaluate(x);
+    EXPECT_NEAR(a.point_exposure, phi2, kRoundoff * phi2) << "robot " << i;
+    const Vec2 dx(h, 0.0), dy(0.0, h);
+    const Vec2 difference((c.avoid.Evaluate(x + dx) - c.avoid.Evaluate(x - dx)) / (2.0 * h),
+                          (c.avoid.Evaluate(x + dy) - c.avoid.Evaluate(x - dy)) / (2.0 * h));
+    EXPECT_LE((a.point_exposure_gradient - difference).norm(), kGradientTolerance * (difference.norm() + phi2))
+        << "robot " << i << " gradient " << a.point_exposure_gradient.transpose() << " central difference "
+        << difference.transpose();
+    sum += phi2;
+  }
+  EXPECT_NEAR(eval.point_exposure, sum, kRoundoff * sum);
+  EXPECT_NEAR(eval.J, eval.H - 0.5 * sum, kRoundoff * (std::abs(eval.H) + sum));
+}
+
 TEST_P(Objective, HIsK1CoverageMinusK2ExposureWithBothNonPositive) {
   const Configuration c = MakeConfiguration(GetParam());
   const Evaluation eval = Evaluate(c.problem, c.positions);

@@ -189,6 +189,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadEdit{"ToleranceAboveOne", "controller", "{tolerance: 2.5}", "controller.tolerance",
                 "(0, 1)"},
         BadEdit{"ZeroMaxTime", "controller", "{max_time_s: 0}", "controller.max_time_s", "> 0"},
+        BadEdit{"NegativePathExposureWeight", "controller", "{path_exposure_weight: -0.5}",
+                "controller.path_exposure_weight", ">= 0"},
         BadEdit{"ZeroHardwareSpeed", "hardware", "{max_speed_mps: 0}", "hardware.max_speed_mps",
                 "> 0"},
         BadEdit{"NegativeAcceleration", "hardware", "{max_accel_mps2: -1}",
@@ -330,6 +332,7 @@ const NumericSite kNumericSites[] = {
     {"ControllerRate", "controller", "{rate_hz: X}", "controller.rate_hz"},
     {"Tolerance", "controller", "{tolerance: X}", "controller.tolerance"},
     {"MaxTime", "controller", "{max_time_s: X}", "controller.max_time_s"},
+    {"PathExposureWeight", "controller", "{path_exposure_weight: X}", "controller.path_exposure_weight"},
     {"HardwareSpeed", "hardware", "{max_speed_mps: X}", "hardware.max_speed_mps"},
     {"Acceleration", "hardware", "{max_accel_mps2: X}", "hardware.max_accel_mps2"},
     {"CmdLoss", "hardware", "{cmd_loss: X}", "hardware.cmd_loss"},
@@ -639,6 +642,13 @@ TEST(ScenarioBodies, RoundTripsThroughYamlWithRadii) {
   EXPECT_EQ(back.Radii(), s.Radii());
   EXPECT_EQ(back.robots[1].start, s.robots[1].start);
   EXPECT_EQ(back.k2, s.k2);
+}
+
+TEST(ScenarioPathExposure, WeightIsReadDefaultsToThePaperAndRoundTrips) {
+  EXPECT_EQ(ParseScenario(Build({}).text, kSource).controller.path_exposure_weight, 0.0);
+  const Scenario s = ParseScenario(Build({{"controller", "{path_exposure_weight: 2.5}"}}).text, kSource);
+  EXPECT_EQ(s.controller.path_exposure_weight, 2.5);
+  EXPECT_EQ(ParseScenario(ScenarioToYaml(s), "back.yaml").controller.path_exposure_weight, 2.5);
 }
 
 }  // namespace

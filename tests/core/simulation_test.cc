@@ -52,15 +52,16 @@ double DirectionalRise(const CoverageProblem& problem, const std::vector<Vec2>& 
 
 // Runs to convergence, checking at every step, by independent Evaluates and
 // not by the simulator's own acceptance rule: each move is an ascent direction
-// (Σ∇_iH·Δx_i >= 0), H rises along it as that first-order rise predicts (a
-// step of 1e-4 of the move, against the gradient), H does not decrease, and
-// every robot is inside E.
+// (Σ∇_iJ·Δx_i >= 0), J rises along it as that first-order rise predicts (a
+// step of 1e-4 of the move, against the gradient), J does not decrease, and
+// every robot is inside E. J = H - k3·Σφ2(x_i) is H unless
+// path_exposure_weight is set.
 void RunChecked(const Scenario& scenario, Simulation& sim) {
   const CoverageProblem problem = MakeProblem(scenario);
   const double inside = kInsideTolerance * scenario.region.Diameter();
   const int max_steps =
       static_cast<int>(scenario.controller.max_time_s * scenario.controller.rate_hz);
-  double previous_h = Evaluate(problem, sim.positions()).H;
+  double previous_h = Evaluate(problem, sim.positions()).J;
   int checked_rises = 0;
   while (sim.steps() < max_steps) {
     const std::vector<Vec2> before = sim.positions();
@@ -73,11 +74,11 @@ void RunChecked(const Scenario& scenario, Simulation& sim) {
     if (rise > 1e3 * roundoff / kSmall) {
       std::vector<Vec2> nudged = before;
       for (std::size_t i = 0; i < before.size(); ++i) nudged[i] += kSmall * (after[i] - before[i]);
-      const double small_step_rise = (Evaluate(problem, nudged).H - previous_h) / kSmall;
+      const double small_step_rise = (Evaluate(problem, nudged).J - previous_h) / kSmall;
       EXPECT_NEAR(small_step_rise, rise, 1e-2 * rise) << "step " << sim.steps();
       ++checked_rises;
     }
-    const double h = Evaluate(problem, after).H;
+    const double h = Evaluate(problem, after).J;
     ASSERT_GE(h, previous_h - roundoff) << "step " << sim.steps();
     for (std::size_t i = 0; i < after.size(); ++i) {
       ASSERT_TRUE(scenario.region.Contains(after[i], inside))
@@ -135,6 +136,25 @@ TEST(Simulation, CoverageRunRaisesHStaysInsideAndConvergesToAKktPoint) {
   Simulation sim(s);
   RunChecked(s, sim);
   ExpectKkt(s, sim);
+}
+
+// Beyond the paper: robots ascend J = H - k3·Σφ2(x_i). The run is checked
+// against J, ends at a KKT point of J, and ends less seen than the paper's.
+TEST(Simulation, PathExposureWeightAscendsJToAKktPointOfJLessSeenThanThePaper) {
+  // An observer beside the interest peak: the paper's robot sits in its view.
+  Scenario s = MakeScenario("observer-beside-peak", 0.5, {Isotropic({5.0, 5.0}, 1.0, 2.0), Isotropic({2.0, 8.0}, 1.0)},
+                            {Isotropic({5.8, 5.0}, 0.3)}, {{1.0, 1.0}, {2.0, 1.5}, {8.0, 2.0}});
+  Simulation paper(s);
+  while (paper.Step()) {
+  }
+  ASSERT_TRUE(paper.converged());
+  s.controller.path_exposure_weight = 5.0;
+  Simulation sim(s);
+  RunChecked(s, sim);
+  ExpectKkt(s, sim);
+  const Evaluation end = Evaluate(MakeProblem(s), sim.positions());
+  EXPECT_LT(end.point_exposure, 0.9 * paper.evaluation().point_exposure);
+  EXPECT_LT(end.H, paper.evaluation().H);  // the price, in H
 }
 
 TEST(Simulation, StrongAvoidanceDrivesARobotToAVertexWhereItStops) {

@@ -214,7 +214,7 @@ TEST_F(ReplayFiles, WriteReplayPutsThePageInTheRunDirectory) {
   RunDirectory run(dir_);
   run.AppendPose(0.0, RobotId(1), Vec2(0.5, 0.5));
   run.AppendPose(0.0, RobotId(4), Vec2(1.5, 0.5));
-  run.AppendObjective(0.0, -3.0, -2.0, 1.0);
+  run.AppendObjective(0.0, -3.0, -2.0, 1.0, 0.0, -3.0);
   run.Flush();
   WriteReplay(run, scenario_);
   std::ifstream in(dir_ / "replay.html");

@@ -41,6 +41,7 @@ Scenario MakeScenario() {
   s.controller.rate_hz = 25.0;
   s.controller.tolerance = 1e-3;
   s.controller.max_time_s = 120.0;
+  s.controller.path_exposure_weight = 0.75;
   s.hardware.max_speed_mps = 0.75;
   s.hardware.max_accel_mps2 = 1.5;
   s.hardware.cmd_loss = 0.1;
@@ -84,6 +85,7 @@ TEST(Convert, MissionRoundTripKeepsEveryField) {
   EXPECT_EQ(out.controller.rate_hz, in.controller.rate_hz);
   EXPECT_EQ(out.controller.tolerance, in.controller.tolerance);
   EXPECT_EQ(out.controller.max_time_s, in.controller.max_time_s);
+  EXPECT_EQ(out.controller.path_exposure_weight, in.controller.path_exposure_weight);
   EXPECT_EQ(out.hardware.max_speed_mps, in.hardware.max_speed_mps);
   EXPECT_EQ(out.hardware.max_accel_mps2, in.hardware.max_accel_mps2);
   EXPECT_EQ(out.hardware.cmd_loss, in.hardware.cmd_loss);
@@ -176,6 +178,9 @@ INSTANTIATE_TEST_SUITE_P(
                       "controller.rate_hz"},
         MissionDefect{"NaNGain", [](msg::Mission& m) { m.controller().gain_per_s(kNaN); },
                       "controller.gain"},
+        MissionDefect{"NegativePathExposureWeight",
+                      [](msg::Mission& m) { m.controller().path_exposure_weight(-1.0); },
+                      "controller.path_exposure_weight must be finite and >= 0, got -1"},
         MissionDefect{"CertainCommandLoss", [](msg::Mission& m) { m.hardware().cmd_loss(1.0); },
                       "hardware.cmd_loss"},
         MissionDefect{"NegativeHardwareSpeed",

@@ -139,6 +139,7 @@ msg::Mission ToMessage(const Scenario& scenario, std::uint32_t version, std::int
   out.controller().rate_hz(scenario.controller.rate_hz);
   out.controller().tolerance(scenario.controller.tolerance);
   out.controller().max_time_s(scenario.controller.max_time_s);
+  out.controller().path_exposure_weight(scenario.controller.path_exposure_weight);
   out.hardware().max_speed_mps(scenario.hardware.max_speed_mps);
   out.hardware().max_accel_mps2(scenario.hardware.max_accel_mps2);
   out.hardware().cmd_loss(scenario.hardware.cmd_loss);
@@ -187,6 +188,7 @@ Scenario FromMessage(const msg::Mission& mission) {
   s.controller.rate_hz = c.rate_hz();
   s.controller.tolerance = c.tolerance();
   s.controller.max_time_s = c.max_time_s();
+  s.controller.path_exposure_weight = c.path_exposure_weight();
   Prefixed([&] { s.controller.Validate(); });
   const msg::HardwareParams& h = mission.hardware();
   s.hardware.max_speed_mps = h.max_speed_mps();

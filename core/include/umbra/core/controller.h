@@ -16,6 +16,10 @@ struct ControllerOptions {
   /// Convergence: |d̂_i| <= tolerance · diameter(E), with d̂ the normalised direction.
   double tolerance = 1e-4;
   double max_time_s = 300.0;   ///< simulated time budget
+  /// k3 >= 0, beyond the paper: the robots ascend J = H - k3·Σ_i φ2(x_i), so
+  /// that being where the observers look costs while on the way (0: the
+  /// paper's H). Units: H's per unit of φ2.
+  double path_exposure_weight = 0.0;
 
   double period_s() const { return 1.0 / rate_hz; }
   /// Throws std::invalid_argument naming the field and value.

@@ -48,6 +48,11 @@ struct PreparedMixture {
 
   /// Precondition: mixture.Validate() passed.
   static PreparedMixture From(const GaussianMixture& mixture);
+
+  /// φ(q), the density at q (the floor included).
+  double Value(const Vec2& q) const;
+  /// ∇φ(q) = -Σ_j w_j N_j(q) Σ_j⁻¹(q - μ_j), density units per metre.
+  Vec2 Gradient(const Vec2& q) const;
 };
 
 }  // namespace umbra

@@ -18,6 +18,9 @@ struct CoverageProblem {
   PreparedMixture avoid;     ///< φ2
   double k1 = 1.0;
   double k2 = 1.0;
+  /// k3 (ControllerOptions::path_exposure_weight): the controller ascends
+  /// J = H - k3·Σ_i φ2(x_i). 0: J = H, the paper.
+  double k3 = 0.0;
 };
 
 /// One robot's terms, all from its own cell.
@@ -25,7 +28,10 @@ struct AgentTerms {
   ConvexPolygon cell;          ///< V_i ∩ E, counter-clockwise
   CellIntegrals interest;      ///< of φ1, second moment about x_i
   CellIntegrals avoid;         ///< of φ2, second moment about x_i
-  Vec2 gradient = Vec2::Zero();  ///< ∇_i H, Eq. 7
+  /// ∇_i J = ∇_i H (Eq. 7) - k3·∇φ2(x_i): what the controller ascends.
+  Vec2 gradient = Vec2::Zero();
+  double point_exposure = 0.0;  ///< φ2(x_i): the observers' density where the robot is
+  Vec2 point_exposure_gradient = Vec2::Zero();  ///< ∇φ2(x_i), per metre
   /// ζ_i = k2·A2 / (k1·A1) (Eq. 9); nullopt when A1 = 0.
   std::optional<double> zeta;
   /// CM1 - x_i - ζ_i (CM2 - x_i) (Eq. 8), zero at a critical point; nullopt when A1 = 0
@@ -41,6 +47,11 @@ struct Evaluation {
   double H = 0.0;
   double coverage = 0.0;
   double exposure = 0.0;
+  /// Σ_i φ2(x_i): how much the team is seen now (its integral over time is
+  /// the cumulative exposure, PathExposure).
+  double point_exposure = 0.0;
+  /// J = H - k3·point_exposure, what the controller ascends (H when k3 = 0).
+  double J = 0.0;
   std::vector<AgentTerms> agents;  ///< in position order
 };
 

@@ -22,11 +22,12 @@ nlohmann::json ConstraintsToJson(const std::vector<ActiveConstraint>& constraint
 /// Team indices as robot ids.
 nlohmann::json ContactIds(const std::vector<int>& contacts, const std::vector<RobotId>& ids);
 
-/// The `umbra eval` object: H, coverage, exposure and one entry per agent with
-/// its cell, masses, centroids (null for zero mass), gradient (Eq. 7),
-/// direction d_i, active edges and their multipliers, contacts (robot ids),
-/// every active constraint with its kind and multiplier, the size of its
-/// contact cluster, kkt, ζ_i and the Eq. 8 residual.
+/// The `umbra eval` object: H, coverage, exposure, point_exposure (Σ φ2(x_i)),
+/// J, and one entry per agent with its cell, masses, centroids (null for zero
+/// mass), gradient (Eq. 7, less k3·∇φ2(x_i) when k3 > 0), direction d_i,
+/// active edges and their multipliers, contacts (robot ids), every active
+/// constraint with its kind and multiplier, the size of its contact cluster,
+/// kkt, ζ_i, the Eq. 8 residual, φ2(x_i) and ∇φ2(x_i).
 /// Preconditions: ids, positions, evaluation.agents and controls have equal sizes.
 nlohmann::json EvaluationToJson(const std::vector<RobotId>& ids, const std::vector<Vec2>& positions,
                                 const Evaluation& evaluation,

@@ -38,8 +38,9 @@ class RunDirectory {
 
   /// One trajectory row `t,id,x,y` (seconds, metres).
   void AppendPose(double t_s, RobotId id, const Vec2& position);
-  /// One objective row `t,H,coverage,exposure`.
-  void AppendObjective(double t_s, double h, double coverage, double exposure);
+  /// One objective row `t,H,coverage,exposure,exposure_rate,J`: exposure_rate
+  /// is Σ_i φ2(x_i) (PathExposure), J = H - k3·exposure_rate.
+  void AppendObjective(double t_s, double h, double coverage, double exposure, double exposure_rate, double j);
   /// Opens states.csv: `t,id,x,y,vx,vy,mass1,mass2,direction_m,converged,kkt,seq`.
   CsvLog& states();
   /// Pushes buffered rows to the OS (call once per recorded step).

@@ -54,6 +54,11 @@ struct SupervisionResult {
   double startup_s = 0.0;
   double h_initial = 0.0;
   double h_final = 0.0;
+  double j_initial = 0.0;  ///< J = H - k3·Σ φ2(x_i) (H when k3 = 0)
+  double j_final = 0.0;
+  /// ∫ φ2(x_i(t)) dt over the poses recorded from t = 0, per robot of the
+  /// mission (scenario order), φ2 units·s (PathExposure).
+  std::vector<double> cumulative_exposure;
   std::map<RobotId, AgentRecord> agents;      ///< last state of every agent heard
   std::map<RobotId, Vec2> final_positions;    ///< last pose of every robot heard
   std::vector<report::RobotTrack> tracks;     ///< recorded poses per robot
