@@ -62,6 +62,7 @@ bool AgentCore::SetMission(const Scenario& scenario, std::uint32_t version, doub
   team_heard_at_s_.reset();
   damping_ = StepDamping{};
   last_direction_ = Vec2::Zero();
+  in_transit_ = problem_->k3_transit > 0.0;
   partitions_.emplace(TileGrid::For(scenario.region, scenario.robots.size()), FilterOptionsFor(scenario).top_speed_mps);
   if (use_filter_) {
     const Box subscribed = filter_ ? filter_->box() : UnboundedBox();
@@ -216,10 +217,21 @@ std::optional<StepOutput> AgentCore::Step(double now_s, double peer_timeout_s) {
   AnnounceWriterTile(now_s, out.position);
   out.terms = EvaluateAgent(*problem_, out.position,
                             ComputeVoronoiCell(problem_->region, out.position, TrustedPeers(now_s)));
+  // As in umbra simulate: transit ends on arrival, or where it stalls.
+  if (in_transit_ && ArrivedFromTransit(*problem_, out.terms)) in_transit_ = false;
+  const AgentTerms terms_of_j = out.terms;
+  if (in_transit_) ApplyTransit(*problem_, out.terms);
   std::vector<TeamMemberState> view = TeamView(out);
   view.front().step_metric = damping_.metric;
   // Bodies keep the clearance of contact_safety.h, as in umbra simulate.
   std::vector<AgentControl> controls = ComputeTeamControls(problem_->region, view, scenario_->controller, 0, keeping_);
+  if (in_transit_ && controls.front().projection.kkt) {
+    in_transit_ = false;
+    out.terms = terms_of_j;
+    view = TeamView(out);
+    view.front().step_metric = damping_.metric;
+    controls = ComputeTeamControls(problem_->region, view, scenario_->controller, 0, keeping_);
+  }
   // As in umbra simulate: a direction that turned back damps the step (and
   // the step is taken with the new damping at once).
   const StepDamping damping = NextStepDamping(damping_, last_direction_, controls.front().projection.direction);

@@ -41,9 +41,12 @@ void ControllerOptions::Validate() const {
   RequirePositive("controller.rate_hz", rate_hz);
   RequirePositive("controller.tolerance", tolerance);
   RequirePositive("controller.max_time_s", max_time_s);
-  if (!std::isfinite(path_exposure_weight) || path_exposure_weight < 0.0) {
-    throw std::invalid_argument("controller.path_exposure_weight must be finite and >= 0, got " +
-                                std::to_string(path_exposure_weight));
+  for (const auto& [name, weight] : {std::pair{"path_exposure_weight", path_exposure_weight},
+                                     {"transit_exposure_weight", transit_exposure_weight}}) {
+    if (!std::isfinite(weight) || weight < 0.0) {
+      throw std::invalid_argument(std::string("controller.") + name + " must be finite and >= 0, got " +
+                                  std::to_string(weight));
+    }
   }
   if (tolerance >= 1.0) {
     throw std::invalid_argument("controller.tolerance must be < 1, got " +

@@ -18,6 +18,7 @@ AgentTerms EvaluateAgent(const CoverageProblem& problem, const Vec2& x, ConvexPo
   terms.point_exposure_gradient = problem.avoid.Gradient(x);
   // Eq. 8 and 9 stay the paper's: the k3 term enters only the controller's gradient.
   const Vec2 paper_gradient = terms.gradient;
+  terms.exposure_weight = problem.k3;
   if (problem.k3 > 0.0) terms.gradient -= problem.k3 * terms.point_exposure_gradient;
   if (terms.interest.mass > 0.0) {
     // Eq. 8 and 9: the residual is ∇_iH / (2 k1 A1).
@@ -25,6 +26,16 @@ AgentTerms EvaluateAgent(const CoverageProblem& problem, const Vec2& x, ConvexPo
     terms.residual = paper_gradient / (2.0 * problem.k1 * terms.interest.mass);
   }
   return terms;
+}
+
+bool ArrivedFromTransit(const CoverageProblem& problem, const AgentTerms& terms) {
+  const double scale = 2.0 * (problem.k1 * terms.interest.mass + problem.k2 * terms.avoid.mass);
+  return !(scale > 0.0) || terms.gradient.norm() <= problem.transit_fade_m * scale;
+}
+
+void ApplyTransit(const CoverageProblem& problem, AgentTerms& terms) {
+  terms.gradient -= problem.k3_transit * terms.point_exposure_gradient;
+  terms.exposure_weight += problem.k3_transit;
 }
 
 Evaluation Evaluate(const CoverageProblem& problem, std::span<const Vec2> positions) {

@@ -28,6 +28,7 @@ constexpr NumberField<ControllerOptions> kControllerFields[] = {
     {"tolerance", Bound::kOpenUnit, &ControllerOptions::tolerance},
     {"max_time_s", Bound::kPositive, &ControllerOptions::max_time_s},
     {"path_exposure_weight", Bound::kNonNegative, &ControllerOptions::path_exposure_weight},
+    {"transit_exposure_weight", Bound::kNonNegative, &ControllerOptions::transit_exposure_weight},
 };
 
 // The YAML `hardware:` keys; HardwareOptions::Validate checks the same table.

@@ -42,6 +42,9 @@ void WriteOptions(YAML::Emitter& out, const Scenario& s) {
   out << YAML::Key << "tolerance" << YAML::Value << c.tolerance << YAML::Key << "max_time_s" << YAML::Value
       << c.max_time_s;
   if (c.path_exposure_weight > 0.0) out << YAML::Key << "path_exposure_weight" << YAML::Value << c.path_exposure_weight;
+  if (c.transit_exposure_weight > 0.0) {
+    out << YAML::Key << "transit_exposure_weight" << YAML::Value << c.transit_exposure_weight;
+  }
   out << YAML::EndMap;
   const HardwareOptions& h = s.hardware;
   out << YAML::Key << "hardware" << YAML::Value << YAML::Flow << YAML::BeginMap;

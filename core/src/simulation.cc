@@ -15,9 +15,14 @@ constexpr int kMaxHalvings = 30;
 }  // namespace
 
 CoverageProblem MakeProblem(const Scenario& scenario) {
-  return {scenario.region, PreparedMixture::From(scenario.interest),
-          PreparedMixture::From(scenario.avoid), scenario.k1, scenario.k2,
-          scenario.controller.path_exposure_weight};
+  return {scenario.region,
+          PreparedMixture::From(scenario.interest),
+          PreparedMixture::From(scenario.avoid),
+          scenario.k1,
+          scenario.k2,
+          scenario.controller.path_exposure_weight,
+          scenario.controller.transit_exposure_weight,
+          0.1 * scenario.region.Diameter()};
 }
 
 double SmallestGapAlong(const Vec2& a0, const Vec2& a1, double radius_a_m, const Vec2& b0, const Vec2& b1,
@@ -49,19 +54,46 @@ Simulation::Simulation(const Scenario& scenario)
   }
   range_m_ = SafetyRange_m(2.0 * largest_radius_m, top_speed_mps, SafetyOptionsFor(scenario),
                            SafetyOptionsFor(scenario).min_neighbour_age_s);
+  in_transit_.assign(positions_.size(), problem_.k3_transit > 0.0);
   evaluation_ = Evaluate(problem_, positions_);
   RecordSeparations(positions_);
   Refresh();
 }
 
-void Simulation::Refresh() {
+std::vector<TeamMemberState> Simulation::Team() {
   std::vector<TeamMemberState> team;
+  ascent_.clear();
+  exposure_weights_.clear();
   for (std::size_t i = 0; i < positions_.size(); ++i) {
-    team.push_back(MakeMemberState(problem_, evaluation_.agents[i], positions_[i], radii_[i], max_speeds_mps_[i]));
+    AgentTerms terms = evaluation_.agents[i];
+    if (in_transit_[i]) ApplyTransit(problem_, terms);
+    team.push_back(MakeMemberState(problem_, terms, positions_[i], radii_[i], max_speeds_mps_[i]));
     team.back().step_metric = dampings_[i].metric;
+    ascent_.push_back(terms.gradient);
+    exposure_weights_.push_back(terms.exposure_weight);
   }
+  return team;
+}
+
+void Simulation::Refresh() {
+  for (std::size_t i = 0; i < positions_.size(); ++i) {
+    if (in_transit_[i] && ArrivedFromTransit(problem_, evaluation_.agents[i])) in_transit_[i] = false;
+  }
+  std::vector<TeamMemberState> team = Team();
   const std::vector<AgentControl> previous = std::move(controls_);
   controls_ = ComputeTeamControls(problem_.region, team, scenario_.controller, std::nullopt, keeping_);
+  // Stalled on the way (its transit direction vanished): transit ends there,
+  // so a robot never counts as converged at a point that is not J's.
+  bool stalled = false;
+  for (std::size_t i = 0; i < positions_.size(); ++i) {
+    if (!in_transit_[i] || !controls_[i].projection.kkt) continue;
+    in_transit_[i] = false;
+    stalled = true;
+  }
+  if (stalled) {
+    team = Team();
+    controls_ = ComputeTeamControls(problem_.region, team, scenario_.controller, std::nullopt, keeping_);
+  }
   if (previous.size() != controls_.size()) return;
   // A robot whose direction turned back overshot: damp it (and only it).
   bool changed = false;
@@ -97,7 +129,7 @@ void Simulation::KeepClear() {
     c.velocity_mps = LimitApproach(self, c.velocity_mps, others, options).velocity_mps;
     // Turned against its gradient (off a wall it presses, away from a
     // neighbour): it holds instead, so that the team's step still raises H.
-    if (evaluation_.agents[i].gradient.dot(c.velocity_mps) < 0.0) c.velocity_mps = Vec2::Zero();
+    if (ascent_[i].dot(c.velocity_mps) < 0.0) c.velocity_mps = Vec2::Zero();
   }
 }
 
@@ -138,14 +170,24 @@ void Simulation::RecordSeparations(const std::vector<Vec2>& before) {
 bool Simulation::Step() {
   if (converged() || singular()) return false;
   const double dt_s = scenario_.controller.period_s();
-  // J (H when k3 = 0) is a sum of integrals of size ~|J|; below this a change is round-off.
-  const double roundoff = 1e-12 * std::max(1.0, std::abs(evaluation_.J));
+  // Each step ascends H - Σ w_i φ2(x_i) with the weights w_i of its start
+  // (J itself unless robots are in transit, H when k3 = k3t = 0), a sum of
+  // integrals of its size; below this a change is round-off.
+  const auto step_objective = [this](const Evaluation& e) {
+    double value = e.H;
+    for (std::size_t i = 0; i < e.agents.size(); ++i) {
+      if (exposure_weights_[i] > 0.0) value -= exposure_weights_[i] * e.agents[i].point_exposure;
+    }
+    return value;
+  };
+  const double start_objective = step_objective(evaluation_);
+  const double roundoff = 1e-12 * std::max(1.0, std::abs(start_objective));
   last_halvings_ = 0;
   const std::vector<Vec2> before = positions_;
   for (double fraction = 1.0; last_halvings_ <= kMaxHalvings; fraction *= 0.5) {
     std::vector<Vec2> next = Candidate(fraction);
     Evaluation candidate = Evaluate(problem_, next);
-    if (candidate.J >= evaluation_.J - roundoff) {
+    if (step_objective(candidate) >= start_objective - roundoff) {
       positions_ = std::move(next);
       evaluation_ = std::move(candidate);
       break;

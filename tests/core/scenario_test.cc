@@ -333,6 +333,7 @@ const NumericSite kNumericSites[] = {
     {"Tolerance", "controller", "{tolerance: X}", "controller.tolerance"},
     {"MaxTime", "controller", "{max_time_s: X}", "controller.max_time_s"},
     {"PathExposureWeight", "controller", "{path_exposure_weight: X}", "controller.path_exposure_weight"},
+    {"TransitExposureWeight", "controller", "{transit_exposure_weight: X}", "controller.transit_exposure_weight"},
     {"HardwareSpeed", "hardware", "{max_speed_mps: X}", "hardware.max_speed_mps"},
     {"Acceleration", "hardware", "{max_accel_mps2: X}", "hardware.max_accel_mps2"},
     {"CmdLoss", "hardware", "{cmd_loss: X}", "hardware.cmd_loss"},
@@ -646,9 +647,13 @@ TEST(ScenarioBodies, RoundTripsThroughYamlWithRadii) {
 
 TEST(ScenarioPathExposure, WeightIsReadDefaultsToThePaperAndRoundTrips) {
   EXPECT_EQ(ParseScenario(Build({}).text, kSource).controller.path_exposure_weight, 0.0);
-  const Scenario s = ParseScenario(Build({{"controller", "{path_exposure_weight: 2.5}"}}).text, kSource);
+  const Scenario s =
+      ParseScenario(Build({{"controller", "{path_exposure_weight: 2.5, transit_exposure_weight: 300}"}}).text, kSource);
   EXPECT_EQ(s.controller.path_exposure_weight, 2.5);
-  EXPECT_EQ(ParseScenario(ScenarioToYaml(s), "back.yaml").controller.path_exposure_weight, 2.5);
+  EXPECT_EQ(s.controller.transit_exposure_weight, 300.0);
+  const Scenario back = ParseScenario(ScenarioToYaml(s), "back.yaml");
+  EXPECT_EQ(back.controller.path_exposure_weight, 2.5);
+  EXPECT_EQ(back.controller.transit_exposure_weight, 300.0);
 }
 
 }  // namespace

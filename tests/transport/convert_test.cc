@@ -42,6 +42,7 @@ Scenario MakeScenario() {
   s.controller.tolerance = 1e-3;
   s.controller.max_time_s = 120.0;
   s.controller.path_exposure_weight = 0.75;
+  s.controller.transit_exposure_weight = 40.0;
   s.hardware.max_speed_mps = 0.75;
   s.hardware.max_accel_mps2 = 1.5;
   s.hardware.cmd_loss = 0.1;
@@ -86,6 +87,7 @@ TEST(Convert, MissionRoundTripKeepsEveryField) {
   EXPECT_EQ(out.controller.tolerance, in.controller.tolerance);
   EXPECT_EQ(out.controller.max_time_s, in.controller.max_time_s);
   EXPECT_EQ(out.controller.path_exposure_weight, in.controller.path_exposure_weight);
+  EXPECT_EQ(out.controller.transit_exposure_weight, in.controller.transit_exposure_weight);
   EXPECT_EQ(out.hardware.max_speed_mps, in.hardware.max_speed_mps);
   EXPECT_EQ(out.hardware.max_accel_mps2, in.hardware.max_accel_mps2);
   EXPECT_EQ(out.hardware.cmd_loss, in.hardware.cmd_loss);

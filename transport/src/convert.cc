@@ -140,6 +140,7 @@ msg::Mission ToMessage(const Scenario& scenario, std::uint32_t version, std::int
   out.controller().tolerance(scenario.controller.tolerance);
   out.controller().max_time_s(scenario.controller.max_time_s);
   out.controller().path_exposure_weight(scenario.controller.path_exposure_weight);
+  out.controller().transit_exposure_weight(scenario.controller.transit_exposure_weight);
   out.hardware().max_speed_mps(scenario.hardware.max_speed_mps);
   out.hardware().max_accel_mps2(scenario.hardware.max_accel_mps2);
   out.hardware().cmd_loss(scenario.hardware.cmd_loss);
@@ -189,6 +190,7 @@ Scenario FromMessage(const msg::Mission& mission) {
   s.controller.tolerance = c.tolerance();
   s.controller.max_time_s = c.max_time_s();
   s.controller.path_exposure_weight = c.path_exposure_weight();
+  s.controller.transit_exposure_weight = c.transit_exposure_weight();
   Prefixed([&] { s.controller.Validate(); });
   const msg::HardwareParams& h = mission.hardware();
   s.hardware.max_speed_mps = h.max_speed_mps();

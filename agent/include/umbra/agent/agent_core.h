@@ -184,6 +184,7 @@ class AgentCore {
   double pose_speed_mps_ = 0.0;
   StepDamping damping_;  ///< NextStepDamping
   Vec2 last_direction_ = Vec2::Zero();  ///< the last step's d_i
+  bool in_transit_ = false;  ///< transit_exposure_weight applies (Simulation::in_transit)
   double pose_age_when_heard_s_ = 0.0;
   RunMode mode_ = RunMode::kRunning;
   bool use_filter_ = false;

@@ -67,9 +67,15 @@ class Simulation {
   double max_normalized_direction_m() const;
   /// Step halvings the last Step() needed to keep H non-decreasing.
   int last_halvings() const { return last_halvings_; }
+  /// Robot i is still in transit (transit_exposure_weight > 0, it has not yet
+  /// come within 0.1·diameter(E) of its goal nor stalled on the way).
+  bool in_transit(std::size_t i) const { return in_transit_[i]; }
 
  private:
   void Refresh();
+  /// The team as the controller sees it: dampings, and transit terms for
+  /// robots in transit (ascent_ and exposure_weights_ follow).
+  std::vector<TeamMemberState> Team();
   /// With bodies, a robot alone keeps the agents' closing-speed bounds
   /// (contact_safety.h) on information of their design ages, so that both
   /// runs take the same paths; a contact cluster's joint step is exact.
@@ -88,6 +94,9 @@ class Simulation {
   double range_m_ = 0.0;     ///< SafetyRange_m: farther robots cannot bind
   std::vector<double> speeds_mps_;  ///< each robot's speed over the last step
   Evaluation evaluation_;
+  std::vector<bool> in_transit_;
+  std::vector<Vec2> ascent_;               ///< the gradient each robot ascends
+  std::vector<double> exposure_weights_;   ///< its weight of φ2 (k3, + k3t in transit)
   std::vector<AgentControl> controls_;
   double time_s_ = 0.0;
   int steps_ = 0;
