@@ -1,8 +1,16 @@
 #include "umbra/core/objective.h"
 
+#include <cmath>
+
 #include "umbra/core/voronoi.h"
 
 namespace umbra {
+namespace {
+
+// How far a robot in transit may turn from J's gradient (cos 60° = 1/2).
+constexpr double kMaxTransitBend_rad = M_PI / 3.0;
+
+}  // namespace
 
 AgentTerms EvaluateAgent(const CoverageProblem& problem, const Vec2& x, ConvexPolygon cell) {
   AgentTerms terms;
@@ -18,7 +26,6 @@ AgentTerms EvaluateAgent(const CoverageProblem& problem, const Vec2& x, ConvexPo
   terms.point_exposure_gradient = problem.avoid.Gradient(x);
   // Eq. 8 and 9 stay the paper's: the k3 term enters only the controller's gradient.
   const Vec2 paper_gradient = terms.gradient;
-  terms.exposure_weight = problem.k3;
   if (problem.k3 > 0.0) terms.gradient -= problem.k3 * terms.point_exposure_gradient;
   if (terms.interest.mass > 0.0) {
     // Eq. 8 and 9: the residual is ∇_iH / (2 k1 A1).
@@ -34,8 +41,18 @@ bool ArrivedFromTransit(const CoverageProblem& problem, const AgentTerms& terms)
 }
 
 void ApplyTransit(const CoverageProblem& problem, AgentTerms& terms) {
-  terms.gradient -= problem.k3_transit * terms.point_exposure_gradient;
-  terms.exposure_weight += problem.k3_transit;
+  // Only the part of -∇φ2 across J's gradient: it bends the path around an
+  // observer, never pushes the robot back (J still rises at first order).
+  const double norm = terms.gradient.norm();
+  if (!(norm > 0.0)) return;
+  const Vec2 along = terms.gradient / norm;
+  const Vec2 away = -terms.point_exposure_gradient;
+  Vec2 bend = problem.k3_transit * (away - away.dot(along) * along);
+  // At most kMaxTransitBend off J's gradient: the robot keeps half its pace
+  // towards its goal and cannot circle an observer for ever.
+  const double largest = std::tan(kMaxTransitBend_rad) * norm;
+  if (bend.norm() > largest) bend *= largest / bend.norm();
+  terms.gradient += bend;
 }
 
 Evaluation Evaluate(const CoverageProblem& problem, std::span<const Vec2> positions) {

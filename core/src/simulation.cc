@@ -63,14 +63,12 @@ Simulation::Simulation(const Scenario& scenario)
 std::vector<TeamMemberState> Simulation::Team() {
   std::vector<TeamMemberState> team;
   ascent_.clear();
-  exposure_weights_.clear();
   for (std::size_t i = 0; i < positions_.size(); ++i) {
     AgentTerms terms = evaluation_.agents[i];
     if (in_transit_[i]) ApplyTransit(problem_, terms);
     team.push_back(MakeMemberState(problem_, terms, positions_[i], radii_[i], max_speeds_mps_[i]));
     team.back().step_metric = dampings_[i].metric;
     ascent_.push_back(terms.gradient);
-    exposure_weights_.push_back(terms.exposure_weight);
   }
   return team;
 }
@@ -170,30 +168,23 @@ void Simulation::RecordSeparations(const std::vector<Vec2>& before) {
 bool Simulation::Step() {
   if (converged() || singular()) return false;
   const double dt_s = scenario_.controller.period_s();
-  // Each step ascends H - Σ w_i φ2(x_i) with the weights w_i of its start
-  // (J itself unless robots are in transit, H when k3 = k3t = 0), a sum of
-  // integrals of its size; below this a change is round-off.
-  const auto step_objective = [this](const Evaluation& e) {
-    double value = e.H;
-    for (std::size_t i = 0; i < e.agents.size(); ++i) {
-      if (exposure_weights_[i] > 0.0) value -= exposure_weights_[i] * e.agents[i].point_exposure;
-    }
-    return value;
-  };
-  const double start_objective = step_objective(evaluation_);
-  const double roundoff = 1e-12 * std::max(1.0, std::abs(start_objective));
+  // J (H when k3 = 0) is a sum of integrals of size ~|J|; below this a change is round-off.
+  const double roundoff = 1e-12 * std::max(1.0, std::abs(evaluation_.J));
   last_halvings_ = 0;
   const std::vector<Vec2> before = positions_;
   for (double fraction = 1.0; last_halvings_ <= kMaxHalvings; fraction *= 0.5) {
     std::vector<Vec2> next = Candidate(fraction);
     Evaluation candidate = Evaluate(problem_, next);
-    if (step_objective(candidate) >= start_objective - roundoff) {
+    if (candidate.J >= evaluation_.J - roundoff) {
       positions_ = std::move(next);
       evaluation_ = std::move(candidate);
       break;
     }
     ++last_halvings_;
   }
+  // Bends in transit raise J only robot by robot; where the team's step
+  // cannot, transit ends and the team follows J.
+  if (last_halvings_ > kMaxHalvings) in_transit_.assign(in_transit_.size(), false);
   time_s_ += dt_s;
   ++steps_;
   for (std::size_t i = 0; i < positions_.size(); ++i) speeds_mps_[i] = (positions_[i] - before[i]).norm() / dt_s;

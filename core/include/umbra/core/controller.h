@@ -20,12 +20,11 @@ struct ControllerOptions {
   /// that being where the observers look costs while on the way (0: the
   /// paper's H). Units: H's per unit of φ2.
   double path_exposure_weight = 0.0;
-  /// k3t >= 0, beyond the paper: extra exposure weight while a robot is in
-  /// transit. Robot i ascends with k3 + k3t·τ_i, τ_i = min(1, |∇_iH|/scale_i
-  /// / (0.1·diameter(E))): the whole of k3t while the paper's direction asks
-  /// for more than a tenth of the region, fading to 0 at its goal, so that
-  /// robots detour around observers on the way and still end at a KKT point
-  /// of J. Same units as k3.
+  /// k3t >= 0, beyond the paper: how hard a robot bends around observers in
+  /// transit. Until J's direction first asks it for at most 0.1·diameter(E),
+  /// robot i ascends ∇_iJ + k3t·(-∇φ2(x_i))⊥, the part of -∇φ2 across ∇_iJ,
+  /// turned at most 60° off ∇_iJ: J still rises, and the robot ends at a KKT
+  /// point of J. Same units as k3; it bites once k3t·|∇φ2| nears |∇_iJ|.
   double transit_exposure_weight = 0.0;
 
   double period_s() const { return 1.0 / rate_hz; }

@@ -21,9 +21,9 @@ struct CoverageProblem {
   /// k3 (ControllerOptions::path_exposure_weight): the controller ascends
   /// J = H - k3·Σ_i φ2(x_i). 0: J = H, the paper.
   double k3 = 0.0;
-  /// k3t (ControllerOptions::transit_exposure_weight): the extra weight of
-  /// φ2 for a robot in transit, until J's direction asks it for no more than
-  /// transit_fade_m (0.1·diameter(E)).
+  /// k3t (ControllerOptions::transit_exposure_weight): how hard a robot in
+  /// transit bends around observers, until J's direction asks it for no more
+  /// than transit_fade_m (0.1·diameter(E)).
   double k3_transit = 0.0;
   double transit_fade_m = 1.0;
 };
@@ -36,8 +36,6 @@ struct AgentTerms {
   /// ∇_i J = ∇_i H (Eq. 7) - k3·∇φ2(x_i): what the controller ascends.
   Vec2 gradient = Vec2::Zero();
   double point_exposure = 0.0;  ///< φ2(x_i): the observers' density where the robot is
-  /// The weight of φ2(x_i) in `gradient`: k3, plus k3t in transit.
-  double exposure_weight = 0.0;
   Vec2 point_exposure_gradient = Vec2::Zero();  ///< ∇φ2(x_i), per metre
   /// ζ_i = k2·A2 / (k1·A1) (Eq. 9); nullopt when A1 = 0.
   std::optional<double> zeta;
@@ -69,7 +67,8 @@ AgentTerms EvaluateAgent(const CoverageProblem& problem, const Vec2& x, ConvexPo
 /// ApplyTransit) asks for at most problem.transit_fade_m, or its cell is empty.
 bool ArrivedFromTransit(const CoverageProblem& problem, const AgentTerms& terms);
 
-/// A robot in transit ascends with k3 + k3t: gradient -= k3t·∇φ2(x_i).
+/// A robot in transit bends its gradient around observers: it adds
+/// k3t·(-∇φ2(x_i)) across J's gradient, at most 60° off it.
 void ApplyTransit(const CoverageProblem& problem, AgentTerms& terms);
 
 /// Cells, integrals, H and all gradients for a configuration. O(n log n + n·m·g).

@@ -67,14 +67,15 @@ class Simulation {
   double max_normalized_direction_m() const;
   /// Step halvings the last Step() needed to keep H non-decreasing.
   int last_halvings() const { return last_halvings_; }
-  /// Robot i is still in transit (transit_exposure_weight > 0, it has not yet
-  /// come within 0.1·diameter(E) of its goal nor stalled on the way).
+  /// Robot i is still in transit (transit_exposure_weight > 0; it has not yet
+  /// come within 0.1·diameter(E) of its goal, stalled, or been in a team step
+  /// that could not raise J).
   bool in_transit(std::size_t i) const { return in_transit_[i]; }
 
  private:
   void Refresh();
-  /// The team as the controller sees it: dampings, and transit terms for
-  /// robots in transit (ascent_ and exposure_weights_ follow).
+  /// The team as the controller sees it: dampings, and the transit bend for
+  /// robots in transit (ascent_ follows).
   std::vector<TeamMemberState> Team();
   /// With bodies, a robot alone keeps the agents' closing-speed bounds
   /// (contact_safety.h) on information of their design ages, so that both
@@ -95,8 +96,7 @@ class Simulation {
   std::vector<double> speeds_mps_;  ///< each robot's speed over the last step
   Evaluation evaluation_;
   std::vector<bool> in_transit_;
-  std::vector<Vec2> ascent_;               ///< the gradient each robot ascends
-  std::vector<double> exposure_weights_;   ///< its weight of φ2 (k3, + k3t in transit)
+  std::vector<Vec2> ascent_;  ///< the gradient each robot ascends (bent in transit)
   std::vector<AgentControl> controls_;
   double time_s_ = 0.0;
   int steps_ = 0;
