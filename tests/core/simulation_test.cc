@@ -6,6 +6,7 @@
 #include <string>
 
 #include "test_support.h"
+#include "umbra/core/path_exposure.h"
 
 namespace umbra {
 namespace {
@@ -208,6 +209,42 @@ TEST(Simulation, TeamUnderStrongAvoidanceEndsWithBoundaryRobotsAtKktPoints) {
   for (std::size_t i = 0; i < x.size(); ++i) {
     for (std::size_t j = i + 1; j < x.size(); ++j) EXPECT_GT((x[i] - x[j]).norm(), 0.5);
   }
+}
+
+// The run's cumulative exposure Σ_i ∫ φ2(x_i(t)) dt, from its own steps.
+double RunToEnd(const Scenario& scenario, Simulation& sim) {
+  PathExposure exposure(MakeProblem(scenario).avoid, scenario.robots.size());
+  const auto sample = [&] {
+    for (std::size_t i = 0; i < sim.positions().size(); ++i) exposure.Sample(i, sim.time_s(), sim.positions()[i]);
+  };
+  sample();
+  while (sim.time_s() < scenario.controller.max_time_s && sim.Step()) sample();
+  return exposure.team_cumulative();
+}
+
+// scenarios/detour.yaml: an observer on the straight routes. In transit the
+// robots bend around it, are seen much less, and end where the paper's end.
+TEST(SimulationPathExposure, DetourScenarioBendsAroundTheObserverAndEndsAtTheSameKktPoint) {
+  const Scenario bent = LoadScenario(std::filesystem::path(UMBRA_SOURCE_DIR) / "scenarios/detour.yaml");
+  ASSERT_GT(bent.controller.transit_exposure_weight, 0.0);
+  Scenario straight = bent;
+  straight.controller.transit_exposure_weight = 0.0;
+  Simulation paper(straight);
+  const double seen_straight = RunToEnd(straight, paper);
+  Simulation sim(bent);
+  const double seen_bent = RunToEnd(bent, sim);
+  ASSERT_TRUE(paper.converged());
+  ASSERT_TRUE(sim.converged());
+  EXPECT_LE(seen_bent, 0.7 * seen_straight);
+  EXPECT_NEAR(sim.evaluation().H, paper.evaluation().H, 0.05 * std::abs(paper.evaluation().H));
+  for (std::size_t i = 0; i < bent.robots.size(); ++i) EXPECT_FALSE(sim.in_transit(i)) << "robot " << i;
+  ExpectKkt(bent, sim);
+}
+
+TEST(SimulationPathExposure, BentRunStillRaisesJEveryStepAndStaysInside) {
+  const Scenario bent = LoadScenario(std::filesystem::path(UMBRA_SOURCE_DIR) / "scenarios/detour.yaml");
+  Simulation sim(bent);
+  RunChecked(bent, sim);
 }
 
 }  // namespace

@@ -43,6 +43,13 @@ target_compile_definitions(bodies_test PRIVATE
   UMBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(bodies_test umbra umbra-agent umbra-sim)
 
+# Cumulative exposure: launch of scenarios/detour.yaml, bent paths, against simulate (domain 163).
+umbra_add_test(exposure_run LIBS umbra::supervisor umbra::core LABELS integration)
+target_compile_definitions(exposure_run_test PRIVATE
+  UMBRA_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  UMBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(exposure_run_test umbra umbra-agent umbra-sim)
+
 # DDS Security: umbra keys, a secure team, an outsider, refused identities (domains 131-132).
 umbra_add_test(security LIBS umbra::supervisor umbra::core LABELS integration)
 target_compile_definitions(security_test PRIVATE
