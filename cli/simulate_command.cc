@@ -149,6 +149,7 @@ int RunSimulate(const SimulateOptions& options) {
   report::FigureOptions figure;
   figure.shading_cells = options.shading_cells;
   figure.title = scenario.name;
+  figure.note = report::RunNote(scenario, sim.evaluation().H, sim.evaluation().J, exposure.team_cumulative());
   run.WriteFileAtomically("figure.svg", report::RenderFigure(scenario, cells, tracks, figure));
   report::WriteReplay(run, scenario);
   run.WriteSummary(Summary(scenario, sim, initial, exposure, wall_s(), g_interrupted != 0));

@@ -31,5 +31,5 @@ robots:
 
 # path_exposure_weight (k3) would also weigh φ2 where the robots end;
 # transit_exposure_weight (k3t) acts only on the way.
-controller: {gain: 1.0, rate_hz: 10, tolerance: 1e-4, max_time_s: 300, transit_exposure_weight: 1000}
+controller: {gain: 1.0, rate_hz: 10, tolerance: 1e-4, max_time_s: 300, transit_exposure_weight: 10000}
 hardware: {max_speed_mps: 0.5}

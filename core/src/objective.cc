@@ -7,8 +7,9 @@
 namespace umbra {
 namespace {
 
-// How far a robot in transit may turn from J's gradient (cos 60° = 1/2).
-constexpr double kMaxTransitBend_rad = M_PI / 3.0;
+// How far a robot in transit may turn from J's gradient: 30° keeps 87% of its pace
+// towards its goal (60° sent robots into the walls, where others took their cells).
+constexpr double kMaxTransitBend_rad = M_PI / 6.0;
 
 }  // namespace
 
@@ -48,8 +49,8 @@ void ApplyTransit(const CoverageProblem& problem, AgentTerms& terms) {
   const Vec2 along = terms.gradient / norm;
   const Vec2 away = -terms.point_exposure_gradient;
   Vec2 bend = problem.k3_transit * (away - away.dot(along) * along);
-  // At most kMaxTransitBend off J's gradient: the robot keeps half its pace
-  // towards its goal and cannot circle an observer for ever.
+  // At most kMaxTransitBend off J's gradient: the robot keeps going towards
+  // its goal and cannot circle an observer for ever.
   const double largest = std::tan(kMaxTransitBend_rad) * norm;
   if (bend.norm() > largest) bend *= largest / bend.norm();
   terms.gradient += bend;

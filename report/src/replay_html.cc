@@ -97,6 +97,38 @@ nlohmann::json Means(const GaussianMixture& mixture) {
   return Points(means);
 }
 
+// φ2 at each robot in each frame, in kSeenLevels steps of the largest met
+// (svg_figure.cc draws the same shades); empty when no observer sees a path
+// (below 1e-3 of its peak).
+constexpr int kSeenLevels = 8;
+
+nlohmann::json SeenLevels(const Scenario& scenario, const ReplayFrames& frames, double* largest) {
+  PreparedMixture avoid = PreparedMixture::From(scenario.avoid);
+  avoid.floor = 0.0;
+  double peak = 0.0;
+  for (const GaussianComponent& c : scenario.avoid.components) peak = std::max(peak, avoid.Value(c.mean));
+  *largest = 0.0;
+  for (const auto& row : frames.positions) {
+    for (const std::optional<Vec2>& p : row) {
+      if (p) *largest = std::max(*largest, avoid.Value(*p));
+    }
+  }
+  nlohmann::json levels = nlohmann::json::array();
+  if (!(peak > 0.0) || *largest < 1e-3 * peak) {
+    *largest = 0.0;
+    return levels;
+  }
+  for (const auto& row : frames.positions) {
+    nlohmann::json frame = nlohmann::json::array();
+    for (const std::optional<Vec2>& p : row) {
+      frame.push_back(p ? std::min(kSeenLevels, static_cast<int>(std::floor(kSeenLevels * avoid.Value(*p) / *largest)))
+                        : 0);
+    }
+    levels.push_back(std::move(frame));
+  }
+  return levels;
+}
+
 nlohmann::json ReplayData(const Scenario& scenario, const ReplayFrames& frames) {
   const double quantum_m = std::pow(10.0, std::floor(std::log10(scenario.region.Diameter())) - 5);
   nlohmann::json ids = nlohmann::json::array(), t = nlohmann::json::array();
@@ -110,6 +142,8 @@ nlohmann::json ReplayData(const Scenario& scenario, const ReplayFrames& frames) 
     }
     radii.push_back(radius_m);
   }
+  double seen_top = 0.0;
+  const nlohmann::json seen = SeenLevels(scenario, frames, &seen_top);
   for (std::size_t f = 0; f < frames.t_s.size(); ++f) {
     t.push_back(RoundSignificant(frames.t_s[f], 9));
     h.push_back(frames.h[f] ? nlohmann::json(RoundSignificant(*frames.h[f], 9)) : nlohmann::json());
@@ -129,7 +163,9 @@ nlohmann::json ReplayData(const Scenario& scenario, const ReplayFrames& frames) 
           {"touching", TouchingGap_m(scenario)},
           {"t", t},
           {"H", h},
-          {"frames", rows}};
+          {"frames", rows},
+          {"seen", seen},
+          {"seen_top", seen_top}};
 }
 
 // Opens a CSV whose header starts with `first_columns`; returns its column count.
@@ -227,7 +263,8 @@ std::string RenderReplay(const Scenario& scenario, const ReplayInput& input,
       << "<p class=\"info\"><span id=\"robot-count\"></span> robots, <span "
          "id=\"frame-count\"></span> "
          "frames; t = <span id=\"time-label\">-</span> s, H = <span id=\"h-label\">-</span>"
-         " (red region, blue Voronoi cells, black paths, &#9661; interest, &#9651; avoid)</p>\n"
+         " (red region, blue Voronoi cells, black paths, shaded red where an observer sees them,"
+         " &#9661; interest, &#9651; avoid)<span id=\"seen-label\"></span></p>\n"
       << "<div class=\"controls\"><button id=\"play\" type=\"button\">Play</button>"
          "<input id=\"slider\" type=\"range\" min=\"0\" max=\"0\" value=\"0\" aria-label=\"time\">"
          "<select id=\"speed\" aria-label=\"speed\"><option value=\"0.25\">0.25x</option>"

@@ -136,18 +136,30 @@ inline constexpr std::string_view kReplayScript = R"js(
     tctx.restore();
     trailFrame = snapshots[s] ? s : 0;
   }
+  // Level 0: black; levels 1..8: the shades of red of figure.svg (D.seen).
+  function seenColour(level) {
+    var s = level / 8, c = [198, 40, 40];
+    return 'rgb(' + c.map(function (v) { return Math.round(255 - s * (255 - v)); }).join(',') + ')';
+  }
   function drawSegments(from, to) {
-    tctx.strokeStyle = '#000'; tctx.lineWidth = 1.2; tctx.lineJoin = 'round';
-    tctx.beginPath();
-    for (var r = 0; r < n; r++) {
-      var prev = position(from, r);
-      for (var g = from + 1; g <= to; g++) {
-        var p = position(g, r);
-        if (p && prev) { tctx.moveTo(X(prev), Y(prev)); tctx.lineTo(X(p), Y(p)); }
-        if (p) prev = p;
+    tctx.lineJoin = 'round'; tctx.lineCap = 'round';
+    for (var level = 0; level <= (D.seen.length ? 8 : 0); level++) {
+      tctx.strokeStyle = level ? seenColour(level) : '#000'; tctx.lineWidth = level ? 3 : 1.2;
+      tctx.beginPath();
+      for (var r = 0; r < n; r++) {
+        var prev = position(from, r);
+        for (var g = from + 1; g <= to; g++) {
+          var p = position(g, r);
+          var at = D.seen.length ? D.seen[g][r] : 0;
+          if (p && prev && (level === 0 || at === level)) { tctx.moveTo(X(prev), Y(prev)); tctx.lineTo(X(p), Y(p)); }
+          if (p) prev = p;
+        }
       }
+      tctx.stroke();
     }
-    tctx.stroke();
+  }
+  if (D.seen.length) {
+    document.getElementById('seen-label').textContent = '; darkest red: \u03c6\u2082 = ' + D.seen_top.toPrecision(3);
   }
   function extendTrails(f) {
     if (trailFrame < 0 || f < trailFrame) restoreTrails(f);

@@ -163,6 +163,67 @@ std::vector<Vec2> DropSubPixelSteps(const Canvas& canvas, const std::vector<Vec2
   return out;
 }
 
+// Path exposure (docs/paper.md, "Beyond the paper: cumulative exposure"):
+// each path is overdrawn where an observer sees it, in kSeenLevels shades of
+// red by φ2 at the segment, the darkest at the largest φ2 met on any path.
+constexpr int kSeenLevels = 8;
+constexpr double kUnseen = 1e-3;
+constexpr int kSeenRgb[3] = {198, 40, 40};
+
+struct SeenScale {
+  PreparedMixture avoid;
+  double largest = 0.0;  ///< the largest φ2 on any drawn path
+  int Level(const Vec2& q) const {
+    return largest > 0.0 ? static_cast<int>(std::floor(kSeenLevels * avoid.Value(q) / largest)) : 0;
+  }
+};
+
+SeenScale MakeSeenScale(const Scenario& scenario, const std::vector<std::vector<Vec2>>& paths) {
+  SeenScale scale{PreparedMixture::From(scenario.avoid), 0.0};
+  if (scenario.avoid.components.empty()) return scale;
+  // Only the components colour (a floor is the same everywhere).
+  scale.avoid.floor = 0.0;
+  double peak = 0.0;
+  for (const GaussianComponent& c : scenario.avoid.components) peak = std::max(peak, scale.avoid.Value(c.mean));
+  for (const auto& path : paths) {
+    for (const Vec2& q : path) scale.largest = std::max(scale.largest, scale.avoid.Value(q));
+  }
+  // Paths no observer sees (below kUnseen of its peak) stay black.
+  if (scale.largest < kUnseen * peak) scale.largest = 0.0;
+  return scale;
+}
+
+// Runs of segments at one level >= 1, one polyline each.
+void DrawSeenPath(const Canvas& canvas, const SeenScale& scale, const std::vector<Vec2>& path,
+                  std::ostringstream& out) {
+  std::size_t k = 0;
+  while (k + 1 < path.size()) {
+    const int level = std::min(kSeenLevels, scale.Level(0.5 * (path[k] + path[k + 1])));
+    std::size_t end = k + 1;
+    while (end + 1 < path.size() && std::min(kSeenLevels, scale.Level(0.5 * (path[end] + path[end + 1]))) == level) {
+      ++end;
+    }
+    if (level >= 1) {
+      const std::vector<Vec2> run(path.begin() + static_cast<std::ptrdiff_t>(k),
+                                  path.begin() + static_cast<std::ptrdiff_t>(end) + 1);
+      out << "<polyline class=\"seen\" stroke=\"" << Tint(kSeenRgb, static_cast<double>(level) / kSeenLevels)
+          << "\" points=\"" << canvas.Points(run) << "\"/>\n";
+    }
+    k = end;
+  }
+}
+
+// The shades and the φ2 they stand for, in the top margin.
+void DrawSeenLegend(const Canvas& canvas, const SeenScale& scale, std::ostringstream& out) {
+  const double x0 = canvas.width() - 30.0 - 10.0 * kSeenLevels - 150.0;
+  for (int level = 1; level <= kSeenLevels; ++level) {
+    out << "<rect x=\"" << x0 + 10.0 * (level - 1) << "\" y=\"9\" width=\"10\" height=\"8\" fill=\""
+        << Tint(kSeenRgb, static_cast<double>(level) / kSeenLevels) << "\"/>\n";
+  }
+  out << "<text class=\"caption\" x=\"" << x0 + 10.0 * kSeenLevels + 4.0 << "\" y=\"17\">seen: \u03c6\u2082 on the path, to "
+      << scale.largest << "</text>\n";
+}
+
 // Each robot's body at its final position, to scale, and a bar across every
 // contact (bodies within TouchingGap_m).
 void DrawBodies(const Scenario& scenario, const Canvas& canvas, const std::vector<RobotTrack>& tracks,
@@ -195,6 +256,15 @@ void DrawBodies(const Scenario& scenario, const Canvas& canvas, const std::vecto
 
 }  // namespace
 
+std::string RunNote(const Scenario& scenario, double h_final, double j_final, double cumulative_exposure) {
+  std::ostringstream note;
+  note.precision(4);
+  note << "H " << h_final;
+  if (scenario.controller.path_exposure_weight > 0.0) note << ", J " << j_final;
+  note << ", seen " << cumulative_exposure;
+  return note.str();
+}
+
 std::string RenderFigure(const Scenario& scenario, const std::vector<ConvexPolygon>& final_cells,
                          const std::vector<RobotTrack>& tracks, const FigureOptions& options) {
   const Box box = scenario.region.BoundingBox();
@@ -207,6 +277,7 @@ std::string RenderFigure(const Scenario& scenario, const std::vector<ConvexPolyg
       << "<style>.region{fill:none;stroke:#d32f2f;stroke-width:2}"
          ".cell{fill:none;stroke:#1565c0;stroke-width:1.2}"
          ".track{fill:none;stroke:#000;stroke-width:1.2}"
+         ".seen{fill:none;stroke-width:3;stroke-linecap:round;stroke-linejoin:round}"
          ".interest{fill:none;stroke:#000;stroke-width:1.4}"
          ".avoid{fill:none;stroke:#000;stroke-width:1.4}"
          ".start{fill:#fff;stroke:#000;stroke-width:1}"
@@ -226,13 +297,16 @@ std::string RenderFigure(const Scenario& scenario, const std::vector<ConvexPolyg
   for (const GaussianComponent& c : scenario.interest.components) DrawMarker(canvas, c.mean, true, out);
   for (const GaussianComponent& c : scenario.avoid.components) DrawMarker(canvas, c.mean, false, out);
   const Vec2 centre = scenario.region.Centroid();
-  for (const RobotTrack& track : tracks) {
-    const Vec2 start = canvas.Map(track.path.front());
-    out << "<polyline class=\"track\" points=\""
-        << canvas.Points(DropSubPixelSteps(canvas, Decimate(track.path))) << "\"/>\n"
-        << "<circle class=\"start\" cx=\"" << start.x() << "\" cy=\"" << start.y()
-        << "\" r=\"2.5\"/>\n";
+  std::vector<std::vector<Vec2>> drawn;
+  for (const RobotTrack& track : tracks) drawn.push_back(DropSubPixelSteps(canvas, Decimate(track.path)));
+  const SeenScale seen = MakeSeenScale(scenario, drawn);
+  for (std::size_t t = 0; t < tracks.size(); ++t) {
+    const Vec2 start = canvas.Map(tracks[t].path.front());
+    out << "<polyline class=\"track\" points=\"" << canvas.Points(drawn[t]) << "\"/>\n";
+    if (seen.largest > 0.0) DrawSeenPath(canvas, seen, drawn[t], out);
+    out << "<circle class=\"start\" cx=\"" << start.x() << "\" cy=\"" << start.y() << "\" r=\"2.5\"/>\n";
   }
+  if (seen.largest > 0.0) DrawSeenLegend(canvas, seen, out);
   DrawBodies(scenario, canvas, tracks, out);
   for (const RobotTrack& track : tracks) {
     const Vec2 end = canvas.Map(track.path.back());
@@ -249,7 +323,7 @@ std::string RenderFigure(const Scenario& scenario, const std::vector<ConvexPolyg
     out << "<text class=\"caption\" x=\"" << canvas.width() / 2 << "\" y=\""
         << canvas.plot_height() + 12 << "\" text-anchor=\"middle\">" << EscapeXml(options.title)
         << "  (k1 = " << scenario.k1 << ", k2 = " << scenario.k2 << ", " << tracks.size()
-        << " robots)</text>\n";
+        << " robots)" << (options.note.empty() ? "" : "  " + EscapeXml(options.note)) << "</text>\n";
   }
   out << "</svg>\n";
   return out.str();

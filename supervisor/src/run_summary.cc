@@ -112,6 +112,8 @@ void WriteRunOutputs(report::RunDirectory& run, const Scenario& scenario,
   run.WriteSummary(summary);
   report::FigureOptions figure;
   figure.title = scenario.name;
+  figure.note = report::RunNote(scenario, result.h_final, result.j_final,
+                                std::accumulate(result.cumulative_exposure.begin(), result.cumulative_exposure.end(), 0.0));
   std::vector<report::RobotTrack> tracks;
   for (const report::RobotTrack& t : result.tracks) {
     if (!t.path.empty()) tracks.push_back(t);

@@ -131,6 +131,31 @@ TEST_F(ReplayHtml, PageReportsTheCountsAndEmbedsMatchingData) {
   EXPECT_EQ(data["name"], "three-robots");
 }
 
+// Robot 1 walks over the observer at (1, 1); robot 4 stays at (3.5, 2.5).
+TEST_F(ReplayHtml, EachFrameSaysHowHardTheObserverSeesEachRobot) {
+  ReplayInput input;
+  for (int k = 0; k <= 10; ++k) {
+    input.poses.push_back({0.1 * k, RobotId(1), Vec2(0.2 + 0.16 * k, 0.2 + 0.16 * k)});
+    input.poses.push_back({0.1 * k, RobotId(4), Vec2(3.5, 2.5)});
+  }
+  const nlohmann::json data = EmbeddedData(RenderReplay(scenario_, input, {}));
+  ASSERT_EQ(data["seen"].size(), 11u);
+  // φ2 peaks at (1, 1), robot 1's position at k = 5: the darkest shade there.
+  EXPECT_EQ(data["seen"][5][0], 8);
+  EXPECT_EQ(data["seen"][0][0], 0);
+  for (const auto& frame : data["seen"]) EXPECT_EQ(frame[1], 0);
+  const double peak = 0.1 / (2.0 * M_PI * 0.1);
+  EXPECT_NEAR(data["seen_top"].get<double>(), peak, 1e-9 * peak);
+}
+
+TEST_F(ReplayHtml, PathsNoObserverSeesCarryNoShades) {
+  ReplayInput input;
+  for (int k = 0; k <= 10; ++k) input.poses.push_back({0.1 * k, RobotId(4), Vec2(3.5, 0.5 + 0.2 * k)});
+  const nlohmann::json data = EmbeddedData(RenderReplay(scenario_, input, {}));
+  EXPECT_TRUE(data["seen"].empty());
+  EXPECT_EQ(data["seen_top"], 0.0);
+}
+
 TEST_F(ReplayHtml, PageIsSelfContained) {
   const std::string page = RenderReplay(scenario_, SyntheticRun(3, 40), {});
   EXPECT_THAT(page, Not(HasSubstr("://")));  // no http(s), file or any other URL

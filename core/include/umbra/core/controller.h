@@ -23,7 +23,7 @@ struct ControllerOptions {
   /// k3t >= 0, beyond the paper: how hard a robot bends around observers in
   /// transit. Until J's direction first asks it for at most 0.1·diameter(E),
   /// robot i ascends ∇_iJ + k3t·(-∇φ2(x_i))⊥, the part of -∇φ2 across ∇_iJ,
-  /// turned at most 60° off ∇_iJ: J still rises, and the robot ends at a KKT
+  /// turned at most 30° off ∇_iJ: J still rises, and the robot ends at a KKT
   /// point of J. Same units as k3; it bites once k3t·|∇φ2| nears |∇_iJ|.
   double transit_exposure_weight = 0.0;
 

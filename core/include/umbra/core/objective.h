@@ -68,7 +68,7 @@ AgentTerms EvaluateAgent(const CoverageProblem& problem, const Vec2& x, ConvexPo
 bool ArrivedFromTransit(const CoverageProblem& problem, const AgentTerms& terms);
 
 /// A robot in transit bends its gradient around observers: it adds
-/// k3t·(-∇φ2(x_i)) across J's gradient, at most 60° off it.
+/// k3t·(-∇φ2(x_i)) across J's gradient, at most 30° off it.
 void ApplyTransit(const CoverageProblem& problem, AgentTerms& terms);
 
 /// Cells, integrals, H and all gradients for a configuration. O(n log n + n·m·g).
