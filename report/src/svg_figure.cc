@@ -215,7 +215,7 @@ void DrawSeenPath(const Canvas& canvas, const SeenScale& scale, const std::vecto
 
 // The shades and the φ2 they stand for, in the top margin.
 void DrawSeenLegend(const Canvas& canvas, const SeenScale& scale, std::ostringstream& out) {
-  const double x0 = canvas.width() - 30.0 - 10.0 * kSeenLevels - 150.0;
+  const double x0 = canvas.width() - 30.0 - 10.0 * kSeenLevels - 210.0;
   for (int level = 1; level <= kSeenLevels; ++level) {
     out << "<rect x=\"" << x0 + 10.0 * (level - 1) << "\" y=\"9\" width=\"10\" height=\"8\" fill=\""
         << Tint(kSeenRgb, static_cast<double>(level) / kSeenLevels) << "\"/>\n";

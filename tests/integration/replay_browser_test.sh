@@ -47,12 +47,16 @@ frames=$((times < kMaxFrames ? times : kMaxFrames))
 echo "run: $robots robots, $frames frames expected"
 
 # 2. The browser: the DOM after the scripts ran, and screenshots, at two slider positions.
+# The page is a file: the browser runs without a network where it can (a
+# network namespace of its own), so nothing it tries leaves this machine.
+isolate=()
+if unshare -n true 2>/dev/null; then isolate=(unshare -n); fi
 open_page() {  # open_page FRACTION NAME: writes NAME.dom, NAME.png, NAME.log
   local flags=(--headless --no-sandbox --disable-gpu --no-first-run --disable-background-networking
                --disable-component-update --disable-sync --disable-quic --enable-logging=stderr --v=0)
-  "$browser" "${flags[@]}" --user-data-dir="$(mktemp -d "$work/profile.XXXXXX")" \
+  "${isolate[@]}" "$browser" "${flags[@]}" --user-data-dir="$(mktemp -d "$work/profile.XXXXXX")" \
     --dump-dom "file://$page#t=$1" >"$work/$2.dom" 2>"$work/$2.log"
-  "$browser" "${flags[@]}" --user-data-dir="$(mktemp -d "$work/profile.XXXXXX")" \
+  "${isolate[@]}" "$browser" "${flags[@]}" --user-data-dir="$(mktemp -d "$work/profile.XXXXXX")" \
     --window-size=800,1000 --screenshot="$work/$2.png" "file://$page#t=$1" >>"$work/$2.log" 2>&1
 }
 open_page 0.0 start
