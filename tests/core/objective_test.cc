@@ -62,34 +62,13 @@ Configuration MakeConfiguration(const ObjectiveCase& c) {
 
 class Objective : public ::testing::TestWithParam<ObjectiveCase> {};
 
-TEST_P(Objective, GradientMatchesCentralDifferencesOfH) {
-  Configuration c = MakeConfiguration(GetParam());
+// Each robot's gradient against central differences of the objective the
+// controller ascends (J, which is H when k3 = 0).
+void ExpectGradientsMatchCentralDifferences(const Configuration& c) {
   const Evaluation eval = Evaluate(c.problem, c.positions);
   double largest = 0.0;
   for (const AgentTerms& a : eval.agents) largest = std::max(largest, a.gradient.norm());
   ASSERT_GT(largest, 0.0);
-  const double h = kStepFraction * c.problem.region.Diameter();
-  for (std::size_t i = 0; i < c.positions.size(); ++i) {
-    Vec2 difference;
-    for (int axis = 0; axis < 2; ++axis) {
-      std::vector<Vec2> plus = c.positions, minus = c.positions;
-      plus[i][axis] += h;
-      minus[i][axis] -= h;
-      difference[axis] = (Evaluate(c.problem, plus).H - Evaluate(c.problem, minus).H) / (2.0 * h);
-    }
-    EXPECT_LE((difference - eval.agents[i].gradient).norm(), kGradientTolerance * largest)
-        << "robot " << i << " gradient " << eval.agents[i].gradient.transpose()
-        << " central difference " << difference.transpose();
-  }
-}
-
-// Beyond the paper: J = H - k3·Σ φ2(x_i) (path_exposure_weight).
-TEST_P(Objective, GradientWithPathExposureMatchesCentralDifferencesOfJ) {
-  Configuration c = MakeConfiguration(GetParam());
-  c.problem.k3 = 1.5;
-  const Evaluation eval = Evaluate(c.problem, c.positions);
-  double largest = 0.0;
-  for (const AgentTerms& a : eval.agents) largest = std::max(largest, a.gradient.norm());
   const double h = kStepFraction * c.problem.region.Diameter();
   for (std::size_t i = 0; i < c.positions.size(); ++i) {
     Vec2 difference;
@@ -103,6 +82,19 @@ TEST_P(Objective, GradientWithPathExposureMatchesCentralDifferencesOfJ) {
         << "robot " << i << " gradient " << eval.agents[i].gradient.transpose()
         << " central difference " << difference.transpose();
   }
+}
+
+TEST_P(Objective, GradientMatchesCentralDifferencesOfH) {
+  const Configuration c = MakeConfiguration(GetParam());
+  ASSERT_EQ(c.problem.k3, 0.0);
+  ExpectGradientsMatchCentralDifferences(c);
+}
+
+// Beyond the paper: J = H - k3·Σ φ2(x_i) (path_exposure_weight).
+TEST_P(Objective, GradientWithPathExposureMatchesCentralDifferencesOfJ) {
+  Configuration c = MakeConfiguration(GetParam());
+  c.problem.k3 = 1.5;
+  ExpectGradientsMatchCentralDifferences(c);
 }
 
 TEST_P(Objective, PointExposureIsPhi2AtTheRobotWithItsGradient) {

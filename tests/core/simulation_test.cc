@@ -247,5 +247,21 @@ TEST(SimulationPathExposure, BentRunStillRaisesJEveryStepAndStaysInside) {
   RunChecked(bent, sim);
 }
 
+// Without exposure weights the controller is the paper's, unchanged: the run
+// of scenarios/two-robots.yaml as the code before them (90d3c85) made it.
+TEST(SimulationPathExposure, WithoutExposureWeightsTheRunIsTheOneBeforeThem) {
+  const Scenario s = LoadScenario(std::filesystem::path(UMBRA_SOURCE_DIR) / "scenarios/two-robots.yaml");
+  ASSERT_EQ(s.controller.path_exposure_weight, 0.0);
+  ASSERT_EQ(s.controller.transit_exposure_weight, 0.0);
+  Simulation sim(s);
+  while (sim.time_s() < s.controller.max_time_s && sim.Step()) {
+  }
+  EXPECT_EQ(sim.steps(), 748);
+  const double close_m = 1e-12 * s.region.Diameter();
+  EXPECT_LE((sim.positions()[0] - Vec2(2.1422051630690664, 2.6929682170678158)).norm(), close_m);
+  EXPECT_LE((sim.positions()[1] - Vec2(3.0971339952285732, 3.5130416134064846)).norm(), close_m);
+  EXPECT_NEAR(sim.evaluation().H, -0.1814843319103867, 1e-12);
+}
+
 }  // namespace
 }  // namespace umbra
