@@ -29,7 +29,9 @@ double SmallestGapAlong(const Vec2& a0, const Vec2& a1, double radius_a_m, const
 /// Monotonicity: ∇H·Δx >= 0 for every robot alone and every cluster, so H
 /// rises to first order; a step that would still lower H (too long for the
 /// local curvature) is halved until it does not. H therefore never decreases
-/// beyond round-off.
+/// beyond round-off; with path_exposure_weight k3 > 0 the same holds for
+/// J = H - k3·Σφ2(x_i) (Evaluation::J), and the transit bend, orthogonal to
+/// each robot's ∇J, keeps it so.
 ///
 /// Point robots (radius 0) follow the paper's flow, which may bring two of
 /// them onto one point (Sec. VII): once two come within 1e-9·diameter(E) of
@@ -65,7 +67,7 @@ class Simulation {
   int overlaps() const { return overlaps_; }
   /// Largest |d̂_i| over the team, metres.
   double max_normalized_direction_m() const;
-  /// Step halvings the last Step() needed to keep H non-decreasing.
+  /// Step halvings the last Step() needed to keep J (H when k3 = 0) non-decreasing.
   int last_halvings() const { return last_halvings_; }
   /// Robot i is still in transit (transit_exposure_weight > 0; it has not yet
   /// come within 0.1·diameter(E) of its goal, stalled, or been in a team step
