@@ -30,13 +30,13 @@ struct SimulateOptions {
 
 void Record(const Simulation& sim, const Scenario& scenario, report::RunDirectory& run,
             std::vector<report::RobotTrack>& tracks, PathExposure& exposure) {
+  const Evaluation& e = sim.evaluation();
   for (std::size_t i = 0; i < sim.positions().size(); ++i) {
     run.AppendPose(sim.time_s(), scenario.robots[i].id, sim.positions()[i]);
     tracks[i].path.push_back(sim.positions()[i]);
-    exposure.Sample(i, sim.time_s(), sim.positions()[i]);
+    exposure.SampleValue(i, sim.time_s(), e.agents[i].point_exposure);
   }
-  const Evaluation& e = sim.evaluation();
-  run.AppendObjective(sim.time_s(), e.H, e.coverage, e.exposure, exposure.rate(), e.J);
+  run.AppendObjective(sim.time_s(), e.H, e.coverage, e.exposure, e.point_exposure, e.J);
   run.Flush();
 }
 

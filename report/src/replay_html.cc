@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "replay_page.h"
+#include "seen_scale.h"
 
 namespace umbra::report {
 namespace {
@@ -97,33 +98,22 @@ nlohmann::json Means(const GaussianMixture& mixture) {
   return Points(means);
 }
 
-// φ2 at each robot in each frame, in kSeenLevels steps of the largest met
-// (svg_figure.cc draws the same shades); empty when no observer sees a path
-// (below 1e-3 of its peak).
-constexpr int kSeenLevels = 8;
-
+// φ2 at each robot in each frame, in the shades of figure.svg (seen_scale.h);
+// empty when no observer sees a path.
 nlohmann::json SeenLevels(const Scenario& scenario, const ReplayFrames& frames, double* largest) {
-  PreparedMixture avoid = PreparedMixture::From(scenario.avoid);
-  avoid.floor = 0.0;
-  double peak = 0.0;
-  for (const GaussianComponent& c : scenario.avoid.components) peak = std::max(peak, avoid.Value(c.mean));
-  *largest = 0.0;
+  std::vector<Vec2> points;
   for (const auto& row : frames.positions) {
     for (const std::optional<Vec2>& p : row) {
-      if (p) *largest = std::max(*largest, avoid.Value(*p));
+      if (p) points.push_back(*p);
     }
   }
+  const detail::SeenScale scale(scenario.avoid, points);
+  *largest = scale.largest();
   nlohmann::json levels = nlohmann::json::array();
-  if (!(peak > 0.0) || *largest < 1e-3 * peak) {
-    *largest = 0.0;
-    return levels;
-  }
+  if (scale.empty()) return levels;
   for (const auto& row : frames.positions) {
     nlohmann::json frame = nlohmann::json::array();
-    for (const std::optional<Vec2>& p : row) {
-      frame.push_back(p ? std::min(kSeenLevels, static_cast<int>(std::floor(kSeenLevels * avoid.Value(*p) / *largest)))
-                        : 0);
-    }
+    for (const std::optional<Vec2>& p : row) frame.push_back(p ? scale.Level(*p) : 0);
     levels.push_back(std::move(frame));
   }
   return levels;

@@ -4,6 +4,7 @@
 
 #include "umbra/core/contact_safety.h"
 #include "umbra/core/joint_projection.h"
+#include "seen_scale.h"
 
 #include <algorithm>
 #include <cmath>
@@ -166,41 +167,18 @@ std::vector<Vec2> DropSubPixelSteps(const Canvas& canvas, const std::vector<Vec2
 // Path exposure (docs/paper.md, "Beyond the paper: cumulative exposure"):
 // each path is overdrawn where an observer sees it, in kSeenLevels shades of
 // red by φ2 at the segment, the darkest at the largest φ2 met on any path.
-constexpr int kSeenLevels = 8;
-constexpr double kUnseen = 1e-3;
 constexpr int kSeenRgb[3] = {198, 40, 40};
-
-struct SeenScale {
-  PreparedMixture avoid;
-  double largest = 0.0;  ///< the largest φ2 on any drawn path
-  int Level(const Vec2& q) const {
-    return largest > 0.0 ? static_cast<int>(std::floor(kSeenLevels * avoid.Value(q) / largest)) : 0;
-  }
-};
-
-SeenScale MakeSeenScale(const Scenario& scenario, const std::vector<std::vector<Vec2>>& paths) {
-  SeenScale scale{PreparedMixture::From(scenario.avoid), 0.0};
-  if (scenario.avoid.components.empty()) return scale;
-  // Only the components colour (a floor is the same everywhere).
-  scale.avoid.floor = 0.0;
-  double peak = 0.0;
-  for (const GaussianComponent& c : scenario.avoid.components) peak = std::max(peak, scale.avoid.Value(c.mean));
-  for (const auto& path : paths) {
-    for (const Vec2& q : path) scale.largest = std::max(scale.largest, scale.avoid.Value(q));
-  }
-  // Paths no observer sees (below kUnseen of its peak) stay black.
-  if (scale.largest < kUnseen * peak) scale.largest = 0.0;
-  return scale;
-}
+using detail::kSeenLevels;
+using detail::SeenScale;
 
 // Runs of segments at one level >= 1, one polyline each.
 void DrawSeenPath(const Canvas& canvas, const SeenScale& scale, const std::vector<Vec2>& path,
                   std::ostringstream& out) {
   std::size_t k = 0;
   while (k + 1 < path.size()) {
-    const int level = std::min(kSeenLevels, scale.Level(0.5 * (path[k] + path[k + 1])));
+    const int level = scale.Level(0.5 * (path[k] + path[k + 1]));
     std::size_t end = k + 1;
-    while (end + 1 < path.size() && std::min(kSeenLevels, scale.Level(0.5 * (path[end] + path[end + 1]))) == level) {
+    while (end + 1 < path.size() && scale.Level(0.5 * (path[end] + path[end + 1])) == level) {
       ++end;
     }
     if (level >= 1) {
@@ -221,7 +199,7 @@ void DrawSeenLegend(const Canvas& canvas, const SeenScale& scale, std::ostringst
         << Tint(kSeenRgb, static_cast<double>(level) / kSeenLevels) << "\"/>\n";
   }
   out << "<text class=\"caption\" x=\"" << x0 + 10.0 * kSeenLevels + 4.0 << "\" y=\"17\">seen: \u03c6\u2082 on the path, to "
-      << scale.largest << "</text>\n";
+      << scale.largest() << "</text>\n";
 }
 
 // Each robot's body at its final position, to scale, and a bar across every
@@ -299,14 +277,16 @@ std::string RenderFigure(const Scenario& scenario, const std::vector<ConvexPolyg
   const Vec2 centre = scenario.region.Centroid();
   std::vector<std::vector<Vec2>> drawn;
   for (const RobotTrack& track : tracks) drawn.push_back(DropSubPixelSteps(canvas, Decimate(track.path)));
-  const SeenScale seen = MakeSeenScale(scenario, drawn);
+  std::vector<Vec2> points;
+  for (const std::vector<Vec2>& path : drawn) points.insert(points.end(), path.begin(), path.end());
+  const SeenScale seen(scenario.avoid, points);
   for (std::size_t t = 0; t < tracks.size(); ++t) {
     const Vec2 start = canvas.Map(tracks[t].path.front());
     out << "<polyline class=\"track\" points=\"" << canvas.Points(drawn[t]) << "\"/>\n";
-    if (seen.largest > 0.0) DrawSeenPath(canvas, seen, drawn[t], out);
+    if (!seen.empty()) DrawSeenPath(canvas, seen, drawn[t], out);
     out << "<circle class=\"start\" cx=\"" << start.x() << "\" cy=\"" << start.y() << "\" r=\"2.5\"/>\n";
   }
-  if (seen.largest > 0.0) DrawSeenLegend(canvas, seen, out);
+  if (!seen.empty()) DrawSeenLegend(canvas, seen, out);
   DrawBodies(scenario, canvas, tracks, out);
   for (const RobotTrack& track : tracks) {
     const Vec2 end = canvas.Map(track.path.back());

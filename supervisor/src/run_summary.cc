@@ -29,6 +29,11 @@ std::vector<std::pair<int, int>> FinalContacts(const Scenario& scenario, const S
   return contacts;
 }
 
+// Σ_i X_i of the robots of the mission.
+double TeamCumulativeExposure(const SupervisionResult& result) {
+  return std::accumulate(result.cumulative_exposure.begin(), result.cumulative_exposure.end(), 0.0);
+}
+
 }  // namespace
 
 void AddBridgeSeparations(const std::filesystem::path& logs, double supervised_since_unix_s, report::CsvLog& events,
@@ -101,8 +106,7 @@ nlohmann::json RunSummary(const Scenario& scenario, const std::string& mode,
           {"path_exposure_weight", scenario.controller.path_exposure_weight},
           {"J_initial", result.j_initial},
           {"J_final", result.j_final},
-          {"cumulative_exposure", std::accumulate(result.cumulative_exposure.begin(),
-                                                  result.cumulative_exposure.end(), 0.0)},
+          {"cumulative_exposure", TeamCumulativeExposure(result)},
           {"contacts", contacts},
           {"agents", agents}};
 }
@@ -112,8 +116,7 @@ void WriteRunOutputs(report::RunDirectory& run, const Scenario& scenario,
   run.WriteSummary(summary);
   report::FigureOptions figure;
   figure.title = scenario.name;
-  figure.note = report::RunNote(scenario, result.h_final, result.j_final,
-                                std::accumulate(result.cumulative_exposure.begin(), result.cumulative_exposure.end(), 0.0));
+  figure.note = report::RunNote(scenario, result.h_final, result.j_final, TeamCumulativeExposure(result));
   std::vector<report::RobotTrack> tracks;
   for (const report::RobotTrack& t : result.tracks) {
     if (!t.path.empty()) tracks.push_back(t);

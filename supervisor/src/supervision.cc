@@ -95,8 +95,6 @@ SupervisionResult Supervise(const Scenario& scenario, std::uint32_t mission_vers
     result.time_s = now_s - start_s;
     if (options.expected_now) expected = options.expected_now();
     Record(monitor, start_s, run, result, track_index, robot_index, exposure);
-    result.cumulative_exposure.clear();
-    for (std::size_t i = 0; i < scenario.robots.size(); ++i) result.cumulative_exposure.push_back(exposure.cumulative(i));
     result.agents = monitor.Agents();
     std::vector<Vec2> positions;
     for (const auto& [id, x] : TeamPositions(scenario, monitor.LatestPoses(), result.agents, now_s,

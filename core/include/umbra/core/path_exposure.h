@@ -21,6 +21,8 @@ class PathExposure {
   /// in time order; one older than its last is ignored. Returns φ2(position).
   /// Throws std::out_of_range naming the index when it is not a robot.
   double Sample(std::size_t index, double t_s, const Vec2& position);
+  /// The same for a φ2 value already known (AgentTerms::point_exposure).
+  void SampleValue(std::size_t index, double t_s, double phi2);
 
   /// X_i, φ2 units·s: 0 until the robot's second sample.
   double cumulative(std::size_t index) const { return robots_.at(index).cumulative; }
