@@ -7,13 +7,11 @@
 #include <iostream>
 
 #include "commands.h"
-#include "umbra/core/path_exposure.h"
 #include "umbra/core/scenario.h"
 #include "umbra/core/simulation.h"
-#include "umbra/report/json_encoding.h"
 #include "umbra/report/replay_html.h"
 #include "umbra/report/run_directory.h"
-#include "umbra/report/svg_figure.h"
+#include "umbra/report/simulation_record.h"
 
 namespace umbra::cli {
 namespace {
@@ -28,77 +26,11 @@ struct SimulateOptions {
   bool quiet = false;
 };
 
-void Record(const Simulation& sim, const Scenario& scenario, report::RunDirectory& run,
-            std::vector<report::RobotTrack>& tracks, PathExposure& exposure) {
-  const Evaluation& e = sim.evaluation();
-  for (std::size_t i = 0; i < sim.positions().size(); ++i) {
-    run.AppendPose(sim.time_s(), scenario.robots[i].id, sim.positions()[i]);
-    tracks[i].path.push_back(sim.positions()[i]);
-    exposure.SampleValue(i, sim.time_s(), e.agents[i].point_exposure);
-  }
-  run.AppendObjective(sim.time_s(), e.H, e.coverage, e.exposure, e.point_exposure, e.J);
+// Appends the current step to the record and to the run's CSVs.
+void Record(const Simulation& sim, report::SimulationRecord& record, report::RunDirectory& run) {
+  record.Append(sim);
+  record.WriteRows(run, record.frames() - 1);
   run.Flush();
-}
-
-std::string Outcome(const Simulation& sim) {
-  if (sim.singular()) return "singular";
-  return sim.converged() ? "converged" : "not_converged";
-}
-
-// Robot id pairs, [[i, j], ...].
-nlohmann::json IdPairs(const Scenario& scenario, const std::vector<std::pair<int, int>>& pairs) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const auto& [a, b] : pairs) out.push_back({scenario.robots[a].id.value(), scenario.robots[b].id.value()});
-  return out;
-}
-
-// Pairs of robots touching at the end, by id.
-std::vector<std::pair<int, int>> FinalContacts(const Simulation& sim) {
-  std::vector<std::pair<int, int>> contacts;
-  for (std::size_t i = 0; i < sim.controls().size(); ++i) {
-    for (int j : sim.controls()[i].contacts) {
-      if (static_cast<int>(i) < j) contacts.emplace_back(static_cast<int>(i), j);
-    }
-  }
-  return contacts;
-}
-
-nlohmann::json Summary(const Scenario& scenario, const Simulation& sim, const Evaluation& initial,
-                       const PathExposure& exposure, double wall_s, bool interrupted) {
-  std::vector<RobotId> ids;
-  for (const RobotSpec& robot : scenario.robots) ids.push_back(robot.id);
-  nlohmann::json agents = nlohmann::json::array();
-  for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
-    const AgentControl& c = sim.controls()[i];
-    agents.push_back({{"id", scenario.robots[i].id.value()},
-                      {"radius_m", sim.radii()[i]},
-                      {"start", report::ToJson(scenario.robots[i].start)},
-                      {"final", report::ToJson(sim.positions()[i])},
-                      {"kkt", c.projection.kkt},
-                      {"active_edges", c.projection.active_edges},
-                      {"multipliers", c.projection.multipliers},
-                      {"contacts", report::ContactIds(c.contacts, ids)},
-                      {"constraints", report::ConstraintsToJson(c.constraints, ids)},
-                      {"normalized_direction_m", c.normalized_direction_m},
-                      {"cumulative_exposure", exposure.cumulative(i)}});
-  }
-  nlohmann::json summary = {{"scenario", scenario.name},   {"mode", "simulate"},
-                            {"outcome", Outcome(sim)},     {"converged", sim.converged()},
-                            {"interrupted", interrupted},  {"time_s", sim.time_s()},
-                            {"steps", sim.steps()},        {"wall_time_s", wall_s},
-                            {"H_initial", initial.H},      {"H_final", sim.evaluation().H},
-                            {"path_exposure_weight", scenario.controller.path_exposure_weight},
-                            {"J_initial", initial.J},      {"J_final", sim.evaluation().J},
-                            {"cumulative_exposure", exposure.team_cumulative()},
-                            {"min_separation_m", sim.min_separation_m()},
-                            {"overlaps", sim.overlaps()},
-                            {"contacts", IdPairs(scenario, FinalContacts(sim))},
-                            {"agents", agents}};
-  if (sim.singular()) {
-    summary["coincident"] = IdPairs(scenario, sim.coincident_pairs());
-    summary["singular_time_s"] = sim.singular_time_s();
-  }
-  return summary;
 }
 
 // "robots 2 and 7, 3 and 4"
@@ -121,11 +53,7 @@ int RunSimulate(const SimulateOptions& options) {
   const std::string out = options.out.empty() ? "runs/" + scenario.name : options.out;
   report::RunDirectory run(out);
   Simulation sim(scenario);
-  std::vector<report::RobotTrack> tracks;
-  for (const RobotSpec& robot : scenario.robots) tracks.push_back({robot.id, {}});
-  const Evaluation initial = sim.evaluation();
-  const double h_initial = initial.H;
-  PathExposure exposure(PreparedMixture::From(scenario.avoid), scenario.robots.size());
+  report::SimulationRecord record(scenario);
   const auto wall_start = std::chrono::steady_clock::now();
   const auto wall_s = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -133,26 +61,20 @@ int RunSimulate(const SimulateOptions& options) {
   const bool live = !options.quiet && ::isatty(STDERR_FILENO);
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
-  Record(sim, scenario, run, tracks, exposure);
-  run.WriteSummary(Summary(scenario, sim, initial, exposure, 0.0, false));
+  Record(sim, record, run);
+  run.WriteSummary(report::SimulationSummary(scenario, sim, record, 0.0, false));
   double last_progress_s = 0.0;
   while (!g_interrupted && sim.time_s() < scenario.controller.max_time_s && sim.Step()) {
-    Record(sim, scenario, run, tracks, exposure);
+    Record(sim, record, run);
     if (live && wall_s() - last_progress_s > 0.2) {
       ShowProgress(sim, false);
       last_progress_s = wall_s();
     }
   }
   if (live) ShowProgress(sim, true);
-  std::vector<ConvexPolygon> cells;
-  for (const AgentTerms& a : sim.evaluation().agents) cells.push_back(a.cell);
-  report::FigureOptions figure;
-  figure.shading_cells = options.shading_cells;
-  figure.title = scenario.name;
-  figure.note = report::RunNote(scenario, sim.evaluation().H, sim.evaluation().J, exposure.team_cumulative());
-  run.WriteFileAtomically("figure.svg", report::RenderFigure(scenario, cells, tracks, figure));
+  run.WriteFileAtomically("figure.svg", report::SimulationFigure(scenario, sim, record, options.shading_cells));
   report::WriteReplay(run, scenario);
-  run.WriteSummary(Summary(scenario, sim, initial, exposure, wall_s(), g_interrupted != 0));
+  run.WriteSummary(report::SimulationSummary(scenario, sim, record, wall_s(), g_interrupted != 0));
   if (sim.singular()) {
     std::fprintf(stderr,
                  "umbra simulate: singular: %s met on one point at t = %.2f s (point robots, radius 0: the "
@@ -160,9 +82,10 @@ int RunSimulate(const SimulateOptions& options) {
                  "or radius_m to prevent it\n",
                  DescribePairs(scenario, sim.coincident_pairs()).c_str(), sim.singular_time_s());
   }
+  const std::string outcome = report::SimulationOutcome(sim);
   std::printf("%s: %s after %d steps (%.2f s simulated, %.2f s wall), H %.10g -> %.10g, min separation %.4g m; "
               "wrote %s\n",
-              scenario.name.c_str(), Outcome(sim).c_str(), sim.steps(), sim.time_s(), wall_s(), h_initial,
+              scenario.name.c_str(), outcome.c_str(), sim.steps(), sim.time_s(), wall_s(), record.h().front(),
               sim.evaluation().H, sim.min_separation_m(), out.c_str());
   if (sim.singular()) return kSingular;
   return sim.converged() ? kConverged : kNotConverged;

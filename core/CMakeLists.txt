@@ -25,6 +25,7 @@ add_library(umbra_core
   src/random_mission.cc
   src/yaml_reader.cc
   src/simulation.cc
+  src/team_evaluation.cc
   $<TARGET_OBJECTS:umbra_core_cgal>
 )
 add_library(umbra::core ALIAS umbra_core)
