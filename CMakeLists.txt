@@ -15,6 +15,7 @@ endif()
 option(UMBRA_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(UMBRA_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(UMBRA_BUILD_DDS "Build the DDS runtime (idl, transport, agent, sim, supervisor)" ON)
+option(UMBRA_BUILD_PYTHON "Build the Python package (python/: umbra._core with pybind11)" ON)
 option(UMBRA_WERROR "Treat warnings as errors" OFF)
 option(UMBRA_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(UMBRA_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (clang)" OFF)
@@ -60,7 +61,7 @@ if(UMBRA_BUILD_TESTS)
 endif()
 
 # Dependencies point one way: core <- report; core <- idl <- transport <- agent, sim, supervisor;
-# cli (the `umbra` executable) joins them.
+# cli (the `umbra` executable) and python (the `umbra` package) join them.
 add_subdirectory(core)
 add_subdirectory(report)
 if(UMBRA_BUILD_DDS)
@@ -73,6 +74,9 @@ if(UMBRA_BUILD_DDS)
   endforeach()
 endif()
 add_subdirectory(cli)
+if(UMBRA_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(UMBRA_BUILD_TESTS)
   add_subdirectory(tests)

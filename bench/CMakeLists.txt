@@ -13,3 +13,6 @@ umbra_add_benchmark(bench_grid_vs_exact
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/../tests/core/reference_quadrature.cc)
 target_include_directories(bench_grid_vs_exact PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../tests/core)
 umbra_add_benchmark(bench_simulate_step)
+# The C++ side of the Python package's overhead (bench/python_overhead.py).
+umbra_add_benchmark(bench_evaluate_team)
+target_link_libraries(bench_evaluate_team PRIVATE umbra::report)

@@ -11,10 +11,13 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   libssl-dev openssl
+  pybind11-dev python3-dev python3-numpy
 )
-# Extra packages for the optional suites: sanitizers/fuzzing, browser, netns.
+# Extra packages for the optional suites: sanitizers/fuzzing, browser, netns,
+# the Python package's tests and example.
 if [[ "${UMBRA_EXTRA_DEPS:-0}" == 1 ]]; then
-  PACKAGES+=(clang libclang-rt-14-dev chromium iproute2 nftables iputils-ping procps python3 python3-yaml)
+  PACKAGES+=(clang libclang-rt-14-dev chromium iproute2 nftables iputils-ping procps python3 python3-yaml
+             python3-pytest python3-matplotlib)
 fi
 # Container tools for the opt-in container test (scripts/container-test.sh,
 # docs/containers.md); dnsname lets containers on a podman network resolve

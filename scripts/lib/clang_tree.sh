@@ -1,6 +1,7 @@
 # The clang trees of the sanitizer stages (sanitize-fuzz.sh, sanitize-threads.sh).
 # configure_clang_tree ROOT BUILD_DIR CMAKE_ARG...: installs what is missing
-# and configures BUILD_DIR (RelWithDebInfo, no benchmarks). Line tables are
+# and configures BUILD_DIR (RelWithDebInfo, no benchmarks, no Python module:
+# a sanitized extension cannot load into an unsanitized python). Line tables are
 # all a report needs (file:line); full debug info would add a third to the
 # compile time.
 configure_clang_tree() {
@@ -10,7 +11,7 @@ configure_clang_tree() {
   local generator=()
   if [[ ! -f "$build/CMakeCache.txt" ]] && command -v ninja >/dev/null; then generator=(-G Ninja); fi
   CC=clang CXX=clang++ cmake -S "$root" -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DUMBRA_BUILD_BENCH=OFF "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -gline-tables-only -DNDEBUG" "$@" >/dev/null
+    -DUMBRA_BUILD_BENCH=OFF -DUMBRA_BUILD_PYTHON=OFF "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -gline-tables-only -DNDEBUG" "$@" >/dev/null
 }
 
 # print_sanitizer_reports LABEL DIR: prints every report file in DIR (one per

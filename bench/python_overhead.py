@@ -1,0 +1,64 @@
+#!/usr/bin/env python3
+"""The Python package's overhead: umbra.evaluate against the same call in C++.
+
+    /usr/bin/python3 bench/python_overhead.py [BUILD_DIR]   (default: build)
+
+Writes random missions of 10 and 1000 robots (umbra random-mission), times
+the C++ EvaluateTeam with and without its JSON object (bench_evaluate_team,
+Google Benchmark) and, in this process, umbra._core.evaluate (the binding:
+C++ plus the conversion to Python objects) and umbra.evaluate (plus the numpy
+arrays), all at the starts. Prints one table, microseconds per call.
+"""
+import json
+import pathlib
+import subprocess
+import sys
+import tempfile
+import timeit
+
+build = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else "build").resolve()
+sys.path.insert(0, str(build / "python"))
+import umbra  # noqa: E402
+from umbra import _core  # noqa: E402
+
+
+def missions(folder):
+    paths = []
+    for seed, robots in ((1, 10), (2, 1000)):
+        path = folder / f"n{robots}.yaml"
+        subprocess.run([build / "bin/umbra", "random-mission", "--seed", str(seed), "--robots", str(robots),
+                        str(robots), "--radius", "0", "0", "--out", path], check=True)
+        paths.append(path)
+    return paths
+
+
+def cpp_us(paths):
+    out = subprocess.run([build / "bin/bench_evaluate_team", "--benchmark_format=json",
+                          "--benchmark_min_time=1", *map(str, paths)], check=True, capture_output=True, text=True)
+    return {b["name"]: b["real_time"] for b in json.loads(out.stdout)["benchmarks"]}
+
+
+def python_us(call):
+    timer = timeit.Timer(call)
+    count, _ = timer.autorange()
+    return min(timer.repeat(5, count)) / count * 1e6
+
+
+def main():
+    with tempfile.TemporaryDirectory() as folder:
+        paths = missions(pathlib.Path(folder))
+        cpp = cpp_us(paths)
+        print(f"{'n':>6} {'C++ eval':>10} {'C++ +JSON':>10} {'_core':>10} {'evaluate':>10} {'overhead':>10}")
+        for path in paths:
+            s = umbra.load_scenario(path)
+            n = len(s.ids)
+            ids, starts = s.ids, s.starts
+            core = python_us(lambda: _core.evaluate(s, ids, starts))
+            full = python_us(lambda: umbra.evaluate(s))
+            plain = cpp[f"EvaluateTeam/n={n}"]
+            print(f"{n:>6} {plain:>10.1f} {cpp[f'EvaluateTeamJson/n={n}']:>10.1f} {core:>10.1f} {full:>10.1f} "
+                  f"{full / plain:>9.2f}x")
+
+
+if __name__ == "__main__":
+    main()

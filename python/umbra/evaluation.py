@@ -1,0 +1,128 @@
+"""`umbra.evaluate`: the `umbra eval --json` contract as numpy arrays."""
+from collections.abc import Mapping
+from dataclasses import dataclass
+import os
+
+import numpy as np
+
+from . import _core
+
+
+def _point(value):
+    return None if value is None else np.asarray(value, dtype=np.float64)
+
+
+@dataclass(frozen=True)
+class AgentEvaluation:
+    """One robot's terms (Eq. 1, 3, 7) and control (Sec. V). Metres unless said."""
+    id: int
+    position: np.ndarray            #: (2,)
+    cell: np.ndarray                #: (k, 2) its Voronoi cell clipped to E, counter-clockwise
+    mass1: float                    #: A1(V_i) = ∫ φ1 over the cell
+    centroid1: np.ndarray | None    #: (2,) CM1(V_i); None for zero mass
+    mass2: float                    #: A2(V_i)
+    centroid2: np.ndarray | None    #: (2,) CM2(V_i)
+    gradient: np.ndarray            #: (2,) ∇_i H (Eq. 7; ∇_i J with path_exposure_weight > 0)
+    direction: np.ndarray           #: (2,) d_i, the projected gradient
+    active_edges: tuple             #: region edges active after drops
+    multipliers: np.ndarray         #: (len(active_edges),) λ of each active edge
+    contacts: tuple                 #: ids of robots whose bodies touch this one
+    constraints: tuple              #: every active constraint: dicts with kind, multiplier, gap_m
+    cluster_size: int               #: robots in its contact cluster (1 alone)
+    kkt: bool                       #: at a KKT point (Sec. V.A)
+    zeta: float | None              #: ζ_i
+    residual: np.ndarray | None     #: (2,) the Eq. 8 residual
+    normalized_direction_m: float   #: |d_i| over the team's scale, m
+    point_exposure: float           #: φ2(x_i)
+    point_exposure_gradient: np.ndarray  #: (2,) ∇φ2(x_i)
+
+    @classmethod
+    def from_json(cls, a):
+        return cls(id=a["id"], position=_point(a["position"]), cell=np.asarray(a["cell"], dtype=np.float64),
+                   mass1=a["mass1"], centroid1=_point(a["centroid1"]), mass2=a["mass2"],
+                   centroid2=_point(a["centroid2"]), gradient=_point(a["gradient"]),
+                   direction=_point(a["direction"]), active_edges=tuple(a["active_edges"]),
+                   multipliers=np.asarray(a["multipliers"], dtype=np.float64), contacts=tuple(a["contacts"]),
+                   constraints=tuple(a["constraints"]), cluster_size=a["cluster_size"], kkt=a["kkt"],
+                   zeta=a["zeta"], residual=_point(a["residual"]),
+                   normalized_direction_m=a["normalized_direction_m"], point_exposure=a["point_exposure"],
+                   point_exposure_gradient=_point(a["point_exposure_gradient"]))
+
+
+class Evaluation:
+    """The team's objective and every robot's terms, as `umbra eval --json`.
+
+    Scalars: H (Eq. 1) = k1·coverage - k2·exposure, with coverage =
+    -Σ_i ∫_Vi |q - x_i|² φ1 and exposure = -Σ_i ∫_Vi |q - x_i|² φ2 (m² times
+    the densities' mass); point_exposure (Σ_i φ2(x_i)) and J (H -
+    k3·point_exposure). `agents` in the
+    order of the positions given; the stacked arrays below follow it too.
+    `json` is the CLI's object itself (dicts and lists).
+    """
+
+    def __init__(self, raw):
+        self.json = raw
+        self.H = raw["H"]
+        self.coverage = raw["coverage"]
+        self.exposure = raw["exposure"]
+        self.point_exposure = raw["point_exposure"]
+        self.J = raw["J"]
+        self.agents = tuple(AgentEvaluation.from_json(a) for a in raw["agents"])
+        self.ids = np.array([a.id for a in self.agents], dtype=np.int64)                      #: (n,)
+        self.positions = self._stack(lambda a: a.position)                                    #: (n, 2) m
+        self.gradients = self._stack(lambda a: a.gradient)                                    #: (n, 2)
+        self.directions = self._stack(lambda a: a.direction)                                  #: (n, 2)
+        self.masses1 = np.array([a.mass1 for a in self.agents], dtype=np.float64)             #: (n,)
+        self.masses2 = np.array([a.mass2 for a in self.agents], dtype=np.float64)             #: (n,)
+        self.centroids1 = self._stack(lambda a: a.centroid1)                                  #: (n, 2), NaN: no mass
+        self.centroids2 = self._stack(lambda a: a.centroid2)                                  #: (n, 2), NaN: no mass
+        self.kkt = np.array([a.kkt for a in self.agents], dtype=bool)                         #: (n,)
+
+    def _stack(self, field):
+        out = np.full((len(self.agents), 2), np.nan)
+        for row, agent in enumerate(self.agents):
+            value = field(agent)
+            if value is not None:
+                out[row] = value
+        return out
+
+    def agent(self, robot_id) -> AgentEvaluation:
+        """The terms of robot `robot_id`; KeyError when it was not evaluated."""
+        for a in self.agents:
+            if a.id == robot_id:
+                return a
+        raise KeyError(f"robot {robot_id} was not evaluated")
+
+    def __repr__(self):
+        return f"<umbra.Evaluation H={self.H:.10g} of {len(self.agents)} robots, {int(self.kkt.sum())} at KKT>"
+
+
+def evaluate(scenario, positions=None) -> Evaluation:
+    """H, coverage, exposure, J and every robot's cell, masses, centroids,
+    gradient, projected direction, active constraints, multipliers and KKT
+    flag, as `umbra eval --json`.
+
+    scenario: a Scenario, or the path of a scenario file.
+    positions: None (the starts); an (n, 2) array in the scenario's robot
+    order, metres; or a dict id -> (x, y) for a sub-team (the others absent).
+    Raises ValueError, naming the robot, for an id not in the mission, a robot
+    outside the region, a body reaching outside it, or two bodies overlapping.
+    """
+    if isinstance(scenario, (str, os.PathLike)):
+        from . import load_scenario
+        scenario = load_scenario(scenario)
+    if positions is None:
+        ids, points = scenario.ids, scenario.starts
+    elif isinstance(positions, Mapping):
+        ids = [int(k) for k in positions]
+        points = [tuple(v) for v in positions.values()]
+        if any(len(p) != 2 for p in points):
+            raise ValueError("positions: every value of the dict must be (x, y)")
+        points = np.array(points, dtype=np.float64).reshape(len(ids), 2)
+    else:
+        ids = scenario.ids
+        points = np.asarray(positions, dtype=np.float64)
+        if points.shape != (len(ids), 2):
+            raise ValueError(f"positions: expected an array of shape ({len(ids)}, 2) in robot order, "
+                             f"got {points.shape}")
+    return Evaluation(_core.evaluate(scenario, ids, points))
