@@ -21,8 +21,8 @@ void BM_EvaluateTeamJson(benchmark::State& state, const Scenario& scenario) {
   const TeamPlacement placement = StartPlacement(scenario);
   for (auto _ : state) {
     const TeamEvaluation e = EvaluateTeam(scenario, placement, "starts");
-    benchmark::DoNotOptimize(report::EvaluationToJson(e.placement.ids, e.placement.positions, e.evaluation,
-                                                      e.controls));
+    benchmark::DoNotOptimize(
+        report::EvaluationToJson(e.placement.ids, e.placement.positions, e.evaluation, e.controls));
   }
 }
 
@@ -47,7 +47,8 @@ int main(int argc, char** argv) {
     const std::string n = std::to_string(s.robots.size());
     benchmark::RegisterBenchmark(("EvaluateTeam/n=" + n).c_str(), umbra::bench::BM_EvaluateTeam, s)
         ->Unit(benchmark::kMicrosecond);
-    benchmark::RegisterBenchmark(("EvaluateTeamJson/n=" + n).c_str(), umbra::bench::BM_EvaluateTeamJson, s)
+    benchmark::RegisterBenchmark(("EvaluateTeamJson/n=" + n).c_str(),
+                                 umbra::bench::BM_EvaluateTeamJson, s)
         ->Unit(benchmark::kMicrosecond);
   }
   benchmark::RunSpecifiedBenchmarks();

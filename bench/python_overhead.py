@@ -5,9 +5,10 @@
 
 Writes random missions of 10 and 1000 robots (umbra random-mission), times
 the C++ EvaluateTeam with and without its JSON object (bench_evaluate_team,
-Google Benchmark) and, in this process, umbra._core.evaluate (the binding:
-C++ plus the conversion to Python objects) and umbra.evaluate (plus the numpy
-arrays), all at the starts. Prints one table, microseconds per call.
+Google Benchmark) and, in this process, umbra.evaluate (the numbers as numpy
+arrays) and umbra.evaluate(...).agents (every robot's details, through the
+CLI's JSON object), all at the starts. Prints one table, microseconds per
+call, and the overhead of umbra.evaluate over the C++ call.
 """
 import json
 import pathlib
@@ -19,7 +20,6 @@ import timeit
 build = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else "build").resolve()
 sys.path.insert(0, str(build / "python"))
 import umbra  # noqa: E402
-from umbra import _core  # noqa: E402
 
 
 def missions(folder):
@@ -48,16 +48,16 @@ def main():
     with tempfile.TemporaryDirectory() as folder:
         paths = missions(pathlib.Path(folder))
         cpp = cpp_us(paths)
-        print(f"{'n':>6} {'C++ eval':>10} {'C++ +JSON':>10} {'_core':>10} {'evaluate':>10} {'overhead':>10}")
+        print(f"{'n':>6} {'C++ eval':>10} {'evaluate':>10} {'overhead':>9} {'C++ +JSON':>10} {'.agents':>10} "
+              f"{'overhead':>9}")
         for path in paths:
             s = umbra.load_scenario(path)
             n = len(s.ids)
-            ids, starts = s.ids, s.starts
-            core = python_us(lambda: _core.evaluate(s, ids, starts))
-            full = python_us(lambda: umbra.evaluate(s))
-            plain = cpp[f"EvaluateTeam/n={n}"]
-            print(f"{n:>6} {plain:>10.1f} {cpp[f'EvaluateTeamJson/n={n}']:>10.1f} {core:>10.1f} {full:>10.1f} "
-                  f"{full / plain:>9.2f}x")
+            arrays = python_us(lambda: umbra.evaluate(s))
+            agents = python_us(lambda: umbra.evaluate(s).agents)
+            plain, with_json = cpp[f"EvaluateTeam/n={n}"], cpp[f"EvaluateTeamJson/n={n}"]
+            print(f"{n:>6} {plain:>10.1f} {arrays:>10.1f} {100 * (arrays / plain - 1):>8.1f}% {with_json:>10.1f} "
+                  f"{agents:>10.1f} {100 * (agents / with_json - 1):>8.1f}%")
 
 
 if __name__ == "__main__":

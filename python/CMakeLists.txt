@@ -37,6 +37,16 @@ set(umbra_python_sources __init__.py evaluation.py run.py plot.py)
 foreach(file IN LISTS umbra_python_sources)
   configure_file(umbra/${file} ${UMBRA_PYTHON_DIR}/umbra/${file} COPYONLY)
 endforeach()
+# Which interpreter the module is for, so that a wrong one gets a clear error,
+# and where that interpreter's numpy lives: another python3 of the same
+# version (a pyenv shim ahead of /usr/bin/python3) may borrow it.
+execute_process(
+  COMMAND ${Python_EXECUTABLE} -c "import numpy, os; print(os.path.dirname(os.path.dirname(numpy.__file__)))"
+  OUTPUT_VARIABLE umbra_numpy_site OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+file(WRITE ${UMBRA_PYTHON_DIR}/umbra/_build.py
+  "PYTHON_BUILT_FOR = \"${Python_EXECUTABLE} (Python ${Python_VERSION})\"\n"
+  "PYTHON_VERSION = (${Python_VERSION_MAJOR}, ${Python_VERSION_MINOR})\n"
+  "NUMPY_SITE = \"${umbra_numpy_site}\"\n")
 
 # `cmake --install`: into the interpreter's version-specific site directory
 # under the prefix (/usr/local/lib/python3.11/dist-packages on Debian 12).
@@ -45,4 +55,5 @@ set(UMBRA_PYTHON_INSTALL_DIR
   CACHE STRING "Where `cmake --install` puts the umbra package, relative to the prefix")
 install(TARGETS umbra_python LIBRARY DESTINATION ${UMBRA_PYTHON_INSTALL_DIR}/umbra)
 list(TRANSFORM umbra_python_sources PREPEND umbra/)
-install(FILES ${umbra_python_sources} DESTINATION ${UMBRA_PYTHON_INSTALL_DIR}/umbra)
+install(FILES ${umbra_python_sources} ${UMBRA_PYTHON_DIR}/umbra/_build.py
+        DESTINATION ${UMBRA_PYTHON_INSTALL_DIR}/umbra)

@@ -27,7 +27,8 @@ py::object JsonToPython(const nlohmann::json& value) {
       return dict;
     }
     default:
-      throw std::invalid_argument("JSON value of type " + std::string(value.type_name()) + " has no Python form");
+      throw std::invalid_argument("JSON value of type " + std::string(value.type_name()) +
+                                  " has no Python form");
   }
 }
 

@@ -39,8 +39,9 @@ py::list Components(const GaussianMixture& mixture) {
   return out;
 }
 
-std::vector<Vec2> ToPoints(const py::array_t<double, py::array::c_style | py::array::forcecast>& array,
-                           const std::string& field) {
+std::vector<Vec2> ToPoints(
+    const py::array_t<double, py::array::c_style | py::array::forcecast>& array,
+    const std::string& field) {
   if (array.ndim() != 2 || array.shape(1) != 2) {
     throw std::invalid_argument(field + ": expected an array of shape (n, 2)");
   }
@@ -52,9 +53,11 @@ std::vector<Vec2> ToPoints(const py::array_t<double, py::array::c_style | py::ar
 
 // The changed copy goes through the scenario file's parser, so it meets every
 // rule a YAML mission meets and fails with the same messages.
-Scenario Replace(const Scenario& scenario, std::optional<std::string> name, std::optional<double> k1,
-                 std::optional<double> k2, std::optional<py::array_t<double, py::array::c_style | py::array::forcecast>> starts,
-                 std::optional<double> max_time_s, std::optional<double> path_exposure_weight) {
+Scenario Replace(
+    const Scenario& scenario, std::optional<std::string> name, std::optional<double> k1,
+    std::optional<double> k2,
+    std::optional<py::array_t<double, py::array::c_style | py::array::forcecast>> starts,
+    std::optional<double> max_time_s, std::optional<double> path_exposure_weight) {
   Scenario changed = scenario;
   if (name) changed.name = *name;
   if (k1) changed.k1 = *k1;
@@ -75,32 +78,41 @@ Scenario Replace(const Scenario& scenario, std::optional<std::string> name, std:
 }  // namespace
 
 void BindScenario(py::module_& module) {
-  py::class_<Scenario>(module, "Scenario", "A validated mission (docs/scenario.md). Read-only; see replace().")
+  py::class_<Scenario>(module, "Scenario",
+                       "A validated mission (docs/scenario.md). Read-only; see replace().")
       .def_static(
-          "from_yaml", [](const std::string& text, const std::string& source) { return ParseScenario(text, source); },
+          "from_yaml",
+          [](const std::string& text, const std::string& source) {
+            return ParseScenario(text, source);
+          },
           py::arg("text"), py::arg("source") = "<string>",
-          "Parses and validates scenario YAML. Raises ValueError \"SOURCE: FIELD (line L): PROBLEM\", the CLI's message.")
+          "Parses and validates scenario YAML. Raises ValueError \"SOURCE: FIELD (line L): "
+          "PROBLEM\", the CLI's message.")
       .def_static(
           "load", [](const std::string& path) { return LoadScenario(path); }, py::arg("path"),
           "Reads and validates a scenario file. Raises ValueError with the CLI's message.")
-      .def("to_yaml", &ScenarioToYaml, "Scenario-file YAML that parses back to this scenario (17 digits).")
-      .def("replace", &Replace, py::kw_only(), py::arg("name") = py::none(), py::arg("k1") = py::none(),
-           py::arg("k2") = py::none(), py::arg("starts") = py::none(), py::arg("max_time_s") = py::none(),
-           py::arg("path_exposure_weight") = py::none(),
-           "A copy with the given fields changed (starts: (n, 2) metres in robot order; max_time_s: s), "
+      .def("to_yaml", &ScenarioToYaml,
+           "Scenario-file YAML that parses back to this scenario (17 digits).")
+      .def("replace", &Replace, py::kw_only(), py::arg("name") = py::none(),
+           py::arg("k1") = py::none(), py::arg("k2") = py::none(), py::arg("starts") = py::none(),
+           py::arg("max_time_s") = py::none(), py::arg("path_exposure_weight") = py::none(),
+           "A copy with the given fields changed (starts: (n, 2) metres in robot order; "
+           "max_time_s: s), "
            "validated as a scenario file is. Raises ValueError naming the field.")
       .def_readonly("name", &Scenario::name)
       .def_readonly("k1", &Scenario::k1, "Weight of coverage (φ1), > 0.")
       .def_readonly("k2", &Scenario::k2, "Weight of exposure (φ2), > 0.")
       .def_property_readonly(
-          "ids", [](const Scenario& s) {
+          "ids",
+          [](const Scenario& s) {
             std::vector<int> ids;
             for (const RobotSpec& robot : s.robots) ids.push_back(robot.id.value());
             return ids;
           },
           "Robot ids, in the scenario's robot order.")
       .def_property_readonly(
-          "starts", [](const Scenario& s) {
+          "starts",
+          [](const Scenario& s) {
             std::vector<Vec2> starts;
             for (const RobotSpec& robot : s.robots) starts.push_back(robot.start);
             return Points(starts);
@@ -110,7 +122,8 @@ void BindScenario(py::module_& module) {
           "radii", [](const Scenario& s) { return py::array_t<double>(py::cast(s.Radii())); },
           "Body radii, (n,) float64, metres.")
       .def_property_readonly(
-          "max_speeds", [](const Scenario& s) {
+          "max_speeds",
+          [](const Scenario& s) {
             std::vector<double> speeds;
             for (std::size_t i = 0; i < s.robots.size(); ++i) speeds.push_back(s.MaxSpeedOf(i));
             return py::array_t<double>(py::cast(speeds));
@@ -126,16 +139,19 @@ void BindScenario(py::module_& module) {
           "avoid", [](const Scenario& s) { return Components(s.avoid); },
           "φ2's components (the observers), as interest.")
       .def_property_readonly(
-          "max_time_s", [](const Scenario& s) { return s.controller.max_time_s; }, "Simulated time budget, s.")
+          "max_time_s", [](const Scenario& s) { return s.controller.max_time_s; },
+          "Simulated time budget, s.")
       .def_property_readonly(
-          "rate_hz", [](const Scenario& s) { return s.controller.rate_hz; }, "Control rate, Hz (Δt = 1/rate_hz).")
+          "rate_hz", [](const Scenario& s) { return s.controller.rate_hz; },
+          "Control rate, Hz (Δt = 1/rate_hz).")
       .def_property_readonly(
-          "path_exposure_weight", [](const Scenario& s) { return s.controller.path_exposure_weight; },
+          "path_exposure_weight",
+          [](const Scenario& s) { return s.controller.path_exposure_weight; },
           "k3 of J = H - k3·Σφ2(x_i).")
       .def("__repr__", [](const Scenario& s) {
-        return "<umbra.Scenario '" + s.name + "': " + std::to_string(s.robots.size()) + " robots, " +
-               std::to_string(s.region.size()) + "-gon, k1 " + std::to_string(s.k1) + ", k2 " + std::to_string(s.k2) +
-               ">";
+        return "<umbra.Scenario '" + s.name + "': " + std::to_string(s.robots.size()) +
+               " robots, " + std::to_string(s.region.size()) + "-gon, k1 " + std::to_string(s.k1) +
+               ", k2 " + std::to_string(s.k2) + ">";
       });
 }
 

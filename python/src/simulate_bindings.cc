@@ -52,19 +52,23 @@ std::unique_ptr<SimulationResult> Simulate(const Scenario& scenario, int shading
       last_check_s = wall_s();
     }
   }
-  result->figure_svg = report::SimulationFigure(result->scenario, sim, result->record, shading_cells);
-  result->summary = report::SimulationSummary(result->scenario, sim, result->record, wall_s(), false);
+  result->figure_svg =
+      report::SimulationFigure(result->scenario, sim, result->record, shading_cells);
+  result->summary =
+      report::SimulationSummary(result->scenario, sim, result->record, wall_s(), false);
   return result;
 }
 
 // A read-only view of `values` shaped `shape`, owned by `owner`.
-py::array View(const std::vector<double>& values, std::vector<py::ssize_t> shape, const py::object& owner) {
+py::array View(const std::vector<double>& values, std::vector<py::ssize_t> shape,
+               const py::object& owner) {
   py::array out(py::dtype::of<double>(), shape, values.data(), owner);
   py::detail::array_proxy(out.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
   return out;
 }
 
-py::array Column(const py::object& self, const std::vector<double>& (report::SimulationRecord::*column)() const) {
+py::array Column(const py::object& self,
+                 const std::vector<double>& (report::SimulationRecord::*column)() const) {
   const SimulationResult& result = self.cast<const SimulationResult&>();
   const std::vector<double>& values = (result.record.*column)();
   return View(values, {static_cast<py::ssize_t>(values.size())}, self);
@@ -74,9 +78,11 @@ py::array Column(const py::object& self, const std::vector<double>& (report::Sim
 
 void BindSimulate(py::module_& module) {
   using report::SimulationRecord;
-  py::class_<SimulationResult>(module, "SimulationResult", "A finished `umbra simulate` run, in memory.")
+  py::class_<SimulationResult>(module, "SimulationResult",
+                               "A finished `umbra simulate` run, in memory.")
       .def_property_readonly("scenario", [](const SimulationResult& r) { return r.scenario; })
-      .def_property_readonly("times", [](py::object self) { return Column(self, &SimulationRecord::times_s); })
+      .def_property_readonly(
+          "times", [](py::object self) { return Column(self, &SimulationRecord::times_s); })
       .def_property_readonly("trajectory",
                              [](py::object self) {
                                const SimulationResult& r = self.cast<const SimulationResult&>();
@@ -85,13 +91,19 @@ void BindSimulate(py::module_& module) {
                                             static_cast<py::ssize_t>(r.record.robots()), 2},
                                            self);
                              })
-      .def_property_readonly("H", [](py::object self) { return Column(self, &SimulationRecord::h); })
-      .def_property_readonly("coverage", [](py::object self) { return Column(self, &SimulationRecord::coverage); })
-      .def_property_readonly("exposure", [](py::object self) { return Column(self, &SimulationRecord::exposure); })
-      .def_property_readonly("exposure_rate",
-                             [](py::object self) { return Column(self, &SimulationRecord::exposure_rate); })
-      .def_property_readonly("J", [](py::object self) { return Column(self, &SimulationRecord::j); })
-      .def_property_readonly("summary", [](const SimulationResult& r) { return JsonToPython(r.summary); })
+      .def_property_readonly("H",
+                             [](py::object self) { return Column(self, &SimulationRecord::h); })
+      .def_property_readonly(
+          "coverage", [](py::object self) { return Column(self, &SimulationRecord::coverage); })
+      .def_property_readonly(
+          "exposure", [](py::object self) { return Column(self, &SimulationRecord::exposure); })
+      .def_property_readonly(
+          "exposure_rate",
+          [](py::object self) { return Column(self, &SimulationRecord::exposure_rate); })
+      .def_property_readonly("J",
+                             [](py::object self) { return Column(self, &SimulationRecord::j); })
+      .def_property_readonly("summary",
+                             [](const SimulationResult& r) { return JsonToPython(r.summary); })
       .def_property_readonly("figure_svg", [](const SimulationResult& r) { return r.figure_svg; })
       .def(
           "write",

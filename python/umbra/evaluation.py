@@ -55,46 +55,56 @@ class Evaluation:
     Scalars: H (Eq. 1) = k1·coverage - k2·exposure, with coverage =
     -Σ_i ∫_Vi |q - x_i|² φ1 and exposure = -Σ_i ∫_Vi |q - x_i|² φ2 (m² times
     the densities' mass); point_exposure (Σ_i φ2(x_i)) and J (H -
-    k3·point_exposure). `agents` in the
-    order of the positions given; the stacked arrays below follow it too.
-    `json` is the CLI's object itself (dicts and lists).
+    k3·point_exposure).
+    Arrays, one row per robot in the order of the positions given: ids (n,)
+    int64; positions, gradients (Eq. 7), directions (d_i), centroids1,
+    centroids2 (NaN where a cell has no mass) and point_exposure_gradients
+    (∇φ2(x_i)), (n, 2) float64; masses1, masses2, point_exposures (φ2(x_i)),
+    normalized_directions_m, (n,) float64; kkt (n,) bool; cells, a list of
+    (k, 2) polygons, counter-clockwise.
+    agents (one AgentEvaluation each, with the active constraints) and json
+    (the CLI's object itself, dicts and lists) are built when first read.
     """
 
-    def __init__(self, raw):
-        self.json = raw
-        self.H = raw["H"]
-        self.coverage = raw["coverage"]
-        self.exposure = raw["exposure"]
-        self.point_exposure = raw["point_exposure"]
-        self.J = raw["J"]
-        self.agents = tuple(AgentEvaluation.from_json(a) for a in raw["agents"])
-        self.ids = np.array([a.id for a in self.agents], dtype=np.int64)                      #: (n,)
-        self.positions = self._stack(lambda a: a.position)                                    #: (n, 2) m
-        self.gradients = self._stack(lambda a: a.gradient)                                    #: (n, 2)
-        self.directions = self._stack(lambda a: a.direction)                                  #: (n, 2)
-        self.masses1 = np.array([a.mass1 for a in self.agents], dtype=np.float64)             #: (n,)
-        self.masses2 = np.array([a.mass2 for a in self.agents], dtype=np.float64)             #: (n,)
-        self.centroids1 = self._stack(lambda a: a.centroid1)                                  #: (n, 2), NaN: no mass
-        self.centroids2 = self._stack(lambda a: a.centroid2)                                  #: (n, 2), NaN: no mass
-        self.kkt = np.array([a.kkt for a in self.agents], dtype=bool)                         #: (n,)
+    _ARRAYS = ("ids", "positions", "gradients", "directions", "centroids1", "centroids2",
+               "point_exposure_gradients", "masses1", "masses2", "point_exposures", "normalized_directions_m",
+               "kkt", "cells")
 
-    def _stack(self, field):
-        out = np.full((len(self.agents), 2), np.nan)
-        for row, agent in enumerate(self.agents):
-            value = field(agent)
-            if value is not None:
-                out[row] = value
-        return out
+    def __init__(self, result):
+        self._result = result
+        self.H = result.H
+        self.coverage = result.coverage
+        self.exposure = result.exposure
+        self.point_exposure = result.point_exposure
+        self.J = result.J
+        for name in self._ARRAYS:
+            setattr(self, name, getattr(result, name))
+        self._json = None
+        self._agents = None
+
+    @property
+    def json(self):
+        """The `umbra eval --json` object."""
+        if self._json is None:
+            self._json = self._result.json()
+        return self._json
+
+    @property
+    def agents(self):
+        """tuple of AgentEvaluation, in robot order."""
+        if self._agents is None:
+            self._agents = tuple(AgentEvaluation.from_json(a) for a in self.json["agents"])
+        return self._agents
 
     def agent(self, robot_id) -> AgentEvaluation:
         """The terms of robot `robot_id`; KeyError when it was not evaluated."""
-        for a in self.agents:
-            if a.id == robot_id:
-                return a
-        raise KeyError(f"robot {robot_id} was not evaluated")
+        rows = np.flatnonzero(self.ids == robot_id)
+        if len(rows) == 0:
+            raise KeyError(f"robot {robot_id} was not evaluated")
+        return self.agents[rows[0]]
 
     def __repr__(self):
-        return f"<umbra.Evaluation H={self.H:.10g} of {len(self.agents)} robots, {int(self.kkt.sum())} at KKT>"
+        return f"<umbra.Evaluation H={self.H:.10g} of {len(self.ids)} robots, {int(self.kkt.sum())} at KKT>"
 
 
 def evaluate(scenario, positions=None) -> Evaluation:

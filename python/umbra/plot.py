@@ -21,7 +21,7 @@ def plot(run, ax=None, scenario=None):
         ax.plot(region[:, 0], region[:, 1], color="red", linewidth=1.5)
         final = {int(i): p for i, p in zip(run.ids, run.final_positions) if np.all(np.isfinite(p))}
         try:
-            cells = [agent.cell for agent in evaluate(scenario, final).agents]
+            cells = evaluate(scenario, final).cells
         except ValueError:  # a recorded pose the controller's checks reject: no partition
             cells = []
         for cell in cells:

@@ -10,7 +10,8 @@ namespace {
 // Robot id pairs, [[i, j], ...].
 nlohmann::json IdPairs(const Scenario& scenario, const std::vector<std::pair<int, int>>& pairs) {
   nlohmann::json out = nlohmann::json::array();
-  for (const auto& [a, b] : pairs) out.push_back({scenario.robots[a].id.value(), scenario.robots[b].id.value()});
+  for (const auto& [a, b] : pairs)
+    out.push_back({scenario.robots[a].id.value(), scenario.robots[b].id.value()});
   return out;
 }
 
@@ -25,7 +26,8 @@ std::vector<std::pair<int, int>> FinalContacts(const Simulation& sim) {
   return contacts;
 }
 
-nlohmann::json AgentSummaries(const Scenario& scenario, const Simulation& sim, const PathExposure& exposure) {
+nlohmann::json AgentSummaries(const Scenario& scenario, const Simulation& sim,
+                              const PathExposure& exposure) {
   std::vector<RobotId> ids;
   for (const RobotSpec& robot : scenario.robots) ids.push_back(robot.id);
   nlohmann::json agents = nlohmann::json::array();
@@ -83,8 +85,8 @@ std::string SimulationOutcome(const Simulation& sim) {
   return sim.converged() ? "converged" : "not_converged";
 }
 
-nlohmann::json SimulationSummary(const Scenario& scenario, const Simulation& sim, const SimulationRecord& record,
-                                 double wall_s, bool interrupted) {
+nlohmann::json SimulationSummary(const Scenario& scenario, const Simulation& sim,
+                                 const SimulationRecord& record, double wall_s, bool interrupted) {
   nlohmann::json summary = {{"scenario", scenario.name},
                             {"mode", "simulate"},
                             {"outcome", SimulationOutcome(sim)},
@@ -110,8 +112,8 @@ nlohmann::json SimulationSummary(const Scenario& scenario, const Simulation& sim
   return summary;
 }
 
-std::string SimulationFigure(const Scenario& scenario, const Simulation& sim, const SimulationRecord& record,
-                             int shading_cells) {
+std::string SimulationFigure(const Scenario& scenario, const Simulation& sim,
+                             const SimulationRecord& record, int shading_cells) {
   std::vector<RobotTrack> tracks;
   for (std::size_t i = 0; i < record.robots(); ++i) {
     RobotTrack track{scenario.robots[i].id, {}};
@@ -126,12 +128,14 @@ std::string SimulationFigure(const Scenario& scenario, const Simulation& sim, co
   FigureOptions figure;
   figure.shading_cells = shading_cells;
   figure.title = scenario.name;
-  figure.note = RunNote(scenario, sim.evaluation().H, sim.evaluation().J, record.path_exposure().team_cumulative());
+  figure.note = RunNote(scenario, sim.evaluation().H, sim.evaluation().J,
+                        record.path_exposure().team_cumulative());
   return RenderFigure(scenario, cells, tracks, figure);
 }
 
-void WriteSimulationRun(const std::filesystem::path& dir, const Scenario& scenario, const SimulationRecord& record,
-                        const std::string& figure_svg, const nlohmann::json& summary) {
+void WriteSimulationRun(const std::filesystem::path& dir, const Scenario& scenario,
+                        const SimulationRecord& record, const std::string& figure_svg,
+                        const nlohmann::json& summary) {
   RunDirectory run(dir);
   record.WriteRows(run, 0);
   run.Flush();

@@ -38,17 +38,54 @@ def test_positions_in_robot_order_equal_the_same_dict():
     assert as_array.H != umbra.evaluate(s).H
 
 
+def same_points(array, values):
+    expected = np.array([[np.nan, np.nan] if v is None else v for v in values], dtype=np.float64)
+    return np.array_equal(array, expected, equal_nan=True)
+
+
+def check_arrays_equal_the_json(e):
+    agents = e.json["agents"]
+    assert list(e.ids) == [a["id"] for a in agents]
+    for array, key in ((e.positions, "position"), (e.gradients, "gradient"), (e.directions, "direction"),
+                       (e.centroids1, "centroid1"), (e.centroids2, "centroid2"),
+                       (e.point_exposure_gradients, "point_exposure_gradient")):
+        assert same_points(array, [a[key] for a in agents]), key
+    for array, key in ((e.masses1, "mass1"), (e.masses2, "mass2"), (e.point_exposures, "point_exposure"),
+                       (e.normalized_directions_m, "normalized_direction_m"), (e.kkt, "kkt")):
+        assert np.array_equal(array, [a[key] for a in agents]), key
+    for cell, a in zip(e.cells, agents):
+        assert np.array_equal(cell, a["cell"])
+    assert (e.H, e.coverage, e.exposure, e.point_exposure, e.J) == tuple(
+        e.json[k] for k in ("H", "coverage", "exposure", "point_exposure", "J"))
+
+
+@pytest.mark.parametrize("name", MISSIONS)
+def test_arrays_equal_the_json_object(name):
+    check_arrays_equal_the_json(umbra.evaluate(SCENARIOS / f"{name}.yaml"))
+
+
+def test_arrays_equal_the_json_object_on_random_missions(random_missions):
+    for path in random_missions:
+        s = umbra.load_scenario(path)
+        check_arrays_equal_the_json(umbra.evaluate(s))
+        # a team at a KKT point and with contacts: the converged end of the run
+        check_arrays_equal_the_json(umbra.evaluate(s, umbra.simulate(s).final_positions))
+
+
 def test_arrays_have_the_documented_shapes_and_dtypes():
     s = umbra.load_scenario(SCENARIOS / "default.yaml")
     e = umbra.evaluate(s)
     n = len(s.ids)
-    for array in (e.positions, e.gradients, e.directions, e.centroids1, e.centroids2):
+    for array in (e.positions, e.gradients, e.directions, e.centroids1, e.centroids2, e.point_exposure_gradients):
         assert array.shape == (n, 2) and array.dtype == np.float64
-    assert e.ids.dtype == np.int64 and e.kkt.dtype == bool and e.masses1.shape == (n,)
-    for a in e.agents:
-        assert a.cell.ndim == 2 and a.cell.shape[1] == 2 and a.cell.shape[0] >= 3
+    for array in (e.masses1, e.masses2, e.point_exposures, e.normalized_directions_m):
+        assert array.shape == (n,) and array.dtype == np.float64
+    assert e.ids.dtype == np.int64 and e.kkt.dtype == bool and e.kkt.shape == (n,)
+    assert len(e.cells) == n and len(e.agents) == n
+    for a, cell in zip(e.agents, e.cells):
+        assert cell.ndim == 2 and cell.shape[1] == 2 and cell.shape[0] >= 3 and cell.dtype == np.float64
+        assert np.array_equal(a.cell, cell) and a.gradient.shape == (2,)
         assert a.multipliers.shape == (len(a.active_edges),)
-    assert np.array_equal(e.gradients, [a["gradient"] for a in e.json["agents"]])
     assert e.agent(s.ids[-1]).id == s.ids[-1]
     with pytest.raises(KeyError):
         e.agent(10**6)

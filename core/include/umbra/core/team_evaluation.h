@@ -35,6 +35,7 @@ struct TeamEvaluation {
 /// robot of the mission or is listed twice, a robot is outside the region,
 /// its body reaches outside it, or two bodies overlap.
 /// Precondition: scenario validated.
-TeamEvaluation EvaluateTeam(const Scenario& scenario, const TeamPlacement& placement, const std::string& source);
+TeamEvaluation EvaluateTeam(const Scenario& scenario, const TeamPlacement& placement,
+                            const std::string& source);
 
 }  // namespace umbra

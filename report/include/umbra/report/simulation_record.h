@@ -50,17 +50,18 @@ class SimulationRecord {
 std::string SimulationOutcome(const Simulation& sim);
 
 /// summary.json of `umbra simulate`. Precondition: record has a frame.
-nlohmann::json SimulationSummary(const Scenario& scenario, const Simulation& sim, const SimulationRecord& record,
-                                 double wall_s, bool interrupted);
+nlohmann::json SimulationSummary(const Scenario& scenario, const Simulation& sim,
+                                 const SimulationRecord& record, double wall_s, bool interrupted);
 
 /// figure.svg of the run so far: final cells, paths, `shading_cells` (0: off).
-std::string SimulationFigure(const Scenario& scenario, const Simulation& sim, const SimulationRecord& record,
-                             int shading_cells);
+std::string SimulationFigure(const Scenario& scenario, const Simulation& sim,
+                             const SimulationRecord& record, int shading_cells);
 
 /// A finished simulation's whole run directory at once: trajectory.csv,
 /// objective.csv, figure.svg, replay.html and `summary`. Throws
 /// std::runtime_error naming a path that cannot be written.
-void WriteSimulationRun(const std::filesystem::path& dir, const Scenario& scenario, const SimulationRecord& record,
-                        const std::string& figure_svg, const nlohmann::json& summary);
+void WriteSimulationRun(const std::filesystem::path& dir, const Scenario& scenario,
+                        const SimulationRecord& record, const std::string& figure_svg,
+                        const nlohmann::json& summary);
 
 }  // namespace umbra::report
