@@ -33,14 +33,19 @@ def missions(folder):
 
 
 def cpp_us(paths):
-    out = subprocess.run([build / "bin/bench_evaluate_team", "--benchmark_format=json",
-                          "--benchmark_min_time=1", *map(str, paths)], check=True, capture_output=True, text=True)
-    return {b["name"]: b["real_time"] for b in json.loads(out.stdout)["benchmarks"]}
+    """Google Benchmark, 5 repetitions: the fastest, as python_us takes."""
+    out = subprocess.run([build / "bin/bench_evaluate_team", "--benchmark_format=json", "--benchmark_min_time=0.5",
+                          "--benchmark_repetitions=5", *map(str, paths)], check=True, capture_output=True, text=True)
+    best = {}
+    for b in json.loads(out.stdout)["benchmarks"]:
+        if b.get("run_type") == "iteration":
+            best[b["run_name"]] = min(best.get(b["run_name"], float("inf")), b["real_time"])
+    return best
 
 
 def python_us(call):
     timer = timeit.Timer(call)
-    count, _ = timer.autorange()
+    count, _ = timer.autorange()  # at least 0.2 s per repeat
     return min(timer.repeat(5, count)) / count * 1e6
 
 

@@ -37,16 +37,19 @@ class AgentEvaluation:
     point_exposure_gradient: np.ndarray  #: (2,) ∇φ2(x_i)
 
     @classmethod
-    def from_json(cls, a):
-        return cls(id=a["id"], position=_point(a["position"]), cell=np.asarray(a["cell"], dtype=np.float64),
-                   mass1=a["mass1"], centroid1=_point(a["centroid1"]), mass2=a["mass2"],
-                   centroid2=_point(a["centroid2"]), gradient=_point(a["gradient"]),
-                   direction=_point(a["direction"]), active_edges=tuple(a["active_edges"]),
-                   multipliers=np.asarray(a["multipliers"], dtype=np.float64), contacts=tuple(a["contacts"]),
-                   constraints=tuple(a["constraints"]), cluster_size=a["cluster_size"], kkt=a["kkt"],
-                   zeta=a["zeta"], residual=_point(a["residual"]),
+    def from_json(cls, a, team, row):
+        """From the CLI's agent object `a`, row `row` of Evaluation `team`
+        (its arrays give the numbers, as views)."""
+        def point(array):
+            return None if np.isnan(array[row, 0]) else array[row]
+        return cls(id=a["id"], position=team.positions[row], cell=team.cells[row], mass1=a["mass1"],
+                   centroid1=point(team.centroids1), mass2=a["mass2"], centroid2=point(team.centroids2),
+                   gradient=team.gradients[row], direction=team.directions[row],
+                   active_edges=tuple(a["active_edges"]), multipliers=np.asarray(a["multipliers"], dtype=np.float64),
+                   contacts=tuple(a["contacts"]), constraints=tuple(a["constraints"]),
+                   cluster_size=a["cluster_size"], kkt=a["kkt"], zeta=a["zeta"], residual=_point(a["residual"]),
                    normalized_direction_m=a["normalized_direction_m"], point_exposure=a["point_exposure"],
-                   point_exposure_gradient=_point(a["point_exposure_gradient"]))
+                   point_exposure_gradient=team.point_exposure_gradients[row])
 
 
 class Evaluation:
@@ -93,7 +96,7 @@ class Evaluation:
     def agents(self):
         """tuple of AgentEvaluation, in robot order."""
         if self._agents is None:
-            self._agents = tuple(AgentEvaluation.from_json(a) for a in self.json["agents"])
+            self._agents = tuple(AgentEvaluation.from_json(a, self, row) for row, a in enumerate(self.json["agents"]))
         return self._agents
 
     def agent(self, robot_id) -> AgentEvaluation:

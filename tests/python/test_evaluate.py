@@ -55,6 +55,12 @@ def check_arrays_equal_the_json(e):
         assert np.array_equal(array, [a[key] for a in agents]), key
     for cell, a in zip(e.cells, agents):
         assert np.array_equal(cell, a["cell"])
+    for agent, a in zip(e.agents, agents):
+        assert agent.id == a["id"] and np.array_equal(agent.direction, a["direction"])
+        assert same_points([agent.centroid1, agent.centroid2], [a["centroid1"], a["centroid2"]]) if (
+            agent.centroid1 is not None and agent.centroid2 is not None) else (
+            (agent.centroid1 is None) == (a["centroid1"] is None) and (agent.centroid2 is None) == (a["centroid2"] is None))
+        assert (agent.contacts, agent.constraints, agent.kkt) == (tuple(a["contacts"]), tuple(a["constraints"]), a["kkt"])
     assert (e.H, e.coverage, e.exposure, e.point_exposure, e.J) == tuple(
         e.json[k] for k in ("H", "coverage", "exposure", "point_exposure", "J"))
 
