@@ -57,9 +57,8 @@ def check_arrays_equal_the_json(e):
         assert np.array_equal(cell, a["cell"])
     for agent, a in zip(e.agents, agents):
         assert agent.id == a["id"] and np.array_equal(agent.direction, a["direction"])
-        assert same_points([agent.centroid1, agent.centroid2], [a["centroid1"], a["centroid2"]]) if (
-            agent.centroid1 is not None and agent.centroid2 is not None) else (
-            (agent.centroid1 is None) == (a["centroid1"] is None) and (agent.centroid2 is None) == (a["centroid2"] is None))
+        for mine, key in ((agent.centroid1, "centroid1"), (agent.centroid2, "centroid2")):
+            assert (mine is None and a[key] is None) or np.array_equal(mine, a[key]), key
         assert (agent.contacts, agent.constraints, agent.kkt) == (tuple(a["contacts"]), tuple(a["constraints"]), a["kkt"])
     assert (e.H, e.coverage, e.exposure, e.point_exposure, e.J) == tuple(
         e.json[k] for k in ("H", "coverage", "exposure", "point_exposure", "J"))
