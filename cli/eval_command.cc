@@ -1,4 +1,4 @@
-// `umbra eval --mission M.yaml [--positions P.csv] --json`
+// `umbra eval M.yaml [--positions P.csv] [--json]`
 #include <cstdio>
 #include <iostream>
 
@@ -60,17 +60,11 @@ int RunEval(const EvalOptions& options) {
 void AddEvalCommand(CLI::App& app, int* exit_code) {
   auto options = std::make_shared<EvalOptions>();
   CLI::App* eval = app.add_subcommand("eval", "Evaluate H, cells, gradients and KKT for positions");
-  eval->add_option("--mission", options->mission, "Scenario YAML")->required();
+  eval->add_option("mission,--mission", options->mission, "Scenario YAML (--mission: the older spelling)")
+      ->required();
   eval->add_option("--positions", options->positions, "CSV with header id,x,y (default: starts)");
   eval->add_flag("--json", options->json, "Print one JSON object");
-  eval->callback([options, exit_code] {
-    try {
-      *exit_code = RunEval(*options);
-    } catch (const std::exception& e) {
-      std::cerr << "umbra eval: error: " << e.what() << '\n';
-      *exit_code = kBadInput;
-    }
-  });
+  eval->callback([options, exit_code] { report::RunVerb("eval", exit_code, [&] { return RunEval(*options); }); });
 }
 
 }  // namespace umbra::cli

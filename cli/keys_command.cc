@@ -60,17 +60,10 @@ int RunCheck(const std::string& dir, const std::string& name) {
   return bad == 0 ? kConverged : kBadInput;
 }
 
-// Runs `body` and maps any exception to a message and exit 2.
+// The callback of `umbra keys VERB`.
 template <typename Body>
 auto Guarded(const char* verb, int* exit_code, Body body) {
-  return [=] {
-    try {
-      *exit_code = body();
-    } catch (const std::exception& e) {
-      std::cerr << "umbra keys " << verb << ": error: " << e.what() << '\n';
-      *exit_code = kBadInput;
-    }
-  };
+  return [=] { report::RunVerb(std::string("keys ") + verb, exit_code, body); };
 }
 
 }  // namespace

@@ -57,12 +57,7 @@ void AddRandomMissionCommand(CLI::App& app, int* exit_code) {
   cmd->add_flag("--points", flags->points, "The same mission with every radius 0 (the paper's point robots)");
   cmd->add_option("--out", flags->out, "Scenario file to write (default: standard output)");
   cmd->callback([flags, exit_code] {
-    try {
-      *exit_code = RunRandomMission(*flags);
-    } catch (const std::exception& e) {
-      std::cerr << "umbra random-mission: error: " << e.what() << '\n';
-      *exit_code = kBadInput;
-    }
+    report::RunVerb("random-mission", exit_code, [&] { return RunRandomMission(*flags); });
   });
 }
 

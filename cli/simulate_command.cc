@@ -102,12 +102,7 @@ void AddSimulateCommand(CLI::App& app, int* exit_code) {
       ->check(CLI::Range(0, 400));
   sim->add_flag("--quiet", options->quiet, "No live progress line");
   sim->callback([options, exit_code] {
-    try {
-      *exit_code = RunSimulate(*options);
-    } catch (const std::exception& e) {
-      std::cerr << "umbra simulate: error: " << e.what() << '\n';
-      *exit_code = kBadInput;
-    }
+    report::RunVerb("simulate", exit_code, [&] { return RunSimulate(*options); });
   });
 }
 

@@ -265,12 +265,7 @@ void AddLaunchCommand(CLI::App& app, int* exit_code) {
       *exit_code = report::kBadInput;
       return;
     }
-    try {
-      *exit_code = RunLaunch(*o);
-    } catch (const std::exception& e) {
-      std::cerr << "umbra launch: error: " << e.what() << '\n';
-      *exit_code = report::kBadInput;
-    }
+    report::RunVerb("launch", exit_code, [&] { return RunLaunch(*o); });
   });
 }
 

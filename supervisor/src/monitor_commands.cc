@@ -24,14 +24,7 @@ using transport::DdsFlags;
 
 template <class Options, class Fn>
 void SetCallback(CLI::App* cmd, const char* verb, std::shared_ptr<Options> o, int* exit_code, Fn run) {
-  cmd->callback([o, exit_code, verb, run] {
-    try {
-      *exit_code = run(*o);
-    } catch (const std::exception& e) {
-      std::cerr << "umbra " << verb << ": error: " << e.what() << '\n';
-      *exit_code = report::kBadInput;
-    }
-  });
+  cmd->callback([o, exit_code, verb, run] { report::RunVerb(verb, exit_code, [&] { return run(*o); }); });
 }
 
 struct SuperviseOptions {

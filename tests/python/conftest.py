@@ -31,7 +31,7 @@ def cli_error(verb, *args):
 
 
 def cli_eval(mission, positions=None):
-    args = ["eval", "--mission", mission, "--json"]
+    args = ["eval", mission, "--json"]
     if positions is not None:
         args += ["--positions", positions]
     return json.loads(run_cli(*args).stdout)

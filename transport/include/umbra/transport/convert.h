@@ -1,5 +1,5 @@
-// The one place where DDS messages and core types meet (STYLE.md: "DDS types
-// are converted to and from core types in exactly one place").
+// Where DDS messages and core types meet: conversions both ways, each
+// message's validation with them.
 //
 // Everything here is a pure function: no DDS entity, no global state.
 #pragma once
