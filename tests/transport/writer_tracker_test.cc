@@ -3,6 +3,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <random>
+#include <sstream>
+
+#include "dds_endpoints.h"
+
 namespace umbra::transport::internal {
 namespace {
 
@@ -77,6 +82,25 @@ TEST(WriterTracker, IgnoresUnknownWriters) {
   EXPECT_FALSE(tracker.OnUnmatched("ghost").has_value());
   tracker.OnLivelinessRegained("ghost");
   EXPECT_EQ(tracker.writer_count(), 0u);
+}
+
+// Writers are keyed by this string everywhere, and by Fast DDS's operator<<
+// in the discovery callbacks: both must print every GUID alike.
+TEST(GuidString, PrintsEveryGuidAsFastDdsDoes) {
+  using eprosima::fastrtps::rtps::GUID_t;
+  std::mt19937 rng(17);
+  std::vector<GUID_t> guids{GUID_t::unknown()};
+  for (int n = 0; n < 2000; ++n) {
+    GUID_t guid;
+    for (auto& byte : guid.guidPrefix.value) byte = static_cast<unsigned char>(rng() % (n % 3 == 0 ? 16 : 256));
+    for (auto& byte : guid.entityId.value) byte = static_cast<unsigned char>(rng() % (n % 2 == 0 ? 16 : 256));
+    guids.push_back(guid);
+  }
+  for (const GUID_t& guid : guids) {
+    std::ostringstream fast_dds;
+    fast_dds << guid;
+    ASSERT_EQ(GuidString(guid), fast_dds.str());
+  }
 }
 
 }  // namespace

@@ -53,9 +53,11 @@ class Check {
   void Stamp(std::int64_t stamp_ns) {
     if (ok_ && stamp_ns < 0) Fail("stamp_ns", std::to_string(stamp_ns), "is negative");
   }
-  void Require(bool condition, const char* field, const std::string& value,
-               const std::string& problem) {
-    if (ok_ && !condition) Fail(field, value, problem);
+  /// `value()` and `problem()` make the message's strings, only on failure:
+  /// every received sample passes here.
+  template <typename Value, typename Problem>
+  void Require(bool condition, const char* field, Value value, Problem problem) {
+    if (ok_ && !condition) Fail(field, value(), problem());
   }
   bool ok() const { return ok_; }
 
@@ -246,27 +248,32 @@ bool IsValid(const msg::AgentState& state, std::string* why) {
   check.Bounded("centroid2_y", state.centroid2_y(), kMaxAbsCoordinate_m);
   check.Finite("h_i", state.h_i());
   check.NonNegative("direction_norm", state.direction_norm());
-  check.Require(state.active_edges().size() <= kMaxActiveEdges, "active_edges",
-                "[" + std::to_string(state.active_edges().size()) + " edges]",
-                "has more than " + std::to_string(kMaxActiveEdges) + " edges");
+  check.Require(
+      state.active_edges().size() <= kMaxActiveEdges, "active_edges",
+      [&] { return "[" + std::to_string(state.active_edges().size()) + " edges]"; },
+      [] { return "has more than " + std::to_string(kMaxActiveEdges) + " edges"; });
   for (const std::int32_t edge : state.active_edges()) {
-    check.Require(edge >= 0, "active_edges", std::to_string(edge), "is a negative edge index");
+    check.Require(edge >= 0, "active_edges", [&] { return std::to_string(edge); },
+                  [] { return "is a negative edge index"; });
   }
   check.Stamp(state.stamp_ns());
   check.NonNegative("radius_m", state.radius_m());
-  check.Require(state.radius_m() <= kMaxRadius_m, "radius_m", Format(state.radius_m()),
-                "exceeds " + Format(kMaxRadius_m) + " m");
+  check.Require(state.radius_m() <= kMaxRadius_m, "radius_m", [&] { return Format(state.radius_m()); },
+                [] { return "exceeds " + Format(kMaxRadius_m) + " m"; });
   check.Finite("gradient_x", state.gradient_x());
   check.Finite("gradient_y", state.gradient_y());
   check.NonNegative("gradient_scale", state.gradient_scale());
   check.Bounded("pose_vx", state.pose_vx(), kMaxAbsVelocity_mps);
   check.Bounded("pose_vy", state.pose_vy(), kMaxAbsVelocity_mps);
-  check.Require(state.pose_stamp_ns() >= 0, "pose_stamp_ns", std::to_string(state.pose_stamp_ns()), "is negative");
-  check.Require(state.contacts().size() <= kMaxContacts, "contacts",
-                "[" + std::to_string(state.contacts().size()) + " ids]",
-                "has more than " + std::to_string(kMaxContacts) + " ids");
+  check.Require(state.pose_stamp_ns() >= 0, "pose_stamp_ns",
+                [&] { return std::to_string(state.pose_stamp_ns()); }, [] { return "is negative"; });
+  check.Require(
+      state.contacts().size() <= kMaxContacts, "contacts",
+      [&] { return "[" + std::to_string(state.contacts().size()) + " ids]"; },
+      [] { return "has more than " + std::to_string(kMaxContacts) + " ids"; });
   for (const std::int32_t id : state.contacts()) {
-    check.Require(id > 0, "contacts", std::to_string(id), "is not a positive robot id");
+    check.Require(id > 0, "contacts", [&] { return std::to_string(id); },
+                  [] { return "is not a positive robot id"; });
   }
   return check.ok();
 }
@@ -296,12 +303,13 @@ bool IsValid(const msg::SupervisorCommand& command, std::string* why) {
   Check check("SupervisorCommand", why);
   const auto kind = static_cast<std::uint32_t>(command.kind());
   check.Require(kind <= static_cast<std::uint32_t>(msg::COMMAND_SET_LOSS), "kind",
-                std::to_string(kind), "is not a CommandKind");
+                [&] { return std::to_string(kind); }, [] { return "is not a CommandKind"; });
   for (const auto& [name, p] : {std::pair{"cmd_loss", command.cmd_loss()}, {"pose_loss", command.pose_loss()}}) {
-    check.Require(p >= 0.0 && p < 1.0, name, std::to_string(p), "is not a probability in [0, 1)");
+    check.Require(p >= 0.0 && p < 1.0, name, [&] { return std::to_string(p); },
+                  [] { return "is not a probability in [0, 1)"; });
   }
-  check.Require(command.target_id() >= 0, "target_id", std::to_string(command.target_id()),
-                "is negative (0 means every agent)");
+  check.Require(command.target_id() >= 0, "target_id", [&] { return std::to_string(command.target_id()); },
+                [] { return "is negative (0 means every agent)"; });
   check.Stamp(command.stamp_ns());
   return check.ok();
 }
@@ -309,10 +317,11 @@ bool IsValid(const msg::SupervisorCommand& command, std::string* why) {
 bool IsValid(const msg::IdClaim& claim, std::string* why) {
   Check check("IdClaim", why);
   check.PositiveId(claim.id());
-  check.Require(!claim.claimant().empty(), "claimant", "''", "is empty");
-  check.Require(claim.claimant().size() <= kMaxClaimantLength, "claimant",
-                "[" + std::to_string(claim.claimant().size()) + " characters]",
-                "is longer than " + std::to_string(kMaxClaimantLength));
+  check.Require(!claim.claimant().empty(), "claimant", [] { return "''"; }, [] { return "is empty"; });
+  check.Require(
+      claim.claimant().size() <= kMaxClaimantLength, "claimant",
+      [&] { return "[" + std::to_string(claim.claimant().size()) + " characters]"; },
+      [] { return "is longer than " + std::to_string(kMaxClaimantLength); });
   check.Stamp(claim.stamp_ns());
   return check.ok();
 }

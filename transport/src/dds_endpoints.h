@@ -58,11 +58,32 @@ dds::Topic* TopicOf(ParticipantCore& core) {
                        dds::TypeSupport(new typename PubSubTypeOf<Msg>::type()));
 }
 
+/// The GUID as Fast DDS's operator<< prints it ("01.0f.…|0.0.1.c1"), without
+/// its three string streams: every received sample names its writer this way.
+inline std::string GuidString(const eprosima::fastrtps::rtps::GUID_t& guid) {
+  if (guid == eprosima::fastrtps::rtps::c_Guid_Unknown) return "|GUID UNKNOWN|";
+  static constexpr char kHex[] = "0123456789abcdef";
+  std::string out;
+  out.reserve(48);
+  for (std::size_t i = 0; i < eprosima::fastrtps::rtps::GuidPrefix_t::size; ++i) {
+    const unsigned byte = guid.guidPrefix.value[i];
+    if (i > 0) out += '.';
+    out += kHex[byte >> 4];
+    out += kHex[byte & 15];
+  }
+  out += '|';
+  for (std::size_t i = 0; i < eprosima::fastrtps::rtps::EntityId_t::size; ++i) {
+    const unsigned byte = guid.entityId.value[i];
+    if (i > 0) out += '.';
+    if (byte >= 16) out += kHex[byte >> 4];
+    out += kHex[byte & 15];
+  }
+  return out;
+}
+
 /// The GUID behind a publication handle, as Fast DDS prints it.
 inline std::string WriterGuid(const dds::InstanceHandle_t& handle) {
-  std::ostringstream out;
-  out << eprosima::fastrtps::rtps::iHandle2GUID(handle);
-  return out.str();
+  return GuidString(eprosima::fastrtps::rtps::iHandle2GUID(handle));
 }
 
 /// Counts matches and lets callers wait for a number of them.
