@@ -305,7 +305,9 @@ bool IsValid(const msg::SupervisorCommand& command, std::string* why) {
   check.Require(kind <= static_cast<std::uint32_t>(msg::COMMAND_SET_LOSS), "kind",
                 [&] { return std::to_string(kind); }, [] { return "is not a CommandKind"; });
   for (const auto& [name, p] : {std::pair{"cmd_loss", command.cmd_loss()}, {"pose_loss", command.pose_loss()}}) {
-    check.Require(p >= 0.0 && p < 1.0, name, [&] { return std::to_string(p); },
+    const double probability = p;  // clang 14 cannot capture a structured binding
+    check.Require(probability >= 0.0 && probability < 1.0, name,
+                  [&] { return std::to_string(probability); },
                   [] { return "is not a probability in [0, 1)"; });
   }
   check.Require(command.target_id() >= 0, "target_id", [&] { return std::to_string(command.target_id()); },
