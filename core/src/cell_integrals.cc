@@ -1,8 +1,9 @@
 #include "umbra/core/cell_integrals.h"
 
 #include <array>
-#include <boost/math/special_functions/owens_t.hpp>
 #include <cmath>
+
+#include "owens_t.h"
 
 namespace umbra {
 namespace {
@@ -17,15 +18,14 @@ constexpr double kDegenerateDistance = 1e-15;
 // Cells up to this many vertices are whitened on the stack.
 constexpr std::size_t kStackVertices = 32;
 
-// Q(x) = 1 - Φ(x), the standard normal upper tail.
-double UpperTail(double x) { return 0.5 * std::erfc(x * kInvSqrt2); }
+using internal::NormalValues;
 
 // Φ(b) - Φ(a) for a <= b, using the tail on the side where it is small so
 // that far-out edges keep their relative accuracy.
-double NormalInterval(double a, double b) {
-  if (a >= 0.0) return UpperTail(a) - UpperTail(b);
-  if (b <= 0.0) return UpperTail(-b) - UpperTail(-a);
-  return 0.5 * (std::erf(b * kInvSqrt2) - std::erf(a * kInvSqrt2));
+double NormalInterval(double a, const NormalValues& at_a, double b, const NormalValues& at_b) {
+  if (a >= 0.0) return at_a.upper - at_b.upper;
+  if (b <= 0.0) return at_b.upper - at_a.upper;
+  return at_a.central + at_b.central;
 }
 
 // Vertices closer than this (whitened) to the mean use the series below.
@@ -55,15 +55,36 @@ double SmallRightTriangleMass(double h, double a) {
 }
 
 // Mass of the standard normal over the right triangle (0, foot, foot + s·t)
-// with |foot| = h > 0, signed by s: atan(s/h)/2π - sign(s)·T(h, |s|/h).
-double RightTriangleMass(double h, double s) {
-  if (h * h + s * s <= kSeriesRadiusSquared) {
-    return std::copysign(SmallRightTriangleMass(h, std::abs(s) / h), s);
+// with |foot| = h > 0, signed by s, as angle·atan(s/h)/2π + rest.
+internal::RightTriangleMass SignedRightTriangleMass(const NormalValues& h, double s,
+                                                    const NormalValues& abs_s) {
+  if (s == 0.0) return {0, 0.0};
+  if (h.x * h.x + s * s <= kSeriesRadiusSquared) {
+    return {0, std::copysign(SmallRightTriangleMass(h.x, std::abs(s) / h.x), s)};
   }
-  const double angle_term = std::atan(s / h) * kInvTwoPi;
-  if (h > kNegligibleDistance || s == 0.0) return angle_term;
-  const double owen = boost::math::owens_t(h, std::abs(s) / h);
-  return s > 0.0 ? angle_term - owen : angle_term + owen;
+  const internal::RightTriangleMass mass = internal::ComputeRightTriangleMass(h, abs_s);
+  return {mass.angle, s > 0.0 ? mass.rest : -mass.rest};
+}
+
+// atan(sb/h) - atan(sa/h) for sa <= sb, h > 0, in one atan2.
+double AngleBetween(double h, double sa, double sb) {
+  return std::atan2(h * (sb - sa), h * h + sa * sb);
+}
+
+// Signed mass of the triangle (0, a, b) whose edge line is h > 0 from the mean.
+double EdgeTriangleMass(const NormalValues& h, double sa, const NormalValues& at_a, double sb,
+                        const NormalValues& at_b) {
+  const internal::RightTriangleMass to_a = SignedRightTriangleMass(h, sa, at_a);
+  const internal::RightTriangleMass to_b = SignedRightTriangleMass(h, sb, at_b);
+  double angle = 0.0;
+  if (to_a.angle && to_b.angle) {
+    angle = AngleBetween(h.x, sa, sb);
+  } else if (to_b.angle) {
+    angle = std::atan(sb / h.x);
+  } else if (to_a.angle) {
+    angle = -std::atan(sa / h.x);
+  }
+  return angle * kInvTwoPi + (to_b.rest - to_a.rest);
 }
 
 // Moments of the standard bivariate normal over a counter-clockwise polygon.
@@ -79,15 +100,6 @@ struct StandardMoments {
 // theorem m1 = -∮ φ n ds and m2 = m0·I - ∮ φ z nᵀ ds, edge by edge in closed form.
 StandardMoments IntegrateStandard(const Vec2* z, std::size_t n) {
   StandardMoments out;
-  std::array<double, kStackVertices> heap_free{};
-  std::vector<double> overflow;
-  double* exp_half_r2 = heap_free.data();
-  if (n > kStackVertices) {
-    overflow.resize(n);
-    exp_half_r2 = overflow.data();
-  }
-  for (std::size_t k = 0; k < n; ++k) exp_half_r2[k] = std::exp(-0.5 * z[k].squaredNorm());
-
   Eigen::Matrix2d boundary = Eigen::Matrix2d::Zero();  // ∮ φ z nᵀ ds
   for (std::size_t k = 0; k < n; ++k) {
     const Vec2& a = z[k];
@@ -96,25 +108,28 @@ StandardMoments IntegrateStandard(const Vec2* z, std::size_t n) {
     const Vec2 normal(t.y(), -t.x());  // outward
     const double h = normal.dot(a);    // > 0 when the origin is on the inner side
     const double abs_h = std::abs(h);
-    if (abs_h > kNegligibleDistance) {
-      // The edge and its triangle sit in the far tail; only the angle survives.
-      out.m0 += std::copysign(std::atan(t.dot(b) / abs_h) - std::atan(t.dot(a) / abs_h), h) *
-                kInvTwoPi;
-      continue;
-    }
     const double sa = t.dot(a);
     const double sb = t.dot(b);
-    if (abs_h >= kDegenerateDistance) {
-      out.m0 += std::copysign(RightTriangleMass(abs_h, sb) - RightTriangleMass(abs_h, sa), h);
+    if (abs_h > kNegligibleDistance) {
+      // The edge and its triangle sit in the far tail; only the angle survives.
+      out.m0 += std::copysign(AngleBetween(abs_h, sa, sb), h) * kInvTwoPi;
+      continue;
     }
-    const double line_mass = std::exp(-0.5 * h * h) * kInvSqrtTwoPi * NormalInterval(sa, sb);
+    const NormalValues at_h = NormalValues::At(abs_h);
+    const NormalValues at_a = NormalValues::At(std::abs(sa));
+    const NormalValues at_b = NormalValues::At(std::abs(sb));
+    if (abs_h >= kDegenerateDistance) {
+      out.m0 += std::copysign(EdgeTriangleMass(at_h, sa, at_a, sb, at_b), h);
+    }
+    const double line_mass = at_h.exp_half_x2 * kInvSqrtTwoPi * NormalInterval(sa, at_a, sb, at_b);
     // (e^{-|a|²/2} - e^{-|b|²/2})/2π, factored on the larger exponential with
     // expm1 of the gap d = (|b|² - |a|²)/2: short edges near the mean keep
     // their digits, and a far endpoint cannot overflow expm1 (0·inf = NaN).
     const double gap = 0.5 * (b - a).dot(b + a);
-    const double line_first =
-        kInvTwoPi * (gap >= 0.0 ? -exp_half_r2[k] * std::expm1(-gap)
-                                : exp_half_r2[(k + 1) % n] * std::expm1(gap));
+    const double exp_half_a2 = at_h.exp_half_x2 * at_a.exp_half_x2;  // e^{-|a|²/2}
+    const double exp_half_b2 = at_h.exp_half_x2 * at_b.exp_half_x2;
+    const double line_first = kInvTwoPi * (gap >= 0.0 ? -exp_half_a2 * std::expm1(-gap)
+                                                      : exp_half_b2 * std::expm1(gap));
     out.m1 -= line_mass * normal;
     boundary += (h * line_mass * normal + line_first * t) * normal.transpose();
   }

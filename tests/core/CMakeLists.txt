@@ -14,3 +14,6 @@ umbra_add_test(simulation LIBS umbra::core)
 target_compile_definitions(simulation_test PRIVATE UMBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 umbra_add_test(voronoi LIBS umbra::core)
 umbra_add_test(neighbourhood LIBS umbra::core)
+# Owen's T is internal to the core (core/src/owens_t.h).
+umbra_add_test(owens_t LIBS umbra::core Boost::headers)
+target_include_directories(owens_t_test PRIVATE $<TARGET_PROPERTY:umbra_core,SOURCE_DIR>/src)
