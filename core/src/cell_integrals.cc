@@ -1,6 +1,7 @@
 #include "umbra/core/cell_integrals.h"
 
 #include <array>
+#include <boost/math/quadrature/gauss.hpp>
 #include <cmath>
 
 #include "owens_t.h"
@@ -71,9 +72,48 @@ double AngleBetween(double h, double sa, double sb) {
   return std::atan2(h * (sb - sa), h * h + sa * sb);
 }
 
+// (1 - e^{-u/2})/u, entire in u = h² + s²: the polar integrand of the mass.
+double PolarIntegrand(double u) {
+  return u >= 1.0 ? (1.0 - std::exp(-0.5 * u)) / u : -std::expm1(-0.5 * u) / u;
+}
+
+// (h/2π)∫_{sa}^{sb} (1 - e^{-(h²+s²)/2})/(h²+s²) ds by an N-point Gauss–Legendre
+// rule: the triangle's mass in polar form, atan(sb/h)/2π - atan(sa/h)/2π -
+// T(h, sb/h) + T(h, sa/h) as one integral of an entire function, so no T and
+// no atan to cancel.
+template <int N>
+double GaussLegendreTriangleMass(double h, double sa, double sb) {
+  using Rule = boost::math::quadrature::gauss<double, N>;
+  const auto& nodes = Rule::abscissa();
+  const auto& weights = Rule::weights();
+  const double centre = 0.5 * (sa + sb);
+  const double half = 0.5 * (sb - sa);
+  const double h2 = h * h;
+  double sum = 0.0;
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const double left = centre - half * nodes[i];
+    const double right = centre + half * nodes[i];
+    const double pair = PolarIntegrand(h2 + left * left) +
+                        (nodes[i] == 0.0 ? 0.0 : PolarIntegrand(h2 + right * right));
+    sum += weights[i] * pair;
+  }
+  return sum * half * h * kInvTwoPi;
+}
+
+// Edge lengths (whitened) up to which each rule keeps the triangle's mass
+// within 1e-16 (measured against Owen's T in long double for h in (0, 9] and
+// any position along the line: tests/core/cell_integrals_test.cc).
+constexpr double kSevenPointLength = 1.0;
+constexpr double kTenPointLength = 2.0;
+constexpr double kFifteenPointLength = 4.5;
+
 // Signed mass of the triangle (0, a, b) whose edge line is h > 0 from the mean.
 double EdgeTriangleMass(const NormalValues& h, double sa, const NormalValues& at_a, double sb,
                         const NormalValues& at_b) {
+  const double length = sb - sa;
+  if (length <= kSevenPointLength) return GaussLegendreTriangleMass<7>(h.x, sa, sb);
+  if (length <= kTenPointLength) return GaussLegendreTriangleMass<10>(h.x, sa, sb);
+  if (length <= kFifteenPointLength) return GaussLegendreTriangleMass<15>(h.x, sa, sb);
   const internal::RightTriangleMass to_a = SignedRightTriangleMass(h, sa, at_a);
   const internal::RightTriangleMass to_b = SignedRightTriangleMass(h, sb, at_b);
   double angle = 0.0;

@@ -1,5 +1,6 @@
 #include "owens_t.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -26,12 +27,12 @@ constexpr unsigned char kSelect[8][15] = {
     {1, 2, 3, 3, 5, 5, 17, 17, 17, 17, 16, 16, 16, 11, 11}};
 constexpr unsigned char kOrder[18] = {2, 3, 4, 5, 7, 10, 12, 18, 10, 20, 30, 20, 4, 7, 8, 20, 13, 0};
 
+// The first i with x <= upper_bounds[i], or N: counted without branches.
 template <std::size_t N>
 int IntervalIndex(const std::array<double, N>& upper_bounds, double x) {
-  for (std::size_t i = 0; i < N; ++i) {
-    if (x <= upper_bounds[i]) return static_cast<int>(i);
-  }
-  return static_cast<int>(N);
+  int index = 0;
+  for (double bound : upper_bounds) index += x > bound;
+  return index;
 }
 
 int MethodCode(double h, double a) {
@@ -52,6 +53,12 @@ constexpr std::array<double, 64> MakeInverse() {
 constexpr std::array<double, 64> kInverseOdd = MakeInverseOdd();
 constexpr std::array<double, 64> kInverse = MakeInverse();
 
+// The cell integrals need T to an absolute 1e-16 (T ≤ 1/4); the series T1,
+// T2 and T4 stop once a term falls below this, before Patefield and Tandy's
+// order where the tail is already negligible. Their terms alternate and, up
+// to that order, shrink, so the first term left out bounds the error.
+constexpr double kNegligibleTerm = 1e-18;
+
 // T1 without its leading atan(a)/2π.
 double T1Series(const NormalValues& h, double a, int order) {
   const double hs = -0.5 * h.x * h.x;
@@ -64,7 +71,9 @@ double T1Series(const NormalValues& h, double a, int order) {
     aj *= as;
     dj = gj - dj;
     gj *= hs * kInverse[j];
-    sum += dj * aj * kInverseOdd[j - 1];
+    const double term = dj * aj * kInverseOdd[j - 1];
+    sum += term;
+    if (std::abs(term) < kNegligibleTerm) break;
   }
   return sum;
 }
@@ -72,15 +81,21 @@ double T1Series(const NormalValues& h, double a, int order) {
 double T2(const NormalValues& h, double a, int order, const NormalValues& ah) {
   const double as = -a * a;
   const double y = 1.0 / (h.x * h.x);
+  const double scale = h.exp_half_x2 * kInvSqrtTwoPi;
+  const double negligible = kNegligibleTerm / scale;
   double vi = a * ah.exp_half_x2 * kInvSqrtTwoPi;
   double z = ah.central / h.x;
   double sum = z;
+  double previous = std::abs(z);
   for (int ii = 1; ii < 2 * order + 1; ii += 2) {
     z = y * (vi - ii * z);
     vi *= as;
     sum += z;
+    // Two small terms in a row: one alone may be a cancellation.
+    if (std::max(previous, std::abs(z)) < negligible) break;
+    previous = std::abs(z);
   }
-  return sum * h.exp_half_x2 * kInvSqrtTwoPi;
+  return sum * scale;
 }
 
 double T3(const NormalValues& h, double a, const NormalValues& ah) {
@@ -111,10 +126,15 @@ double T4(const NormalValues& h, double a, int order, const NormalValues& ah) {
   double ai = a * h.exp_half_x2 * ah.exp_half_x2 * kInvTwoPi;
   double yi = 1.0;
   double sum = ai;
+  double previous = std::abs(ai);
   for (int k = 1; k <= order; ++k) {
     yi = (1.0 - hs * yi) * kInverseOdd[k];
     ai *= as;
-    sum += ai * yi;
+    const double term = ai * yi;
+    sum += term;
+    // Two small terms in a row: one alone may be a cancellation (yi = 0 at h = 1).
+    if (std::max(previous, std::abs(term)) < kNegligibleTerm) break;
+    previous = std::abs(term);
   }
   return sum;
 }

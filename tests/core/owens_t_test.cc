@@ -54,6 +54,18 @@ TEST(OwensT, MatchesBoostInLongDoubleEverywhere) {
   RecordProperty("worst_absolute_error", text.str());
 }
 
+// Early stopping of the series must hold everywhere, not only on the grid.
+TEST(OwensT, MatchesBoostAtRandomPoints) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> log_h(-4.0, 1.0);
+  std::uniform_real_distribution<double> log_a(-5.0, 5.0);
+  for (int i = 0; i < 100000; ++i) {
+    const double h = std::pow(10.0, log_h(rng));
+    const double a = std::pow(10.0, log_a(rng));
+    ASSERT_LE(std::abs(OwensT(h, a) - ReferenceT(h, a)), 1e-16) << "h = " << h << ", a = " << a;
+  }
+}
+
 TEST(OwensT, IsEvenInHAndOddInA) {
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> uniform(-6.0, 6.0);
