@@ -72,10 +72,11 @@ double AngleBetween(double h, double sa, double sb) {
   return std::atan2(h * (sb - sa), h * h + sa * sb);
 }
 
+// 1 - e^{-u/2}, with expm1 only where it matters.
+double PolarNumerator(double u) { return u >= 1.0 ? 1.0 - std::exp(-0.5 * u) : -std::expm1(-0.5 * u); }
+
 // (1 - e^{-u/2})/u, entire in u = h² + s²: the polar integrand of the mass.
-double PolarIntegrand(double u) {
-  return u >= 1.0 ? (1.0 - std::exp(-0.5 * u)) / u : -std::expm1(-0.5 * u) / u;
-}
+double PolarIntegrand(double u) { return PolarNumerator(u) / u; }
 
 // (h/2π)∫_{sa}^{sb} (1 - e^{-(h²+s²)/2})/(h²+s²) ds by an N-point Gauss–Legendre
 // rule: the triangle's mass in polar form, atan(sb/h)/2π - atan(sa/h)/2π -
@@ -90,12 +91,19 @@ double GaussLegendreTriangleMass(double h, double sa, double sb) {
   const double half = 0.5 * (sb - sa);
   const double h2 = h * h;
   double sum = 0.0;
-  for (std::size_t i = 0; i < nodes.size(); ++i) {
+  std::size_t i = 0;
+  if (nodes[0] == 0.0) {  // odd N: the centre node
+    sum = weights[0] * PolarIntegrand(h2 + centre * centre);
+    i = 1;
+  }
+  for (; i < nodes.size(); ++i) {
     const double left = centre - half * nodes[i];
     const double right = centre + half * nodes[i];
-    const double pair = PolarIntegrand(h2 + left * left) +
-                        (nodes[i] == 0.0 ? 0.0 : PolarIntegrand(h2 + right * right));
-    sum += weights[i] * pair;
+    const double u_left = h2 + left * left;
+    const double u_right = h2 + right * right;
+    // One division for the symmetric pair.
+    sum += weights[i] * (PolarNumerator(u_left) * u_right + PolarNumerator(u_right) * u_left) /
+           (u_left * u_right);
   }
   return sum * half * h * kInvTwoPi;
 }
@@ -108,12 +116,14 @@ constexpr double kTenPointLength = 2.0;
 constexpr double kFifteenPointLength = 4.5;
 
 // Signed mass of the triangle (0, a, b) whose edge line is h > 0 from the mean.
-double EdgeTriangleMass(const NormalValues& h, double sa, const NormalValues& at_a, double sb,
-                        const NormalValues& at_b) {
+// exp_half_h2 = e^{-h²/2}.
+double EdgeTriangleMass(double h_distance, double exp_half_h2, double sa, const NormalValues& at_a,
+                        double sb, const NormalValues& at_b) {
   const double length = sb - sa;
-  if (length <= kSevenPointLength) return GaussLegendreTriangleMass<7>(h.x, sa, sb);
-  if (length <= kTenPointLength) return GaussLegendreTriangleMass<10>(h.x, sa, sb);
-  if (length <= kFifteenPointLength) return GaussLegendreTriangleMass<15>(h.x, sa, sb);
+  if (length <= kSevenPointLength) return GaussLegendreTriangleMass<7>(h_distance, sa, sb);
+  if (length <= kTenPointLength) return GaussLegendreTriangleMass<10>(h_distance, sa, sb);
+  if (length <= kFifteenPointLength) return GaussLegendreTriangleMass<15>(h_distance, sa, sb);
+  const NormalValues h = NormalValues::At(h_distance, exp_half_h2);
   const internal::RightTriangleMass to_a = SignedRightTriangleMass(h, sa, at_a);
   const internal::RightTriangleMass to_b = SignedRightTriangleMass(h, sb, at_b);
   double angle = 0.0;
@@ -140,6 +150,15 @@ struct StandardMoments {
 // theorem m1 = -∮ φ n ds and m2 = m0·I - ∮ φ z nᵀ ds, edge by edge in closed form.
 StandardMoments IntegrateStandard(const Vec2* z, std::size_t n) {
   StandardMoments out;
+  std::array<double, kStackVertices> heap_free{};
+  std::vector<double> overflow;
+  double* exp_half_r2 = heap_free.data();
+  if (n > kStackVertices) {
+    overflow.resize(n);
+    exp_half_r2 = overflow.data();
+  }
+  for (std::size_t k = 0; k < n; ++k) exp_half_r2[k] = std::exp(-0.5 * z[k].squaredNorm());
+
   Eigen::Matrix2d boundary = Eigen::Matrix2d::Zero();  // ∮ φ z nᵀ ds
   for (std::size_t k = 0; k < n; ++k) {
     const Vec2& a = z[k];
@@ -155,19 +174,20 @@ StandardMoments IntegrateStandard(const Vec2* z, std::size_t n) {
       out.m0 += std::copysign(AngleBetween(abs_h, sa, sb), h) * kInvTwoPi;
       continue;
     }
-    const NormalValues at_h = NormalValues::At(abs_h);
-    const NormalValues at_a = NormalValues::At(std::abs(sa));
-    const NormalValues at_b = NormalValues::At(std::abs(sb));
+    // |a|² = h² + sa², so e^{-sa²/2} = e^{-|a|²/2} / e^{-h²/2} (e^{-h²/2} ≥ e^{-40.5}).
+    const double exp_half_h2 = std::exp(-0.5 * h * h);
+    const double exp_half_a2 = exp_half_r2[k];
+    const double exp_half_b2 = exp_half_r2[(k + 1) % n];
+    const NormalValues at_a = NormalValues::At(std::abs(sa), exp_half_a2 / exp_half_h2);
+    const NormalValues at_b = NormalValues::At(std::abs(sb), exp_half_b2 / exp_half_h2);
     if (abs_h >= kDegenerateDistance) {
-      out.m0 += std::copysign(EdgeTriangleMass(at_h, sa, at_a, sb, at_b), h);
+      out.m0 += std::copysign(EdgeTriangleMass(abs_h, exp_half_h2, sa, at_a, sb, at_b), h);
     }
-    const double line_mass = at_h.exp_half_x2 * kInvSqrtTwoPi * NormalInterval(sa, at_a, sb, at_b);
+    const double line_mass = exp_half_h2 * kInvSqrtTwoPi * NormalInterval(sa, at_a, sb, at_b);
     // (e^{-|a|²/2} - e^{-|b|²/2})/2π, factored on the larger exponential with
     // expm1 of the gap d = (|b|² - |a|²)/2: short edges near the mean keep
     // their digits, and a far endpoint cannot overflow expm1 (0·inf = NaN).
     const double gap = 0.5 * (b - a).dot(b + a);
-    const double exp_half_a2 = at_h.exp_half_x2 * at_a.exp_half_x2;  // e^{-|a|²/2}
-    const double exp_half_b2 = at_h.exp_half_x2 * at_b.exp_half_x2;
     const double line_first = kInvTwoPi * (gap >= 0.0 ? -exp_half_a2 * std::expm1(-gap)
                                                       : exp_half_b2 * std::expm1(gap));
     out.m1 -= line_mass * normal;

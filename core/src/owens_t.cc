@@ -199,10 +199,12 @@ double ReflectionTerm(const NormalValues& h, const NormalValues& ah) {
 
 }  // namespace
 
-NormalValues NormalValues::At(double x) {
+NormalValues NormalValues::At(double x) { return At(x, std::exp(-0.5 * x * x)); }
+
+NormalValues NormalValues::At(double x, double exp_half_x2) {
   NormalValues v;
   v.x = x;
-  v.exp_half_x2 = std::exp(-0.5 * x * x);
+  v.exp_half_x2 = exp_half_x2;
   // Each from the other where the other is at least 0.19: no digits lost.
   if (x < 0.5) {
     v.central = 0.5 * std::erf(x * kInvSqrt2);

@@ -14,6 +14,8 @@ struct NormalValues {
 
   /// Precondition: x ≥ 0 and finite.
   static NormalValues At(double x);
+  /// The same with e^{-x²/2} known: one erf or erfc.
+  static NormalValues At(double x, double exp_half_x2);
 };
 
 /// Owen's T(h, a) = (1/2π) ∫_0^a exp(-h²(1+x²)/2) / (1+x²) dx for any h and a,
