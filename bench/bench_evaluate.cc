@@ -62,6 +62,35 @@ BENCHMARK(BM_EvaluateConstantDensity)
     ->Unit(benchmark::kMillisecond)
     ->Complexity();
 
+// The scene of CoverageControl, the main grid-based peer (its defaults): a
+// square of side 1024 m, robots and means uniform, isotropic σ uniform in
+// [40, 60] m, weights in [6, 10]; every Gaussian is an interest (φ2 empty).
+// Args: {robots = Gaussians}.
+Scene MakePeerScene(int count) {
+  Rng rng(static_cast<std::uint64_t>(count) + 1000);
+  constexpr double kSide_m = 1024.0;
+  GaussianMixture interest;
+  for (int j = 0; j < count; ++j) {
+    GaussianComponent c;
+    c.mean = Vec2(Uniform(rng, 0.0, kSide_m), Uniform(rng, 0.0, kSide_m));
+    const double sigma_m = Uniform(rng, 40.0, 60.0);
+    c.covariance = sigma_m * sigma_m * Eigen::Matrix2d::Identity();
+    c.weight = Uniform(rng, 6.0, 10.0);
+    interest.components.push_back(c);
+  }
+  interest.Validate();
+  Scene scene;
+  scene.problem = {Square(kSide_m), PreparedMixture::From(interest), PreparedMixture{}, 1.0, 1.0};
+  scene.positions = RandomPoints(rng, count, kSide_m);
+  return scene;
+}
+
+void BM_EvaluatePeerScene(benchmark::State& state) {
+  const Scene scene = MakePeerScene(static_cast<int>(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(Evaluate(scene.problem, scene.positions));
+}
+BENCHMARK(BM_EvaluatePeerScene)->ArgName("n")->Arg(32)->Arg(128)->Unit(benchmark::kMillisecond);
+
 // The Voronoi part alone, to show where the time goes.
 void BM_VoronoiCells(benchmark::State& state) {
   const Scene scene = MakeScene(static_cast<int>(state.range(0)), 25);

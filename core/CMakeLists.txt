@@ -1,6 +1,6 @@
 # umbra::core — the pure mathematics. No DDS, no I/O beyond reading scenarios.
 # CGAL's usage requirements add -frounding-math, which its interval filters
-# need but which corrupts Boost.Math's Owen's T (results off by 1e43). So only
+# need but which corrupted Boost.Math's Owen's T (results off by 1e43). So only
 # the Delaunay code is compiled with CGAL's flags, as an internal object set.
 add_library(umbra_core_cgal OBJECT src/voronoi.cc)
 target_include_directories(umbra_core_cgal PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -31,7 +31,6 @@ add_library(umbra_core
 )
 add_library(umbra::core ALIAS umbra_core)
 target_include_directories(umbra_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_compile_definitions(umbra_core PRIVATE BOOST_MATH_PROMOTE_DOUBLE_POLICY=false)
 target_link_libraries(umbra_core
   PUBLIC Eigen3::Eigen
   PRIVATE $<LINK_ONLY:CGAL::CGAL> Boost::headers yaml-cpp)

@@ -72,48 +72,60 @@ double AngleBetween(double h, double sa, double sb) {
   return std::atan2(h * (sb - sa), h * h + sa * sb);
 }
 
-// 1 - e^{-u/2}, with expm1 only where it matters.
-double PolarNumerator(double u) { return u >= 1.0 ? 1.0 - std::exp(-0.5 * u) : -std::expm1(-0.5 * u); }
-
-// (1 - e^{-u/2})/u, entire in u = h² + s²: the polar integrand of the mass.
-double PolarIntegrand(double u) { return PolarNumerator(u) / u; }
+// 1 - e^{-u/2}: expm1 only where it matters, and exactly 1 beyond u = 75
+// (e^{-37.5} is below half an ulp of 1).
+double PolarNumerator(double u) {
+  if (u > 75.0) return 1.0;
+  return u >= 1.0 ? 1.0 - std::exp(-0.5 * u) : -std::expm1(-0.5 * u);
+}
 
 // (h/2π)∫_{sa}^{sb} (1 - e^{-(h²+s²)/2})/(h²+s²) ds by an N-point Gauss–Legendre
 // rule: the triangle's mass in polar form, atan(sb/h)/2π - atan(sa/h)/2π -
 // T(h, sb/h) + T(h, sa/h) as one integral of an entire function, so no T and
-// no atan to cancel.
+// no atan to cancel. The exps go first and the divisions after, in loops of
+// their own, so the divisions pipeline (and vectorise) instead of queueing
+// behind each call.
 template <int N>
 double GaussLegendreTriangleMass(double h, double sa, double sb) {
   using Rule = boost::math::quadrature::gauss<double, N>;
-  const auto& nodes = Rule::abscissa();
+  const auto& nodes = Rule::abscissa();  // ≥ 0; the centre first when N is odd
   const auto& weights = Rule::weights();
+  constexpr std::size_t kPairs = N / 2;
+  constexpr std::size_t kFirstPair = N % 2;
   const double centre = 0.5 * (sa + sb);
   const double half = 0.5 * (sb - sa);
   const double h2 = h * h;
-  double sum = 0.0;
-  std::size_t i = 0;
-  if (nodes[0] == 0.0) {  // odd N: the centre node
-    sum = weights[0] * PolarIntegrand(h2 + centre * centre);
-    i = 1;
+  std::array<double, kPairs> u_left, u_right, numerator_left, numerator_right;
+  for (std::size_t i = 0; i < kPairs; ++i) {
+    const double offset = half * nodes[i + kFirstPair];
+    u_left[i] = h2 + (centre - offset) * (centre - offset);
+    u_right[i] = h2 + (centre + offset) * (centre + offset);
   }
-  for (; i < nodes.size(); ++i) {
-    const double left = centre - half * nodes[i];
-    const double right = centre + half * nodes[i];
-    const double u_left = h2 + left * left;
-    const double u_right = h2 + right * right;
-    // One division for the symmetric pair.
-    sum += weights[i] * (PolarNumerator(u_left) * u_right + PolarNumerator(u_right) * u_left) /
-           (u_left * u_right);
+  for (std::size_t i = 0; i < kPairs; ++i) {
+    numerator_left[i] = PolarNumerator(u_left[i]);
+    numerator_right[i] = PolarNumerator(u_right[i]);
+  }
+  double sum = 0.0;
+  if constexpr (kFirstPair == 1) {
+    const double u_centre = h2 + centre * centre;
+    sum = weights[0] * PolarNumerator(u_centre) / u_centre;
+  }
+  for (std::size_t i = 0; i < kPairs; ++i) {
+    sum += weights[i + kFirstPair] *
+           (numerator_left[i] / u_left[i] + numerator_right[i] / u_right[i]);
   }
   return sum * half * h * kInvTwoPi;
 }
 
 // Edge lengths (whitened) up to which each rule keeps the triangle's mass
 // within 1e-16 (measured against Owen's T in long double for h in (0, 9] and
-// any position along the line: tests/core/cell_integrals_test.cc).
+// any position along the line; tests/core/cell_integrals_test.cc checks it).
+// Beyond the last, two Owen's T and an atan2 cost less.
 constexpr double kSevenPointLength = 1.0;
 constexpr double kTenPointLength = 2.0;
-constexpr double kFifteenPointLength = 4.5;
+constexpr double kTwelvePointLength = 3.0;
+constexpr double kFourteenPointLength = 4.5;
+constexpr double kTwentyPointLength = 5.0;
 
 // Signed mass of the triangle (0, a, b) whose edge line is h > 0 from the mean.
 // exp_half_h2 = e^{-h²/2}.
@@ -122,7 +134,9 @@ double EdgeTriangleMass(double h_distance, double exp_half_h2, double sa, const 
   const double length = sb - sa;
   if (length <= kSevenPointLength) return GaussLegendreTriangleMass<7>(h_distance, sa, sb);
   if (length <= kTenPointLength) return GaussLegendreTriangleMass<10>(h_distance, sa, sb);
-  if (length <= kFifteenPointLength) return GaussLegendreTriangleMass<15>(h_distance, sa, sb);
+  if (length <= kTwelvePointLength) return GaussLegendreTriangleMass<12>(h_distance, sa, sb);
+  if (length <= kFourteenPointLength) return GaussLegendreTriangleMass<14>(h_distance, sa, sb);
+  if (length <= kTwentyPointLength) return GaussLegendreTriangleMass<20>(h_distance, sa, sb);
   const NormalValues h = NormalValues::At(h_distance, exp_half_h2);
   const internal::RightTriangleMass to_a = SignedRightTriangleMass(h, sa, at_a);
   const internal::RightTriangleMass to_b = SignedRightTriangleMass(h, sb, at_b);
@@ -150,7 +164,7 @@ struct StandardMoments {
 // theorem m1 = -∮ φ n ds and m2 = m0·I - ∮ φ z nᵀ ds, edge by edge in closed form.
 StandardMoments IntegrateStandard(const Vec2* z, std::size_t n) {
   StandardMoments out;
-  std::array<double, kStackVertices> heap_free{};
+  std::array<double, kStackVertices> heap_free;
   std::vector<double> overflow;
   double* exp_half_r2 = heap_free.data();
   if (n > kStackVertices) {

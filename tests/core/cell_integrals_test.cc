@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <boost/math/special_functions/owens_t.hpp>
+
 #include <limits>
 
 #include <algorithm>
@@ -250,6 +252,46 @@ TEST(CellIntegrals, MassOverACellHoldingTheWholeGaussianIsTheWeight) {
     const double second = weight * (covariance.trace() + (mean - p).squaredNorm());
     EXPECT_NEAR(got.second_moment, second, kLibraryTolerance * weight * scale * scale);
   }
+}
+
+// The mass of the triangle (0, a, b) under N(0, I), with a and b on the line
+// y = -h at x = sa and sb: atan angle minus Owen's T terms, in long double.
+double TriangleMassInLongDouble(double h, double sa, double sb) {
+  const long double h_l = h;
+  const auto right_triangle = [&](long double s) {
+    return std::atan(s / h_l) / (2.0L * M_PIl) - boost::math::owens_t(h_l, s / h_l);
+  };
+  return static_cast<double>(right_triangle(sb) - right_triangle(sa));
+}
+
+// Triangles with a vertex on the mean carry exactly one edge's term, so this
+// checks each way an edge is integrated (Gauss–Legendre up to a whitened
+// length of 4.5, Owen's T beyond) far below the 1e-12 contract.
+TEST(CellIntegrals, TriangleOnTheMeanMatchesOwensTInLongDouble) {
+  test::Rng rng(31);
+  double worst = 0.0;
+  for (int instance = 0; instance < 20000; ++instance) {
+    const double h = instance % 3 == 0 ? test::Uniform(rng, 1e-3, 1.0) : test::Uniform(rng, 0.0, 9.0);
+    const double sa = test::Uniform(rng, -10.0, 10.0);
+    const double sb = sa + test::Uniform(rng, 1e-3, 8.0);
+    // Quarter turns keep the vertices exact; the edges through the mean then
+    // differ from h = 0 by round-off only.
+    const int quarter_turns = instance % 4;
+    const auto turn = [&](Vec2 v) {
+      for (int k = 0; k < quarter_turns; ++k) v = Vec2(-v.y(), v.x());
+      return v;
+    };
+    const ConvexPolygon cell =
+        ConvexPolygon::FromVertices({Vec2::Zero(), turn(Vec2(sa, -h)), turn(Vec2(sb, -h))});
+    const CellIntegrals got =
+        IntegrateGaussian(cell, Prepare(Vec2::Zero(), Eigen::Matrix2d::Identity(), 1.0), Vec2::Zero());
+    const double error = std::abs(got.mass - TriangleMassInLongDouble(h, sa, sb));
+    worst = std::max(worst, error);
+    ASSERT_LE(error, 1e-15) << "h " << h << " sa " << sa << " sb " << sb;
+  }
+  std::ostringstream text;
+  text << worst;
+  RecordProperty("worst_absolute_error", text.str());
 }
 
 TEST(CellIntegrals, AreZeroForAnEmptyCell) {
