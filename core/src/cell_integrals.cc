@@ -16,6 +16,8 @@ constexpr double kInvSqrt2 = 0.7071067811865475244;
 constexpr double kNegligibleDistance = 9.0;
 // Edge lines closer than this to the mean carry a triangle of mass < 0.4·|h|.
 constexpr double kDegenerateDistance = 1e-15;
+// e^{-x} is below the smallest subnormal double beyond this.
+constexpr double kUnderflowExponent = 746.0;
 // Cells up to this many vertices are whitened on the stack.
 constexpr std::size_t kStackVertices = 32;
 
@@ -171,7 +173,11 @@ StandardMoments IntegrateStandard(const Vec2* z, std::size_t n) {
     overflow.resize(n);
     exp_half_r2 = overflow.data();
   }
-  for (std::size_t k = 0; k < n; ++k) exp_half_r2[k] = std::exp(-0.5 * z[k].squaredNorm());
+  // Far vertices underflow to 0; glibc's underflow path is slow, so skip it.
+  for (std::size_t k = 0; k < n; ++k) {
+    const double half_r2 = 0.5 * z[k].squaredNorm();
+    exp_half_r2[k] = half_r2 > kUnderflowExponent ? 0.0 : std::exp(-half_r2);
+  }
 
   Eigen::Matrix2d boundary = Eigen::Matrix2d::Zero();  // ∮ φ z nᵀ ds
   for (std::size_t k = 0; k < n; ++k) {

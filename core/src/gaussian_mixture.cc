@@ -90,8 +90,11 @@ namespace {
 double ComponentDensity(const WhitenedGaussian& g, const Vec2& q, Vec2* precision_offset) {
   const Vec2 z = g.whiten * (q - g.mean);
   if (precision_offset) *precision_offset = g.whiten.transpose() * z;
+  const double half_r2 = 0.5 * z.squaredNorm();
+  // Beyond e^{-746} the density is 0 in double; glibc's underflow path is slow.
+  if (half_r2 > 746.0) return 0.0;
   const double det_l = g.chol_lower(0, 0) * g.chol_lower(1, 1);
-  return std::exp(-0.5 * z.squaredNorm()) / (2.0 * M_PI * det_l);
+  return std::exp(-half_r2) / (2.0 * M_PI * det_l);
 }
 
 }  // namespace
