@@ -11,7 +11,6 @@ namespace {
 
 constexpr double kInvTwoPi = 0.5 / M_PI;
 constexpr double kInvSqrtTwoPi = 0.3989422804014326779;
-constexpr double kInvSqrt2 = 0.7071067811865475244;
 // Whitened edge distances beyond which a term is below 1e-19 of the weight.
 constexpr double kNegligibleDistance = 9.0;
 // Edge lines closer than this to the mean carry a triangle of mass < 0.4·|h|.
@@ -93,13 +92,13 @@ double GaussLegendreTriangleMass(double h, double sa, double sb) {
   const auto& nodes = Rule::abscissa();  // ≥ 0; the centre first when N is odd
   const auto& weights = Rule::weights();
   constexpr std::size_t kPairs = N / 2;
-  constexpr std::size_t kFirstPair = N % 2;
+  constexpr std::size_t kCentreNodes = N % 2;
   const double centre = 0.5 * (sa + sb);
   const double half = 0.5 * (sb - sa);
   const double h2 = h * h;
   std::array<double, kPairs> u_left, u_right, numerator_left, numerator_right;
   for (std::size_t i = 0; i < kPairs; ++i) {
-    const double offset = half * nodes[i + kFirstPair];
+    const double offset = half * nodes[i + kCentreNodes];
     u_left[i] = h2 + (centre - offset) * (centre - offset);
     u_right[i] = h2 + (centre + offset) * (centre + offset);
   }
@@ -108,21 +107,21 @@ double GaussLegendreTriangleMass(double h, double sa, double sb) {
     numerator_right[i] = PolarNumerator(u_right[i]);
   }
   double sum = 0.0;
-  if constexpr (kFirstPair == 1) {
+  if constexpr (kCentreNodes == 1) {
     const double u_centre = h2 + centre * centre;
     sum = weights[0] * PolarNumerator(u_centre) / u_centre;
   }
   for (std::size_t i = 0; i < kPairs; ++i) {
-    sum += weights[i + kFirstPair] *
+    sum += weights[i + kCentreNodes] *
            (numerator_left[i] / u_left[i] + numerator_right[i] / u_right[i]);
   }
   return sum * half * h * kInvTwoPi;
 }
 
 // Edge lengths (whitened) up to which each rule keeps the triangle's mass
-// within 1e-16 (measured against Owen's T in long double for h in (0, 9] and
-// any position along the line; tests/core/cell_integrals_test.cc checks it).
-// Beyond the last, two Owen's T and an atan2 cost less.
+// within 1e-16 of Owen's T in long double, for h in (0, 9] and any position
+// along the line (20 000 random edges per length; the cell test checks whole
+// triangles to 1e-15). Longer edges go to Owen's T, since the rules grow.
 constexpr double kSevenPointLength = 1.0;
 constexpr double kTenPointLength = 2.0;
 constexpr double kTwelvePointLength = 3.0;
