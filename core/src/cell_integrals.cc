@@ -118,26 +118,27 @@ double GaussLegendreTriangleMass(double h, double sa, double sb) {
   return sum * half * h * kInvTwoPi;
 }
 
-// Edge lengths (whitened) up to which each rule keeps the triangle's mass
-// within 1e-16 of Owen's T in long double, for h in (0, 9] and any position
-// along the line (20 000 random edges per length; the cell test checks whole
-// triangles to 1e-15). Longer edges go to Owen's T, since the rules grow.
-constexpr double kSevenPointLength = 1.0;
-constexpr double kTenPointLength = 2.0;
-constexpr double kTwelvePointLength = 3.0;
-constexpr double kFourteenPointLength = 4.5;
-constexpr double kTwentyPointLength = 5.0;
+// Edge lengths (whitened) up to which the 7-, 10-, 12-, 14- and 20-point rules
+// keep the triangle's mass within 1e-16 of Owen's T in long double, for any
+// position along the line (5 000–20 000 random edges per length; the cell test
+// checks whole triangles to 1e-15). Lines 5σ or more from the mean allow longer
+// edges: the integrand only varies fast where e^{-(h²+s²)/2} is not negligible.
+// Longer edges go to Owen's T, since the rules grow.
+constexpr double kNearLineLengths[5] = {1.0, 2.0, 3.0, 4.5, 5.0};
+constexpr double kFarLine = 5.0;
+constexpr double kFarLineLengths[5] = {1.0, 3.0, 4.5, 6.0, 8.0};
 
 // Signed mass of the triangle (0, a, b) whose edge line is h > 0 from the mean.
 // exp_half_h2 = e^{-h²/2}.
 double EdgeTriangleMass(double h_distance, double exp_half_h2, double sa, const NormalValues& at_a,
                         double sb, const NormalValues& at_b) {
   const double length = sb - sa;
-  if (length <= kSevenPointLength) return GaussLegendreTriangleMass<7>(h_distance, sa, sb);
-  if (length <= kTenPointLength) return GaussLegendreTriangleMass<10>(h_distance, sa, sb);
-  if (length <= kTwelvePointLength) return GaussLegendreTriangleMass<12>(h_distance, sa, sb);
-  if (length <= kFourteenPointLength) return GaussLegendreTriangleMass<14>(h_distance, sa, sb);
-  if (length <= kTwentyPointLength) return GaussLegendreTriangleMass<20>(h_distance, sa, sb);
+  const double* limits = h_distance >= kFarLine ? kFarLineLengths : kNearLineLengths;
+  if (length <= limits[0]) return GaussLegendreTriangleMass<7>(h_distance, sa, sb);
+  if (length <= limits[1]) return GaussLegendreTriangleMass<10>(h_distance, sa, sb);
+  if (length <= limits[2]) return GaussLegendreTriangleMass<12>(h_distance, sa, sb);
+  if (length <= limits[3]) return GaussLegendreTriangleMass<14>(h_distance, sa, sb);
+  if (length <= limits[4]) return GaussLegendreTriangleMass<20>(h_distance, sa, sb);
   const NormalValues h = NormalValues::At(h_distance, exp_half_h2);
   const internal::RightTriangleMass to_a = SignedRightTriangleMass(h, sa, at_a);
   const internal::RightTriangleMass to_b = SignedRightTriangleMass(h, sb, at_b);
