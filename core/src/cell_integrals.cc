@@ -204,12 +204,16 @@ StandardMoments IntegrateStandard(const Vec2* z, std::size_t n) {
       out.m0 += std::copysign(EdgeTriangleMass(abs_h, exp_half_h2, sa, at_a, sb, at_b), h);
     }
     const double line_mass = exp_half_h2 * kInvSqrtTwoPi * NormalInterval(sa, at_a, sb, at_b);
-    // (e^{-|a|²/2} - e^{-|b|²/2})/2π, factored on the larger exponential with
-    // expm1 of the gap d = (|b|² - |a|²)/2: short edges near the mean keep
-    // their digits, and a far endpoint cannot overflow expm1 (0·inf = NaN).
+    // (e^{-|a|²/2} - e^{-|b|²/2})/2π. Where the gap d = (|b|² - |a|²)/2 is small
+    // the two cancel, so factor on the larger exponential with expm1(d): short
+    // edges near the mean keep their digits, and a far endpoint cannot overflow
+    // expm1 (0·inf = NaN). Beyond |d| = 1/2 the plain difference loses < 2 bits.
     const double gap = 0.5 * (b - a).dot(b + a);
-    const double line_first = kInvTwoPi * (gap >= 0.0 ? -exp_half_a2 * std::expm1(-gap)
-                                                      : exp_half_b2 * std::expm1(gap));
+    double exp_difference = exp_half_a2 - exp_half_b2;
+    if (std::abs(gap) < 0.5) {
+      exp_difference = gap >= 0.0 ? -exp_half_a2 * std::expm1(-gap) : exp_half_b2 * std::expm1(gap);
+    }
+    const double line_first = kInvTwoPi * exp_difference;
     out.m1 -= line_mass * normal;
     boundary += (h * line_mass * normal + line_first * t) * normal.transpose();
   }
