@@ -9,6 +9,7 @@ set_target_properties(umbra_core_cgal PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_library(umbra_core
   src/cell_integrals.cc
+  src/check.cc
   src/owens_t.cc
   src/control_law.cc
   src/contact_safety.cc

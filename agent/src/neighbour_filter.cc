@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "umbra/core/check.h"
 #include "umbra/core/voronoi.h"
 
 namespace umbra::agent {
@@ -23,7 +24,7 @@ double HalfWidth(const Box& box) { return 0.5 * std::max(box.hi.x() - box.lo.x()
 
 void NeighbourFilterOptions::Validate() const {
   const auto fail = [](const std::string& what, double value) {
-    throw std::invalid_argument("NeighbourFilterOptions: " + what + ", got " + std::to_string(value));
+    throw std::invalid_argument("NeighbourFilterOptions: " + what + ", got " + FormatValue(value));
   };
   if (!(top_speed_mps > 0.0) || !std::isfinite(top_speed_mps)) fail("top_speed_mps must be > 0", top_speed_mps);
   if (!(period_s > 0.0) || !std::isfinite(period_s)) fail("period_s must be > 0", period_s);

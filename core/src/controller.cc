@@ -6,15 +6,10 @@
 #include <stdexcept>
 #include <string>
 
+#include "umbra/core/check.h"
+
 namespace umbra {
 namespace {
-
-void RequirePositive(const char* field, double value) {
-  if (!std::isfinite(value) || value <= 0.0) {
-    throw std::invalid_argument(std::string(field) + " must be finite and > 0, got " +
-                                std::to_string(value));
-  }
-}
 
 // d = (I - Aᵀ(AAᵀ)⁻¹A) g and λ = -(AAᵀ)⁻¹A g for the given rows.
 void ProjectOnto(const ConvexPolygon& region, const std::vector<int>& edges, const Vec2& g,
@@ -37,21 +32,13 @@ void ProjectOnto(const ConvexPolygon& region, const std::vector<int>& edges, con
 }  // namespace
 
 void ControllerOptions::Validate() const {
-  RequirePositive("controller.gain", gain_per_s);
-  RequirePositive("controller.rate_hz", rate_hz);
-  RequirePositive("controller.tolerance", tolerance);
-  RequirePositive("controller.max_time_s", max_time_s);
-  for (const auto& [name, weight] : {std::pair{"path_exposure_weight", path_exposure_weight},
-                                     {"transit_exposure_weight", transit_exposure_weight}}) {
-    if (!std::isfinite(weight) || weight < 0.0) {
-      throw std::invalid_argument(std::string("controller.") + name + " must be finite and >= 0, got " +
-                                  std::to_string(weight));
-    }
-  }
-  if (tolerance >= 1.0) {
-    throw std::invalid_argument("controller.tolerance must be < 1, got " +
-                                std::to_string(tolerance));
-  }
+  RequireFinitePositive("controller.gain", gain_per_s);
+  RequireFinitePositive("controller.rate_hz", rate_hz);
+  RequireFinitePositive("controller.tolerance", tolerance);
+  RequireFinitePositive("controller.max_time_s", max_time_s);
+  RequireFiniteNonNegative("controller.path_exposure_weight", path_exposure_weight);
+  RequireFiniteNonNegative("controller.transit_exposure_weight", transit_exposure_weight);
+  ThrowUnless(tolerance < 1.0, "controller.tolerance", "< 1", tolerance);
 }
 
 double ActiveTolerance(const ConvexPolygon& region) { return 1e-9 * region.Diameter(); }

@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "umbra/core/check.h"
+
 namespace umbra {
 namespace {
 
@@ -16,9 +18,7 @@ constexpr double kCutoffSigmas = 9.0;
 
 void GaussianComponent::Validate() const {
   if (!mean.allFinite()) throw std::invalid_argument("mean must be finite");
-  if (!std::isfinite(weight) || weight <= 0.0) {
-    throw std::invalid_argument("weight must be finite and > 0, got " + std::to_string(weight));
-  }
+  RequireFinitePositive("weight", weight);
   if (!covariance.allFinite()) throw std::invalid_argument("cov must be finite");
   const double asym = std::abs(covariance(0, 1) - covariance(1, 0));
   if (asym > 1e-12 * covariance.cwiseAbs().maxCoeff()) {
@@ -37,9 +37,7 @@ void GaussianComponent::Validate() const {
 }
 
 void GaussianMixture::Validate() const {
-  if (!std::isfinite(floor) || floor < 0.0) {
-    throw std::invalid_argument("floor must be finite and >= 0, got " + std::to_string(floor));
-  }
+  RequireFiniteNonNegative("floor", floor);
   for (std::size_t j = 0; j < components.size(); ++j) {
     try {
       components[j].Validate();

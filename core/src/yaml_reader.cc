@@ -1,16 +1,12 @@
 #include "yaml_reader.h"
 
 #include <cmath>
-#include <sstream>
+
+#include "umbra/core/check.h"
 
 namespace umbra::internal {
 
-std::string Format(double value) {
-  std::ostringstream out;
-  out.precision(12);
-  out << value;
-  return out.str();
-}
+std::string Format(double value) { return FormatValue(value); }
 
 std::optional<std::string> CheckBound(double value, Bound bound) {
   if (!std::isfinite(value)) return "must be a finite number, got " + Format(value);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "umbra/core/check.h"
 #include "umbra/core/controller.h"
 
 namespace umbra::sim {
@@ -155,9 +156,7 @@ void HardwareModel::RestorePositions(const std::map<RobotId, Vec2>& positions) {
 
 void HardwareModel::SetLoss(double cmd_loss, double pose_loss) {
   for (double p : {cmd_loss, pose_loss}) {
-    if (!(p >= 0.0 && p < 1.0)) {
-      throw std::invalid_argument("loss must be in [0, 1), got " + std::to_string(p));
-    }
+    ThrowUnless(p >= 0.0 && p < 1.0, "loss", "in [0, 1)", p);
   }
   cmd_loss_ = cmd_loss;
   pose_loss_ = pose_loss;

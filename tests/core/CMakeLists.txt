@@ -1,6 +1,7 @@
 # Tests of umbra::core, one executable per component.
 umbra_add_test(cell_integrals SOURCES cell_integrals_test.cc reference_quadrature.cc
   LIBS umbra::core Boost::headers)
+umbra_add_test(check LIBS umbra::core)
 umbra_add_test(controller LIBS umbra::core)
 umbra_add_test(joint_projection LIBS umbra::core)
 umbra_add_test(contact_safety LIBS umbra::core)

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "umbra/core/check.h"
+
 namespace umbra::transport {
 namespace {
 
@@ -307,7 +309,7 @@ bool IsValid(const msg::SupervisorCommand& command, std::string* why) {
   for (const auto& [name, p] : {std::pair{"cmd_loss", command.cmd_loss()}, {"pose_loss", command.pose_loss()}}) {
     const double probability = p;  // clang 14 cannot capture a structured binding
     check.Require(probability >= 0.0 && probability < 1.0, name,
-                  [&] { return std::to_string(probability); },
+                  [&] { return FormatValue(probability); },
                   [] { return "is not a probability in [0, 1)"; });
   }
   check.Require(command.target_id() >= 0, "target_id", [&] { return std::to_string(command.target_id()); },
