@@ -9,8 +9,8 @@
 namespace umbra {
 namespace {
 
-constexpr double kInvTwoPi = 0.5 / M_PI;
-constexpr double kInvSqrtTwoPi = 0.3989422804014326779;
+using internal::kInvSqrtTwoPi;
+using internal::kInvTwoPi;
 // Whitened edge distances beyond which a term is below 1e-19 of the weight.
 constexpr double kNegligibleDistance = 9.0;
 // Edge lines closer than this to the mean carry a triangle of mass < 0.4·|h|.

@@ -7,10 +7,6 @@
 namespace umbra::internal {
 namespace {
 
-constexpr double kInvTwoPi = 0.5 / M_PI;
-constexpr double kInvSqrtTwoPi = 0.3989422804014326779;
-constexpr double kInvSqrt2 = 0.7071067811865475244;
-
 // Patefield and Tandy's method table: the (h, a) grid, the method code of
 // each cell (their `select`, less one) and the series order of each code.
 constexpr std::array<double, 14> kHRange = {0.02, 0.06, 0.09, 0.125, 0.26, 0.4,  0.6,

@@ -3,7 +3,13 @@
 // distance and at its endpoints) are computed once and shared.
 #pragma once
 
+#include <cmath>
+
 namespace umbra::internal {
+
+inline constexpr double kInvTwoPi = 0.5 / M_PI;
+inline constexpr double kInvSqrtTwoPi = 0.3989422804014326779;
+inline constexpr double kInvSqrt2 = 0.7071067811865475244;
 
 /// The standard normal at a point x ≥ 0, from one exp and one erf or erfc.
 struct NormalValues {
