@@ -140,7 +140,7 @@ void AgentApp::CreateEndpoints() {
     claim_writer_->Write(claim);
   }
   supervisor_reader_ = participant_.CreateReader<msg::SupervisorCommand>(Callbacks<msg::SupervisorCommand>(
-      [this](const msg::SupervisorCommand& c, const transport::SampleMeta&) { OnSupervisor(c); }, warn));
+      [this](const msg::SupervisorCommand& c, const transport::SampleMeta& meta) { OnSupervisor(c, meta.writer_guid); }, warn));
 }
 
 double AgentApp::NowS() const {
@@ -235,7 +235,7 @@ void AgentApp::OnPeerState(const msg::AgentState& state, const transport::Sample
   }
 }
 
-void AgentApp::OnSupervisor(const msg::SupervisorCommand& command) {
+void AgentApp::OnSupervisor(const msg::SupervisorCommand& command, const std::string& writer_guid) {
   if (command.target_id() != 0 && command.target_id() != options_.id.value()) return;
   std::lock_guard lock(mutex_);
   switch (command.kind()) {
@@ -244,6 +244,8 @@ void AgentApp::OnSupervisor(const msg::SupervisorCommand& command) {
     case msg::COMMAND_PAUSE: core_.set_mode(RunMode::kPaused); break;
     case msg::COMMAND_STOP: core_.set_mode(RunMode::kStopped); break;
     case msg::COMMAND_SHUTDOWN:
+      // umbra launch quotes this line when it reports why the agent exited.
+      spdlog::info("shutdown requested by writer {}", writer_guid);
       stop_ = true;
       wake_.notify_all();
       break;

@@ -58,8 +58,8 @@ SimApp::SimApp(const SimOptions& options) : options_(options), participant_(opti
   };
   command_reader_ = participant_.CreateReader<msg::VelocityCommand>(std::move(on_command));
   transport::ReaderCallbacks<msg::SupervisorCommand> on_supervisor;
-  on_supervisor.on_data = [this](const msg::SupervisorCommand& c, const transport::SampleMeta&) {
-    OnSupervisor(c);
+  on_supervisor.on_data = [this](const msg::SupervisorCommand& c, const transport::SampleMeta& meta) {
+    OnSupervisor(c, meta.writer_guid);
   };
   supervisor_reader_ = participant_.CreateReader<msg::SupervisorCommand>(std::move(on_supervisor));
   spdlog::info("umbra-sim on domain {} as {}", participant_.domain_id(), participant_.guid());
@@ -101,9 +101,10 @@ void SimApp::OnCommand(const msg::VelocityCommand& command) {
   }
 }
 
-void SimApp::OnSupervisor(const msg::SupervisorCommand& command) {
+void SimApp::OnSupervisor(const msg::SupervisorCommand& command, const std::string& writer_guid) {
   if (command.kind() == msg::COMMAND_SHUTDOWN && command.target_id() == 0) {
-    spdlog::info("shutdown requested by the supervisor");
+    // umbra launch quotes this line when it reports why the bridge exited.
+    spdlog::info("shutdown requested by writer {}", writer_guid);
     Stop();
   } else if (command.kind() == msg::COMMAND_SET_LOSS) {
     std::lock_guard lock(mutex_);

@@ -24,7 +24,8 @@ int DecodeStatus(int status) {
 }  // namespace
 
 ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::filesystem::path& log_file,
-                           const std::string& netns) {
+                           const std::string& netns)
+    : log_file_(log_file) {
   // Everything the child needs is prepared before fork: only async-signal-safe
   // calls may run between fork and exec in a multithreaded parent.
   std::vector<char*> args;

@@ -42,9 +42,11 @@ void FaultInjector::Execute(const Fault& f, double t_s) {
       break;
     case FaultKind::kKillSim:
       fleet_.SignalSim(SIGKILL);
+      sim_running_ = false;
       break;
     case FaultKind::kRestartSim:
       fleet_.StartSim();
+      sim_running_ = true;
       break;
   }
   spdlog::info("t {:.2f} s: fault {}", t_s, f.Describe());

@@ -28,6 +28,12 @@ class FaultInjector {
   void OnTick(double t_s, bool team_converged);
   /// Agents that should be live now: started, not killed, not paused.
   std::size_t expected_agents() const;
+  /// Whether the schedule has this robot's agent running now (started, not
+  /// killed; a paused agent still runs).
+  bool agent_should_run(RobotId id) const { return running_.contains(id); }
+  /// Whether the schedule has the bridge running now (not between kill_sim
+  /// and restart_sim).
+  bool sim_should_run() const { return sim_running_; }
   /// True once every fault ran and every pause ended.
   bool done() const;
   /// [{at_s, kind, target, executed_at_s, recovered_at_s, recovery_s}]
@@ -47,6 +53,7 @@ class FaultInjector {
   std::set<RobotId> running_;
   std::vector<std::pair<double, RobotId>> resumes_;  ///< pending SIGCONTs
   std::set<RobotId> paused_;
+  bool sim_running_ = true;
   struct Outcome {
     double executed_at_s = -1.0;
     double settled_at_s = -1.0;    ///< when the fault's effect ends (pause: SIGCONT)

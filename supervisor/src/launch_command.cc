@@ -9,6 +9,7 @@
 #include <set>
 #include <thread>
 
+#include "exit_watch.h"
 #include "fault_injector.h"
 #include "fleet.h"
 #include "teardown_watchdog.h"
@@ -132,16 +133,6 @@ void CheckSecureTeam(const LaunchOptions& o, const Scenario& scenario, const std
   }
 }
 
-void WatchChildren(Fleet& fleet, std::map<pid_t, bool>& reported) {
-  for (const auto& [id, agent] : fleet.agents()) {
-    const std::optional<int> status = agent->Poll();
-    if (status && !reported[agent->pid()]) {
-      reported[agent->pid()] = true;
-      spdlog::warn("agent {} (pid {}) exited with status {}", id.value(), agent->pid(), *status);
-    }
-  }
-}
-
 int RunLaunch(const LaunchOptions& o) {
   TeardownWatchdog watchdog;  // destroyed last: after every DDS entity
   const Scenario scenario = LoadScenario(o.scenario);
@@ -197,15 +188,20 @@ int RunLaunch(const LaunchOptions& o) {
   options.may_finish = [&] { return faults.done(); };
   SupervisionResult initial;
   run.WriteSummary(RunSummary(scenario, "launch", initial, fleet.AgentPids()));
-  std::map<pid_t, bool> reported;
+  ExitWatch exits;
+  std::string stopped_because;
   const double supervised_since_unix_s = 1e-9 * static_cast<double>(transport::NowNs());
   const SupervisionResult result =
       Supervise(scenario, start.version, monitor, &run, options, stop, [&](const Tick& tick) {
-        WatchChildren(fleet, reported);
+        if (auto why = exits.Poll(fleet, faults, tick.t_s, events); why && stopped_because.empty()) {
+          stopped_because = *why;
+          stop = true;
+        }
         silent.OnTick(tick.t_s);
         faults.OnTick(tick.t_s, tick.team_converged);
       });
   const std::int64_t finished_ns = transport::NowNs();
+  if (!stopped_because.empty()) exits.Settle(fleet, faults, result.time_s, events, std::chrono::seconds(2));
   fleet.StopAll(monitor);
   nlohmann::json summary = RunSummary(scenario, "launch", result, fleet.AgentPids());
   // Wall-clock bounds of the run proper, to cut traffic counters to it.
@@ -219,10 +215,14 @@ int RunLaunch(const LaunchOptions& o) {
   summary["sim_pid"] = fleet.sim()->pid();
   summary["faults"] = faults.Report();
   summary["runtime"] = AggregateAgentStats(logs, scenario);
+  if (!stopped_because.empty()) summary["stopped_because"] = stopped_because;
   AddBridgeSeparations(logs, supervised_since_unix_s, events, summary);
   WriteRunOutputs(run, scenario, result, summary);
-  std::printf("%s: %s after %.1f s, H %.10g -> %.10g; wrote %s\n", scenario.name.c_str(),
-              result.converged ? "converged" : (result.interrupted ? "interrupted" : "not converged"),
+  const std::string outcome = result.converged             ? "converged"
+                              : !stopped_because.empty() ? "stopped: " + stopped_because + ";"
+                              : result.interrupted       ? "interrupted"
+                                                         : "not converged";
+  std::printf("%s: %s after %.1f s, H %.10g -> %.10g; wrote %s\n", scenario.name.c_str(), outcome.c_str(),
               result.time_s, result.h_initial, result.h_final, out.c_str());
   return watchdog.Arm(result.converged ? report::kConverged : report::kNotConverged, std::chrono::seconds(20));
 }

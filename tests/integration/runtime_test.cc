@@ -73,6 +73,45 @@ TEST(Runtime, LaunchReachesTheConfigurationOfSimulate) {
   EXPECT_LE(matched, kAgreement * diameter) << "launch and simulate picked different optima";
 }
 
+std::size_t LineCount(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::size_t lines = 0;
+  for (std::string line; std::getline(in, line);) ++lines;
+  return lines;
+}
+
+// Something else ends the team (`umbra stop` from another terminal): the
+// launcher notices at once, says which processes exited after whose command,
+// and stops instead of running on to max_time_s.
+TEST(Runtime, LaunchStopsAndSaysWhyWhenSomeoneElseShutsTheTeamDown) {
+  const std::filesystem::path dir = TestDir("outside-stop");
+  const std::string scenario_file = (SourceDir() / "scenarios/two-robots.yaml").string();
+  // A hold longer than the budget: this run cannot end by converging.
+  supervisor::ChildProcess launch({(BinDir() / "umbra").string(), "launch", scenario_file, "--out",
+                                   (dir / "run").string(), "--domain", "166", "--quiet", "--hold", "1000",
+                                   "--profiles", ProfilesFile()},
+                                  dir / "launch.log");
+  ASSERT_TRUE(WaitUntil([&] { return LineCount(dir / "run/states.csv") > 10; }, 90s))
+      << "the team never ran; see " << (dir / "launch.log");
+  supervisor::ChildProcess stop({(BinDir() / "umbra").string(), "stop", "--domain", "166", "--profiles", ProfilesFile()},
+                                dir / "stop.log");
+  ASSERT_EQ(stop.WaitFor(60s).value_or(-1), 0) << "see " << (dir / "stop.log");
+  const std::optional<int> status = launch.WaitFor(60s);
+  ASSERT_TRUE(status.has_value()) << "umbra launch ran on after its team was shut down";
+  EXPECT_EQ(*status, 1);
+  nlohmann::json summary;
+  std::ifstream(dir / "run/summary.json") >> summary;
+  const std::string why = summary.value("stopped_because", "");
+  EXPECT_THAT(why, ::testing::HasSubstr("the bridge umbra-sim"));
+  EXPECT_THAT(why, ::testing::HasSubstr("shutdown requested by writer"));
+  EXPECT_LT(summary["time_s"].get<double>(), LoadScenario(scenario_file).controller.max_time_s);
+  std::ifstream events_file(dir / "run/events.csv");
+  const std::string events((std::istreambuf_iterator<char>(events_file)), std::istreambuf_iterator<char>());
+  for (const char* exited : {",exited,umbra-sim,", ",exited,agent-1,", ",exited,agent-2,"}) {
+    EXPECT_THAT(events, ::testing::HasSubstr(exited));
+  }
+}
+
 TEST(Runtime, LateAgentJoinsAndTheTeamConvergesAgain) {
   const Scenario scenario = ParseScenario(kFourRobots, "four-robots");
   const std::filesystem::path dir = TestDir("late");

@@ -60,7 +60,7 @@ class AgentApp {
   void OnMission(const msg::Mission& mission);
   void OnPose(const msg::Pose& pose, const transport::SampleMeta& meta);
   void OnPeerState(const msg::AgentState& state, const transport::SampleMeta& meta);
-  void OnSupervisor(const msg::SupervisorCommand& command);
+  void OnSupervisor(const msg::SupervisorCommand& command, const std::string& writer_guid);
   /// Writes the command and the state. Called without the lock held.
   void Publish(const StepOutput& out, std::uint32_t mission_version, bool running, std::int64_t pose_stamp_ns,
                const Vec2& pose_velocity);

@@ -40,7 +40,7 @@ class SimApp {
  private:
   void OnMission(const msg::Mission& mission);
   void OnCommand(const msg::VelocityCommand& command);
-  void OnSupervisor(const msg::SupervisorCommand& command);
+  void OnSupervisor(const msg::SupervisorCommand& command, const std::string& writer_guid);
   /// Creates a pose writer for each robot of the mission that has none.
   /// Called from Run() without the lock held: DDS entities are not created
   /// under a lock that DDS callbacks take.

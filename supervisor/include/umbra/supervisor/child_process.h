@@ -27,6 +27,7 @@ class ChildProcess {
   ChildProcess& operator=(const ChildProcess&) = delete;
 
   pid_t pid() const { return pid_; }
+  const std::filesystem::path& log_file() const { return log_file_; }
   /// Reaps without blocking. Returns the exit status once the child has ended
   /// (exit code, or 128 + signal).
   std::optional<int> Poll();
@@ -41,6 +42,7 @@ class ChildProcess {
  private:
   pid_t pid_ = -1;
   std::optional<int> status_;
+  std::filesystem::path log_file_;
 };
 
 /// The directory holding the running executable (from /proc/self/exe).
