@@ -1,4 +1,4 @@
-// `umbra random-mission --seed N [--robots MIN MAX] [--radius MIN MAX] [--out FILE]`:
+// `umbra random-mission --seed N [--robots MIN MAX] [--radius MIN MAX] [--unicycle] [--out FILE]`:
 // a mission nobody chose, for sweeps (scripts/sweep.sh) and trying things out.
 #include <fstream>
 #include <iostream>
@@ -16,6 +16,7 @@ struct RandomMissionFlags {
   std::vector<double> k2;
   double max_time_s = 300.0;
   bool points = false;
+  bool unicycle = false;
   std::string out;
 };
 
@@ -25,6 +26,7 @@ int RunRandomMission(const RandomMissionFlags& flags) {
   if (!flags.radius_m.empty()) options.min_radius_m = flags.radius_m.at(0), options.max_radius_m = flags.radius_m.at(1);
   if (!flags.k2.empty()) options.min_k2 = flags.k2.at(0), options.max_k2 = flags.k2.at(1);
   options.max_time_s = flags.max_time_s;
+  if (flags.unicycle) options.drive_model = DriveModel::kUnicycle;
   options.Validate();
   Scenario mission = RandomMission(flags.seed, options);
   if (flags.points) {  // the same mission for the paper's point robots
@@ -32,7 +34,8 @@ int RunRandomMission(const RandomMissionFlags& flags) {
     for (RobotSpec& robot : mission.robots) robot.radius_m.reset();
   }
   const std::string yaml = "# umbra random-mission --seed " + std::to_string(flags.seed) +
-                           (flags.points ? " --points" : "") + "\n" + ScenarioToYaml(mission);
+                           (flags.points ? " --points" : "") +
+                           (flags.unicycle ? " --unicycle" : "") + "\n" + ScenarioToYaml(mission);
   if (flags.out.empty()) {
     std::cout << yaml;
     return kConverged;
@@ -55,6 +58,8 @@ void AddRandomMissionCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--k2", flags->k2, "MIN MAX weight of exposure (default 0.5 5)")->expected(2);
   cmd->add_option("--max-time", flags->max_time_s, "controller.max_time_s, s (default 300)");
   cmd->add_flag("--points", flags->points, "The same mission with every radius 0 (the paper's point robots)");
+  cmd->add_flag("--unicycle", flags->unicycle,
+                "Differential-drive robots (hardware.model: unicycle) with random start headings");
   cmd->add_option("--out", flags->out, "Scenario file to write (default: standard output)");
   cmd->callback([flags, exit_code] {
     report::RunVerb("random-mission", exit_code, [&] { return RunRandomMission(*flags); });

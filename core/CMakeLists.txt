@@ -28,6 +28,7 @@ add_library(umbra_core
   src/yaml_reader.cc
   src/simulation.cc
   src/team_evaluation.cc
+  src/unicycle.cc
   $<TARGET_OBJECTS:umbra_core_cgal>
 )
 add_library(umbra::core ALIAS umbra_core)

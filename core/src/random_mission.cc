@@ -77,7 +77,8 @@ void PlaceRobots(Draw& draw, const RandomMissionOptions& o, Scenario& s) {
     RobotSpec robot;
     robot.id = RobotId(static_cast<std::int32_t>(s.robots.size() + 1));
     if (draw.Chance(o.own_radius_share)) robot.radius_m = draw.Uniform(o.min_radius_m, o.max_radius_m);
-    const double radius_m = robot.radius_m.value_or(s.robot_radius_m);
+    const double radius_m = robot.radius_m.value_or(s.robot_radius_m) +
+                            (s.hardware.model == DriveModel::kUnicycle ? s.hardware.lookahead_m : 0.0);
     for (int attempt = 0; attempt < 200; ++attempt) {
       const std::optional<Vec2> start = PointInside(draw, s.region, radius_m);
       if (!start) break;
@@ -87,6 +88,7 @@ void PlaceRobots(Draw& draw, const RandomMissionOptions& o, Scenario& s) {
       }
       if (!apart) continue;
       robot.start = *start;
+      if (s.hardware.model == DriveModel::kUnicycle) robot.heading_rad = draw.Uniform(-std::numbers::pi, std::numbers::pi);
       s.robots.push_back(robot);
       break;
     }
@@ -122,6 +124,7 @@ Scenario RandomMission(std::uint64_t seed, const RandomMissionOptions& options) 
     s.k2 = draw.Uniform(options.min_k2, options.max_k2);
     s.interest = RandomMixture(draw, s.region, 0.2, 1.5, 0.5, 2.0);
     s.avoid = RandomMixture(draw, s.region, 0.1, 1.0, 0.3, 2.0);
+    s.hardware.model = options.drive_model;
     PlaceRobots(draw, options, s);
   }
   s.controller.max_time_s = options.max_time_s;

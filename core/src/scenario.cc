@@ -40,6 +40,8 @@ constexpr NumberField<HardwareOptions> kHardwareFields[] = {
     {"cmd_timeout_s", Bound::kPositive, &HardwareOptions::cmd_timeout_s},
     {"rate_hz", Bound::kPositive, &HardwareOptions::rate_hz},
     {"pose_rate_hz", Bound::kPositive, &HardwareOptions::pose_rate_hz},
+    {"max_turn_rate_rps", Bound::kPositive, &HardwareOptions::max_turn_rate_rps},
+    {"lookahead_m", Bound::kPositive, &HardwareOptions::lookahead_m},
 };
 
 // Top-level keys.
@@ -51,7 +53,7 @@ const std::set<std::string> kFaultKeys = {"at_s", "kill", "restart", "pause", "f
                                           "loss", "kill_sim", "restart_sim"};
 const std::set<std::string> kLossKeys = {"cmd", "pose"};
 const std::set<std::string> kComponentKeys = {"mean", "sigma2", "cov", "weight"};
-const std::set<std::string> kRobotKeys = {"id", "start", "max_speed_mps", "radius_m"};
+const std::set<std::string> kRobotKeys = {"id", "start", "max_speed_mps", "radius_m", "heading_rad"};
 
 // A robot rule broken: robots[index].key, and why.
 struct RobotProblem {
@@ -109,6 +111,7 @@ std::optional<RobotProblem> FindRobotProblem(const Scenario& s) {
     if (robot.radius_m) {
       if (auto why = CheckBound(*robot.radius_m, Bound::kNonNegative)) return RobotProblem{i, "radius_m", *why};
     }
+    if (auto why = CheckBound(robot.heading_rad, Bound::kAny)) return RobotProblem{i, "heading_rad", *why};
     if (auto why = BodyOutside(s, i, tolerance_m)) return RobotProblem{i, "start", *why};
     if (auto why = StartsClash(s, i, tolerance_m)) return RobotProblem{i, "start", *why};
     if (robot.max_speed_mps) {
@@ -206,6 +209,7 @@ std::vector<RobotSpec> ReadRobots(const Reader& r, const YAML::Node& root) {
       robot.max_speed_mps = r.Number(node["max_speed_mps"], field + ".max_speed_mps", Bound::kAny);
     }
     if (node["radius_m"]) robot.radius_m = r.Number(node["radius_m"], field + ".radius_m", Bound::kNonNegative);
+    if (node["heading_rad"]) robot.heading_rad = r.Number(node["heading_rad"], field + ".heading_rad", Bound::kAny);
     robots.push_back(robot);
   }
   return robots;
@@ -262,6 +266,18 @@ std::vector<Fault> ReadFaults(const Reader& r, const YAML::Node& root, const std
   return faults;
 }
 
+HardwareOptions ReadHardware(const Reader& r, const YAML::Node& root) {
+  HardwareOptions hardware = r.Section(root, "hardware", kHardwareFields, {"model"});
+  if (!root["hardware"] || !root["hardware"]["model"]) return hardware;
+  const YAML::Node model = root["hardware"]["model"];
+  const std::string name = model.IsScalar() ? model.Scalar() : "";
+  if (name == ToString(DriveModel::kUnicycle)) hardware.model = DriveModel::kUnicycle;
+  else if (name != ToString(DriveModel::kSingleIntegrator)) {
+    r.Fail(model, "hardware.model", "expected single_integrator or unicycle, got '" + name + "'");
+  }
+  return hardware;
+}
+
 std::string ReadName(const Reader& r, const YAML::Node& root) {
   const YAML::Node node = root["name"];
   if (!node) return Scenario{}.name;
@@ -288,14 +304,14 @@ Scenario ParseRoot(const Reader& r, const YAML::Node& root) {
   if (root["robot_radius_m"]) {
     s.robot_radius_m = r.Number(root["robot_radius_m"], "robot_radius_m", Bound::kNonNegative);
   }
+  s.controller = r.Section(root, "controller", kControllerFields);
+  s.hardware = ReadHardware(r, root);
   s.robots = ReadRobots(r, root);
   if (auto problem = FindRobotProblem(s)) {
     r.Fail(root["robots"][problem->index][problem->key],
            "robots[" + std::to_string(problem->index) + "]." + problem->key, problem->message);
   }
   if (auto why = ErodedRegionProblem(s)) r.Fail(root["robots"], "robots", *why);
-  s.controller = r.Section(root, "controller", kControllerFields);
-  s.hardware = r.Section(root, "hardware", kHardwareFields);
   s.faults = ReadFaults(r, root, s.robots);
   return s;
 }
@@ -326,7 +342,15 @@ double Scenario::MaxSpeedOf(std::size_t index) const {
   return robots.at(index).max_speed_mps.value_or(hardware.max_speed_mps);
 }
 
-double Scenario::RadiusOf(std::size_t index) const { return robots.at(index).radius_m.value_or(robot_radius_m); }
+const char* ToString(DriveModel model) {
+  return model == DriveModel::kUnicycle ? "unicycle" : "single_integrator";
+}
+
+double Scenario::BodyRadiusOf(std::size_t index) const { return robots.at(index).radius_m.value_or(robot_radius_m); }
+
+double Scenario::RadiusOf(std::size_t index) const {
+  return BodyRadiusOf(index) + (hardware.model == DriveModel::kUnicycle ? hardware.lookahead_m : 0.0);
+}
 
 std::vector<double> Scenario::Radii() const {
   std::vector<double> radii;
@@ -351,13 +375,13 @@ void Scenario::Validate() const {
   if (auto why = CheckBound(robot_radius_m, Bound::kNonNegative)) {
     throw std::invalid_argument("robot_radius_m " + *why);
   }
+  hardware.Validate();
   if (auto p = FindRobotProblem(*this)) {
     throw std::invalid_argument("robots[" + std::to_string(p->index) + "]." + p->key + " (id " +
                                 robots[p->index].id.ToString() + ") " + p->message);
   }
   if (auto why = ErodedRegionProblem(*this)) throw std::invalid_argument("robots: " + *why);
   controller.Validate();
-  hardware.Validate();
   ValidateFaults(faults, robots);
 }
 

@@ -30,6 +30,7 @@ void WriteRobots(YAML::Emitter& out, const Scenario& s) {
     out << YAML::Key << "start" << YAML::Value << r.start;
     if (r.radius_m) out << YAML::Key << "radius_m" << YAML::Value << *r.radius_m;
     if (r.max_speed_mps) out << YAML::Key << "max_speed_mps" << YAML::Value << *r.max_speed_mps;
+    if (r.heading_rad != 0.0) out << YAML::Key << "heading_rad" << YAML::Value << r.heading_rad;
     out << YAML::EndMap;
   }
   out << YAML::EndSeq;
@@ -51,9 +52,11 @@ void WriteOptions(YAML::Emitter& out, const Scenario& s) {
   for (const auto& [key, value] : {std::pair{"max_speed_mps", h.max_speed_mps}, {"max_accel_mps2", h.max_accel_mps2},
                                    {"cmd_loss", h.cmd_loss}, {"pose_loss", h.pose_loss},
                                    {"cmd_timeout_s", h.cmd_timeout_s}, {"rate_hz", h.rate_hz},
-                                   {"pose_rate_hz", h.pose_rate_hz}}) {
+                                   {"pose_rate_hz", h.pose_rate_hz}, {"max_turn_rate_rps", h.max_turn_rate_rps},
+                                   {"lookahead_m", h.lookahead_m}}) {
     out << YAML::Key << key << YAML::Value << value;
   }
+  out << YAML::Key << "model" << YAML::Value << ToString(h.model);
   out << YAML::EndMap;
 }
 

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "umbra/core/contact_safety.h"
+#include "umbra/core/unicycle.h"
 
 namespace umbra {
 namespace {
@@ -41,6 +42,7 @@ Simulation::Simulation(const Scenario& scenario)
       min_separation_m_(std::numeric_limits<double>::infinity()) {
   for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
     positions_.push_back(scenario.robots[i].start);
+    headings_rad_.push_back(scenario.robots[i].heading_rad);
     max_speeds_mps_.push_back(scenario.MaxSpeedOf(i));
     dampings_.emplace_back();
     speeds_mps_.push_back(0.0);
@@ -131,19 +133,54 @@ void Simulation::KeepClear() {
   }
 }
 
-std::vector<Vec2> Simulation::Candidate(double fraction) const {
+std::vector<double> Simulation::UnicycleFractions(double duration_s, std::vector<double>& headings_rad) const {
+  const HardwareOptions& hw = scenario_.hardware;
   const double dt_s = scenario_.controller.period_s();
+  // As umbra-sim integrates: at hardware.rate_hz.
+  const int substeps = std::max(1, static_cast<int>(std::lround(hw.rate_hz * duration_s)));
+  std::vector<double> fractions(positions_.size(), 1.0);
+  std::vector<bool> done(positions_.size(), false);
+  for (std::size_t i = 0; i < positions_.size(); ++i) {
+    if (done[i]) continue;
+    std::vector<int> group = controls_[i].cluster;
+    if (group.empty()) group = {static_cast<int>(i)};
+    std::vector<double> headings;
+    std::vector<Vec2> velocities;
+    for (int j : group) {
+      const AgentControl& c = controls_[j];
+      headings.push_back(headings_rad_[j]);
+      velocities.push_back(c.displacement_m ? Vec2(*c.displacement_m / dt_s) : c.velocity_mps);
+    }
+    const UnicycleGroupMotion motion =
+        AdvanceUnicycleGroup(headings, velocities, duration_s, substeps, hw.lookahead_m, hw.max_turn_rate_rps);
+    for (std::size_t k = 0; k < group.size(); ++k) {
+      fractions[group[k]] = motion.fraction;
+      headings_rad[group[k]] = motion.headings_rad[k];
+      done[group[k]] = true;
+    }
+  }
+  return fractions;
+}
+
+std::vector<Vec2> Simulation::Candidate(double fraction, std::vector<double>& headings_rad) const {
+  const double dt_s = scenario_.controller.period_s();
+  headings_rad = headings_rad_;
+  std::vector<double> moved(positions_.size(), fraction);
+  if (scenario_.hardware.model == DriveModel::kUnicycle) {
+    moved = UnicycleFractions(fraction * dt_s, headings_rad);
+    for (double& m : moved) m *= fraction;
+  }
   std::vector<Vec2> next(positions_.size());
   for (std::size_t i = 0; i < positions_.size(); ++i) {
     const AgentControl& c = controls_[i];
     if (c.displacement_m) {
-      next[i] = positions_[i] + fraction * *c.displacement_m;
+      next[i] = positions_[i] + moved[i] * *c.displacement_m;
       continue;
     }
     // It slides along the active edges its velocity does not leave (the
     // closing-speed bounds may turn it off a wall: that is not undone).
     const std::vector<int> sliding = SlidingEdges(problem_.region, c.projection.active_edges, c.velocity_mps);
-    next[i] = StepInside(problem_.region, positions_[i], c.velocity_mps, fraction * dt_s, sliding, radii_[i]);
+    next[i] = StepInside(problem_.region, positions_[i], c.velocity_mps, moved[i] * dt_s, sliding, radii_[i]);
   }
   return next;
 }
@@ -173,10 +210,12 @@ bool Simulation::Step() {
   last_halvings_ = 0;
   const std::vector<Vec2> before = positions_;
   for (double fraction = 1.0; last_halvings_ <= kMaxHalvings; fraction *= 0.5) {
-    std::vector<Vec2> next = Candidate(fraction);
+    std::vector<double> headings_rad;
+    std::vector<Vec2> next = Candidate(fraction, headings_rad);
     Evaluation candidate = Evaluate(problem_, next);
     if (candidate.J >= evaluation_.J - roundoff) {
       positions_ = std::move(next);
+      headings_rad_ = std::move(headings_rad);
       evaluation_ = std::move(candidate);
       break;
     }

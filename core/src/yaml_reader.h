@@ -99,11 +99,10 @@ class Reader {
 
   template <typename T, std::size_t N>
   T Section(const YAML::Node& root, const std::string& name,
-            const NumberField<T> (&fields)[N]) const {
+            const NumberField<T> (&fields)[N], std::set<std::string> keys = {}) const {
     T options;
     const YAML::Node node = root[name];
     if (!node) return options;
-    std::set<std::string> keys;
     for (const auto& f : fields) keys.insert(f.key);
     ExpectMap(node, name, keys);
     for (const auto& f : fields) {

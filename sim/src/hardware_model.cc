@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 #include "umbra/core/check.h"
 #include "umbra/core/controller.h"
+#include "umbra/core/unicycle.h"
 
 namespace umbra::sim {
 namespace {
@@ -42,7 +44,10 @@ void HardwareModel::ApplyMission(const Scenario& scenario) {
     const RobotSpec& spec = scenario.robots[i];
     SimRobot robot;
     if (const SimRobot* existing = Find(spec.id)) robot = *existing;
-    else robot.position = spec.start;
+    else {
+      robot.position = spec.start;
+      robot.heading_rad = spec.heading_rad;
+    }
     robot.id = spec.id;
     robot.max_speed_mps = scenario.MaxSpeedOf(i);
     robot.radius_m = scenario.RadiusOf(i);
@@ -100,6 +105,11 @@ void HardwareModel::Step(double now_s, double dt_s) {
     robot.velocity += dv;
     const std::vector<int> sliding =
         AbsorbWallContact(scenario_.region, robot.position, robot.radius_m, &robot.velocity);
+    if (hw.model == DriveModel::kUnicycle) {
+      const UnicycleCommand wheels = ToUnicycle(robot.velocity, robot.heading_rad, hw.lookahead_m, hw.max_turn_rate_rps);
+      robot.velocity *= wheels.scale;
+      robot.heading_rad = std::remainder(robot.heading_rad + wheels.turn_rps * dt_s, 2.0 * std::numbers::pi);
+    }
     robot.position = StepInside(scenario_.region, robot.position, robot.velocity, dt_s, sliding, robot.radius_m);
     AbsorbWallContact(scenario_.region, robot.position, robot.radius_m, &robot.velocity);
   }

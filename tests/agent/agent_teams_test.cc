@@ -29,29 +29,36 @@ struct TeamRun {
 };
 
 // A seed's run, once per process (ctest runs each test in its own).
-const TeamRun& RunOf(std::uint64_t seed) {
-  static std::map<std::uint64_t, TeamRun> runs;
-  if (!runs.count(seed)) {
-    const Scenario scenario = RandomMission(seed, RandomMissionOptions{});
-    runs[seed] = {scenario, test::RunLockstepTeam(scenario, kLoss, seed)};
+const TeamRun& RunOf(std::uint64_t seed, DriveModel model = DriveModel::kSingleIntegrator) {
+  static std::map<std::pair<std::uint64_t, DriveModel>, TeamRun> runs;
+  const auto key = std::pair(seed, model);
+  if (!runs.count(key)) {
+    RandomMissionOptions options;
+    options.drive_model = model;
+    const Scenario scenario = RandomMission(seed, options);
+    runs[key] = {scenario, test::RunLockstepTeam(scenario, kLoss, seed)};
   }
-  return runs.at(seed);
+  return runs.at(key);
+}
+
+void ExpectNoOverlapAndJointKktWhenConverged(const TeamRun& run) {
+  const double diameter_m = run.scenario.region.Diameter();
+  EXPECT_EQ(run.result.separations.overlaps, 0u);
+  EXPECT_GE(run.result.separations.min_separation_m, -1e-9 * diameter_m);
+  if (!run.result.converged) return;  // counted by the tallies
+  const double tolerance_m = run.scenario.controller.tolerance * diameter_m;
+  const test::JointKkt kkt =
+      test::CheckJointKkt(run.scenario, run.result.positions, TouchingGap_m(run.scenario), 10.0 * tolerance_m);
+  EXPECT_TRUE(kkt.kkt) << "worst residual " << kkt.worst_residual_m << " m";
 }
 
 class AgentTeams : public ::testing::TestWithParam<std::uint64_t> {};
 
 TEST_P(AgentTeams, NeverOverlapAndEndAtAJointKktPointWhenConverged) {
   const TeamRun& run = RunOf(GetParam());
-  const double diameter_m = run.scenario.region.Diameter();
-  EXPECT_EQ(run.result.separations.overlaps, 0u);
-  EXPECT_GE(run.result.separations.min_separation_m, -1e-9 * diameter_m);
   RecordProperty("converged", run.result.converged ? "yes" : "no");
   RecordProperty("time_s", std::to_string(run.result.time_s));
-  if (!run.result.converged) return;  // counted by MostConverge
-  const double tolerance_m = run.scenario.controller.tolerance * diameter_m;
-  const test::JointKkt kkt =
-      test::CheckJointKkt(run.scenario, run.result.positions, TouchingGap_m(run.scenario), 10.0 * tolerance_m);
-  EXPECT_TRUE(kkt.kkt) << "worst residual " << kkt.worst_residual_m << " m";
+  ExpectNoOverlapAndJointKktWhenConverged(run);
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, AgentTeams, ::testing::Range<std::uint64_t>(kFirstSeed, kLastSeed + 1));
@@ -66,6 +73,38 @@ TEST(AgentTeamsTally, MostConvergeWithinTheBudget) {
   EXPECT_GE(converged, kMustConverge) << "not converged within max_time_s:" << failed.str();
   RecordProperty("converged", std::to_string(converged));
   RecordProperty("not_converged", failed.str());
+}
+
+}  // namespace
+}  // namespace umbra::agent
+
+namespace umbra::agent {
+namespace {
+
+// Differential drives (hardware.model: unicycle): the bridge turns each
+// command into (v, ω) under its turn-rate limit.
+constexpr std::uint64_t kLastUnicycleSeed = 10;
+constexpr int kUnicyclesMustConverge = 9;
+
+class UnicycleTeams : public ::testing::TestWithParam<std::uint64_t> {};
+
+TEST_P(UnicycleTeams, NeverOverlapAndEndAtAJointKktPointWhenConverged) {
+  const TeamRun& run = RunOf(GetParam(), DriveModel::kUnicycle);
+  ASSERT_EQ(run.scenario.hardware.model, DriveModel::kUnicycle);
+  RecordProperty("converged", run.result.converged ? "yes" : "no");
+  ExpectNoOverlapAndJointKktWhenConverged(run);
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, UnicycleTeams, ::testing::Range<std::uint64_t>(kFirstSeed, kLastUnicycleSeed + 1));
+
+TEST(UnicycleTeamsTally, MostConvergeWithinTheBudget) {
+  int converged = 0;
+  std::ostringstream failed;
+  for (std::uint64_t seed = kFirstSeed; seed <= kLastUnicycleSeed; ++seed) {
+    if (RunOf(seed, DriveModel::kUnicycle).result.converged) ++converged;
+    else failed << " " << seed;
+  }
+  EXPECT_GE(converged, kUnicyclesMustConverge) << "not converged within max_time_s:" << failed.str();
 }
 
 }  // namespace

@@ -19,8 +19,7 @@ constexpr double kKktSlack = 10.0;
 
 class RandomMissions : public ::testing::TestWithParam<std::uint64_t> {};
 
-TEST_P(RandomMissions, BodiesConvergeToAJointKktPointWithoutOverlapAndHNeverFalls) {
-  const Scenario scenario = RandomMission(GetParam(), RandomMissionOptions{});
+void ExpectJointKktWithoutOverlapAndHNeverFalls(const Scenario& scenario) {
   Simulation sim(scenario);
   double previous_h = sim.evaluation().H;
   while (sim.time_s() < scenario.controller.max_time_s && sim.Step()) {
@@ -33,6 +32,20 @@ TEST_P(RandomMissions, BodiesConvergeToAJointKktPointWithoutOverlapAndHNeverFall
   const double tolerance_m = scenario.controller.tolerance * scenario.region.Diameter();
   const test::JointKkt kkt = test::CheckJointKkt(scenario, sim.positions(), TouchingGap_m(scenario), kKktSlack * tolerance_m);
   EXPECT_TRUE(kkt.kkt) << "worst residual " << kkt.worst_residual_m << " m with " << kkt.constraints << " constraints";
+}
+
+TEST_P(RandomMissions, BodiesConvergeToAJointKktPointWithoutOverlapAndHNeverFalls) {
+  ExpectJointKktWithoutOverlapAndHNeverFalls(RandomMission(GetParam(), RandomMissionOptions{}));
+}
+
+// Differential drives (hardware.model: unicycle, random start headings): the
+// turn-rate limit slows the point robots without bending their steps.
+TEST_P(RandomMissions, UnicyclesConvergeToAJointKktPointWithoutOverlapAndHNeverFalls) {
+  RandomMissionOptions options;
+  options.drive_model = DriveModel::kUnicycle;
+  const Scenario scenario = RandomMission(GetParam(), options);
+  ASSERT_EQ(scenario.hardware.model, DriveModel::kUnicycle);
+  ExpectJointKktWithoutOverlapAndHNeverFalls(scenario);
 }
 
 TEST_P(RandomMissions, PointRobotsThatMeetAreReportedSingularAndStop) {

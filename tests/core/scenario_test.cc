@@ -658,3 +658,51 @@ TEST(ScenarioPathExposure, WeightIsReadDefaultsToThePaperAndRoundTrips) {
 
 }  // namespace
 }  // namespace umbra
+
+namespace umbra {
+namespace {
+
+INSTANTIATE_TEST_SUITE_P(
+    BadUnicycles, ScenarioRejectsEdit,
+    ::testing::Values(
+        BadEdit{"UnknownDriveModel", "hardware", "{model: tank}", "hardware.model",
+                "expected single_integrator or unicycle, got 'tank'"},
+        BadEdit{"ZeroLookahead", "hardware", "{model: unicycle, lookahead_m: 0}", "hardware.lookahead_m", "must be > 0"},
+        BadEdit{"NegativeTurnRate", "hardware", "{model: unicycle, max_turn_rate_rps: -1}", "hardware.max_turn_rate_rps",
+                "must be > 0"},
+        BadEdit{"NonFiniteHeading", "robots", "[{id: 1, start: [1, 1], heading_rad: .nan}, {id: 2, start: [5, 5]}]",
+                "robots[0].heading_rad", "finite"}),
+    EditName);
+
+TEST(ScenarioUnicycle, TheLookaheadJoinsTheFootprintAndRoundTrips) {
+  const Scenario s = ParseScenario(
+      Build({{"robots", "[{id: 1, start: [1, 1], radius_m: 0.25, heading_rad: 1.5}, {id: 2, start: [3, 1]}]"},
+             {"robot_radius_m", "0.1"},
+             {"hardware", "{model: unicycle, lookahead_m: 0.125, max_turn_rate_rps: 1.75}"}})
+          .text,
+      kSource);
+  EXPECT_EQ(s.hardware.model, DriveModel::kUnicycle);
+  EXPECT_EQ(s.BodyRadiusOf(0), 0.25);
+  EXPECT_EQ(s.RadiusOf(0), 0.375);
+  EXPECT_EQ(s.RadiusOf(1), 0.225);
+  EXPECT_EQ(s.robots[0].heading_rad, 1.5);
+  const Scenario back = ParseScenario(ScenarioToYaml(s), "back.yaml");
+  EXPECT_EQ(back.hardware.model, DriveModel::kUnicycle);
+  EXPECT_EQ(back.hardware.max_turn_rate_rps, 1.75);
+  EXPECT_EQ(back.Radii(), s.Radii());
+  EXPECT_EQ(back.robots[0].heading_rad, 1.5);
+  EXPECT_EQ(ParseScenario(Build({}).text, kSource).hardware.model, DriveModel::kSingleIntegrator);
+}
+
+TEST(ScenarioUnicycle, AStartCloserToAnEdgeThanBodyPlusLookaheadIsRejected) {
+  // 0.3 m from edge 3: room for the body (0.25 m), not for the footprint.
+  const ScenarioError e = ParseError(
+      Build({{"robots", "[{id: 1, start: [0.3, 5], radius_m: 0.25}, {id: 2, start: [5, 5]}]"},
+             {"hardware", "{model: unicycle, lookahead_m: 0.1}"}})
+          .text);
+  EXPECT_THAT(e.what(), HasSubstr("robots[0].start"));
+  EXPECT_THAT(e.what(), HasSubstr("closer than the robot's radius 0.35 m"));
+}
+
+}  // namespace
+}  // namespace umbra

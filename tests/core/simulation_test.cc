@@ -265,3 +265,45 @@ TEST(SimulationPathExposure, WithoutExposureWeightsTheRunIsTheOneBeforeThem) {
 
 }  // namespace
 }  // namespace umbra
+
+namespace umbra {
+namespace {
+
+// The default mission on differential drives: the turn-rate limit holds at
+// every step, it changes the paths, and the run still raises H and converges
+// with no body overlapping another.
+TEST(SimulationUnicycle, DefaultMissionTurnsWithinTheLimitRaisesHAndConverges) {
+  Scenario holonomic = LoadScenario(std::filesystem::path(UMBRA_SOURCE_DIR) / "scenarios/default.yaml");
+  Scenario unicycle = holonomic;
+  unicycle.hardware.model = DriveModel::kUnicycle;
+  for (std::size_t i = 0; i < unicycle.robots.size(); ++i) unicycle.robots[i].heading_rad = 0.5 * static_cast<double>(i);
+  unicycle.Validate();
+  Simulation sim(unicycle);
+  const double max_turn_rad = unicycle.hardware.max_turn_rate_rps * unicycle.controller.period_s();
+  double previous_h = sim.evaluation().H, largest_turn_rad = 0.0;
+  while (sim.time_s() < unicycle.controller.max_time_s) {
+    const std::vector<double> before = sim.headings_rad();
+    if (!sim.Step()) break;
+    for (std::size_t i = 0; i < before.size(); ++i) {
+      const double turn_rad = std::abs(std::remainder(sim.headings_rad()[i] - before[i], 2.0 * M_PI));
+      ASSERT_LE(turn_rad, max_turn_rad * (1 + 1e-12)) << "robot " << i << " at step " << sim.steps();
+      largest_turn_rad = std::max(largest_turn_rad, turn_rad);
+    }
+    ASSERT_GE(sim.evaluation().H, previous_h - 1e-12 * std::max(1.0, std::abs(previous_h))) << "step " << sim.steps();
+    previous_h = sim.evaluation().H;
+  }
+  EXPECT_TRUE(sim.converged());
+  EXPECT_EQ(sim.overlaps(), 0);
+  EXPECT_NEAR(largest_turn_rad, max_turn_rad, 1e-9) << "the limit bound somewhere";
+  Simulation reference(holonomic);
+  while (reference.Step()) {
+  }
+  double moved_apart_m = 0.0;
+  for (std::size_t i = 0; i < sim.positions().size(); ++i) {
+    moved_apart_m = std::max(moved_apart_m, (sim.positions()[i] - reference.positions()[i]).norm());
+  }
+  EXPECT_GT(moved_apart_m, 1e-3) << "the unicycle run is the holonomic one";
+}
+
+}  // namespace
+}  // namespace umbra

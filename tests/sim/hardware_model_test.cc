@@ -91,6 +91,64 @@ TEST(HardwareModel, NeverExceedsItsSpeedOrAccelerationWhateverItIsCommanded) {
   EXPECT_NEAR(fastest_mps, 1.0, 1e-9) << "the speed limit clips; it does not stop the robot";
 }
 
+// A unicycle (hardware.model) in the middle of a large square.
+Scenario OneUnicycle(double heading_rad) {
+  Scenario scenario = ThreeRobots();
+  scenario.region = ConvexPolygon::FromVertices({{0, 0}, {1000, 0}, {1000, 1000}, {0, 1000}});
+  scenario.robots[0].start = Vec2(500, 500);
+  scenario.robots[0].heading_rad = heading_rad;
+  scenario.hardware.model = DriveModel::kUnicycle;
+  scenario.hardware.max_turn_rate_rps = 2.0;
+  scenario.hardware.lookahead_m = 0.05;
+  scenario.Validate();
+  return scenario;
+}
+
+TEST(HardwareModel, AUnicycleNeverTurnsFasterThanItsLimitWhateverItIsCommanded) {
+  HardwareModel model(OneUnicycle(0.3), 1);
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> command(-20.0, 20.0);
+  double t_s = 0.0, fastest_turn_rps = 0.0;
+  Vec2 wild = Vec2::Zero();
+  for (int k = 0; k < 2000; ++k) {
+    if (k % 100 == 0) wild = Vec2(command(rng), command(rng));
+    if (k % 10 == 0) model.OfferCommand(RobotId(1), wild, t_s);
+    const double before_rad = Robot(model, 1).heading_rad;
+    t_s += kDt_s;
+    model.Step(t_s, kDt_s);
+    const double turn_rps = std::abs(std::remainder(Robot(model, 1).heading_rad - before_rad, 2 * M_PI)) / kDt_s;
+    ASSERT_LE(turn_rps, 2.0 * (1 + 1e-12)) << "at step " << k;
+    ASSERT_LE(Robot(model, 1).velocity.norm(), 1.0 + 1e-12) << "at step " << k;
+    fastest_turn_rps = std::max(fastest_turn_rps, turn_rps);
+  }
+  EXPECT_NEAR(fastest_turn_rps, 2.0, 1e-9) << "the limit clips the turn; it does not stop it";
+}
+
+TEST(HardwareModel, AUnicycleCommandedSidewaysTurnsWhileItsPointMovesOnlyAlongTheCommand) {
+  HardwareModel model(OneUnicycle(0.0), 1);  // facing east, told to go north
+  const double t_s = Drive(&model, 1, Vec2(0, 0.5), 0.0, 1.0);
+  const SimRobot& robot = Robot(model, 1);
+  EXPECT_EQ(robot.position.x(), 500.0);  // never off the commanded line
+  EXPECT_GT(robot.position.y(), 500.0);
+  // At 2 rad/s it needs 0.68 s to face the command closely enough to follow it.
+  EXPECT_GT(robot.heading_rad, 1.4);
+  EXPECT_LT(robot.heading_rad, M_PI / 2);
+  Drive(&model, 1, Vec2(0, 0.5), t_s, 1.0);
+  EXPECT_NEAR(Robot(model, 1).velocity.y(), 0.5, 1e-3);
+}
+
+TEST(HardwareModel, AUnicycleFacingAwayReversesInsteadOfTurning) {
+  HardwareModel model(OneUnicycle(M_PI), 1);
+  Scenario holonomic = OneUnicycle(M_PI);
+  holonomic.hardware.model = DriveModel::kSingleIntegrator;
+  HardwareModel reference(holonomic, 1);
+  Drive(&model, 1, Vec2(0.5, 0), 0.0, 1.0);
+  Drive(&reference, 1, Vec2(0.5, 0), 0.0, 1.0);
+  EXPECT_NEAR(std::abs(Robot(model, 1).heading_rad), M_PI, 1e-12);
+  EXPECT_GT(Robot(model, 1).position.x(), 500.4);
+  EXPECT_EQ(Robot(model, 1).position, Robot(reference, 1).position);
+}
+
 TEST(HardwareModel, AccelerationLimitShapesAFreeStartAndStop) {
   HardwareModel model(ThreeRobots(), 1);
   double t_s = 0.0;

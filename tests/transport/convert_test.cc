@@ -49,9 +49,12 @@ Scenario MakeScenario() {
   s.hardware.pose_loss = 0.05;
   s.hardware.cmd_timeout_s = 0.3;
   s.hardware.rate_hz = 50.0;
+  s.hardware.model = DriveModel::kUnicycle;
+  s.hardware.max_turn_rate_rps = 1.5;
+  s.hardware.lookahead_m = 0.08;
   s.robot_radius_m = 0.2;
-  s.robots = {RobotSpec{RobotId(1), Vec2(1, 1), std::nullopt, std::nullopt},
-              RobotSpec{RobotId(7), Vec2(9, 2), 0.3, 0.35},
+  s.robots = {RobotSpec{RobotId(1), Vec2(1, 1), std::nullopt, std::nullopt, -2.5},
+              RobotSpec{RobotId(7), Vec2(9, 2), 0.3, 0.35, 1.25},
               RobotSpec{RobotId(3), Vec2(4, 8), std::nullopt, std::nullopt}};
   s.Validate();
   return s;
@@ -94,13 +97,36 @@ TEST(Convert, MissionRoundTripKeepsEveryField) {
   EXPECT_EQ(out.hardware.pose_loss, in.hardware.pose_loss);
   EXPECT_EQ(out.hardware.cmd_timeout_s, in.hardware.cmd_timeout_s);
   EXPECT_EQ(out.hardware.rate_hz, in.hardware.rate_hz);
+  EXPECT_EQ(out.hardware.model, DriveModel::kUnicycle);
+  EXPECT_EQ(out.hardware.max_turn_rate_rps, in.hardware.max_turn_rate_rps);
+  EXPECT_EQ(out.hardware.lookahead_m, in.hardware.lookahead_m);
   ASSERT_EQ(out.robots.size(), in.robots.size());
   for (std::size_t i = 0; i < in.robots.size(); ++i) {
     EXPECT_EQ(out.robots[i].id, in.robots[i].id) << "robot " << i;
     EXPECT_EQ(out.robots[i].start, in.robots[i].start) << "robot " << i;
     EXPECT_EQ(out.robots[i].max_speed_mps, in.robots[i].max_speed_mps) << "robot " << i;
     EXPECT_EQ(out.RadiusOf(i), in.RadiusOf(i)) << "robot " << i;
+    EXPECT_EQ(out.BodyRadiusOf(i), in.BodyRadiusOf(i)) << "robot " << i;
+    EXPECT_EQ(out.robots[i].heading_rad, in.robots[i].heading_rad) << "robot " << i;
   }
+}
+
+TEST(Convert, MissionCarriesTheBodyRadiusNotTheUnicycleFootprint) {
+  const msg::Mission mission = ToMessage(MakeScenario(), 1);
+  EXPECT_EQ(mission.robots()[1].radius_m(), 0.35);
+  EXPECT_EQ(mission.hardware().drive_model(), 1);
+}
+
+TEST(Convert, RefusesAnUnknownDriveModelOrAUnicycleWithoutLookahead) {
+  msg::Mission mission = ToMessage(MakeScenario(), 1);
+  mission.hardware().drive_model(2);
+  EXPECT_THAT([&] { FromMessage(mission); }, ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("drive_model")));
+  mission = ToMessage(MakeScenario(), 1);
+  mission.hardware().lookahead_m(0.0);
+  EXPECT_THAT([&] { FromMessage(mission); }, ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("lookahead_m")));
+  mission = ToMessage(MakeScenario(), 1);
+  mission.robots()[0].heading_rad(kNaN);
+  EXPECT_THAT([&] { FromMessage(mission); }, ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("heading_rad")));
 }
 
 TEST(Convert, RobotWithoutOwnSpeedIsSentAsZero) {

@@ -152,13 +152,17 @@ msg::Mission ToMessage(const Scenario& scenario, std::uint32_t version, std::int
   out.hardware().cmd_timeout_s(scenario.hardware.cmd_timeout_s);
   out.hardware().rate_hz(scenario.hardware.rate_hz);
   out.hardware().pose_rate_hz(scenario.hardware.pose_rate_hz);
+  out.hardware().drive_model(scenario.hardware.model == DriveModel::kUnicycle ? 1 : 0);
+  out.hardware().max_turn_rate_rps(scenario.hardware.max_turn_rate_rps);
+  out.hardware().lookahead_m(scenario.hardware.lookahead_m);
   for (const RobotSpec& robot : scenario.robots) {
     msg::RobotEntry r;
     r.id(robot.id.value());
     r.start_x(robot.start.x());
     r.start_y(robot.start.y());
     r.max_speed_mps(robot.max_speed_mps.value_or(0.0));
-    r.radius_m(scenario.RadiusOf(out.robots().size()));
+    r.radius_m(scenario.BodyRadiusOf(out.robots().size()));
+    r.heading_rad(robot.heading_rad);
     out.robots().push_back(r);
   }
   out.start_ns(start_ns);
@@ -204,6 +208,13 @@ Scenario FromMessage(const msg::Mission& mission) {
   s.hardware.cmd_timeout_s = h.cmd_timeout_s();
   s.hardware.rate_hz = h.rate_hz();
   s.hardware.pose_rate_hz = h.pose_rate_hz();
+  if (h.drive_model() > 1) {
+    throw std::invalid_argument("mission: hardware.drive_model must be 0 (single integrator) or 1 (unicycle), got " +
+                                std::to_string(h.drive_model()));
+  }
+  s.hardware.model = h.drive_model() == 1 ? DriveModel::kUnicycle : DriveModel::kSingleIntegrator;
+  s.hardware.max_turn_rate_rps = h.max_turn_rate_rps();
+  s.hardware.lookahead_m = h.lookahead_m();
   Prefixed([&] { s.hardware.Validate(); });
 
   if (mission.robots().size() > kMaxRobots) {
@@ -229,6 +240,7 @@ Scenario FromMessage(const msg::Mission& mission) {
                                   ") must be finite and >= 0, got " + Format(r.radius_m()));
     }
     if (r.radius_m() > 0.0) robot.radius_m = r.radius_m();
+    robot.heading_rad = r.heading_rad();
     s.robots.push_back(robot);
   }
   Prefixed([&] { s.Validate(); });

@@ -19,6 +19,10 @@ struct RandomMissionOptions {
   double min_k2 = 0.5;         ///< > 0
   double max_k2 = 5.0;         ///< >= min_k2
   double max_time_s = 300.0;   ///< the controller's budget, > 0
+  /// hardware.model. Unicycles get random start headings; their footprints
+  /// (body + lookahead) are what is kept inside and apart. Single
+  /// integrators draw exactly the missions they drew before this option.
+  DriveModel drive_model = DriveModel::kSingleIntegrator;
   /// Throws std::invalid_argument naming the field and value.
   void Validate() const;
 };

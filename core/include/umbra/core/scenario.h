@@ -21,7 +21,17 @@ struct RobotSpec {
   Vec2 start = Vec2::Zero();                 ///< metres, inside the region
   std::optional<double> max_speed_mps;       ///< overrides hardware.max_speed_mps
   std::optional<double> radius_m;            ///< body radius, >= 0; overrides robot_radius_m
+  double heading_rad = 0.0;                  ///< start heading of a unicycle, rad (finite)
 };
+
+/// How the hardware turns a velocity command into motion.
+enum class DriveModel {
+  kSingleIntegrator,  ///< the robot moves at the commanded velocity (holonomic)
+  kUnicycle,          ///< differential drive: (v, ω) by the near-identity transform (unicycle.h)
+};
+
+/// "single_integrator" or "unicycle".
+const char* ToString(DriveModel model);
 
 /// The simulated hardware bridge's parameters (used by umbra-sim).
 struct HardwareOptions {
@@ -35,6 +45,13 @@ struct HardwareOptions {
   /// control at controller.rate_hz, so a pose rate of about twice that keeps
   /// them fed without flooding the bus.
   double pose_rate_hz = 50.0;
+  DriveModel model = DriveModel::kSingleIntegrator;
+  /// Unicycle: the turn-rate limit, rad/s (> 0; a TurtleBot3 Burger's 2.84).
+  double max_turn_rate_rps = 2.84;
+  /// Unicycle: how far ahead of the wheel axis the controlled point is, m
+  /// (> 0). The robot's position is that point, and its footprint grows by
+  /// this much (Scenario::RadiusOf).
+  double lookahead_m = 0.05;
 
   /// Throws std::invalid_argument naming the field and value.
   void Validate() const;
@@ -58,8 +75,13 @@ struct Scenario {
   /// The speed limit of robot `index`: its own, else the hardware's. m/s.
   double MaxSpeedOf(std::size_t index) const;
   /// The body radius of robot `index`: its own, else robot_radius_m. m.
+  double BodyRadiusOf(std::size_t index) const;
+  /// The disc around robot `index`'s position that its body never leaves:
+  /// its body radius, plus hardware.lookahead_m for a unicycle (the body is
+  /// centred on the wheel axis, the position is the point ahead of it). Every
+  /// contact, edge and overlap rule uses this radius. m.
   double RadiusOf(std::size_t index) const;
-  /// Every robot's radius, in robot order, m.
+  /// Every robot's RadiusOf, in robot order, m.
   std::vector<double> Radii() const;
   /// Checks cross-field rules (ids unique and positive; every body inside the
   /// region, starts at least r_i + r_j apart and distinct; the region eroded

@@ -50,6 +50,8 @@ class Simulation {
   int steps() const { return steps_; }
   const std::vector<Vec2>& positions() const { return positions_; }
   const std::vector<double>& radii() const { return radii_; }
+  /// Each unicycle's heading, rad (hardware.model unicycle; else the starts').
+  const std::vector<double>& headings_rad() const { return headings_rad_; }
   const Evaluation& evaluation() const { return evaluation_; }
   const std::vector<AgentControl>& controls() const { return controls_; }
   /// Every robot at a KKT point within tolerance (Sec. V.A; jointly for contacts).
@@ -83,13 +85,18 @@ class Simulation {
   /// (contact_safety.h) on information of their design ages, so that both
   /// runs take the same paths; a contact cluster's joint step is exact.
   void KeepClear();
-  /// The positions after `fraction` of the step.
-  std::vector<Vec2> Candidate(double fraction) const;
+  /// The positions after `fraction` of the step; a unicycle's headings go
+  /// to `headings_rad` (the turn-rate limit may shorten its move).
+  std::vector<Vec2> Candidate(double fraction, std::vector<double>& headings_rad) const;
+  /// Unicycles: the fraction of its commanded move each robot makes in
+  /// `duration_s`, and its heading after it. A contact cluster moves as one.
+  std::vector<double> UnicycleFractions(double duration_s, std::vector<double>& headings_rad) const;
   void RecordSeparations(const std::vector<Vec2>& before);
 
   Scenario scenario_;
   CoverageProblem problem_;
   std::vector<Vec2> positions_;
+  std::vector<double> headings_rad_;
   std::vector<double> radii_;
   std::vector<double> max_speeds_mps_;
   std::vector<StepDamping> dampings_;  ///< NextStepDamping per robot

@@ -20,10 +20,11 @@ namespace umbra::sim {
 struct SimRobot {
   RobotId id;
   Vec2 position = Vec2::Zero();      ///< m
-  Vec2 velocity = Vec2::Zero();      ///< applied, m/s
+  Vec2 velocity = Vec2::Zero();      ///< applied, m/s (a unicycle's: of its controlled point)
+  double heading_rad = 0.0;          ///< a unicycle's heading (hardware.model), rad
   Vec2 setpoint = Vec2::Zero();      ///< last accepted command, m/s
   double max_speed_mps = 0.0;
-  double radius_m = 0.0;             ///< body radius; the body stays inside the region
+  double radius_m = 0.0;             ///< Scenario::RadiusOf; this disc stays inside the region
   double last_command_s = -1e300;    ///< when the last command was accepted
   double command_expires_s = 1e300;  ///< the last command's valid_for_s runs out then
 };
@@ -70,7 +71,9 @@ class HardwareModel {
   /// Advances every robot by dt_s: watchdog (setpoint zeroed after
   /// cmd_timeout_s without commands, or once the last command expired),
   /// acceleration limit, speed limit, then integration that stops where the
-  /// body meets the region's boundary. Then checks every pair of bodies.
+  /// body meets the region's boundary. A unicycle (hardware.model) takes the
+  /// velocity as wheel speeds by the near-identity transform, slowed where
+  /// the turn-rate limit binds (unicycle.h). Then checks every pair of bodies.
   void Step(double now_s, double dt_s);
 
   /// Overlaps found since the last call.
