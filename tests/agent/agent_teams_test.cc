@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
-#include <sstream>
+#include <string>
 
 #include "../support/joint_kkt.h"
 #include "../support/lockstep_team.h"
@@ -19,8 +19,9 @@ namespace {
 constexpr std::uint64_t kFirstSeed = 1;
 constexpr std::uint64_t kLastSeed = 30;
 constexpr double kLoss = 0.1;
-// Teams that must converge within max_time_s (300 s). Seeds 8 and 22 do
-// not yet (stiff missions; docs/paper.md, "Agents on random missions").
+// Teams that must converge within max_time_s (300 s). Seeds 6 and 8 do not
+// yet: slow, not stuck (given 900 s they converge at 304 s and 685 s;
+// docs/paper.md, "Agents on random missions").
 constexpr int kMustConverge = 28;
 
 struct TeamRun {
@@ -63,16 +64,26 @@ TEST_P(AgentTeams, NeverOverlapAndEndAtAJointKktPointWhenConverged) {
 
 INSTANTIATE_TEST_SUITE_P(Seeds, AgentTeams, ::testing::Range<std::uint64_t>(kFirstSeed, kLastSeed + 1));
 
-TEST(AgentTeamsTally, MostConvergeWithinTheBudget) {
+// How many teams of seeds first..last converged, and the seeds that did not.
+struct Tally {
   int converged = 0;
-  std::ostringstream failed;
-  for (std::uint64_t seed = kFirstSeed; seed <= kLastSeed; ++seed) {
-    if (RunOf(seed).result.converged) ++converged;
-    else failed << " " << seed;
+  std::string not_converged;
+};
+
+Tally CountConverged(std::uint64_t first, std::uint64_t last, DriveModel model) {
+  Tally tally;
+  for (std::uint64_t seed = first; seed <= last; ++seed) {
+    if (RunOf(seed, model).result.converged) ++tally.converged;
+    else tally.not_converged += " " + std::to_string(seed);
   }
-  EXPECT_GE(converged, kMustConverge) << "not converged within max_time_s:" << failed.str();
-  RecordProperty("converged", std::to_string(converged));
-  RecordProperty("not_converged", failed.str());
+  return tally;
+}
+
+TEST(AgentTeamsTally, MostConvergeWithinTheBudget) {
+  const Tally tally = CountConverged(kFirstSeed, kLastSeed, DriveModel::kSingleIntegrator);
+  EXPECT_GE(tally.converged, kMustConverge) << "not converged within max_time_s:" << tally.not_converged;
+  RecordProperty("converged", std::to_string(tally.converged));
+  RecordProperty("not_converged", tally.not_converged);
 }
 
 }  // namespace
@@ -84,7 +95,7 @@ namespace {
 // Differential drives (hardware.model: unicycle): the bridge turns each
 // command into (v, ω) under its turn-rate limit.
 constexpr std::uint64_t kLastUnicycleSeed = 10;
-constexpr int kUnicyclesMustConverge = 9;
+constexpr int kUnicyclesMustConverge = 9;  // seed 8 does not yet, as above
 
 class UnicycleTeams : public ::testing::TestWithParam<std::uint64_t> {};
 
@@ -98,13 +109,8 @@ TEST_P(UnicycleTeams, NeverOverlapAndEndAtAJointKktPointWhenConverged) {
 INSTANTIATE_TEST_SUITE_P(Seeds, UnicycleTeams, ::testing::Range<std::uint64_t>(kFirstSeed, kLastUnicycleSeed + 1));
 
 TEST(UnicycleTeamsTally, MostConvergeWithinTheBudget) {
-  int converged = 0;
-  std::ostringstream failed;
-  for (std::uint64_t seed = kFirstSeed; seed <= kLastUnicycleSeed; ++seed) {
-    if (RunOf(seed, DriveModel::kUnicycle).result.converged) ++converged;
-    else failed << " " << seed;
-  }
-  EXPECT_GE(converged, kUnicyclesMustConverge) << "not converged within max_time_s:" << failed.str();
+  const Tally tally = CountConverged(kFirstSeed, kLastUnicycleSeed, DriveModel::kUnicycle);
+  EXPECT_GE(tally.converged, kUnicyclesMustConverge) << "not converged within max_time_s:" << tally.not_converged;
 }
 
 }  // namespace
