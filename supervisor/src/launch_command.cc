@@ -201,7 +201,7 @@ int RunLaunch(const LaunchOptions& o) {
         faults.OnTick(tick.t_s, tick.team_converged);
       });
   const std::int64_t finished_ns = transport::NowNs();
-  if (!stopped_because.empty()) exits.Settle(fleet, faults, result.time_s, events, std::chrono::seconds(2));
+  if (!stopped_because.empty()) exits.Settle(fleet, faults, result.time_s, events, std::chrono::seconds(5));
   fleet.StopAll(monitor);
   nlohmann::json summary = RunSummary(scenario, "launch", result, fleet.AgentPids());
   // Wall-clock bounds of the run proper, to cut traffic counters to it.

@@ -117,10 +117,12 @@ int RunStop(const StopOptions& o) {
     std::fprintf(stderr, "umbra stop: no agent or bridge answered within %.1f s\n", o.wait_s);
     return watchdog.Arm(report::kNotConverged, std::chrono::seconds(20));
   }
-  // Give the rest of the team a moment to match before the one-shot command.
-  monitor.WaitForCommandReaders(1000, std::chrono::milliseconds(500));
+  // The command is sent once, to the readers matched then: let the rest of
+  // the team match first (each discovers this participant at its own time).
+  const std::size_t readers = monitor.WaitForCommandReadersToSettle(std::chrono::milliseconds(500), wait);
   monitor.SendCommand(msg::COMMAND_SHUTDOWN, o.target, wait);
-  std::printf("shutdown sent%s\n", o.target ? (" to robot " + std::to_string(o.target)).c_str() : "");
+  std::printf("shutdown sent%s to the %zu agents and bridges matched\n",
+              o.target ? (" for robot " + std::to_string(o.target)).c_str() : "", readers);
   return watchdog.Arm(report::kConverged, std::chrono::seconds(20));
 }
 

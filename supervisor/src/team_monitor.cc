@@ -74,6 +74,19 @@ bool TeamMonitor::WaitForCommandReaders(std::size_t count, std::chrono::millisec
   return command_writer_->WaitForReaders(count, timeout);
 }
 
+std::size_t TeamMonitor::WaitForCommandReadersToSettle(std::chrono::milliseconds quiet,
+                                                       std::chrono::milliseconds timeout) const {
+  RequireWriter(command_writer_.get(), "send commands");
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  std::size_t matched = command_writer_->matched_readers();
+  while (std::chrono::steady_clock::now() < deadline) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    if (!command_writer_->WaitForReaders(matched + 1, std::min(quiet, left))) break;
+    matched = command_writer_->matched_readers();
+  }
+  return command_writer_->matched_readers();
+}
+
 void TeamMonitor::SendLoss(double cmd_loss, double pose_loss, std::chrono::milliseconds timeout) {
   SendCommand(msg::COMMAND_SET_LOSS, 0, timeout, cmd_loss, pose_loss);
 }

@@ -64,6 +64,10 @@ class TeamMonitor {
   void SendLoss(double cmd_loss, double pose_loss, std::chrono::milliseconds timeout);
   /// Blocks until `count` command readers match or the timeout passes.
   bool WaitForCommandReaders(std::size_t count, std::chrono::milliseconds timeout) const;
+  /// Waits until no new command reader has matched for `quiet` (discovery
+  /// of a newcomer's participant reaches every agent at its own time) or
+  /// `timeout` passes. Returns how many are matched.
+  std::size_t WaitForCommandReadersToSettle(std::chrono::milliseconds quiet, std::chrono::milliseconds timeout) const;
 
   /// Poses received since the last call, in arrival order.
   std::vector<PoseSample> DrainPoses();
