@@ -111,13 +111,17 @@ TEST(Runtime, LaunchStopsAndSaysWhyWhenSomeoneElseShutsTheTeamDown) {
     return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   };
   const std::string events = text(dir / "run/events.csv");
-  // Every process the command reached is named (one that discovered `umbra
-  // stop` too late to hear it is stopped by the launcher instead).
+  // Every process the command reached is named. (One that discovered `umbra
+  // stop` too late to hear it gets the launcher's own shutdown later, from
+  // another writer.)
+  const std::string from = "shutdown requested by writer ";
+  ASSERT_NE(why.find(from), std::string::npos);
+  const std::string outsider = why.substr(why.find(from), why.find(' ', why.find(from) + from.size()) - why.find(from));
   int reached = 0;
   for (const auto& [name, log] : {std::pair{"umbra-sim", "sim.log"}, {"agent-1", "agent-1.log"}, {"agent-2", "agent-2.log"}}) {
-    if (text(dir / "run/logs" / log).find("shutdown requested by") == std::string::npos) continue;
+    if (text(dir / "run/logs" / log).find(outsider) == std::string::npos) continue;
     ++reached;
-    EXPECT_THAT(events, ::testing::HasSubstr(std::string(",exited,") + name + ",status 0 after a shutdown requested by"));
+    EXPECT_THAT(events, ::testing::HasSubstr(std::string(",exited,") + name + ",status 0 after a " + outsider));
   }
   EXPECT_GE(reached, 1);
 }
