@@ -1,6 +1,8 @@
 # umbra::sim — the simulated hardware bridge, and the `umbra-sim` executable.
 add_library(umbra_sim
+  src/bridge_state.cc
   src/hardware_model.cc
+  src/separation_monitor.cc
   src/sim_app.cc
 )
 add_library(umbra::sim ALIAS umbra_sim)

@@ -117,30 +117,10 @@ void HardwareModel::Step(double now_s, double dt_s) {
 }
 
 void HardwareModel::CheckSeparations(double now_s) {
-  // Round-off of bodies placed exactly in contact is not an overlap.
-  const double tolerance_m = 1e-9 * scenario_.region.Diameter();
-  for (std::size_t i = 0; i < robots_.size(); ++i) {
-    for (std::size_t j = i + 1; j < robots_.size(); ++j) {
-      const SimRobot& a = robots_[i];
-      const SimRobot& b = robots_[j];
-      const double gap = (a.position - b.position).norm() - a.radius_m - b.radius_m;
-      separations_.min_separation_m = std::min(separations_.min_separation_m, gap);
-      const auto pair = std::minmax(a.id, b.id);
-      const bool overlapping = a.radius_m + b.radius_m > 0.0 && gap < -tolerance_m;
-      if (overlapping && overlapping_.insert(pair).second) {
-        ++separations_.overlaps;
-        new_overlaps_.push_back({now_s, pair.first, pair.second, gap});
-      } else if (!overlapping) {
-        overlapping_.erase(pair);
-      }
-    }
-  }
-}
-
-std::vector<OverlapEvent> HardwareModel::DrainOverlaps() {
-  std::vector<OverlapEvent> drained;
-  drained.swap(new_overlaps_);
-  return drained;
+  std::vector<BodyAt> bodies;
+  bodies.reserve(robots_.size());
+  for (const SimRobot& r : robots_) bodies.push_back({r.id, r.position, r.radius_m});
+  separations_.Check(now_s, bodies, 1e-9 * scenario_.region.Diameter());
 }
 
 bool HardwareModel::DropPose() {

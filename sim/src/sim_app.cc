@@ -2,43 +2,16 @@
 
 #include <spdlog/spdlog.h>
 
-#include <fstream>
-#include <nlohmann/json.hpp>
 #include <thread>
 
+#include "umbra/sim/bridge_state.h"
 #include "umbra/transport/convert.h"
 #include "umbra/transport/topics.h"
 
 namespace umbra::sim {
 
-namespace {
-
-std::map<RobotId, Vec2> LoadState(const std::filesystem::path& file, std::optional<SeparationRecord>* separations) {
-  std::map<RobotId, Vec2> positions;
-  std::ifstream in(file);
-  if (!in) return positions;
-  const nlohmann::json state = nlohmann::json::parse(in, nullptr, false);
-  if (!state.is_object() || !state.contains("positions") || !state["positions"].is_object()) {
-    spdlog::warn("ignoring unreadable state file {}", file.string());
-    return positions;
-  }
-  if (state.contains("min_separation_m") && state["min_separation_m"].is_number() && state.contains("overlaps") &&
-      state["overlaps"].is_number_unsigned()) {
-    *separations = SeparationRecord{state["min_separation_m"].get<double>(), state["overlaps"].get<std::uint64_t>()};
-  }
-  for (const auto& [id, xy] : state["positions"].items()) {
-    if (xy.is_array() && xy.size() == 2 && xy[0].is_number() && xy[1].is_number()) {
-      positions[RobotId(std::atoi(id.c_str()))] = Vec2(xy[0].get<double>(), xy[1].get<double>());
-    }
-  }
-  spdlog::info("resuming {} robots from {}", positions.size(), file.string());
-  return positions;
-}
-
-}  // namespace
-
 SimApp::SimApp(const SimOptions& options) : options_(options), participant_(options.participant) {
-  if (!options_.state_file.empty()) restored_ = LoadState(options_.state_file, &restored_separations_);
+  if (!options_.state_file.empty()) restored_ = LoadBridgeState(options_.state_file);
   transport::ReaderCallbacks<msg::Mission> on_mission;
   on_mission.on_data = [this](const msg::Mission& m, const transport::SampleMeta&) { OnMission(m); };
   on_mission.on_rejected = [](const std::string& why, const transport::SampleMeta&) {
@@ -85,8 +58,8 @@ void SimApp::OnMission(const msg::Mission& mission) {
     model_->ApplyMission(scenario);
   } else {
     model_.emplace(scenario, options_.seed);
-    model_->RestorePositions(restored_);
-    if (restored_separations_) model_->RestoreSeparations(*restored_separations_);
+    model_->RestorePositions(restored_.positions_m);
+    if (restored_.separations) model_->RestoreSeparations(*restored_.separations);
   }
   mission_version_ = mission.version();
   spdlog::info("mission '{}' version {}: {} robots", scenario.name, mission_version_,
@@ -150,31 +123,9 @@ void SimApp::PublishPoses(double now_s) {
 }
 
 void SimApp::SaveState() const {
-  if (options_.state_file.empty()) return;
-  nlohmann::json positions = nlohmann::json::object();
-  for (const SimRobot& r : model_->robots()) {
-    positions[r.id.ToString()] = {r.position.x(), r.position.y()};
-  }
-  const std::filesystem::path temporary = options_.state_file.string() + ".tmp";
-  const SeparationRecord& record = model_->separations();
-  const nlohmann::json state = {{"positions", positions},
-                                {"min_separation_m", record.min_separation_m},
-                                {"overlaps", record.overlaps}};
-  std::ofstream(temporary) << state.dump() << '\n';
-  std::error_code error;
-  std::filesystem::rename(temporary, options_.state_file, error);
-}
-
-void SimApp::ReportOverlaps() {
-  const std::vector<OverlapEvent> overlaps = model_->DrainOverlaps();
-  if (overlaps.empty()) return;
-  std::ofstream events;
-  if (!options_.events_file.empty()) events.open(options_.events_file, std::ios::app);
-  const double unix_s = 1e-9 * static_cast<double>(transport::NowNs());
-  for (const OverlapEvent& o : overlaps) {
-    spdlog::error("bodies of robots {} and {} overlap by {:.6f} m", o.a.value(), o.b.value(), -o.gap_m);
-    if (events) events << std::fixed << unix_s << ',' << o.a.value() << ',' << o.b.value() << ',' << o.gap_m << '\n';
-  }
+  BridgeState state{{}, model_->separations()};
+  for (const SimRobot& r : model_->robots()) state.positions_m[r.id] = r.position;
+  SaveBridgeState(options_.state_file, state);
 }
 
 void SimApp::Run() {
@@ -196,7 +147,7 @@ void SimApp::Run() {
       period_s = 1.0 / model_->scenario().hardware.rate_hz;
       const double now_s = NowS();
       model_->Step(now_s, now_s - last_s);
-      ReportOverlaps();
+      ReportOverlaps(model_->DrainOverlaps(), options_.events_file);
       last_s = now_s;
       if (now_s >= next_save_s) {
         SaveState();

@@ -7,12 +7,11 @@
 #include <map>
 #include <optional>
 #include <random>
-#include <set>
-#include <utility>
 #include <vector>
 
 #include "umbra/core/robot_id.h"
 #include "umbra/core/scenario.h"
+#include "umbra/sim/separation_monitor.h"
 
 namespace umbra::sim {
 
@@ -27,21 +26,6 @@ struct SimRobot {
   double radius_m = 0.0;             ///< Scenario::RadiusOf; this disc stays inside the region
   double last_command_s = -1e300;    ///< when the last command was accepted
   double command_expires_s = 1e300;  ///< the last command's valid_for_s runs out then
-};
-
-/// Two bodies found overlapping: |x_a - x_b| < r_a + r_b.
-struct OverlapEvent {
-  double t_s = 0.0;      ///< the model's clock (Step's now_s)
-  RobotId a, b;          ///< a < b
-  double gap_m = 0.0;    ///< |x_a - x_b| - r_a - r_b, < 0
-};
-
-/// What the bridge saw of the distances between bodies (ground truth).
-struct SeparationRecord {
-  /// Smallest |x_i - x_j| - r_i - r_j over every pair and integration step, m.
-  double min_separation_m = 1e300;
-  /// Overlap episodes: a pair that starts to overlap counts once until it separates.
-  std::uint64_t overlaps = 0;
 };
 
 /// Counters of what the bridge did, for logs and tests.
@@ -77,10 +61,10 @@ class HardwareModel {
   void Step(double now_s, double dt_s);
 
   /// Overlaps found since the last call.
-  std::vector<OverlapEvent> DrainOverlaps();
-  const SeparationRecord& separations() const { return separations_; }
+  std::vector<OverlapEvent> DrainOverlaps() { return separations_.Drain(); }
+  const SeparationRecord& separations() const { return separations_.record(); }
   /// Continues a record kept before a restart.
-  void RestoreSeparations(const SeparationRecord& record) { separations_ = record; }
+  void RestoreSeparations(const SeparationRecord& record) { separations_.Restore(record); }
 
   /// Draws whether the next pose is lost (pose_loss).
   bool DropPose();
@@ -107,9 +91,7 @@ class HardwareModel {
   std::uniform_real_distribution<double> uniform_{0.0, 1.0};
   double cmd_loss_ = 0.0;
   double pose_loss_ = 0.0;
-  SeparationRecord separations_;
-  std::set<std::pair<RobotId, RobotId>> overlapping_;
-  std::vector<OverlapEvent> new_overlaps_;
+  SeparationMonitor separations_;
 };
 
 }  // namespace umbra::sim

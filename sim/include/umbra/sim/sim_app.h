@@ -10,6 +10,7 @@
 #include <mutex>
 #include <optional>
 
+#include "umbra/sim/bridge_state.h"
 #include "umbra/sim/hardware_model.h"
 #include "umbra/transport/participant.h"
 
@@ -47,8 +48,6 @@ class SimApp {
   void EnsurePoseWriters();
   void PublishPoses(double now_s);
   void SaveState() const;
-  /// Logs the overlaps the model found and appends them to events_file.
-  void ReportOverlaps();
   double NowS() const;
 
   SimOptions options_;
@@ -64,8 +63,7 @@ class SimApp {
   std::optional<HardwareModel> model_;
   std::uint32_t mission_version_ = 0;
   std::uint32_t pose_writers_version_ = 0;  ///< the mission pose_writers_ were made for
-  std::map<RobotId, Vec2> restored_;  ///< positions read from the state file
-  std::optional<SeparationRecord> restored_separations_;
+  BridgeState restored_;  ///< read from the state file
   std::uint64_t pose_seq_ = 0;
   std::uint64_t commands_rejected_ = 0;  ///< invalid, or another robot's (DDS Security)
   double last_rejection_log_s_ = -1e9;
