@@ -25,6 +25,7 @@ add_library(umbra_core
   src/scenario.cc
   src/scenario_yaml.cc
   src/random_mission.cc
+  src/ros2_links.cc
   src/yaml_reader.cc
   src/simulation.cc
   src/team_evaluation.cc

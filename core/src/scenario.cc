@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "ros2_links_yaml.h"
 #include "yaml_reader.h"
 
 #include <algorithm>
@@ -267,7 +268,7 @@ std::vector<Fault> ReadFaults(const Reader& r, const YAML::Node& root, const std
 }
 
 HardwareOptions ReadHardware(const Reader& r, const YAML::Node& root) {
-  HardwareOptions hardware = r.Section(root, "hardware", kHardwareFields, {"model"});
+  HardwareOptions hardware = r.Section(root, "hardware", kHardwareFields, {"model", "ros2"});
   if (!root["hardware"] || !root["hardware"]["model"]) return hardware;
   const YAML::Node model = root["hardware"]["model"];
   const std::string name = model.IsScalar() ? model.Scalar() : "";
@@ -307,6 +308,7 @@ Scenario ParseRoot(const Reader& r, const YAML::Node& root) {
   s.controller = r.Section(root, "controller", kControllerFields);
   s.hardware = ReadHardware(r, root);
   s.robots = ReadRobots(r, root);
+  if (root["hardware"]) s.hardware.ros2 = internal::ReadRos2Links(r, root["hardware"]["ros2"], s.robots);
   if (auto problem = FindRobotProblem(s)) {
     r.Fail(root["robots"][problem->index][problem->key],
            "robots[" + std::to_string(problem->index) + "]." + problem->key, problem->message);

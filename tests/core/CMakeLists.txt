@@ -15,6 +15,7 @@ target_compile_definitions(scenario_test PRIVATE UMBRA_SOURCE_DIR="${PROJECT_SOU
 umbra_add_test(simulation LIBS umbra::core)
 target_compile_definitions(simulation_test PRIVATE UMBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 umbra_add_test(unicycle LIBS umbra::core)
+umbra_add_test(ros2_links LIBS umbra::core)
 umbra_add_test(voronoi LIBS umbra::core)
 umbra_add_test(neighbourhood LIBS umbra::core)
 # Owen's T is internal to the core (core/src/owens_t.h).

@@ -12,6 +12,7 @@
 #include "umbra/core/gaussian_mixture.h"
 #include "umbra/core/geometry.h"
 #include "umbra/core/robot_id.h"
+#include "umbra/core/ros2_links.h"
 
 namespace umbra {
 
@@ -52,6 +53,9 @@ struct HardwareOptions {
   /// (> 0). The robot's position is that point, and its footprint grows by
   /// this much (Scenario::RadiusOf).
   double lookahead_m = 0.05;
+  /// umbra-ros2-bridge's endpoints per robot (`hardware.ros2`; not sent on
+  /// the wire: the bridge reads the scenario file).
+  Ros2Links ros2;
 
   /// Throws std::invalid_argument naming the field and value.
   void Validate() const;
