@@ -77,12 +77,28 @@ bool TeamMonitor::WaitForCommandReaders(std::size_t count, std::chrono::millisec
 std::size_t TeamMonitor::WaitForCommandReadersToSettle(std::chrono::milliseconds quiet,
                                                        std::chrono::milliseconds timeout) const {
   RequireWriter(command_writer_.get(), "send commands");
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  std::size_t matched = command_writer_->matched_readers();
+  // The programs that read commands: umbra-agent, umbra-sim, umbra-ros2-bridge.
+  const auto expected = [this] {
+    std::size_t count = 0;
+    for (const transport::PeerInfo& peer : participant_.peers()) {
+      if (peer.name.rfind("umbra-agent", 0) == 0 || peer.name == "umbra-sim" || peer.name == "umbra-ros2-bridge") {
+        ++count;
+      }
+    }
+    return count;
+  };
+  const auto start = std::chrono::steady_clock::now();
+  const auto deadline = start + timeout;
+  auto last_change = start;
+  std::pair<std::size_t, std::size_t> seen{command_writer_->matched_readers(), expected()};
   while (std::chrono::steady_clock::now() < deadline) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
-    if (!command_writer_->WaitForReaders(matched + 1, std::min(quiet, left))) break;
-    matched = command_writer_->matched_readers();
+    const std::pair<std::size_t, std::size_t> now{command_writer_->matched_readers(), expected()};
+    if (now != seen) {
+      seen = now;
+      last_change = std::chrono::steady_clock::now();
+    }
+    if (seen.first >= seen.second && std::chrono::steady_clock::now() - last_change >= quiet) break;
+    command_writer_->WaitForReaders(seen.first + 1, std::chrono::milliseconds(20));
   }
   return command_writer_->matched_readers();
 }

@@ -64,9 +64,12 @@ class TeamMonitor {
   void SendLoss(double cmd_loss, double pose_loss, std::chrono::milliseconds timeout);
   /// Blocks until `count` command readers match or the timeout passes.
   bool WaitForCommandReaders(std::size_t count, std::chrono::milliseconds timeout) const;
-  /// Waits until no new command reader has matched for `quiet` (discovery
-  /// of a newcomer's participant reaches every agent at its own time) or
-  /// `timeout` passes. Returns how many are matched.
+  /// Waits until every agent and bridge participant discovered so far has a
+  /// matched command reader and neither count has changed for `quiet`, or
+  /// `timeout` passes. (Participants are found in a burst, their readers
+  /// match over the next second or so, each at its own time: counting
+  /// matches alone sent a stop before half of a loaded team had matched.)
+  /// Returns how many readers are matched.
   std::size_t WaitForCommandReadersToSettle(std::chrono::milliseconds quiet, std::chrono::milliseconds timeout) const;
 
   /// Poses received since the last call, in arrival order.
