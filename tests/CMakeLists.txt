@@ -2,7 +2,7 @@
 # labels (integration, netns, container).
 set(umbra_test_dirs core report fuzz)
 if(UMBRA_BUILD_DDS)
-  list(APPEND umbra_test_dirs security transport agent sim supervisor cli integration netns container)
+  list(APPEND umbra_test_dirs security transport agent sim ros2 supervisor cli integration netns container)
 endif()
 if(UMBRA_BUILD_PYTHON)
   list(APPEND umbra_test_dirs python)

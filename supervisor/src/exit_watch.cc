@@ -37,7 +37,7 @@ std::optional<std::string> ExitWatch::Poll(Fleet& fleet, const FaultInjector& fa
   std::optional<std::string> stop;
   if (ChildProcess* sim = fleet.sim(); sim && faults.sim_should_run() && !reported_.contains(sim->pid())) {
     if (const std::optional<int> status = sim->Poll()) {
-      stop = "the bridge " + Report(*sim, *status, "umbra-sim", t_s, events);
+      stop = "the bridge " + Report(*sim, *status, fleet.bridge_name(), t_s, events);
     }
   }
   std::size_t should_run = 0, gone = 0;

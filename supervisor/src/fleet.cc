@@ -8,7 +8,9 @@ namespace umbra::supervisor {
 
 Fleet::Fleet(FleetOptions options)
     : options_(std::move(options)),
-      sim_bin_(FindProgram("umbra-sim", "UMBRA_SIM_BIN").string()),
+      bridge_name_(options_.ros2_scenario.empty() ? "umbra-sim" : "umbra-ros2-bridge"),
+      sim_bin_(FindProgram(bridge_name_, options_.ros2_scenario.empty() ? "UMBRA_SIM_BIN" : "UMBRA_ROS2_BRIDGE_BIN")
+                   .string()),
       agent_bin_(FindProgram("umbra-agent", "UMBRA_AGENT_BIN").string()) {}
 
 std::vector<std::string> Fleet::CommonArgs() const {
@@ -26,6 +28,10 @@ void Fleet::StartSim() {
   if (sim_) retired_.push_back(std::move(sim_));
   std::vector<std::string> args{sim_bin_, "--state-file", (options_.logs / "sim-state.json").string(), "--events",
                                 (options_.logs / "sim-events.csv").string()};
+  if (!options_.ros2_scenario.empty()) {
+    args.push_back("--scenario");
+    args.push_back(options_.ros2_scenario.string());
+  }
   for (const std::string& a : CommonArgs()) args.push_back(a);
   const std::string suffix = sim_starts_++ ? "-" + std::to_string(sim_starts_) : "";
   sim_ = std::make_unique<ChildProcess>(args, options_.logs / ("sim" + suffix + ".log"));

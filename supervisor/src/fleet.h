@@ -28,11 +28,15 @@ struct FleetOptions {
   /// Agents sort states into tile partitions (--tile-partitions); ignored
   /// with all_states.
   bool tile_partitions = true;
+  /// Non-empty: the bridge is umbra-ros2-bridge, reading this scenario's
+  /// hardware.ros2; empty: umbra-sim.
+  std::filesystem::path ros2_scenario;
 };
 
 class Fleet final : public FleetControl {
  public:
-  /// Finds umbra-sim and umbra-agent (see FindProgram). Throws std::runtime_error.
+  /// Finds the bridge (umbra-sim or umbra-ros2-bridge) and umbra-agent (see
+  /// FindProgram). Throws std::runtime_error.
   explicit Fleet(FleetOptions options);
 
   void StartSim() override;
@@ -44,6 +48,8 @@ class Fleet final : public FleetControl {
   /// ROS_DISCOVERY_SERVER), beside the launcher. Throws if it is not installed.
   void StartDiscoveryServer(const std::string& address, int port);
   ChildProcess* sim() { return sim_.get(); }
+  /// "umbra-sim" or "umbra-ros2-bridge".
+  const std::string& bridge_name() const { return bridge_name_; }
   ChildProcess* agent(RobotId id);
   const std::map<RobotId, std::unique_ptr<ChildProcess>>& agents() const { return agents_; }
   /// pids of the agents started last for each robot.
@@ -56,6 +62,7 @@ class Fleet final : public FleetControl {
   std::vector<std::string> CommonArgs() const;
 
   FleetOptions options_;
+  std::string bridge_name_;
   std::string sim_bin_;
   std::string agent_bin_;
   std::unique_ptr<ChildProcess> sim_;

@@ -44,6 +44,7 @@ struct LaunchOptions {
   bool start_discovery_server = false;
   bool all_states = false;
   bool tile_partitions = true;
+  std::string bridge = "sim";  ///< "sim" (umbra-sim) or "ros2" (umbra-ros2-bridge)
   std::optional<double> start_delay_s;  ///< default: 1 s + 0.02 s per robot
   std::optional<double> restart_silent_after_s;  ///< default: 20 s + 0.2 s per robot
 };
@@ -155,7 +156,8 @@ int RunLaunch(const LaunchOptions& o) {
   const transport::ParticipantOptions participant = o.dds.Resolve("umbra-supervisor", kSupervisorIdentity);
   if (participant.secure_dir) CheckSecureTeam(o, scenario, *participant.secure_dir);
   const bool tile_partitions = o.tile_partitions && !o.all_states;
-  Fleet fleet({participant, logs, o.lease_s, o.child_log_level, o.hosts, o.all_states, tile_partitions});
+  Fleet fleet({participant, logs, o.lease_s, o.child_log_level, o.hosts, o.all_states, tile_partitions,
+               o.bridge == "ros2" ? std::filesystem::path(o.scenario) : std::filesystem::path()});
   UseDiscoveryServer(o, fleet);
   TeamMonitor monitor(participant);
   const auto holding = static_cast<std::uint32_t>(std::time(nullptr));
@@ -247,6 +249,10 @@ void AddLaunchCommand(CLI::App& app, int* exit_code) {
   cmd->add_flag("--start-discovery-server", o->start_discovery_server,
                 "Run fast-discovery-server on the --discovery-server address, beside the launcher")
       ->needs(cmd->get_option("--discovery-server"));
+  cmd->add_option("--bridge", o->bridge,
+                  "The hardware: sim (umbra-sim, simulated robots) or ros2 (umbra-ros2-bridge, the ROS 2 robots "
+                  "of the scenario's hardware.ros2; docs/ros2.md)")
+      ->check(CLI::IsMember({"sim", "ros2"}));
   cmd->add_flag("--all-states", o->all_states, "Agents hear every state, not only their neighbours'");
   auto* tiles = cmd->add_flag("--tile-partitions,!--no-tile-partitions", o->tile_partitions,
                               "Agents sort states into DDS partitions by tile (default; --no-tile-partitions: "
