@@ -233,5 +233,36 @@ TEST(Ros2Bridge, StopsARobotWhoseAgentDiesWhosePoseStopsAndTheTeamOnUmbraStop) {
                  std::to_string(*EventAfter(robots.log(2), "stopped", stop_unix_s) - stop_unix_s));
 }
 
+// A robot whose frame is set wrong (its odometry lands 20 m off the region) is
+// never driven; the others are.
+TEST(Ros2Bridge, NeverDrivesARobotWhosePoseIsOutsideTheRegion) {
+  const std::filesystem::path dir = TestDir("ros2-outside");
+  std::string yaml = Mission(172, {}, 0.5);
+  const std::string wrong = "      - {id: 4, namespace: /tb4, frame: {x_m: ";
+  const std::size_t at = yaml.find(wrong);
+  ASSERT_NE(at, std::string::npos);
+  yaml.replace(at + wrong.size(), yaml.find(',', at + wrong.size()) - at - wrong.size(), "22.6");
+  const std::filesystem::path file = Write(dir, yaml);
+  FakeRobots robots(dir, 172, {});
+  const double started_unix_s = UnixNowS();
+  supervisor::ChildProcess launch = Launch(dir, file.string(), 171);
+  const std::filesystem::path bridge_log = dir / "run/logs/sim.log";
+  ASSERT_TRUE(WaitUntil([&] { return Text(bridge_log).find("robot 4: zero Twist: its pose is outside the region") !=
+                                     std::string::npos; }, 60s))
+      << bridge_log;
+  for (std::size_t i : {0, 1, 2}) {
+    ASSERT_TRUE(WaitUntil([&] { return EventAfter(robots.log(i), "moving", started_unix_s).has_value(); }, 60s))
+        << robots.log(i);
+  }
+  EXPECT_FALSE(EventAfter(robots.log(3), "moving", started_unix_s).has_value()) << robots.log(3);
+  EXPECT_THAT(Text(bridge_log), ::testing::Not(HasSubstr("robot 4: driven")));
+  supervisor::ChildProcess stop({(BinDir() / "umbra").string(), "stop", "--domain", "171", "--profiles", ProfilesFile()},
+                                dir / "stop.log");
+  ASSERT_EQ(stop.WaitFor(60s), std::optional<int>(0)) << dir / "stop.log";
+  ASSERT_TRUE(launch.WaitFor(60s).has_value());
+  robots.EndAll();
+  EXPECT_FALSE(EventAfter(robots.log(3), "moving", started_unix_s).has_value()) << robots.log(3);
+}
+
 }  // namespace
 }  // namespace umbra::testing
