@@ -84,28 +84,30 @@ dds::Topic* RosParticipant::TopicFor(const std::string& name, dds::TypeSupport t
   return topic;
 }
 
-dds::DataWriterQos RosWriterQos(Ros2Qos qos) {
-  dds::DataWriterQos w = dds::DATAWRITER_QOS_DEFAULT;
+namespace {
+
+// ROS 2's profile on a writer's or reader's QoS.
+template <class EndpointQos>
+EndpointQos WithRosQos(EndpointQos q, Ros2Qos qos) {
   const bool sensor = qos == Ros2Qos::kSensorData;
-  w.reliability().kind = sensor ? dds::BEST_EFFORT_RELIABILITY_QOS : dds::RELIABLE_RELIABILITY_QOS;
-  w.durability().kind = dds::VOLATILE_DURABILITY_QOS;
-  w.history().kind = dds::KEEP_LAST_HISTORY_QOS;
-  w.history().depth = sensor ? 5 : 10;
+  q.reliability().kind = sensor ? dds::BEST_EFFORT_RELIABILITY_QOS : dds::RELIABLE_RELIABILITY_QOS;
+  q.durability().kind = dds::VOLATILE_DURABILITY_QOS;
+  q.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+  q.history().depth = sensor ? 5 : 10;
+  return q;
+}
+
+}  // namespace
+
+dds::DataWriterQos RosWriterQos(Ros2Qos qos) {
+  dds::DataWriterQos w = WithRosQos(dds::DATAWRITER_QOS_DEFAULT, qos);
   // Heartbeats every 0.1 s (Fast DDS's default is 3 s), so a robot that
   // missed the zero Twist of a stop asks for it again at once.
   w.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 100000000);
   return w;
 }
 
-dds::DataReaderQos RosReaderQos(Ros2Qos qos) {
-  dds::DataReaderQos r = dds::DATAREADER_QOS_DEFAULT;
-  const bool sensor = qos == Ros2Qos::kSensorData;
-  r.reliability().kind = sensor ? dds::BEST_EFFORT_RELIABILITY_QOS : dds::RELIABLE_RELIABILITY_QOS;
-  r.durability().kind = dds::VOLATILE_DURABILITY_QOS;
-  r.history().kind = dds::KEEP_LAST_HISTORY_QOS;
-  r.history().depth = sensor ? 5 : 10;
-  return r;
-}
+dds::DataReaderQos RosReaderQos(Ros2Qos qos) { return WithRosQos(dds::DATAREADER_QOS_DEFAULT, qos); }
 
 RobotEndpoints::RobotEndpoints(RosParticipant& ros, const Ros2RobotLink& link, Ros2Qos pose_qos, PoseCallback on_pose)
     : ros_(ros), link_(link), on_pose_(std::move(on_pose)) {

@@ -117,10 +117,10 @@ int RunStop(const StopOptions& o) {
     std::fprintf(stderr, "umbra stop: no agent or bridge answered within %.1f s\n", o.wait_s);
     return watchdog.Arm(report::kNotConverged, std::chrono::seconds(20));
   }
-  // The command is sent once, to the readers matched then: let the rest of
-  // the team match first (each discovers this participant at its own time).
-  const std::size_t readers = monitor.WaitForCommandReadersToSettle(std::chrono::milliseconds(500), wait);
-  monitor.SendCommand(msg::COMMAND_SHUTDOWN, o.target, wait);
+  // Every agent and bridge matches this writer once its participant has
+  // discovered this one, over the next seconds: send for the whole window.
+  const std::size_t readers =
+      monitor.SendCommandFor(msg::COMMAND_SHUTDOWN, o.target, wait, std::chrono::milliseconds(250));
   std::printf("shutdown sent%s to the %zu agents and bridges matched\n",
               o.target ? (" for robot " + std::to_string(o.target)).c_str() : "", readers);
   return watchdog.Arm(report::kConverged, std::chrono::seconds(20));
@@ -158,7 +158,9 @@ void AddStopCommand(CLI::App& app, int* exit_code) {
   auto o = std::make_shared<StopOptions>();
   CLI::App* cmd = app.add_subcommand("stop", "Broadcast shutdown to every agent and the bridge");
   cmd->add_option("--target", o->target, "Only this robot's agent (default: all)");
-  cmd->add_option("--wait", o->wait_s, "Seconds to wait for readers")->check(CLI::PositiveNumber);
+  cmd->add_option("--wait", o->wait_s,
+                  "Seconds to keep sending the shutdown (agents and bridges match over the first seconds)")
+      ->check(CLI::PositiveNumber);
   o->dds.AddTo(*cmd);
   SetCallback(cmd, "stop", o, exit_code, RunStop);
 }

@@ -2,6 +2,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
+
 #include "umbra/transport/convert.h"
 
 namespace umbra::supervisor {
@@ -74,33 +76,18 @@ bool TeamMonitor::WaitForCommandReaders(std::size_t count, std::chrono::millisec
   return command_writer_->WaitForReaders(count, timeout);
 }
 
-std::size_t TeamMonitor::WaitForCommandReadersToSettle(std::chrono::milliseconds quiet,
-                                                       std::chrono::milliseconds timeout) const {
+std::size_t TeamMonitor::SendCommandFor(msg::CommandKind kind, std::int32_t target_id,
+                                       std::chrono::milliseconds window, std::chrono::milliseconds period) {
   RequireWriter(command_writer_.get(), "send commands");
-  // The programs that read commands: umbra-agent, umbra-sim, umbra-ros2-bridge.
-  const auto expected = [this] {
-    std::size_t count = 0;
-    for (const transport::PeerInfo& peer : participant_.peers()) {
-      if (peer.name.rfind("umbra-agent", 0) == 0 || peer.name == "umbra-sim" || peer.name == "umbra-ros2-bridge") {
-        ++count;
-      }
-    }
-    return count;
-  };
-  const auto start = std::chrono::steady_clock::now();
-  const auto deadline = start + timeout;
-  auto last_change = start;
-  std::pair<std::size_t, std::size_t> seen{command_writer_->matched_readers(), expected()};
-  while (std::chrono::steady_clock::now() < deadline) {
-    const std::pair<std::size_t, std::size_t> now{command_writer_->matched_readers(), expected()};
-    if (now != seen) {
-      seen = now;
-      last_change = std::chrono::steady_clock::now();
-    }
-    if (seen.first >= seen.second && std::chrono::steady_clock::now() - last_change >= quiet) break;
-    command_writer_->WaitForReaders(seen.first + 1, std::chrono::milliseconds(20));
-  }
-  return command_writer_->matched_readers();
+  const auto deadline = std::chrono::steady_clock::now() + window;
+  std::size_t most = 0;
+  do {
+    most = std::max(most, command_writer_->matched_readers());
+    SendCommand(kind, target_id, period);  // waits up to `period` for acknowledgments
+    most = std::max(most, command_writer_->matched_readers());
+    command_writer_->WaitForReaders(most + 1, period);  // a newcomer: send again at once
+  } while (std::chrono::steady_clock::now() < deadline);
+  return most;
 }
 
 void TeamMonitor::SendLoss(double cmd_loss, double pose_loss, std::chrono::milliseconds timeout) {

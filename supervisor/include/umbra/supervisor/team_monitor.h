@@ -64,13 +64,14 @@ class TeamMonitor {
   void SendLoss(double cmd_loss, double pose_loss, std::chrono::milliseconds timeout);
   /// Blocks until `count` command readers match or the timeout passes.
   bool WaitForCommandReaders(std::size_t count, std::chrono::milliseconds timeout) const;
-  /// Waits until every agent and bridge participant discovered so far has a
-  /// matched command reader and neither count has changed for `quiet`, or
-  /// `timeout` passes. (Participants are found in a burst, their readers
-  /// match over the next second or so, each at its own time: counting
-  /// matches alone sent a stop before half of a loaded team had matched.)
-  /// Returns how many readers are matched.
-  std::size_t WaitForCommandReadersToSettle(std::chrono::milliseconds quiet, std::chrono::milliseconds timeout) const;
+  /// Sends the command every `period` until `window` has passed, so that
+  /// every reader that matches within the window gets it: readers match over
+  /// seconds, each once its participant has discovered this one (waiting for
+  /// the matches to settle first sent a stop to 1 of 5 readers of a loaded
+  /// team). For idempotent commands (SHUTDOWN). Returns the most readers
+  /// matched at once.
+  std::size_t SendCommandFor(msg::CommandKind kind, std::int32_t target_id, std::chrono::milliseconds window,
+                             std::chrono::milliseconds period);
 
   /// Poses received since the last call, in arrival order.
   std::vector<PoseSample> DrainPoses();
