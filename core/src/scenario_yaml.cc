@@ -36,6 +36,33 @@ void WriteRobots(YAML::Emitter& out, const Scenario& s) {
   out << YAML::EndSeq;
 }
 
+// hardware.ros2, when the scenario has one (every field, defaults included).
+void WriteRos2(YAML::Emitter& out, const Ros2Links& links) {
+  const Ros2Links none;
+  if (links.robots.empty() && !links.domain_id && links.pose_qos == none.pose_qos &&
+      links.pose_timeout_s == none.pose_timeout_s) {
+    return;
+  }
+  out << YAML::Key << "ros2" << YAML::Value << YAML::BeginMap;
+  if (links.domain_id) out << YAML::Key << "domain_id" << YAML::Value << *links.domain_id;
+  out << YAML::Key << "qos" << YAML::Value << ToString(links.pose_qos);
+  out << YAML::Key << "pose_timeout_s" << YAML::Value << links.pose_timeout_s;
+  out << YAML::Key << "robots" << YAML::Value << YAML::BeginSeq;
+  for (const Ros2RobotLink& l : links.robots) {
+    out << YAML::BeginMap << YAML::Key << "id" << YAML::Value << l.id.value();
+    out << YAML::Key << "namespace" << YAML::Value << l.ros_namespace;
+    out << YAML::Key << "pose_source" << YAML::Value << ToString(l.pose_source);
+    out << YAML::Key << "pose_topic" << YAML::Value << l.pose_topic;
+    out << YAML::Key << "command_sink" << YAML::Value << ToString(l.command_sink);
+    out << YAML::Key << "command_topic" << YAML::Value << l.command_topic;
+    out << YAML::Key << "frame" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "x_m" << YAML::Value
+        << l.frame.x_m << YAML::Key << "y_m" << YAML::Value << l.frame.y_m << YAML::Key << "yaw_rad" << YAML::Value
+        << l.frame.yaw_rad << YAML::EndMap;
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq << YAML::EndMap;
+}
+
 void WriteOptions(YAML::Emitter& out, const Scenario& s) {
   const ControllerOptions& c = s.controller;
   out << YAML::Key << "controller" << YAML::Value << YAML::Flow << YAML::BeginMap;
@@ -57,6 +84,7 @@ void WriteOptions(YAML::Emitter& out, const Scenario& s) {
     out << YAML::Key << key << YAML::Value << value;
   }
   out << YAML::Key << "model" << YAML::Value << ToString(h.model);
+  WriteRos2(out, h.ros2);
   out << YAML::EndMap;
 }
 

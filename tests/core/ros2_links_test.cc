@@ -59,6 +59,24 @@ TEST(Ros2Links, ReadsEveryFieldOfARobot) {
   EXPECT_EQ(links.LinkOf(RobotId(1)).ros_namespace, "/robot1");
 }
 
+TEST(Ros2Links, SurviveWritingTheScenarioBack) {
+  const Scenario s = WithRos2(R"(    domain_id: 3
+    qos: sensor_data
+    robots:
+      - {id: 7, namespace: /cf7, pose_source: pose_stamped, command_sink: twist_stamped, frame: {x_m: 0.25, yaw_rad: -1}}
+)");
+  const Ros2Links again = ParseScenario(ScenarioToYaml(s), "written.yaml").hardware.ros2;
+  EXPECT_EQ(again.domain_id, 3);
+  EXPECT_EQ(again.pose_qos, Ros2Qos::kSensorData);
+  ASSERT_EQ(again.robots.size(), 1u);
+  const Ros2RobotLink& link = again.robots[0];
+  EXPECT_EQ(link.PoseTopicDds(), "rt/cf7/pose");
+  EXPECT_EQ(link.command_sink, Ros2CommandSink::kTwistStamped);
+  EXPECT_DOUBLE_EQ(link.frame.x_m, 0.25);
+  EXPECT_DOUBLE_EQ(link.frame.yaw_rad, -1.0);
+  EXPECT_TRUE(ParseScenario(ScenarioToYaml(WithRos2("    qos: default\n")), "plain.yaml").hardware.ros2.robots.empty());
+}
+
 TEST(Ros2Links, FrameMapsOwnPointsIntoTheMissionAndVectorsBack) {
   const PlanarTransform frame{1.0, 2.0, std::numbers::pi / 2};
   const Vec2 p = frame.Apply(Vec2(1.0, 0.0));
