@@ -150,12 +150,6 @@ bool RobotEndpoints::WaitForAcknowledgments(double timeout_s) {
          ReturnCode_t::RETCODE_OK;
 }
 
-int RobotEndpoints::command_readers() const {
-  dds::PublicationMatchedStatus status;
-  writer_->get_publication_matched_status(status);
-  return status.current_count;
-}
-
 void RobotEndpoints::on_data_available(dds::DataReader* reader) {
   dds::SampleInfo info;
   if (link_.pose_source == Ros2PoseSource::kOdometry) {

@@ -42,7 +42,6 @@ class RosParticipant {
   dds::Topic* TopicFor(const std::string& name, dds::TypeSupport type);
   dds::Publisher* publisher() { return publisher_; }
   dds::Subscriber* subscriber() { return subscriber_; }
-  dds::DomainParticipant* participant() { return participant_; }
 
  private:
   std::mutex mutex_;
@@ -74,8 +73,6 @@ class RobotEndpoints : private dds::DataReaderListener {
   /// Blocks until every matched robot acknowledged what was written, or the
   /// timeout. True when all did.
   bool WaitForAcknowledgments(double timeout_s);
-  /// Robots (readers) matched to the command writer.
-  int command_readers() const;
 
  private:
   void on_data_available(dds::DataReader* reader) override;
