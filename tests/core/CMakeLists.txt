@@ -4,6 +4,8 @@ umbra_add_test(cell_integrals SOURCES cell_integrals_test.cc reference_quadratur
 umbra_add_test(check LIBS umbra::core)
 umbra_add_test(controller LIBS umbra::core)
 umbra_add_test(joint_projection LIBS umbra::core)
+# The independent KKT check the sweeps use (tests/support/joint_kkt.h).
+umbra_add_test(joint_kkt LIBS umbra::core)
 umbra_add_test(contact_safety LIBS umbra::core)
 # The sweep of random missions (scripts/sweep.sh runs a hundred): label sweep, outside the quick unit run.
 umbra_add_test(random_missions LIBS umbra::core LABELS sweep)

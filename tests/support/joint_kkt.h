@@ -1,7 +1,9 @@
 // An independent check that a configuration of robots with bodies is a KKT
 // point of the joint problem: maximise H subject to every body inside E and
 // no two overlapping. Written from the problem, not from the controller: it
-// collects the constraints within `touching_m`, and asks whether each
+// collects the constraints within `touching_m` (edges and pairs alike: a
+// body the step left 1e-7 m short of its edge presses it as surely as one on
+// it, and the residual is judged at a tolerance in metres), and asks whether each
 // contact cluster's gradients are a nonnegative combination of the
 // constraints' normals (by trying every active subset), robot by robot to
 // `tolerance_m` in the controller's normalised units (|residual_i| / s_i).
@@ -28,7 +30,6 @@ inline JointKkt CheckJointKkt(const Scenario& scenario, const std::vector<Vec2>&
   const CoverageProblem problem = MakeProblem(scenario);
   const Evaluation e = Evaluate(problem, x);
   const std::size_t n = x.size();
-  const double edge_m = 1e-9 * scenario.region.Diameter();
   // The active constraints, written as a_k·x <= b: an edge of robot i, or a
   // pair (i, j). Robots joined by pairs form components, checked apart.
   struct Row {
@@ -46,7 +47,7 @@ inline JointKkt CheckJointKkt(const Scenario& scenario, const std::vector<Vec2>&
     for (std::size_t k = 0; k < scenario.region.size(); ++k) {
       const Vec2 a = scenario.region.vertex(k), b = scenario.region.vertex((k + 1) % scenario.region.size());
       const Vec2 out = Vec2((b - a).y(), -(b - a).x()).normalized();
-      if (out.dot(a) - scenario.RadiusOf(i) - out.dot(x[i]) <= edge_m) rows.push_back({static_cast<int>(i), -1, out});
+      if (out.dot(a) - scenario.RadiusOf(i) - out.dot(x[i]) <= touching_m) rows.push_back({static_cast<int>(i), -1, out});
     }
     for (std::size_t j = i + 1; j < n; ++j) {
       const double radii = scenario.RadiusOf(i) + scenario.RadiusOf(j);
