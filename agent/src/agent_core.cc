@@ -197,13 +197,14 @@ void AgentCore::KeepClear(double now_s, const std::vector<TeamMemberState>& view
   neighbours.insert(neighbours.end(), unheard.begin(), unheard.end());
   const std::vector<NeighbourMotion> silent = SilentRobots(out.unheard);
   neighbours.insert(neighbours.end(), silent.begin(), silent.end());
-  const SafeVelocity safe =
-      LimitApproach(SelfMotion(now_s, view[0]), out.velocity_mps, neighbours, SafetyOptionsFor(*scenario_));
-  // Alone and turned against its gradient by the bounds: hold, as umbra
-  // simulate does. (In a cluster a robot may move against its own gradient:
-  // the joint step pushes it.)
+  const OwnMotion self = SelfMotion(now_s, view[0]);
+  const SafetyOptions options = SafetyOptionsFor(*scenario_);
+  const SafeVelocity safe = LimitApproach(self, out.velocity_mps, neighbours, options);
+  // Alone and turned against its gradient by the bounds: a safe share of what
+  // it wanted, as umbra simulate does. (In a cluster a robot may move against
+  // its own gradient: the joint step pushes it.)
   const bool against = out.control.cluster.empty() && out.terms.gradient.dot(safe.velocity_mps) < 0.0;
-  out.velocity_mps = against ? Vec2::Zero() : safe.velocity_mps;
+  out.velocity_mps = against ? LargestSafeShare(self, out.velocity_mps, neighbours, options) : safe.velocity_mps;
   out.safety_limited = safe.limiting;
 }
 

@@ -130,6 +130,18 @@ SafeVelocity LimitApproach(const OwnMotion& measured_self, const Vec2& desired_m
   return best;
 }
 
+Vec2 LargestSafeShare(const OwnMotion& self, const Vec2& wanted_mps, std::span<const NeighbourMotion> neighbours,
+                      const SafetyOptions& options) {
+  constexpr int kHalvings = 20;
+  Vec2 share = wanted_mps;
+  for (int k = 0; k < kHalvings; ++k) {
+    share *= 0.5;
+    const Vec2 safe = LimitApproach(self, share, neighbours, options).velocity_mps;
+    if ((safe - share).norm() <= 1e-12 * share.norm()) return share;
+  }
+  return Vec2::Zero();
+}
+
 double CommandValidity_s(const Scenario& scenario) {
   const std::vector<double> radii = scenario.Radii();
   if (std::all_of(radii.begin(), radii.end(), [](double r) { return r <= 0.0; })) return 0.0;

@@ -148,17 +148,16 @@ ClusterStep SolveClusterStep(const ConvexPolygon& region, std::span<const Cluste
   for (std::size_t i = 0; i < m.size(); ++i) {
     out.members[i].direction = m[i].gradient - push[i];
     delta[i] = inverse_metric[i] * out.members[i].direction;
-    // Judged as for a robot alone: |d_i|/s_i, undamped (zero without density).
-    // A d_i at the round-off of the pushes that cancel in it is zero: a robot
-    // whose cell holds (almost) no density would otherwise divide noise by s_i.
-    // A passive member (stiffness raised to the floor) has, like a robot
-    // without density, nothing to do: it is pushed, not judged.
-    const double s_i = m[i].gradient_scale;
+    // Judged as for a robot alone, |d_i|/s_i undamped, but never in finer
+    // units than the cluster's: a member whose cell holds (almost) no density
+    // still stands in a chain of pushes, and what they leave unbalanced on it
+    // is weighed against 1e-5 of the cluster's largest s (as joint_kkt.h
+    // does), not divided by its own vanishing s_i. A d_i at the round-off of
+    // the pushes that cancel in it is zero.
     const double noise = 1e-10 * (m[i].gradient.norm() + push[i].norm() + pressed[i]);
     const double d_i = out.members[i].direction.norm();
-    const double own_stiffness = std::max(s_i / out.step_size_s, m[i].gradient.norm() / (m[i].max_speed_mps * options.period_s));
-    const bool passive = own_stiffness < stiffness[i] * (1.0 - 1e-12);
-    out.members[i].normalized_direction_m = s_i > 0.0 && d_i > noise && !passive ? d_i / s_i : 0.0;
+    const double judged_scale = std::max(m[i].gradient_scale, kPassive * largest_scale);
+    out.members[i].normalized_direction_m = d_i > noise ? d_i / judged_scale : 0.0;
   }
   // The trust region, and any row the solver left violated beyond round-off:
   // shrink the whole step (Δ = 0 is feasible and the feasible set convex, so

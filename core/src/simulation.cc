@@ -126,10 +126,11 @@ void Simulation::KeepClear() {
     for (std::size_t k = 0; k < problem_.region.size(); ++k) {
       self.walls.push_back(BodyHalfPlane(problem_.region, k, radii_[i]));
     }
-    c.velocity_mps = LimitApproach(self, c.velocity_mps, others, options).velocity_mps;
+    const Vec2 wanted_mps = c.velocity_mps;
+    c.velocity_mps = LimitApproach(self, wanted_mps, others, options).velocity_mps;
     // Turned against its gradient (off a wall it presses, away from a
-    // neighbour): it holds instead, so that the team's step still raises H.
-    if (ascent_[i].dot(c.velocity_mps) < 0.0) c.velocity_mps = Vec2::Zero();
+    // neighbour): a safe share of what it wanted, so that H still rises.
+    if (ascent_[i].dot(c.velocity_mps) < 0.0) c.velocity_mps = LargestSafeShare(self, wanted_mps, others, options);
   }
 }
 

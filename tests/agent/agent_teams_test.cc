@@ -19,9 +19,8 @@ namespace {
 constexpr std::uint64_t kFirstSeed = 1;
 constexpr std::uint64_t kLastSeed = 30;
 constexpr double kLoss = 0.1;
-// Teams that must converge within max_time_s (300 s). Seeds 6 and 8 do not
-// yet: slow, not stuck (given 900 s they converge at 304 s and 685 s;
-// docs/paper.md, "Agents on random missions").
+// Teams that must converge within max_time_s (300 s). Seeds 8 and 22 do not
+// yet: slow, not stuck (docs/paper.md, "Agents on random missions").
 constexpr int kMustConverge = 28;
 
 struct TeamRun {

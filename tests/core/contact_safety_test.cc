@@ -147,5 +147,38 @@ TEST(ContactSafety, FarNeighboursAndPointRobotsDoNotConstrain) {
   EXPECT_EQ(LimitApproach(point, {0.5, 0}, near_point, {}).velocity_mps, Vec2(0.5, 0));
 }
 
+// A robot on the floor of the region, its gradient pressing it down into the
+// floor and along it, towards a smaller neighbour standing lower than itself
+// on that floor (the freeze of docs/paper.md, 2026-12-17).
+struct FloorSlide {
+  OwnMotion self{{0.0, 0.3}, 0.3, 0.0, 0.0, 0.5, {HalfPlane{{0.0, -1.0}, -0.3}}};
+  Vec2 gradient{0.5, -1.0};
+  Vec2 wanted_mps{0.5, 0.0};  ///< the gradient projected onto the floor
+  SafetyOptions options{2.0, 2.5 * kPeriod_s};
+};
+
+TEST(ContactSafety, ARobotTheBoundsTurnAgainstItsGradientSlidesOnAtASafeShareOfItsStep) {
+  const FloorSlide f;
+  const std::vector<NeighbourMotion> lower = {{{0.5, 0.1}, 0.1, 0.05, 0.0, 0.5}};
+  // The nearest safe velocity lifts it off the floor, lowering H.
+  ASSERT_LT(f.gradient.dot(LimitApproach(f.self, f.wanted_mps, lower, f.options).velocity_mps), 0.0);
+  const Vec2 share = LargestSafeShare(f.self, f.wanted_mps, lower, f.options);
+  EXPECT_GT(share.x(), 0.0);
+  EXPECT_LE(share.x(), 0.5 * f.wanted_mps.x());
+  EXPECT_EQ(share.y(), 0.0);
+  EXPECT_GT(f.gradient.dot(share), 0.0);
+  // Every bound leaves it as it is, and twice as much would not be.
+  EXPECT_LE((LimitApproach(f.self, share, lower, f.options).velocity_mps - share).norm(), 1e-12);
+  if (share.x() < 0.5 * f.wanted_mps.x()) {
+    EXPECT_GT((LimitApproach(f.self, 2.0 * share, lower, f.options).velocity_mps - 2.0 * share).norm(), 1e-12);
+  }
+}
+
+TEST(ContactSafety, NoShareIsSafeTowardsANeighbourAlreadyTouchingAhead) {
+  const FloorSlide f;
+  const std::vector<NeighbourMotion> touching = {{{0.6, 0.3}, 0.3, 0.05, 0.0, 0.5}};
+  EXPECT_EQ(LargestSafeShare(f.self, f.wanted_mps, touching, f.options), Vec2::Zero());
+}
+
 }  // namespace
 }  // namespace umbra

@@ -144,6 +144,25 @@ TEST(JointProjection, MatchesBruteForceOnRandomClustersOfTwoToFourRobots) {
   EXPECT_GE(checked, 20);
 }
 
+// A member whose cell holds almost no density (s = 1e-9 against the
+// cluster's 2) is judged in the cluster's units, 1e-5 of its largest s, as
+// the independent check (joint_kkt.h) judges it: a push of 1e-7 left on it is
+// 5 mm still to go, one of 1e-13 is nothing. Its own s would make the first
+// 50 m and the second 0.1 mm; exempting it would make both nothing.
+TEST(JointProjection, AMemberWithoutDensityIsJudgedInTheClustersUnits) {
+  const ConvexPolygon region = test::Square(10.0);
+  const auto cluster = [](double push) {
+    return std::vector<ClusterMember>{Robot({4.5, 5.0}, {0.8, 0.0}), Robot({5.5, 5.0}, {-0.8, 0.0}),
+                                      Robot({4.5, 6.001}, {0.0, push}, 0.5, 1e-9)};
+  };
+  const ClusterStep pushed = SolveClusterStep(region, cluster(1e-7), Options());
+  ASSERT_TRUE(pushed.solved);
+  EXPECT_NEAR(pushed.members[2].normalized_direction_m, 1e-7 / (1e-5 * 2.0), 1e-9);
+  const ClusterStep resting = SolveClusterStep(region, cluster(1e-13), Options());
+  EXPECT_LT(resting.members[2].normalized_direction_m, 1e-7);
+  for (const ClusterStep& step : {pushed, resting}) EXPECT_LT(step.members[0].normalized_direction_m, 1e-12);
+}
+
 TEST(JointProjection, SymmetricPressedPairStopsWithOneSharedMultiplier) {
   const ConvexPolygon region = test::Square(10.0);
   // Each pushes into the other equally: g_1 = μn, g_2 = -μn with μ = 0.8.

@@ -6,7 +6,11 @@
 // it, and the residual is judged at a tolerance in metres), and asks whether each
 // contact cluster's gradients are a nonnegative combination of the
 // constraints' normals (by trying every active subset), robot by robot to
-// `tolerance_m` in the controller's normalised units (|residual_i| / s_i).
+// `tolerance_m` in the controller's normalised units (|residual_i| / s_i,
+// with s_i at least 1e-5 of the largest in its cluster: a robot whose cell
+// holds almost no density is still wedged in a chain of pushes, and what
+// they leave unbalanced on it is weighed in the cluster's units, not
+// divided by its own vanishing s_i).
 #pragma once
 
 #include <Eigen/Dense>
@@ -24,6 +28,9 @@ struct JointKkt {
   double worst_residual_m = 0.0;  ///< largest |g_i - (Aᵀμ)_i| / s_i, m
   int constraints = 0;            ///< active constraints found
 };
+
+/// The finest units a robot is judged in, relative to its cluster's largest s.
+inline constexpr double kLeastScaleInCluster = 1e-5;
 
 inline JointKkt CheckJointKkt(const Scenario& scenario, const std::vector<Vec2>& x, double touching_m,
                               double tolerance_m) {
@@ -75,8 +82,10 @@ inline JointKkt CheckJointKkt(const Scenario& scenario, const std::vector<Vec2>&
     for (int a = 0; a < m; ++a) {
       const AgentTerms& t = e.agents[robots[a]];
       g.segment<2>(2 * a) = t.gradient;
-      scale[a] = std::max(GradientScale(problem.k1, t.interest.mass, problem.k2, t.avoid.mass), 1e-300);
+      scale[a] = GradientScale(problem.k1, t.interest.mass, problem.k2, t.avoid.mass);
     }
+    const double floor = kLeastScaleInCluster * *std::max_element(scale.begin(), scale.end());
+    for (double& s : scale) s = std::max({s, floor, 1e-300});
     if (k > 24) {  // 2^k active sets: too many to try
       out.kkt = false;
       out.worst_residual_m = 1e300;

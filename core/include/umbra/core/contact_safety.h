@@ -77,6 +77,16 @@ double ClosingRate_per_s(double delay_s);
 SafeVelocity LimitApproach(const OwnMotion& self, const Vec2& desired_mps, std::span<const NeighbourMotion> neighbours,
                            const SafetyOptions& options);
 
+/// For a robot alone whose bounds turn `wanted_mps` (its projected gradient)
+/// against its gradient, so that LimitApproach's velocity would lower H (off
+/// an edge its gradient presses it into, past a neighbour lower on that
+/// edge): the largest of wanted/2, wanted/4, …, wanted/2^20 that every bound
+/// leaves as it is, or zero. A share of the projected gradient raises H, and
+/// such a robot slides on at a safe speed instead of freezing short of the
+/// neighbour (docs/paper.md). Preconditions: as LimitApproach.
+Vec2 LargestSafeShare(const OwnMotion& self, const Vec2& wanted_mps, std::span<const NeighbourMotion> neighbours,
+                      const SafetyOptions& options);
+
 /// How long a command is valid at the bridge: 2.5 control periods (one lost
 /// command is bridged, two stop the robot), at most the watchdog's timeout;
 /// 0 (the watchdog alone) for missions of point robots.

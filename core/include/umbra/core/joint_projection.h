@@ -52,8 +52,8 @@ struct MemberStep {
   /// d_i = s_i·Δ_i/τ, the projected gradient (gradient units); ∇_iH when no
   /// constraint binds.
   Vec2 direction = Vec2::Zero();
-  /// |d_i|/s_i, metres (|Δ_i|/τ for an undamped member): what convergence
-  /// is judged on.
+  /// |d_i|/max(s_i, 1e-5·the cluster's largest s), metres (|Δ_i|/τ for an
+  /// undamped member with density): what convergence is judged on.
   double normalized_direction_m = 0.0;
   /// The member's constraints that bind (multiplier < 0) or are within the
   /// contact tolerance; kRobot indices are member indices.
