@@ -197,7 +197,9 @@ TEST(Ros2Bridge, StopsARobotWhoseAgentDiesWhosePoseStopsAndTheTeamOnUmbraStop) {
       << robots.log(0);
   ASSERT_TRUE(WaitUntil([&] { return EventAfter(robots.log(0), "stopped", started_unix_s).has_value(); }, 60s))
       << "robot 1 kept moving after its agent was killed; see " << bridge_log;
-  EXPECT_THAT(Text(bridge_log), HasSubstr("robot 1: zero Twist: no valid command (watchdog)"));
+  // (A robot's hold changes are logged at most once a second.)
+  EXPECT_TRUE(WaitUntil([&] { return Text(bridge_log).find("robot 1: zero Twist: no valid command (watchdog)") != std::string::npos; }, 30s))
+      << bridge_log;
   EXPECT_THAT(Text(dir / "run/events.csv"), HasSubstr(",fault,1,kill robot 1"));
 
   // 2. Robot 2's pose stops (a dead sensor): the bridge stops it.
