@@ -14,6 +14,7 @@ add_custom_command(
 set_source_files_properties(${umbra_ros2_wire_sources} PROPERTIES COMPILE_OPTIONS "-w")
 
 add_library(umbra_ros2
+  src/hold_log.cc
   src/robot_frames.cc
   src/ros_side.cc
   src/ros2_bridge_app.cc

@@ -2,8 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
-#include <map>
-#include <string>
+#include <optional>
 #include <vector>
 
 #include "ros_side.h"
@@ -27,51 +26,9 @@ struct Ros2BridgeApp::Robot {
   double last_command_s = -1e300;
   double command_expires_s = 1e300;
   HoldReason hold = HoldReason::kNoPose;
-  /// When a change to each hold state was last logged, s (a repeat within a
-  /// second is not), and the last line of any.
-  std::map<HoldReason, double> hold_logged_s;
-  double hold_line_s = -1e300;
-  int hold_changes_unlogged = 0;  ///< changes since that line, not logged
+  HoldLog hold_log;
   double next_pose_s = 0.0;
 };
-
-const char* ToString(HoldReason reason) {
-  switch (reason) {
-    case HoldReason::kNone: return "driven";
-    case HoldReason::kNoPose: return "no pose received yet";
-    case HoldReason::kStalePose: return "its pose stopped";
-    case HoldReason::kOutsideRegion: return "its pose is outside the region";
-    case HoldReason::kNoCommand: return "no valid command (watchdog)";
-  }
-  return "?";
-}
-
-namespace {
-
-// A robot whose hold flips every period would log 50 lines a second. A change
-// to a state logged within the last second is not logged; a new state always
-// is at once, and within a second the current state is, with how many
-// changes were left out.
-constexpr double kHoldLogInterval_s = 1.0;
-
-// `was`: the state before this change. A stop of a driven robot is news; the
-// holds before its first command are not.
-template <typename RobotT>
-void LogHold(RobotId id, RobotT& robot, HoldReason was, double now_s) {
-  std::string left_out;
-  if (robot.hold_changes_unlogged > 0) {
-    left_out = fmt::format(" ({} changes in the last {:.1f} s not shown)", robot.hold_changes_unlogged,
-                           now_s - robot.hold_line_s);
-  }
-  if (robot.hold == HoldReason::kNone) spdlog::info("robot {}: driven{}", id.value(), left_out);
-  else if (was == HoldReason::kNone) spdlog::warn("robot {}: zero Twist: {}{}", id.value(), ToString(robot.hold), left_out);
-  else spdlog::info("robot {}: zero Twist: {}{}", id.value(), ToString(robot.hold), left_out);
-  robot.hold_logged_s[robot.hold] = now_s;
-  robot.hold_line_s = now_s;
-  robot.hold_changes_unlogged = 0;
-}
-
-}  // namespace
 
 Ros2BridgeApp::Ros2BridgeApp(const Ros2BridgeOptions& options)
     : options_(options), participant_(options.participant) {
@@ -238,18 +195,16 @@ void Ros2BridgeApp::DriveRobots(double now_s) {
     else if (now_s - robot.last_command_s > hw.cmd_timeout_s || now_s > robot.command_expires_s) {
       hold = HoldReason::kNoCommand;
     }
+    std::optional<HoldLog::Line> line;
     if (hold != robot.hold) {
-      const HoldReason was = robot.hold;
-      if (was == HoldReason::kNone) ++counters_.holds;
+      if (robot.hold == HoldReason::kNone) ++counters_.holds;
+      line = robot.hold_log.OnChange(robot.hold, hold, now_s);
       robot.hold = hold;
-      const auto logged = robot.hold_logged_s.find(hold);
-      const bool repeat = logged != robot.hold_logged_s.end() && now_s - logged->second < kHoldLogInterval_s;
-      if (repeat) ++robot.hold_changes_unlogged;
-      else LogHold(id, robot, was, now_s);
-    } else if (robot.hold_changes_unlogged > 0 && now_s - robot.hold_line_s >= kHoldLogInterval_s) {
-      // Where the flipping left it (a stop counts as news).
-      LogHold(id, robot, HoldReason::kNone, now_s);
+    } else {
+      line = robot.hold_log.OnSteady(hold, now_s);
     }
+    if (line && line->news) spdlog::warn("{}", FormatHoldLine(id, *line));
+    else if (line) spdlog::info("{}", FormatHoldLine(id, *line));
     if (hold == HoldReason::kNoCommand) robot.setpoint = Vec2::Zero();
     Vec2 target = hold == HoldReason::kNone ? robot.setpoint : Vec2::Zero();
     if (target.norm() > robot.max_speed_mps) target *= robot.max_speed_mps / target.norm();

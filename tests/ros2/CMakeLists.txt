@@ -2,6 +2,7 @@
 # fake robots on Eclipse Cyclone DDS (another vendor, from the same standard
 # message IDL compiled by Cyclone's idlc; domains 167-172).
 umbra_add_test(ros2_robot_frames LIBS umbra::ros2 umbra::core)
+umbra_add_test(ros2_hold_log LIBS umbra::ros2)
 
 find_package(CycloneDDS QUIET)
 if(NOT CycloneDDS_FOUND)

@@ -13,6 +13,7 @@
 #include <optional>
 #include <string>
 
+#include "umbra/ros2/hold_log.h"
 #include "umbra/core/ros2_links.h"
 #include "umbra/core/scenario.h"
 #include "umbra/ros2/robot_frames.h"
@@ -37,10 +38,6 @@ struct Ros2BridgeOptions {
   std::filesystem::path state_file;
   std::filesystem::path events_file;  ///< overlaps, CSV unix_s,a,b,gap_m
 };
-
-/// Why a robot is held at a zero Twist, or kNone when it is driven.
-enum class HoldReason { kNone, kNoPose, kStalePose, kOutsideRegion, kNoCommand };
-const char* ToString(HoldReason reason);
 
 /// Counters for logs and tests.
 struct Ros2BridgeCounters {
