@@ -13,9 +13,9 @@
 #include <optional>
 #include <string>
 
-#include "umbra/ros2/hold_log.h"
 #include "umbra/core/ros2_links.h"
 #include "umbra/core/scenario.h"
+#include "umbra/ros2/hold_log.h"
 #include "umbra/ros2/robot_frames.h"
 #include "umbra/sim/bridge_state.h"
 #include "umbra/sim/separation_monitor.h"
