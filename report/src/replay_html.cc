@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "replay_page.h"
+#include "umbra/report/map_script.h"
 #include "seen_scale.h"
 
 namespace umbra::report {
@@ -263,7 +264,7 @@ std::string RenderReplay(const Scenario& scenario, const ReplayInput& input,
       << "<canvas id=\"map\"></canvas>\n<canvas id=\"plot\"></canvas>\n"
       << "<script type=\"application/json\" id=\"replay-data\">"
       << ScriptSafe(ReplayData(scenario, frames).dump()) << "</script>\n"
-      << "<script>" << detail::kReplayScript << "</script>\n</body>\n</html>\n";
+      << "<script>" << kMapScript << detail::kReplayScript << "</script>\n</body>\n</html>\n";
   return out.str();
 }
 

@@ -45,29 +45,9 @@ inline constexpr std::string_view kReplayScript = R"js(
   var slider = document.getElementById('slider'), button = document.getElementById('play');
   var speed = document.getElementById('speed');
   var timeLabel = document.getElementById('time-label'), hLabel = document.getElementById('h-label');
-  var ratio = window.devicePixelRatio || 1;
-
-  // World (metres) to canvas (CSS pixels): the region's box, y up.
-  var lo = [Infinity, Infinity], hi = [-Infinity, -Infinity];
-  D.region.forEach(function (p) {
-    lo[0] = Math.min(lo[0], p[0]); lo[1] = Math.min(lo[1], p[1]);
-    hi[0] = Math.max(hi[0], p[0]); hi[1] = Math.max(hi[1], p[1]);
-  });
-  var margin = 28, mapW = 640;
-  var scale = (mapW - 2 * margin) / Math.max(hi[0] - lo[0], 1e-9);
-  var mapH = Math.min(Math.ceil((hi[1] - lo[1]) * scale + 2 * margin), 900);
-  scale = Math.min(scale, (mapH - 2 * margin) / Math.max(hi[1] - lo[1], 1e-9));
-  function X(p) { return margin + (p[0] - lo[0]) * scale; }
-  function Y(p) { return mapH - margin - (p[1] - lo[1]) * scale; }
-
-  function setup(canvas, w, h) {
-    canvas.width = Math.round(w * ratio); canvas.height = Math.round(h * ratio);
-    canvas.style.width = w + 'px'; canvas.style.height = h + 'px';
-    var c = canvas.getContext('2d');
-    c.setTransform(ratio, 0, 0, ratio, 0, 0);
-    return c;
-  }
-  var ctx = setup(map, mapW, mapH);
+  var M = UmbraMap(map, D.region, 640);
+  var mapW = M.width, mapH = M.height, X = M.X, Y = M.Y, ctx = M.ctx;
+  var setup = UmbraMap.setup;
   var plotW = 640, plotH = 180;
   var pctx = setup(plot, plotW, plotH);
   var trail = document.createElement('canvas');
@@ -79,48 +59,10 @@ inline constexpr std::string_view kReplayScript = R"js(
     var row = D.frames[f];
     return row[2 * r] === null ? null : [row[2 * r], row[2 * r + 1]];
   }
-
-  // Voronoi cells: the region clipped by every bisector, O(n^2) half-planes.
-  function clip(poly, a, b, c) {  // keeps a*x + b*y <= c
+  function positions(f) {
     var out = [];
-    for (var k = 0; k < poly.length; k++) {
-      var p = poly[k], q = poly[(k + 1) % poly.length];
-      var fp = a * p[0] + b * p[1] - c, fq = a * q[0] + b * q[1] - c;
-      if (fp <= 0) out.push(p);
-      if ((fp < 0 && fq > 0) || (fp > 0 && fq < 0)) {
-        var s = fp / (fp - fq);
-        out.push([p[0] + s * (q[0] - p[0]), p[1] + s * (q[1] - p[1])]);
-      }
-    }
+    for (var r = 0; r < n; r++) out.push(position(f, r));
     return out;
-  }
-  function cellsOf(f) {
-    var cells = [];
-    for (var i = 0; i < n; i++) {
-      var xi = position(f, i);
-      if (!xi) continue;
-      var poly = D.region;
-      for (var j = 0; j < n && poly.length >= 3; j++) {
-        var xj = position(f, j);
-        if (j === i || !xj) continue;
-        poly = clip(poly, 2 * (xj[0] - xi[0]), 2 * (xj[1] - xi[1]),
-                    xj[0] * xj[0] + xj[1] * xj[1] - xi[0] * xi[0] - xi[1] * xi[1]);
-      }
-      if (poly.length >= 3) cells.push(poly);
-    }
-    return cells;
-  }
-
-  function pathOf(c, poly) {
-    c.beginPath();
-    poly.forEach(function (p, k) { if (k) c.lineTo(X(p), Y(p)); else c.moveTo(X(p), Y(p)); });
-    c.closePath();
-  }
-  function triangle(p, down) {
-    var x = X(p), y = Y(p), r = 7, d = down ? 1 : -1;
-    ctx.beginPath();
-    ctx.moveTo(x - r, y - d * r * 0.6); ctx.lineTo(x + r, y - d * r * 0.6); ctx.lineTo(x, y + d * r);
-    ctx.closePath(); ctx.stroke();
   }
 
   // Trajectories so far, drawn incrementally on an offscreen canvas. Every
@@ -209,48 +151,19 @@ inline constexpr std::string_view kReplayScript = R"js(
 
   var frame = 0, cachedFrame = -1, cachedCells = [];
   function draw() {
-    ctx.fillStyle = '#fff'; ctx.fillRect(0, 0, mapW, mapH);
+    M.clear();
+    var points = F ? positions(frame) : [];
     if (F) {
-      if (cachedFrame !== frame) { cachedCells = cellsOf(frame); cachedFrame = frame; }
-      ctx.strokeStyle = '#1565c0'; ctx.lineWidth = 1.2;
-      cachedCells.forEach(function (c) { pathOf(ctx, c); ctx.stroke(); });
+      if (cachedFrame !== frame) { cachedCells = UmbraMap.voronoi(D.region, points); cachedFrame = frame; }
+      M.cells(cachedCells);
     }
-    ctx.strokeStyle = '#d32f2f'; ctx.lineWidth = 2;
-    pathOf(ctx, D.region); ctx.stroke();
-    ctx.strokeStyle = '#000'; ctx.lineWidth = 1.4;
-    D.interest.forEach(function (p) { triangle(p, true); });
-    D.avoid.forEach(function (p) { triangle(p, false); });
+    M.region();
+    M.means(D.interest, D.avoid);
     if (F) {
       extendTrails(frame);
       ctx.drawImage(trail, 0, 0, mapW, mapH);
-      // Bodies to scale, and a bar across each contact.
-      var pxPerM = Math.abs(X([1, 0]) - X([0, 0]));
-      ctx.fillStyle = 'rgba(144,164,174,0.45)'; ctx.strokeStyle = '#37474f'; ctx.lineWidth = 1;
-      for (var b = 0; b < n; b++) {
-        var q = position(frame, b), rad = D.radii ? D.radii[b] : 0;
-        if (!q || !(rad > 0)) continue;
-        ctx.beginPath(); ctx.arc(X(q), Y(q), rad * pxPerM, 0, 2 * Math.PI); ctx.fill(); ctx.stroke();
-      }
-      ctx.strokeStyle = '#e65100'; ctx.lineWidth = 3;
-      for (var a = 0; a < n && D.radii; a++) {
-        for (var c = a + 1; c < n; c++) {
-          var pa = position(frame, a), pc = position(frame, c), ra = D.radii[a], rc = D.radii[c];
-          if (!pa || !pc || !(ra + rc > 0)) continue;
-          var dx = pc[0] - pa[0], dy = pc[1] - pa[1], dist = Math.sqrt(dx * dx + dy * dy);
-          if (dist - ra - rc > D.touching || dist <= 0) continue;
-          var mx = pa[0] + dx * ra / (ra + rc), my = pa[1] + dy * ra / (ra + rc);
-          var ux = -dy / dist * 5 / pxPerM, uy = dx / dist * 5 / pxPerM;
-          ctx.beginPath(); ctx.moveTo(X([mx + ux, my + uy]), Y([mx + ux, my + uy]));
-          ctx.lineTo(X([mx - ux, my - uy]), Y([mx - ux, my - uy])); ctx.stroke();
-        }
-      }
-      ctx.fillStyle = '#000'; ctx.font = '13px sans-serif';
-      for (var r = 0; r < n; r++) {
-        var p = position(frame, r);
-        if (!p) continue;
-        ctx.beginPath(); ctx.arc(X(p), Y(p), 3.5, 0, 2 * Math.PI); ctx.fill();
-        ctx.fillText(String(D.ids[r]), X(p) + 5, Y(p) - 5);
-      }
+      M.bodies(points, D.radii, D.touching);
+      M.labels(points, D.ids);
     }
     pctx.drawImage(plotBack, 0, 0, plotW, plotH);
     if (F) {
