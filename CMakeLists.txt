@@ -60,10 +60,11 @@ if(UMBRA_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()
 
-# Dependencies point one way: core <- report; core <- idl <- transport <- agent, sim, supervisor;
+# Dependencies point one way: core <- report <- dashboard; core <- idl <- transport <- agent, sim, supervisor;
 # cli (the `umbra` executable) and python (the `umbra` package) join them.
 add_subdirectory(core)
 add_subdirectory(report)
+add_subdirectory(dashboard)
 if(UMBRA_BUILD_DDS)
   find_package(fastcdr REQUIRED)
   find_package(fastrtps 2.9 REQUIRED)

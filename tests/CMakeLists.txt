@@ -1,6 +1,6 @@
 # Unit tests mirror the targets they test; integration suites carry their own
 # labels (integration, netns, container).
-set(umbra_test_dirs core report fuzz)
+set(umbra_test_dirs core report dashboard fuzz)
 if(UMBRA_BUILD_DDS)
   list(APPEND umbra_test_dirs security transport agent sim ros2 supervisor cli integration netns container)
 endif()

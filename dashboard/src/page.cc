@@ -1,0 +1,216 @@
+#include "umbra/dashboard/page.h"
+
+#include <string_view>
+
+#include "umbra/report/map_script.h"
+
+namespace umbra::dashboard {
+namespace {
+
+constexpr std::string_view kHead = R"html(<!DOCTYPE html>
+<html lang="en">
+<head>
+<meta charset="utf-8">
+<title>Umbra live</title>
+<meta name="viewport" content="width=device-width, initial-scale=1">
+<style>
+body { font-family: sans-serif; margin: 16px; color: #111; background: #fff; }
+h1 { font-size: 18px; margin: 0 0 6px 0; }
+.info { font-size: 13px; margin: 0 0 8px 0; }
+.row { display: flex; gap: 16px; align-items: flex-start; flex-wrap: wrap; }
+canvas { display: block; border: 1px solid #ccc; margin-bottom: 8px; }
+table { border-collapse: collapse; font-size: 12px; }
+td, th { border-bottom: 1px solid #eee; padding: 2px 6px; text-align: right; }
+th { background: #f5f5f5; }
+.lost { color: #c62828; font-weight: bold; } .stale { color: #ef6c00; } .waiting { color: #777; }
+#events { font-size: 12px; max-height: 220px; overflow-y: auto; width: 640px; border: 1px solid #eee; }
+#events div { padding: 1px 4px; }
+.controls button { margin-right: 6px; }
+#control-error { color: #c62828; font-size: 13px; }
+</style>
+<script>
+window.onerror = function (message, source, line, column) {
+  var b = document.body || document.documentElement;
+  var prev = b.getAttribute('data-errors') || '';
+  var text = String(message) + ' (line ' + line + ':' + column + ')';
+  b.setAttribute('data-errors', prev ? prev + ' | ' + text : text);
+};
+</script>
+</head>
+<body data-ready="0" data-frames="0">
+<h1>Umbra live: <span id="name">waiting for the mission</span></h1>
+<p class="info">t = <span id="time">-</span> s &middot; H = <span id="h">-</span> &middot;
+live <span id="live">-</span> &middot; mission version <span id="version">-</span> &middot;
+stream: <span id="link">connecting</span></p>
+<p class="info controls" id="controls">
+<button id="pause-all">Pause all</button><button id="resume-all">Resume all</button>
+<button id="stop-run">Stop the run</button> <span id="control-error"></span></p>
+<p class="info" id="read-only" hidden>Read-only: open the URL with the token printed at start to control the team.</p>
+<div class="row">
+<div><canvas id="map"></canvas><canvas id="plot"></canvas>
+<div id="events"></div></div>
+<div><table id="agents"><thead><tr><th>id</th><th>state</th><th>|d| m</th><th>converged</th>
+<th>heard s ago</th><th>version</th><th></th></tr></thead><tbody></tbody></table></div>
+</div>
+<script>
+)html";
+
+constexpr std::string_view kScript = R"js(
+(function () {
+  'use strict';
+  var body = document.body;
+  var token = new URLSearchParams(window.location.search).get('token') || '';
+  var mission = null, M = null, last = null, frames = 0;
+  var trails = {}, kTrail = 400, series = [], kSeries = 6000;
+  var plot = document.getElementById('plot'), plotW = 640, plotH = 180;
+  var pctx = UmbraMap.setup(plot, plotW, plotH);
+  document.getElementById('read-only').hidden = token !== '';
+  document.getElementById('controls').hidden = token === '';
+
+  function text(id, value) { document.getElementById(id).textContent = value; }
+  function control(request) {
+    text('control-error', '');
+    fetch('/api/command', {method: 'POST', headers: {'Content-Type': 'application/json', 'X-Umbra-Token': token},
+                           body: JSON.stringify(request)})
+      .then(function (r) { return r.json().then(function (j) { if (!r.ok) text('control-error', j.error || r.status); }); })
+      .catch(function (e) { text('control-error', String(e)); });
+  }
+  document.getElementById('pause-all').onclick = function () { control({action: 'pause', robot: 0}); };
+  document.getElementById('resume-all').onclick = function () { control({action: 'resume', robot: 0}); };
+  document.getElementById('stop-run').onclick = function () { control({action: 'stop', robot: 0}); };
+
+  function onMission(m) {
+    mission = m;
+    M = UmbraMap(document.getElementById('map'), m.region, 640);
+    text('name', m.name); text('version', String(m.version));
+    body.setAttribute('data-version', String(m.version));
+    draw();
+  }
+
+  function drawPlot() {
+    pctx.fillStyle = '#fff'; pctx.fillRect(0, 0, plotW, plotH);
+    if (series.length < 1) return;
+    var t0 = series[0].t, t1 = Math.max(series[series.length - 1].t, t0 + 1e-9);
+    var lo = Infinity, hi = -Infinity;
+    series.forEach(function (s) { [s.H, s.coverage, -s.exposure].forEach(function (v) { lo = Math.min(lo, v); hi = Math.max(hi, v); }); });
+    if (!(hi > lo)) { lo -= 1; hi += 1; }
+    var pl = 64, pr = 12, pt = 12, pb = 28;
+    function PX(t) { return pl + (t - t0) / (t1 - t0) * (plotW - pl - pr); }
+    function PY(v) { return plotH - pb - (v - lo) / (hi - lo) * (plotH - pt - pb); }
+    pctx.strokeStyle = '#888'; pctx.lineWidth = 1; pctx.strokeRect(pl, pt, plotW - pl - pr, plotH - pt - pb);
+    pctx.fillStyle = '#111'; pctx.font = '11px sans-serif'; pctx.textAlign = 'right';
+    pctx.fillText(hi.toPrecision(5), pl - 4, pt + 9); pctx.fillText(lo.toPrecision(5), pl - 4, plotH - pb);
+    pctx.textAlign = 'left'; pctx.fillText(t0.toFixed(1) + ' s', pl, plotH - pb + 14);
+    pctx.textAlign = 'right'; pctx.fillText(t1.toFixed(1) + ' s', plotW - pr, plotH - pb + 14);
+    [['H', '#1565c0'], ['coverage', '#2e7d32'], ['exposure', '#c62828']].forEach(function (line, k) {
+      pctx.strokeStyle = line[1]; pctx.lineWidth = 1.5; pctx.beginPath();
+      series.forEach(function (s, i) {
+        var v = line[0] === 'exposure' ? -s.exposure : s[line[0]];
+        if (i) pctx.lineTo(PX(s.t), PY(v)); else pctx.moveTo(PX(s.t), PY(v));
+      });
+      pctx.stroke();
+      pctx.fillStyle = line[1]; pctx.textAlign = 'left';
+      pctx.fillText(line[0] === 'exposure' ? '\u2212exposure' : line[0], pl + 6 + 80 * k, pt + 12);
+    });
+  }
+
+  function drawTable(f) {
+    var rows = f.robots.map(function (r) {
+      var tr = document.createElement('tr');
+      var cells = [String(r.id), r.state, r.d === null ? '-' : r.d.toExponential(2), r.converged ? 'yes' : 'no',
+                   r.heard_ago === null ? '-' : r.heard_ago.toFixed(1), r.version === null ? '-' : String(r.version)];
+      cells.forEach(function (c, k) {
+        var td = document.createElement('td'); td.textContent = c;
+        if (k === 1) td.className = r.state;
+        tr.appendChild(td);
+      });
+      var td = document.createElement('td');
+      if (token) {
+        ['pause', 'resume'].forEach(function (a) {
+          var b = document.createElement('button'); b.textContent = a;
+          b.onclick = function () { control({action: a, robot: r.id}); };
+          td.appendChild(b);
+        });
+      }
+      tr.appendChild(td);
+      return tr;
+    });
+    var tbody = document.querySelector('#agents tbody');
+    tbody.replaceChildren.apply(tbody, rows);
+  }
+
+  function draw() {
+    if (!M) return;
+    M.clear();
+    var f = last && last.version === mission.version ? last : null;
+    if (f) M.cells(f.robots.map(function (r) { return r.cell; }));
+    M.region();
+    mission.interest.forEach(function (g) { M.ellipse(g.mean, g.cov, '#2e7d32'); });
+    mission.avoid.forEach(function (g) { M.ellipse(g.mean, g.cov, '#c62828'); });
+    M.means(mission.interest.map(function (g) { return g.mean; }), mission.avoid.map(function (g) { return g.mean; }));
+    if (!f) return;
+    var ctx = M.ctx;
+    ctx.strokeStyle = '#000'; ctx.lineWidth = 1;
+    f.robots.forEach(function (r) {
+      var path = trails[r.id] || [];
+      ctx.beginPath();
+      path.forEach(function (p, k) { if (k) ctx.lineTo(M.X(p), M.Y(p)); else ctx.moveTo(M.X(p), M.Y(p)); });
+      ctx.stroke();
+    });
+    var points = f.robots.map(function (r) { return r.x === null ? null : [r.x, r.y]; });
+    M.bodies(points, f.robots.map(function (r) { return r.r; }), mission.touching);
+    M.labels(points, f.robots.map(function (r) { return r.id; }), f.robots.map(function (r) {
+      return r.state === 'lost' ? '#c62828' : r.state === 'stale' ? '#ef6c00' : r.state === 'waiting' ? '#999' : null;
+    }));
+  }
+
+  function onFrame(f) {
+    last = f; frames += 1;
+    f.robots.forEach(function (r) {
+      if (r.x === null) return;
+      var path = trails[r.id] || (trails[r.id] = []);
+      var end = path[path.length - 1];
+      if (!end || end[0] !== r.x || end[1] !== r.y) path.push([r.x, r.y]);
+      if (path.length > kTrail) path.shift();
+    });
+    series.push({t: f.t, H: f.H, coverage: f.coverage, exposure: f.exposure});
+    if (series.length > kSeries) series.shift();
+    text('time', f.t.toFixed(1)); text('h', f.H.toPrecision(8));
+    text('live', f.live + '/' + f.expected + (f.converged ? ', converged' : ''));
+    draw(); drawPlot(); drawTable(f);
+    body.setAttribute('data-frames', String(frames));
+    body.setAttribute('data-h', String(f.H));
+    body.setAttribute('data-robots', String(f.robots.filter(function (r) { return r.x !== null; }).length));
+    body.setAttribute('data-lost', f.robots.filter(function (r) { return r.state === 'lost'; })
+                                           .map(function (r) { return r.id; }).join(','));
+    if (M) body.setAttribute('data-ready', '1');
+  }
+
+  function onEvent(e) {
+    var div = document.createElement('div');
+    div.textContent = (e.t === null ? '' : e.t.toFixed(1) + ' s  ') + e.text;
+    var list = document.getElementById('events');
+    list.insertBefore(div, list.firstChild);
+    while (list.childNodes.length > 200) list.removeChild(list.lastChild);
+  }
+
+  var stream = new EventSource('/events');
+  stream.onopen = function () { text('link', 'live'); };
+  stream.onerror = function () { text('link', 'reconnecting'); };
+  stream.addEventListener('mission', function (e) { onMission(JSON.parse(e.data)); });
+  stream.addEventListener('frame', function (e) { onFrame(JSON.parse(e.data)); });
+  stream.addEventListener('event', function (e) { onEvent(JSON.parse(e.data)); });
+})();
+)js";
+
+}  // namespace
+
+std::string Page() {
+  std::string page(kHead);
+  page += report::kMapScript;
+  page += kScript;
+  page += "</script>\n</body>\n</html>\n";
+  return page;
+}
+
+}  // namespace umbra::dashboard
