@@ -239,8 +239,15 @@ TEST(DashboardServer, AClientThatNeverReadsIsDroppedAndDoesNotHoldTheOthers) {
   server.PublishFrame(R"({"i":"last"})");
   EXPECT_TRUE(reader.ReadUntil([](const std::string& s) { return Contains(s, R"(data: {"i":"last"})"); },
                                std::chrono::seconds(10)));
-  // The stuck client's write times out and it is dropped.
-  EXPECT_TRUE(Eventually([&] { return server.stream_clients() == 1; }, std::chrono::seconds(10)));
+  // Once the socket's buffers are full, the stuck client's write times out
+  // and it is dropped (frames go on arriving meanwhile, as in a run).
+  int published = 0;
+  EXPECT_TRUE(Eventually(
+      [&] {
+        if (published < 2000) server.PublishFrame("{\"pad\":\"" + filler + "\"}"), ++published;
+        return server.stream_clients() == 1;
+      },
+      std::chrono::seconds(10)));
 }
 
 TEST(DashboardServer, ARequestThatNeverCompletesIsClosedAfterTheTimeout) {
