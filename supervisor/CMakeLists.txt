@@ -6,6 +6,7 @@ add_library(umbra_supervisor
   src/silent_restart.cc
   src/fleet.cc
   src/launch_command.cc
+  src/live_dashboard.cc
   src/monitor_commands.cc
   src/run_summary.cc
   src/supervision.cc
@@ -17,4 +18,4 @@ add_library(umbra::supervisor ALIAS umbra_supervisor)
 target_include_directories(umbra_supervisor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(umbra_supervisor
   PUBLIC umbra::core umbra::report umbra::transport CLI11::CLI11
-  PRIVATE spdlog::spdlog nlohmann_json::nlohmann_json)
+  PRIVATE umbra::dashboard spdlog::spdlog nlohmann_json::nlohmann_json)

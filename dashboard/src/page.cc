@@ -92,7 +92,7 @@ constexpr std::string_view kScript = R"js(
     if (series.length < 1) return;
     var t0 = series[0].t, t1 = Math.max(series[series.length - 1].t, t0 + 1e-9);
     var lo = Infinity, hi = -Infinity;
-    series.forEach(function (s) { [s.H, s.coverage, -s.exposure].forEach(function (v) { lo = Math.min(lo, v); hi = Math.max(hi, v); }); });
+    series.forEach(function (s) { [s.H, s.coverage_term, s.exposure_term].forEach(function (v) { lo = Math.min(lo, v); hi = Math.max(hi, v); }); });
     if (!(hi > lo)) { lo -= 1; hi += 1; }
     var pl = 64, pr = 12, pt = 12, pb = 28;
     function PX(t) { return pl + (t - t0) / (t1 - t0) * (plotW - pl - pr); }
@@ -102,15 +102,16 @@ constexpr std::string_view kScript = R"js(
     pctx.fillText(hi.toPrecision(5), pl - 4, pt + 9); pctx.fillText(lo.toPrecision(5), pl - 4, plotH - pb);
     pctx.textAlign = 'left'; pctx.fillText(t0.toFixed(1) + ' s', pl, plotH - pb + 14);
     pctx.textAlign = 'right'; pctx.fillText(t1.toFixed(1) + ' s', plotW - pr, plotH - pb + 14);
-    [['H', '#1565c0'], ['coverage', '#2e7d32'], ['exposure', '#c62828']].forEach(function (line, k) {
-      pctx.strokeStyle = line[1]; pctx.lineWidth = 1.5; pctx.beginPath();
+    // H = k1·coverage − k2·exposure: the two terms and their sum.
+    [['H', 'H', '#1565c0'], ['coverage_term', 'k1\u00b7coverage', '#2e7d32'],
+     ['exposure_term', '\u2212k2\u00b7exposure', '#c62828']].forEach(function (line, k) {
+      pctx.strokeStyle = line[2]; pctx.lineWidth = 1.5; pctx.beginPath();
       series.forEach(function (s, i) {
-        var v = line[0] === 'exposure' ? -s.exposure : s[line[0]];
-        if (i) pctx.lineTo(PX(s.t), PY(v)); else pctx.moveTo(PX(s.t), PY(v));
+        if (i) pctx.lineTo(PX(s.t), PY(s[line[0]])); else pctx.moveTo(PX(s.t), PY(s[line[0]]));
       });
       pctx.stroke();
-      pctx.fillStyle = line[1]; pctx.textAlign = 'left';
-      pctx.fillText(line[0] === 'exposure' ? '\u2212exposure' : line[0], pl + 6 + 80 * k, pt + 12);
+      pctx.fillStyle = line[2]; pctx.textAlign = 'left';
+      pctx.fillText(line[1], pl + 6 + 110 * k, pt + 12);
     });
   }
 
@@ -173,7 +174,7 @@ constexpr std::string_view kScript = R"js(
       if (!end || end[0] !== r.x || end[1] !== r.y) path.push([r.x, r.y]);
       if (path.length > kTrail) path.shift();
     });
-    series.push({t: f.t, H: f.H, coverage: f.coverage, exposure: f.exposure});
+    series.push({t: f.t, H: f.H, coverage_term: f.coverage_term, exposure_term: f.exposure_term});
     if (series.length > kSeries) series.shift();
     text('time', f.t.toFixed(1)); text('h', f.H.toPrecision(8));
     text('live', f.live + '/' + f.expected + (f.converged ? ', converged' : ''));

@@ -16,6 +16,7 @@
 #include "umbra/security/keystore.h"
 #include "run_summary.h"
 #include "silent_restart.h"
+#include "live_dashboard.h"
 #include "team_start.h"
 #include "umbra/report/exit_codes.h"
 #include "umbra/supervisor/child_process.h"
@@ -47,6 +48,7 @@ struct LaunchOptions {
   std::string bridge = "sim";  ///< "sim" (umbra-sim) or "ros2" (umbra-ros2-bridge)
   std::optional<double> start_delay_s;  ///< default: 1 s + 0.02 s per robot
   std::optional<double> restart_silent_after_s;  ///< default: 20 s + 0.2 s per robot
+  std::string dashboard;  ///< [ADDR:]PORT, empty: none
 };
 
 // "IP:PORT" of a Discovery Server, split; throws std::invalid_argument.
@@ -138,6 +140,8 @@ int RunLaunch(const LaunchOptions& o) {
   TeardownWatchdog watchdog;  // destroyed last: after every DDS entity
   const Scenario scenario = LoadScenario(o.scenario);
   CheckHosts(o.hosts);
+  const std::optional<dashboard::ServerOptions> dashboard_options =
+      o.dashboard.empty() ? std::nullopt : std::optional(dashboard::ParseDashboardFlag(o.dashboard));
   const std::filesystem::path out = o.out.empty() ? "runs/" + scenario.name : o.out;
   report::RunDirectory run(out);
   const std::filesystem::path logs = out / "logs";
@@ -160,6 +164,8 @@ int RunLaunch(const LaunchOptions& o) {
                o.bridge == "ros2" ? std::filesystem::path(o.scenario) : std::filesystem::path()});
   UseDiscoveryServer(o, fleet);
   TeamMonitor monitor(participant);
+  std::unique_ptr<LiveDashboard> live;
+  if (dashboard_options) live = std::make_unique<LiveDashboard>(*dashboard_options, monitor, stop);
   const auto holding = static_cast<std::uint32_t>(std::time(nullptr));
   HoldTeam(monitor, scenario, holding);
   fleet.StartSim();
@@ -188,6 +194,10 @@ int RunLaunch(const LaunchOptions& o) {
   options.exact_expected = true;
   options.expected_now = [&] { return faults.expected_agents(); };
   options.may_finish = [&] { return faults.done(); };
+  if (live) {
+    live->OnMission(scenario, start.version, 0.0);
+    options.on_frame = [&live](const LiveFrame& frame) { live->OnFrame(frame); };
+  }
   SupervisionResult initial;
   run.WriteSummary(RunSummary(scenario, "launch", initial, fleet.AgentPids()));
   ExitWatch exits;
@@ -253,6 +263,9 @@ void AddLaunchCommand(CLI::App& app, int* exit_code) {
                   "The hardware: sim (umbra-sim, simulated robots) or ros2 (umbra-ros2-bridge, the ROS 2 robots "
                   "of the scenario's hardware.ros2; docs/ros2.md)")
       ->check(CLI::IsMember({"sim", "ros2"}));
+  cmd->add_option("--dashboard", o->dashboard,
+                  "Serve a live page of the run at [ADDR:]PORT (loopback unless ADDR is given; 0: any free port); "
+                  "the URL with its control token is printed on start");
   cmd->add_flag("--all-states", o->all_states, "Agents hear every state, not only their neighbours'");
   auto* tiles = cmd->add_flag("--tile-partitions,!--no-tile-partitions", o->tile_partitions,
                               "Agents sort states into DDS partitions by tile (default; --no-tile-partitions: "

@@ -8,6 +8,7 @@
 #include <optional>
 #include <thread>
 
+#include "live_dashboard.h"
 #include "run_summary.h"
 #include "team_start.h"
 #include "teardown_watchdog.h"
@@ -35,16 +36,21 @@ struct SuperviseOptions {
   std::size_t expect = 0;
   std::optional<double> start_delay_s;  ///< default: 1 s + 0.02 s per robot
   bool quiet = false;
+  std::string dashboard;  ///< [ADDR:]PORT, empty: none
 };
 
 int RunSupervise(const SuperviseOptions& o) {
   TeardownWatchdog watchdog;  // destroyed last: after every DDS entity
   const Scenario scenario = LoadScenario(o.scenario);
+  const std::optional<dashboard::ServerOptions> dashboard_options =
+      o.dashboard.empty() ? std::nullopt : std::optional(dashboard::ParseDashboardFlag(o.dashboard));
   std::unique_ptr<report::RunDirectory> run;
   if (!o.out.empty()) run = std::make_unique<report::RunDirectory>(o.out);
   std::atomic<bool> stop{false};
   const transport::StopTarget stop_on_signal([&stop](int) { stop = true; });
   TeamMonitor monitor(o.dds.Resolve("umbra-supervisor", kSupervisorIdentity));
+  std::unique_ptr<LiveDashboard> live;
+  if (dashboard_options) live = std::make_unique<LiveDashboard>(*dashboard_options, monitor, stop);
   // Like `umbra launch`: hold the team until it is heard, then start it at one instant.
   const auto holding = static_cast<std::uint32_t>(std::time(nullptr));
   HoldTeam(monitor, scenario, holding);
@@ -58,6 +64,10 @@ int RunSupervise(const SuperviseOptions& o) {
   options.expected_agents = o.expect;
   options.progress = !o.quiet && ::isatty(STDERR_FILENO);
   options.label = "supervise";
+  if (live) {
+    live->OnMission(scenario, version, 0.0);
+    options.on_frame = [&live](const LiveFrame& frame) { live->OnFrame(frame); };
+  }
   const SupervisionResult result = Supervise(scenario, version, monitor, run.get(), options, stop, {});
   const nlohmann::json summary = RunSummary(scenario, "supervise", result, {});
   if (run) WriteRunOutputs(*run, scenario, result, summary);
@@ -141,6 +151,9 @@ void AddSuperviseCommand(CLI::App& app, int* exit_code) {
                   "team starts moving together this much later, s (default 1 + 0.02 per robot)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--quiet", o->quiet, "No live progress line");
+  cmd->add_option("--dashboard", o->dashboard,
+                  "Serve a live page of the run at [ADDR:]PORT (loopback unless ADDR is given; 0: any free port); "
+                  "the URL with its control token is printed on start");
   o->dds.AddTo(*cmd);
   SetCallback(cmd, "supervise", o, exit_code, RunSupervise);
 }

@@ -1,6 +1,7 @@
 #include "umbra/supervisor/supervision.h"
 
 #include <cstdio>
+#include <optional>
 #include <thread>
 
 #include "umbra/core/path_exposure.h"
@@ -96,10 +97,12 @@ SupervisionResult Supervise(const Scenario& scenario, std::uint32_t mission_vers
     if (options.expected_now) expected = options.expected_now();
     Record(monitor, start_s, run, result, track_index, robot_index, exposure);
     result.agents = monitor.Agents();
+    const std::map<RobotId, Vec2> poses = monitor.LatestPoses();
     std::vector<Vec2> positions;
-    for (const auto& [id, x] : TeamPositions(scenario, monitor.LatestPoses(), result.agents, now_s,
-                                             options.stale_s, mission_version)) {
+    LiveFrame frame;
+    for (const auto& [id, x] : TeamPositions(scenario, poses, result.agents, now_s, options.stale_s, mission_version)) {
       positions.push_back(x);
+      frame.team.push_back(id);
     }
     double max_direction_m = 0.0;
     std::size_t live = 0, converged = 0;
@@ -109,8 +112,9 @@ SupervisionResult Supervise(const Scenario& scenario, std::uint32_t mission_vers
       converged += r.converged;
       max_direction_m = std::max(max_direction_m, r.direction_m);
     }
+    std::optional<Evaluation> evaluation;
     if (!positions.empty()) {
-      const Evaluation e = Evaluate(problem, positions);
+      const Evaluation& e = evaluation.emplace(Evaluate(problem, positions));
       result.h_final = e.H;
       result.j_final = e.J;
       if (run) run->AppendObjective(result.time_s, e.H, e.coverage, e.exposure, e.point_exposure, e.J);
@@ -125,6 +129,19 @@ SupervisionResult Supervise(const Scenario& scenario, std::uint32_t mission_vers
     }
     const bool team_converged =
         TeamConverged(result.agents, now_s, options.stale_s, mission_version, expected, options.exact_expected);
+    if (options.on_frame) {
+      frame.t_s = result.time_s;
+      frame.now_s = now_s;
+      frame.stale_s = options.stale_s;
+      frame.mission_version = mission_version;
+      frame.live = live;
+      frame.expected = expected;
+      frame.team_converged = team_converged;
+      frame.agents = &result.agents;
+      frame.poses = &poses;
+      frame.evaluation = evaluation ? &*evaluation : nullptr;
+      options.on_frame(frame);
+    }
     if (on_tick) on_tick({result.time_s, team_converged});
     const bool may_finish = !options.may_finish || options.may_finish();
     if (team_converged && may_finish) {

@@ -15,6 +15,23 @@
 
 namespace umbra::supervisor {
 
+/// What the loop knows at one tick, for a live view (the dashboard). Valid
+/// only during the call.
+struct LiveFrame {
+  double t_s = 0.0;      ///< since the start of supervision
+  double now_s = 0.0;    ///< monitor clock, as AgentRecord::heard_s
+  double stale_s = 0.0;  ///< SupervisionOptions::stale_s
+  std::uint32_t mission_version = 0;
+  std::size_t live = 0;
+  std::size_t expected = 0;
+  bool team_converged = false;
+  const std::map<RobotId, AgentRecord>* agents = nullptr;
+  const std::map<RobotId, Vec2>* poses = nullptr;
+  /// The robots H is evaluated at, in the order of evaluation->agents.
+  std::vector<RobotId> team;
+  const Evaluation* evaluation = nullptr;  ///< null before any position
+};
+
 struct SupervisionOptions {
   /// Every live agent must report converged for this long, s.
   double hold_s = 2.0;
@@ -37,6 +54,9 @@ struct SupervisionOptions {
   /// When set, the run may end on convergence only while this returns true
   /// (faults still to come keep it going).
   std::function<bool()> may_finish;
+  /// When set, runs every tick with what the loop knows (after on_tick's data
+  /// is computed, before on_tick).
+  std::function<void(const LiveFrame&)> on_frame;
 };
 
 /// What the loop passes to its per-tick hook.

@@ -2,6 +2,7 @@
 // every agent's state and every robot's pose.
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <map>
@@ -97,7 +98,7 @@ class TeamMonitor {
   std::vector<AgentRecord> pending_states_;
   std::map<RobotId, Vec2> latest_poses_;
   std::map<RobotId, AgentRecord> agents_;
-  std::uint64_t command_seq_ = 0;
+  std::atomic<std::uint64_t> command_seq_{0};  // the dashboard sends from its own thread
   const std::chrono::steady_clock::time_point epoch_ = std::chrono::steady_clock::now();
 };
 

@@ -1,0 +1,173 @@
+#include "live_dashboard.h"
+
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "umbra/core/contact_safety.h"
+#include "umbra/dashboard/page.h"
+#include "umbra/report/json_encoding.h"
+
+namespace umbra::supervisor {
+namespace {
+
+using nlohmann::json;
+
+json Components(const GaussianMixture& mixture) {
+  json out = json::array();
+  for (const GaussianComponent& g : mixture.components) {
+    const Eigen::Matrix2d& s = g.covariance;
+    out.push_back({{"mean", report::ToJson(g.mean)}, {"cov", {s(0, 0), s(0, 1), s(1, 1)}}, {"weight", g.weight}});
+  }
+  return out;
+}
+
+// live, stale (silent for longer than stale_s, or on another mission), lost
+// (its writer's liveliness ended), waiting (never heard).
+std::string StateOf(const AgentRecord* agent, const LiveFrame& frame) {
+  if (agent == nullptr) return "waiting";
+  if (!agent->alive) return "lost";
+  if (frame.now_s - agent->heard_s > frame.stale_s || agent->mission_version != frame.mission_version) return "stale";
+  return "live";
+}
+
+json OrNull(double value, bool known) { return known ? json(value) : json(nullptr); }
+
+}  // namespace
+
+LiveDashboard::LiveDashboard(const dashboard::ServerOptions& options, TeamMonitor& monitor, std::atomic<bool>& stop)
+    : monitor_(monitor), stop_(stop) {
+  server_ = std::make_unique<dashboard::Server>(
+      options, dashboard::Page(),
+      [this](std::string_view verb, std::string_view body) { return OnControl(verb, body); });
+  std::fprintf(stderr, "dashboard: %s\n", server_->url().c_str());
+}
+
+LiveDashboard::~LiveDashboard() = default;
+
+void LiveDashboard::OnMission(const Scenario& scenario, std::uint32_t version, double t_s) {
+  auto kept = std::make_shared<const Scenario>(scenario);
+  json robots = json::array();
+  for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
+    robots.push_back({{"id", scenario.robots[i].id.value()}, {"r", scenario.RadiusOf(i)}});
+  }
+  const json mission = {{"name", scenario.name},
+                        {"version", version},
+                        {"region", report::ToJson(scenario.region)},
+                        {"k1", scenario.k1},
+                        {"k2", scenario.k2},
+                        {"interest", Components(scenario.interest)},
+                        {"avoid", Components(scenario.avoid)},
+                        {"robots", robots},
+                        {"touching", TouchingGap_m(scenario)}};
+  {
+    std::lock_guard lock(mutex_);
+    scenario_ = kept;
+  }
+  server_->PublishMission(mission.dump());
+  OnEvent(t_s, "mission version " + std::to_string(version) + " (" + scenario.name + ", " +
+                   std::to_string(scenario.robots.size()) + " robots)");
+}
+
+void LiveDashboard::OnEvent(double t_s, const std::string& text) {
+  server_->PublishEvent(json{{"t", t_s}, {"text", text}}.dump());
+}
+
+void LiveDashboard::OnFrame(const LiveFrame& frame) {
+  std::shared_ptr<const Scenario> scenario;
+  {
+    std::lock_guard lock(mutex_);
+    scenario = scenario_;
+  }
+  if (!scenario || frame.agents == nullptr || frame.poses == nullptr) return;
+  std::map<RobotId, const ConvexPolygon*> cells;
+  if (frame.evaluation != nullptr) {
+    for (std::size_t k = 0; k < frame.team.size() && k < frame.evaluation->agents.size(); ++k) {
+      cells[frame.team[k]] = &frame.evaluation->agents[k].cell;
+    }
+  }
+  json robots = json::array();
+  for (std::size_t i = 0; i < scenario->robots.size(); ++i) {
+    const RobotId id = scenario->robots[i].id;
+    const auto a = frame.agents->find(id);
+    const AgentRecord* agent = a == frame.agents->end() ? nullptr : &a->second;
+    const auto pose = frame.poses->find(id);
+    const Vec2 at = pose != frame.poses->end() ? pose->second : agent ? agent->position : scenario->robots[i].start;
+    const auto cell = cells.find(id);
+    robots.push_back({{"id", id.value()},
+                      {"x", at.x()},
+                      {"y", at.y()},
+                      {"r", scenario->RadiusOf(i)},
+                      {"state", StateOf(agent, frame)},
+                      {"converged", agent != nullptr && agent->converged},
+                      {"d", OrNull(agent ? agent->direction_m : 0.0, agent != nullptr)},
+                      {"heard_ago", OrNull(agent ? frame.now_s - agent->heard_s : 0.0, agent != nullptr)},
+                      {"version", agent ? json(agent->mission_version) : json(nullptr)},
+                      {"cell", cell == cells.end() ? json(nullptr) : report::ToJson(*cell->second)}});
+  }
+  const Evaluation* e = frame.evaluation;
+  const json out = {{"t", frame.t_s},
+                    {"version", frame.mission_version},
+                    {"H", e ? e->H : 0.0},
+                    {"coverage_term", e ? scenario->k1 * e->coverage : 0.0},
+                    {"exposure_term", e ? -scenario->k2 * e->exposure : 0.0},
+                    {"live", frame.live},
+                    {"expected", frame.expected},
+                    {"converged", frame.team_converged},
+                    {"robots", robots}};
+  server_->PublishFrame(out.dump());
+  NoteChanges(frame);
+}
+
+// Events for the page: an agent lost, back, restarted (a new writer), and the
+// team's convergence.
+void LiveDashboard::NoteChanges(const LiveFrame& frame) {
+  for (const auto& [id, agent] : *frame.agents) {
+    const std::string state = StateOf(&agent, frame);
+    std::string& shown = state_of_[id];
+    std::string& writer = writer_of_[id];
+    if (!writer.empty() && writer != agent.writer_guid) OnEvent(frame.t_s, "robot " + id.ToString() + " restarted");
+    writer = agent.writer_guid;
+    if (shown != state) {
+      if (state == "lost" || state == "stale") OnEvent(frame.t_s, "robot " + id.ToString() + " " + state);
+      if (state == "live" && !shown.empty()) OnEvent(frame.t_s, "robot " + id.ToString() + " back");
+      shown = state;
+    }
+  }
+  if (frame.team_converged != converged_shown_) {
+    converged_shown_ = frame.team_converged;
+    OnEvent(frame.t_s, frame.team_converged ? "team converged" : "team moving");
+  }
+}
+
+// POST /api/command {"action": "pause" | "resume" | "stop", "robot": id or 0}.
+// "stop" ends the run (as Ctrl-C does); pause and resume go to the agents.
+dashboard::Reply LiveDashboard::OnControl(std::string_view verb, std::string_view body) {
+  if (verb != "command") return {404, R"({"error":"no such control; use /api/command"})"};
+  const json request = json::parse(body, nullptr, false);
+  if (request.is_discarded() || !request.is_object() || !request.contains("action") ||
+      !request["action"].is_string()) {
+    return {400, R"({"error":"the body must be a JSON object with a string \"action\""})"};
+  }
+  const std::string action = request["action"].get<std::string>();
+  const json robot_field = request.value("robot", json(0));
+  if (!robot_field.is_number_integer()) return {400, R"({"error":"\"robot\" must be an integer id, or 0 for all"})"};
+  const int robot = robot_field.get<int>();
+  {
+    std::lock_guard lock(mutex_);
+    bool known = robot == 0;
+    for (const RobotSpec& r : scenario_ ? scenario_->robots : std::vector<RobotSpec>{}) known |= r.id.value() == robot;
+    if (!known) return {400, json{{"error", "no robot " + std::to_string(robot) + " in the mission"}}.dump()};
+  }
+  if (action == "stop") {
+    stop_ = true;
+    return {200, R"({"done":"the run stops"})"};
+  }
+  if (action != "pause" && action != "resume") {
+    return {400, json{{"error", "unknown action '" + action + "' (pause, resume, stop)"}}.dump()};
+  }
+  monitor_.SendCommand(action == "pause" ? msg::COMMAND_PAUSE : msg::COMMAND_RESUME, robot,
+                       std::chrono::milliseconds(200));
+  return {200, json{{"done", action}, {"robot", robot}}.dump()};
+}
+
+}  // namespace umbra::supervisor

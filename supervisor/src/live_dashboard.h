@@ -1,0 +1,49 @@
+// `--dashboard`: the supervisor's side of the live page. Turns each tick of
+// the supervision loop into a frame, agents' changes into events, and the
+// page's control requests into commands.
+#pragma once
+
+#include <atomic>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "umbra/core/scenario.h"
+#include "umbra/dashboard/server.h"
+#include "umbra/supervisor/supervision.h"
+#include "umbra/supervisor/team_monitor.h"
+
+namespace umbra::supervisor {
+
+class LiveDashboard {
+ public:
+  /// Starts the server and prints its URL (with the token) on stderr.
+  /// `stop` is set by the page's "stop" action (the run ends as on Ctrl-C).
+  /// Throws std::runtime_error when the address cannot be bound.
+  LiveDashboard(const dashboard::ServerOptions& options, TeamMonitor& monitor, std::atomic<bool>& stop);
+  ~LiveDashboard();
+
+  /// The mission the team now runs (kept and sent to every page).
+  void OnMission(const Scenario& scenario, std::uint32_t version, double t_s);
+  /// One tick of the supervision loop.
+  void OnFrame(const LiveFrame& frame);
+  /// A line for the page's event list (faults, restarts).
+  void OnEvent(double t_s, const std::string& text);
+  const dashboard::Server& server() const { return *server_; }
+
+ private:
+  dashboard::Reply OnControl(std::string_view verb, std::string_view body);
+  void NoteChanges(const LiveFrame& frame);
+
+  TeamMonitor& monitor_;
+  std::atomic<bool>& stop_;
+  std::mutex mutex_;  ///< guards scenario_ (the server thread reads it)
+  std::shared_ptr<const Scenario> scenario_;
+  std::map<RobotId, std::string> state_of_;    ///< last state shown per robot
+  std::map<RobotId, std::string> writer_of_;   ///< to see restarts
+  bool converged_shown_ = false;
+  std::unique_ptr<dashboard::Server> server_;  ///< last: stopped first
+};
+
+}  // namespace umbra::supervisor
