@@ -52,6 +52,7 @@ stream: <span id="link">connecting</span></p>
 <div><table id="agents"><thead><tr><th>id</th><th>state</th><th>|d| m</th><th>converged</th>
 <th>heard s ago</th><th>version</th><th></th></tr></thead><tbody></tbody></table></div>
 </div>
+<script src="/boot.js"></script>
 <script>
 )html";
 
@@ -182,6 +183,9 @@ constexpr std::string_view kScript = R"js(
     body.setAttribute('data-frames', String(frames));
     body.setAttribute('data-h', String(f.H));
     body.setAttribute('data-robots', String(f.robots.filter(function (r) { return r.x !== null; }).length));
+    body.setAttribute('data-positions', f.robots.map(function (r) {
+      return r.x === null ? '-' : r.x.toFixed(3) + ' ' + r.y.toFixed(3);
+    }).join(','));
     body.setAttribute('data-lost', f.robots.filter(function (r) { return r.state === 'lost'; })
                                            .map(function (r) { return r.id; }).join(','));
     if (M) body.setAttribute('data-ready', '1');
@@ -195,6 +199,10 @@ constexpr std::string_view kScript = R"js(
     while (list.childNodes.length > 200) list.removeChild(list.lastChild);
   }
 
+  // The state when the page was served, so that it draws before its load event.
+  var boot = window.UMBRA_BOOT || {};
+  if (boot.mission) onMission(boot.mission);
+  if (boot.mission && boot.frame) onFrame(boot.frame);
   var stream = new EventSource('/events');
   stream.onopen = function () { text('link', 'live'); };
   stream.onerror = function () { text('link', 'reconnecting'); };

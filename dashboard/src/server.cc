@@ -26,7 +26,7 @@ constexpr std::size_t kKeptEvents = 200;
 // A stream client that falls this far behind on events is dropped.
 constexpr std::size_t kMaxQueuedEvents = 1000;
 constexpr std::string_view kPageSecurity =
-    "default-src 'none'; script-src 'unsafe-inline'; style-src 'unsafe-inline'; connect-src 'self'";
+    "default-src 'none'; script-src 'self' 'unsafe-inline'; style-src 'unsafe-inline'; connect-src 'self'";
 
 std::string RandomToken() {
   std::random_device device;
@@ -190,6 +190,11 @@ class Session : public std::enable_shared_from_this<Session> {
         return Respond(http::status::ok, "text/html; charset=utf-8", server_.page, true);
       }
       if (path == "/events") return StartStream();
+      if (path == "/boot.js") {  // the page's first picture, before its load event
+        return Respond(http::status::ok, "text/javascript",
+                       "window.UMBRA_BOOT = {\"mission\": " + Or(server_.mission) + ", \"frame\": " +
+                           Or(server_.frame) + "};\n");
+      }
       if (path == "/api/frame") return Respond(http::status::ok, "application/json", Or(server_.frame));
       if (path == "/api/mission") return Respond(http::status::ok, "application/json", Or(server_.mission));
       return Respond(http::status::not_found, "application/json", R"({"error":"no such page"})");

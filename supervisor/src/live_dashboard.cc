@@ -21,12 +21,13 @@ json Components(const GaussianMixture& mixture) {
   return out;
 }
 
-// live, stale (silent for longer than stale_s, or on another mission), lost
-// (its writer's liveliness ended), waiting (never heard).
+// live; lost (silent for longer than stale_s, or its writer gone: out of
+// the team's H either way); stale (heard, but on another mission version);
+// waiting (never heard).
 std::string StateOf(const AgentRecord* agent, const LiveFrame& frame) {
   if (agent == nullptr) return "waiting";
-  if (!agent->alive) return "lost";
-  if (frame.now_s - agent->heard_s > frame.stale_s || agent->mission_version != frame.mission_version) return "stale";
+  if (!agent->alive || frame.now_s - agent->heard_s > frame.stale_s) return "lost";
+  if (agent->mission_version != frame.mission_version) return "stale";
   return "live";
 }
 

@@ -112,11 +112,24 @@ TEST(DashboardServer, ServesThePageWithAPolicyThatForbidsOtherHosts) {
   const std::string response = Get(server.port(), "/");
   EXPECT_TRUE(Contains(response, "HTTP/1.1 200")) << response.substr(0, 200);
   EXPECT_TRUE(Contains(response, "Content-Type: text/html"));
-  EXPECT_TRUE(Contains(response, "Content-Security-Policy: default-src 'none'"));
+  EXPECT_TRUE(Contains(response, "Content-Security-Policy: default-src 'none'; script-src 'self' 'unsafe-inline'"));
   EXPECT_TRUE(Contains(response, "connect-src 'self'"));
   EXPECT_TRUE(Contains(response, "function UmbraMap("));
   EXPECT_FALSE(Contains(response, "http://")) << "the page names a network URL";
   EXPECT_TRUE(Contains(Get(server.port(), "/nothing"), "HTTP/1.1 404"));
+}
+
+TEST(DashboardServer, BootScriptCarriesTheKeptMissionAndFrame) {
+  Server server({}, "page", nullptr);
+  EXPECT_TRUE(Contains(Get(server.port(), "/boot.js"), R"(window.UMBRA_BOOT = {"mission": null, "frame": null};)"));
+  server.PublishMission(R"({"version":7})");
+  server.PublishFrame(R"({"t":3})");
+  EXPECT_TRUE(Eventually(
+      [&] {
+        return Contains(Get(server.port(), "/boot.js"),
+                        R"(window.UMBRA_BOOT = {"mission": {"version":7}, "frame": {"t":3}};)");
+      },
+      std::chrono::seconds(5)));
 }
 
 TEST(DashboardServer, TheUrlCarriesTheTokenAndAPortWasChosen) {

@@ -33,6 +33,13 @@ add_test(NAME replay_browser
           ${PROJECT_SOURCE_DIR}/scenarios/paper-fig3a.yaml)
 set_tests_properties(replay_browser PROPERTIES LABELS integration SKIP_RETURN_CODE 77 TIMEOUT 300)
 
+# The live dashboard of a launched team in a real (headless) browser, domain 174.
+add_test(NAME dashboard_browser
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dashboard_browser_test.sh $<TARGET_FILE:umbra>
+          ${PROJECT_SOURCE_DIR}/scenarios/default.yaml 174)
+set_tests_properties(dashboard_browser PROPERTIES LABELS integration SKIP_RETURN_CODE 77 TIMEOUT 300
+  RESOURCE_LOCK umbra_team ENVIRONMENT "SKIP_DEFAULT_XML_FILE=1;UMBRA_TRANSPORT=local")
+
 # Robots with bodies on a pile-up mission with 10% loss, through umbra launch (domains 70-72).
 # One team at a time (they ran alone, RUN_SERIAL, until the default mission's
 # test accepted every end simulate reaches from starts within 1 cm: under a
