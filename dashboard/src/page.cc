@@ -27,6 +27,7 @@ th { background: #f5f5f5; }
 #events div { padding: 1px 4px; }
 .controls button { margin-right: 6px; }
 #control-error { color: #c62828; font-size: 13px; }
+#components input { width: 64px; }
 </style>
 <script>
 window.onerror = function (message, source, line, column) {
@@ -49,7 +50,15 @@ stream: <span id="link">connecting</span></p>
 <div class="row">
 <div><canvas id="map"></canvas><canvas id="plot"></canvas>
 <div id="events"></div></div>
-<div><table id="agents"><thead><tr><th>id</th><th>state</th><th>|d| m</th><th>converged</th>
+<div><div id="editor" hidden><h1>Mission</h1>
+<p class="info">Drag a mean on the map, or edit below; then publish. The team re-deploys from where it is.</p>
+<p class="info">k1 <input id="k1" size="6"> k2 <input id="k2" size="6">
+<button id="publish">Publish</button><button id="discard">Discard</button>
+<span id="mission-state"></span></p>
+<p id="mission-error" class="lost"></p>
+<table id="components"><thead><tr><th>kind</th><th>x m</th><th>y m</th><th>weight</th></tr></thead><tbody></tbody></table>
+</div>
+<table id="agents"><thead><tr><th>id</th><th>state</th><th>|d| m</th><th>converged</th>
 <th>heard s ago</th><th>version</th><th></th></tr></thead><tbody></tbody></table></div>
 </div>
 <script src="/boot.js"></script>
@@ -80,8 +89,76 @@ constexpr std::string_view kScript = R"js(
   document.getElementById('resume-all').onclick = function () { control({action: 'resume', robot: 0}); };
   document.getElementById('stop-run').onclick = function () { control({action: 'stop', robot: 0}); };
 
+  // The mission being edited (null: none): k1, k2 and the components.
+  var draft = null, dragging = null;
+  function ensureDraft() {
+    if (!draft) draft = JSON.parse(JSON.stringify({k1: mission.k1, k2: mission.k2, interest: mission.interest,
+                                                   avoid: mission.avoid}));
+    text('mission-state', 'edited, not published');
+    return draft;
+  }
+  function components() { var d = draft || mission; return d.interest.map(function (g) { return ['interest', g]; })
+                                                       .concat(d.avoid.map(function (g) { return ['avoid', g]; })); }
+  function fillEditor() {
+    var d = draft || mission;
+    document.getElementById('k1').value = String(d.k1); document.getElementById('k2').value = String(d.k2);
+    var rows = components().map(function (entry, k) {
+      var tr = document.createElement('tr'), td = document.createElement('td');
+      td.textContent = entry[0] === 'interest' ? '\u25bd interest' : '\u25b3 avoid'; tr.appendChild(td);
+      [['x', 0], ['y', 1], ['weight', -1]].forEach(function (field) {
+        var cell = document.createElement('td'), input = document.createElement('input');
+        input.value = String(field[1] >= 0 ? entry[1].mean[field[1]] : entry[1].weight);
+        input.onchange = function () {
+          ensureDraft();
+          var target = components()[k][1];  // the draft's copy
+          if (field[1] >= 0) target.mean[field[1]] = Number(input.value); else target.weight = Number(input.value);
+          draw();
+        };
+        cell.appendChild(input); tr.appendChild(cell);
+      });
+      return tr;
+    });
+    var tbody = document.querySelector('#components tbody');
+    tbody.replaceChildren.apply(tbody, rows);
+  }
+  ['k1', 'k2'].forEach(function (k) {
+    document.getElementById(k).onchange = function () { ensureDraft()[k] = Number(this.value); };
+  });
+  document.getElementById('discard').onclick = function () { draft = null; text('mission-state', ''); text('mission-error', ''); fillEditor(); draw(); };
+  document.getElementById('publish').onclick = function () {
+    if (!draft) return;
+    text('mission-error', ''); text('mission-state', 'publishing');
+    fetch('/api/mission', {method: 'POST', headers: {'Content-Type': 'application/json', 'X-Umbra-Token': token},
+                           body: JSON.stringify(draft)})
+      .then(function (r) { return r.json().then(function (j) {
+        if (r.ok) { draft = null; text('mission-state', 'published; waiting for the new version'); }
+        else { text('mission-state', 'not published'); text('mission-error', j.error || String(r.status)); }
+      }); })
+      .catch(function (e) { text('mission-error', String(e)); });
+  };
+  var mapCanvas = document.getElementById('map');
+  function canvasPoint(e) { var b = mapCanvas.getBoundingClientRect(); return [e.clientX - b.left, e.clientY - b.top]; }
+  mapCanvas.addEventListener('mousedown', function (e) {
+    if (!token || !M) return;
+    var p = canvasPoint(e), best = null, bestD = 12;
+    components().forEach(function (entry, k) {
+      var d = Math.hypot(M.X(entry[1].mean) - p[0], M.Y(entry[1].mean) - p[1]);
+      if (d < bestD) { bestD = d; best = k; }
+    });
+    if (best !== null) { ensureDraft(); dragging = best; e.preventDefault(); }
+  });
+  window.addEventListener('mousemove', function (e) {
+    if (dragging === null) return;
+    var p = canvasPoint(e), w = M.toWorld(p[0], p[1]);
+    components()[dragging][1].mean = [Number(w[0].toFixed(3)), Number(w[1].toFixed(3))];
+    draw();
+  });
+  window.addEventListener('mouseup', function () { if (dragging !== null) { dragging = null; fillEditor(); } });
+
   function onMission(m) {
     mission = m;
+    document.getElementById('editor').hidden = token === '';
+    if (!draft) { text('mission-state', ''); fillEditor(); }
     M = UmbraMap(document.getElementById('map'), m.region, 640);
     text('name', m.name); text('version', String(m.version));
     body.setAttribute('data-version', String(m.version));
@@ -147,9 +224,10 @@ constexpr std::string_view kScript = R"js(
     var f = last && last.version === mission.version ? last : null;
     if (f) M.cells(f.robots.map(function (r) { return r.cell; }));
     M.region();
-    mission.interest.forEach(function (g) { M.ellipse(g.mean, g.cov, '#2e7d32'); });
-    mission.avoid.forEach(function (g) { M.ellipse(g.mean, g.cov, '#c62828'); });
-    M.means(mission.interest.map(function (g) { return g.mean; }), mission.avoid.map(function (g) { return g.mean; }));
+    var shown = draft || mission;  // an unpublished edit is drawn as it would be
+    shown.interest.forEach(function (g) { M.ellipse(g.mean, g.cov, draft ? '#ef6c00' : '#2e7d32'); });
+    shown.avoid.forEach(function (g) { M.ellipse(g.mean, g.cov, draft ? '#ef6c00' : '#c62828'); });
+    M.means(shown.interest.map(function (g) { return g.mean; }), shown.avoid.map(function (g) { return g.mean; }));
     if (!f) return;
     var ctx = M.ctx;
     ctx.strokeStyle = '#000'; ctx.lineWidth = 1;

@@ -62,7 +62,7 @@ void RunDirectory::Flush() {
 
 void RunDirectory::WriteFileAtomically(const std::string& name, const std::string& content) const {
   const std::filesystem::path target = dir_ / name;
-  const std::filesystem::path temporary = dir_ / ("." + name + ".tmp");
+  const std::filesystem::path temporary = target.parent_path() / ("." + target.filename().string() + ".tmp");
   {
     std::ofstream out(temporary, std::ios::trunc | std::ios::binary);
     out << content;
@@ -72,6 +72,15 @@ void RunDirectory::WriteFileAtomically(const std::string& name, const std::strin
   std::error_code error;
   std::filesystem::rename(temporary, target, error);
   if (error) throw std::runtime_error("cannot replace " + target.string() + ": " + error.message());
+}
+
+void RunDirectory::RecordMission(std::uint32_t version, double t_s, const std::string& yaml) {
+  const std::string file = "v" + std::to_string(version) + ".yaml";
+  CreateWritable(dir_ / "missions");
+  WriteFileAtomically("missions/" + file, yaml);
+  if (!missions_) missions_ = std::make_unique<CsvLog>(dir_ / "missions" / "missions.csv", "t,version,file");
+  missions_->row() << t_s << ',' << version << ",missions/" << file << '\n';
+  missions_->Flush();
 }
 
 void RunDirectory::WriteSummary(const nlohmann::json& summary) const {

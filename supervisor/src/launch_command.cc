@@ -195,8 +195,11 @@ int RunLaunch(const LaunchOptions& o) {
   options.expected_now = [&] { return faults.expected_agents(); };
   options.may_finish = [&] { return faults.done(); };
   if (live) {
-    live->OnMission(scenario, start.version, 0.0);
     options.on_frame = [&live](const LiveFrame& frame) { live->OnFrame(frame); };
+    options.on_mission = [&live](const Scenario& s, std::uint32_t version, double t_s) {
+      live->OnMission(s, version, t_s);
+    };
+    options.next_mission = [&live] { return live->TakeMissionChange(); };
   }
   SupervisionResult initial;
   run.WriteSummary(RunSummary(scenario, "launch", initial, fleet.AgentPids()));

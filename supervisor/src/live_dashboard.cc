@@ -69,6 +69,70 @@ void LiveDashboard::OnMission(const Scenario& scenario, std::uint32_t version, d
                    std::to_string(scenario.robots.size()) + " robots)");
 }
 
+std::optional<Scenario> LiveDashboard::TakeMissionChange() {
+  std::lock_guard lock(mutex_);
+  std::optional<Scenario> change;
+  change.swap(pending_mission_);
+  return change;
+}
+
+namespace {
+
+// {"mean": [x, y], "cov": [sxx, sxy, syy], "weight": w} each; throws
+// std::invalid_argument naming the entry.
+std::vector<GaussianComponent> ComponentsFrom(const json& list, const std::string& field) {
+  if (!list.is_array()) throw std::invalid_argument("\"" + field + "\" must be a list");
+  std::vector<GaussianComponent> out;
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const json& g = list[k];
+    const std::string where = field + "[" + std::to_string(k) + "]";
+    const auto numbers = [&](const char* key, std::size_t n) {
+      if (!g.is_object() || !g.contains(key) || !g[key].is_array() || g[key].size() != n) {
+        throw std::invalid_argument(where + "." + key + " must be a list of " + std::to_string(n) + " numbers");
+      }
+      for (const json& v : g[key]) {
+        if (!v.is_number()) throw std::invalid_argument(where + "." + key + " must hold numbers");
+      }
+      return g[key];
+    };
+    GaussianComponent c;
+    const json mean = numbers("mean", 2), cov = numbers("cov", 3);
+    c.mean = Vec2(mean[0].get<double>(), mean[1].get<double>());
+    c.covariance << cov[0].get<double>(), cov[1].get<double>(), cov[1].get<double>(), cov[2].get<double>();
+    if (!g.contains("weight") || !g["weight"].is_number()) throw std::invalid_argument(where + ".weight must be a number");
+    c.weight = g["weight"].get<double>();
+    out.push_back(c);
+  }
+  return out;
+}
+
+}  // namespace
+
+// POST /api/mission {"k1", "k2", "interest", "avoid"} (each optional): the
+// current mission with those replaced, validated as a YAML mission; the team
+// takes it at the supervisor's next tick.
+dashboard::Reply LiveDashboard::OnMissionEdit(const json& request) {
+  std::lock_guard lock(mutex_);
+  if (!scenario_) return {409, R"({"error":"no mission yet"})"};
+  Scenario edited = *scenario_;
+  try {
+    for (const char* key : {"k1", "k2"}) {
+      if (!request.contains(key)) continue;
+      if (!request[key].is_number()) throw std::invalid_argument(std::string(key) + " must be a number");
+      (std::string_view(key) == "k1" ? edited.k1 : edited.k2) = request[key].get<double>();
+    }
+    if (request.contains("interest")) edited.interest.components = ComponentsFrom(request["interest"], "interest");
+    if (request.contains("avoid")) edited.avoid.components = ComponentsFrom(request["avoid"], "avoid");
+    for (RobotSpec& robot : edited.robots) {
+      if (const auto at = seen_at_.find(robot.id); at != seen_at_.end()) robot.start = at->second;
+    }
+    pending_mission_ = ParseScenario(ScenarioToYaml(edited), "the dashboard's mission");
+  } catch (const std::exception& e) {
+    return {400, json{{"error", e.what()}}.dump()};
+  }
+  return {202, R"({"done":"the team takes the new mission at the next tick"})"};
+}
+
 void LiveDashboard::OnEvent(double t_s, const std::string& text) {
   server_->PublishEvent(json{{"t", t_s}, {"text", text}}.dump());
 }
@@ -87,6 +151,7 @@ void LiveDashboard::OnFrame(const LiveFrame& frame) {
     }
   }
   json robots = json::array();
+  std::map<RobotId, Vec2> seen_at;
   for (std::size_t i = 0; i < scenario->robots.size(); ++i) {
     const RobotId id = scenario->robots[i].id;
     const auto a = frame.agents->find(id);
@@ -94,6 +159,7 @@ void LiveDashboard::OnFrame(const LiveFrame& frame) {
     const auto pose = frame.poses->find(id);
     const Vec2 at = pose != frame.poses->end() ? pose->second : agent ? agent->position : scenario->robots[i].start;
     const auto cell = cells.find(id);
+    if (pose != frame.poses->end() || agent) seen_at[id] = at;
     robots.push_back({{"id", id.value()},
                       {"x", at.x()},
                       {"y", at.y()},
@@ -116,6 +182,10 @@ void LiveDashboard::OnFrame(const LiveFrame& frame) {
                     {"converged", frame.team_converged},
                     {"robots", robots}};
   server_->PublishFrame(out.dump());
+  {
+    std::lock_guard lock(mutex_);
+    seen_at_ = std::move(seen_at);
+  }
   NoteChanges(frame);
 }
 
@@ -140,13 +210,18 @@ void LiveDashboard::NoteChanges(const LiveFrame& frame) {
   }
 }
 
+dashboard::Reply LiveDashboard::OnControl(std::string_view verb, std::string_view body) {
+  const json request = json::parse(body, nullptr, false);
+  if (request.is_discarded() || !request.is_object()) return {400, R"({"error":"the body must be a JSON object"})"};
+  if (verb == "command") return OnCommand(request);
+  if (verb == "mission") return OnMissionEdit(request);
+  return {404, R"({"error":"no such control; use /api/command or /api/mission"})"};
+}
+
 // POST /api/command {"action": "pause" | "resume" | "stop", "robot": id or 0}.
 // "stop" ends the run (as Ctrl-C does); pause and resume go to the agents.
-dashboard::Reply LiveDashboard::OnControl(std::string_view verb, std::string_view body) {
-  if (verb != "command") return {404, R"({"error":"no such control; use /api/command"})"};
-  const json request = json::parse(body, nullptr, false);
-  if (request.is_discarded() || !request.is_object() || !request.contains("action") ||
-      !request["action"].is_string()) {
+dashboard::Reply LiveDashboard::OnCommand(const json& request) {
+  if (!request.contains("action") || !request["action"].is_string()) {
     return {400, R"({"error":"the body must be a JSON object with a string \"action\""})"};
   }
   const std::string action = request["action"].get<std::string>();

@@ -7,6 +7,8 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <nlohmann/json_fwd.hpp>
+#include <optional>
 #include <string>
 
 #include "umbra/core/scenario.h"
@@ -26,6 +28,9 @@ class LiveDashboard {
 
   /// The mission the team now runs (kept and sent to every page).
   void OnMission(const Scenario& scenario, std::uint32_t version, double t_s);
+  /// The mission the page published since the last call, validated as a
+  /// YAML mission, with every robot starting where it was last seen.
+  std::optional<Scenario> TakeMissionChange();
   /// One tick of the supervision loop.
   void OnFrame(const LiveFrame& frame);
   /// A line for the page's event list (faults, restarts).
@@ -34,12 +39,16 @@ class LiveDashboard {
 
  private:
   dashboard::Reply OnControl(std::string_view verb, std::string_view body);
+  dashboard::Reply OnCommand(const nlohmann::json& request);
+  dashboard::Reply OnMissionEdit(const nlohmann::json& request);
   void NoteChanges(const LiveFrame& frame);
 
   TeamMonitor& monitor_;
   std::atomic<bool>& stop_;
   std::mutex mutex_;  ///< guards scenario_ (the server thread reads it)
   std::shared_ptr<const Scenario> scenario_;
+  std::map<RobotId, Vec2> seen_at_;          ///< last frame's positions
+  std::optional<Scenario> pending_mission_;
   std::map<RobotId, std::string> state_of_;    ///< last state shown per robot
   std::map<RobotId, std::string> writer_of_;   ///< to see restarts
   bool converged_shown_ = false;

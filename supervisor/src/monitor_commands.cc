@@ -65,8 +65,11 @@ int RunSupervise(const SuperviseOptions& o) {
   options.progress = !o.quiet && ::isatty(STDERR_FILENO);
   options.label = "supervise";
   if (live) {
-    live->OnMission(scenario, version, 0.0);
     options.on_frame = [&live](const LiveFrame& frame) { live->OnFrame(frame); };
+    options.on_mission = [&live](const Scenario& s, std::uint32_t version, double t_s) {
+      live->OnMission(s, version, t_s);
+    };
+    options.next_mission = [&live] { return live->TakeMissionChange(); };
   }
   const SupervisionResult result = Supervise(scenario, version, monitor, run.get(), options, stop, {});
   const nlohmann::json summary = RunSummary(scenario, "supervise", result, {});

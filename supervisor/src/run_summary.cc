@@ -93,8 +93,13 @@ nlohmann::json RunSummary(const Scenario& scenario, const std::string& mode,
   for (nlohmann::json& entry : agents) {
     if (!entry.contains("contacts")) entry["contacts"] = nlohmann::json::array();
   }
+  nlohmann::json missions = nlohmann::json::array();
+  for (const auto& [t_s, version] : result.missions) {
+    missions.push_back({{"t", t_s}, {"version", version}, {"file", "missions/v" + std::to_string(version) + ".yaml"}});
+  }
   return {{"scenario", scenario.name},
           {"mode", mode},
+          {"missions", missions},
           {"outcome", result.converged ? "converged" : "not_converged"},
           {"converged", result.converged},
           {"interrupted", result.interrupted},

@@ -71,12 +71,34 @@ bool TeamConverged(const std::map<RobotId, AgentRecord>& agents, double now_s, d
   return live > 0 && (exact ? live == expected : live >= expected);
 }
 
-SupervisionResult Supervise(const Scenario& scenario, std::uint32_t mission_version,
+namespace {
+
+// A new mission version from here on: published, recorded, announced.
+void TakeMission(Scenario next, double t_s, TeamMonitor& monitor, report::RunDirectory* run,
+                 const SupervisionOptions& options, Scenario& scenario, CoverageProblem& problem,
+                 std::uint32_t& mission_version, SupervisionResult& result) {
+  scenario = std::move(next);
+  problem = MakeProblem(scenario);
+  ++mission_version;
+  monitor.PublishMission(scenario, mission_version, 0);  // start at once, from where they are
+  result.missions.emplace_back(t_s, mission_version);
+  if (run) run->RecordMission(mission_version, t_s, ScenarioToYaml(scenario));
+  if (options.on_mission) options.on_mission(scenario, mission_version, t_s);
+}
+
+}  // namespace
+
+SupervisionResult Supervise(const Scenario& first_scenario, std::uint32_t first_version,
                             TeamMonitor& monitor, report::RunDirectory* run,
                             const SupervisionOptions& options, const std::atomic<bool>& stop,
                             const std::function<void(const Tick&)>& on_tick) {
   SupervisionResult result;
-  const CoverageProblem problem = MakeProblem(scenario);
+  Scenario scenario = first_scenario;
+  std::uint32_t mission_version = first_version;
+  CoverageProblem problem = MakeProblem(scenario);
+  result.missions.emplace_back(0.0, mission_version);
+  if (run) run->RecordMission(mission_version, 0.0, ScenarioToYaml(scenario));
+  if (options.on_mission) options.on_mission(scenario, mission_version, 0.0);
   std::vector<Vec2> starts;
   for (const RobotSpec& r : scenario.robots) starts.push_back(r.start);
   const Evaluation initial = Evaluate(problem, starts);
@@ -96,6 +118,12 @@ SupervisionResult Supervise(const Scenario& scenario, std::uint32_t mission_vers
     result.time_s = now_s - start_s;
     if (options.expected_now) expected = options.expected_now();
     Record(monitor, start_s, run, result, track_index, robot_index, exposure);
+    if (options.next_mission) {
+      if (std::optional<Scenario> next = options.next_mission()) {
+        TakeMission(std::move(*next), result.time_s, monitor, run, options, scenario, problem, mission_version, result);
+        converged_since_s = -1.0;
+      }
+    }
     result.agents = monitor.Agents();
     const std::map<RobotId, Vec2> poses = monitor.LatestPoses();
     std::vector<Vec2> positions;
@@ -165,6 +193,7 @@ SupervisionResult Supervise(const Scenario& scenario, std::uint32_t mission_vers
   for (std::size_t i = 0; i < scenario.robots.size(); ++i) result.cumulative_exposure.push_back(exposure.cumulative(i));
   if (run) run->Flush();
   result.final_positions = monitor.LatestPoses();
+  result.final_version = mission_version;
   return result;
 }
 

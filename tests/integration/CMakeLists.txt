@@ -40,6 +40,13 @@ add_test(NAME dashboard_browser
 set_tests_properties(dashboard_browser PROPERTIES LABELS integration SKIP_RETURN_CODE 77 TIMEOUT 300
   RESOURCE_LOCK umbra_team ENVIRONMENT "SKIP_DEFAULT_XML_FILE=1;UMBRA_TRANSPORT=local")
 
+# A mission changed through the dashboard's API mid-run, then re-simulated, domain 177.
+add_test(NAME dashboard_mission
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dashboard_mission_test.sh $<TARGET_FILE:umbra>
+          ${PROJECT_SOURCE_DIR}/scenarios/paper-fig3a.yaml 177 ${PROJECT_SOURCE_DIR}/scripts/compare_runs.py)
+set_tests_properties(dashboard_mission PROPERTIES LABELS integration TIMEOUT 400
+  RESOURCE_LOCK umbra_team ENVIRONMENT "SKIP_DEFAULT_XML_FILE=1;UMBRA_TRANSPORT=local")
+
 # Robots with bodies on a pile-up mission with 10% loss, through umbra launch (domains 70-72).
 # One team at a time (they ran alone, RUN_SERIAL, until the default mission's
 # test accepted every end simulate reaches from starts within 1 cm: under a

@@ -9,7 +9,8 @@ namespace umbra::report {
 /// Defines `UmbraMap(canvas, region, width)`: a canvas sized to the region's
 /// box (y up, metres to CSS pixels) and the drawing of region, Voronoi cells,
 /// density means (▽ interest, △ avoid), σ ellipses, bodies with contact bars
-/// and robot labels. Points are [x, y] or null (robot not heard).
+/// and robot labels, and toWorld(px, py) back to metres. Points are [x, y]
+/// or null (robot not heard).
 /// Also `UmbraMap.setup(canvas, w, h)` (a 2-D context at the device's pixel
 /// ratio) and `UmbraMap.voronoi(region, points)` (one cell per point, null
 /// for a null point).
@@ -41,6 +42,8 @@ function UmbraMap(canvas, region, width) {
   }
   return {
     ctx: ctx, width: width, height: height, X: X, Y: Y, pxPerM: scale,
+    // CSS pixels on the canvas back to metres.
+    toWorld: function (px, py) { return [lo[0] + (px - margin) / scale, lo[1] + (height - margin - py) / scale]; },
     clear: function () { ctx.fillStyle = '#fff'; ctx.fillRect(0, 0, width, height); },
     region: function () { ctx.strokeStyle = '#d32f2f'; ctx.lineWidth = 2; path(region); ctx.stroke(); },
     cells: function (cells, colour) {

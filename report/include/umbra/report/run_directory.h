@@ -2,6 +2,7 @@
 // readable data: CSV rows are flushed, whole files are replaced atomically.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -50,12 +51,16 @@ class RunDirectory {
   void WriteFileAtomically(const std::string& name, const std::string& content) const;
   /// summary.json, pretty-printed, atomically.
   void WriteSummary(const nlohmann::json& summary) const;
+  /// A mission version the team ran from t_s on: missions/v<version>.yaml
+  /// (the YAML, atomically) and a row `t,version,file` of missions/missions.csv.
+  void RecordMission(std::uint32_t version, double t_s, const std::string& yaml);
 
  private:
   std::filesystem::path dir_;
   CsvLog trajectory_;
   CsvLog objective_;
   std::unique_ptr<CsvLog> states_;
+  std::unique_ptr<CsvLog> missions_;
 };
 
 }  // namespace umbra::report

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <functional>
 #include <map>
+#include <optional>
 #include <vector>
 
 #include "umbra/core/objective.h"
@@ -57,6 +58,13 @@ struct SupervisionOptions {
   /// When set, runs every tick with what the loop knows (after on_tick's data
   /// is computed, before on_tick).
   std::function<void(const LiveFrame&)> on_frame;
+  /// When set, polled every tick: a new mission (already validated, its
+  /// robots' starts where they are now) that the team takes from here. The
+  /// loop publishes it as the next version, records it (missions/), and from
+  /// then on judges H and convergence by it.
+  std::function<std::optional<Scenario>()> next_mission;
+  /// When set, runs for every mission version published (the first included).
+  std::function<void(const Scenario&, std::uint32_t version, double t_s)> on_mission;
 };
 
 /// What the loop passes to its per-tick hook.
@@ -83,6 +91,9 @@ struct SupervisionResult {
   std::map<RobotId, Vec2> final_positions;    ///< last pose of every robot heard
   std::vector<report::RobotTrack> tracks;     ///< recorded poses per robot
   std::vector<ConvexPolygon> final_cells;     ///< of the live team at the end
+  /// Every mission version the team ran, with the time it took effect.
+  std::vector<std::pair<double, std::uint32_t>> missions;
+  std::uint32_t final_version = 0;
 };
 
 /// Whether a team is converged: every live agent (fresh, alive, on the
