@@ -9,6 +9,7 @@ add_library(umbra_supervisor
   src/live_dashboard.cc
   src/monitor_commands.cc
   src/run_summary.cc
+  src/scenario_watch.cc
   src/supervision.cc
   src/team_monitor.cc
   src/team_start.cc

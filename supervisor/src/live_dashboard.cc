@@ -5,6 +5,7 @@
 
 #include "umbra/core/contact_safety.h"
 #include "umbra/dashboard/page.h"
+#include "scenario_watch.h"
 #include "umbra/report/json_encoding.h"
 
 namespace umbra::supervisor {
@@ -123,10 +124,7 @@ dashboard::Reply LiveDashboard::OnMissionEdit(const json& request) {
     }
     if (request.contains("interest")) edited.interest.components = ComponentsFrom(request["interest"], "interest");
     if (request.contains("avoid")) edited.avoid.components = ComponentsFrom(request["avoid"], "avoid");
-    for (RobotSpec& robot : edited.robots) {
-      if (const auto at = seen_at_.find(robot.id); at != seen_at_.end()) robot.start = at->second;
-    }
-    pending_mission_ = ParseScenario(ScenarioToYaml(edited), "the dashboard's mission");
+    pending_mission_ = Redeployed(std::move(edited), *scenario_, seen_at_);
   } catch (const std::exception& e) {
     return {400, json{{"error", e.what()}}.dump()};
   }

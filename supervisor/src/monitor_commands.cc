@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "live_dashboard.h"
+#include "scenario_watch.h"
 #include "run_summary.h"
 #include "team_start.h"
 #include "teardown_watchdog.h"
@@ -37,11 +38,14 @@ struct SuperviseOptions {
   std::optional<double> start_delay_s;  ///< default: 1 s + 0.02 s per robot
   bool quiet = false;
   std::string dashboard;  ///< [ADDR:]PORT, empty: none
+  bool watch = false;     ///< take the scenario file again when it changes
 };
 
 int RunSupervise(const SuperviseOptions& o) {
   TeardownWatchdog watchdog;  // destroyed last: after every DDS entity
   const Scenario scenario = LoadScenario(o.scenario);
+  std::optional<ScenarioWatch> watch;  // from here: an edit during the start-up is taken too
+  if (o.watch) watch.emplace(o.scenario);
   const std::optional<dashboard::ServerOptions> dashboard_options =
       o.dashboard.empty() ? std::nullopt : std::optional(dashboard::ParseDashboardFlag(o.dashboard));
   std::unique_ptr<report::RunDirectory> run;
@@ -57,7 +61,7 @@ int RunSupervise(const SuperviseOptions& o) {
   TeamStartOptions start_options;
   start_options.expected = o.expect;
   start_options.delay_s = o.start_delay_s;
-  const std::uint32_t version = StartTogether(scenario, monitor, holding, start_options, stop).version;
+  const std::uint32_t start_version = StartTogether(scenario, monitor, holding, start_options, stop).version;
   SupervisionOptions options;
   options.hold_s = o.hold_s;
   options.max_time_s = scenario.controller.max_time_s;
@@ -66,12 +70,20 @@ int RunSupervise(const SuperviseOptions& o) {
   options.label = "supervise";
   if (live) {
     options.on_frame = [&live](const LiveFrame& frame) { live->OnFrame(frame); };
-    options.on_mission = [&live](const Scenario& s, std::uint32_t version, double t_s) {
-      live->OnMission(s, version, t_s);
-    };
-    options.next_mission = [&live] { return live->TakeMissionChange(); };
   }
-  const SupervisionResult result = Supervise(scenario, version, monitor, run.get(), options, stop, {});
+  Scenario current = scenario;
+  options.on_mission = [&](const Scenario& s, std::uint32_t version, double t_s) {
+    current = s;
+    if (live) live->OnMission(s, version, t_s);
+    if (version != start_version) std::fprintf(stderr, "\nmission version %u from t = %.1f s\n", version, t_s);
+  };
+  options.next_mission = [&]() -> std::optional<Scenario> {
+    if (live) {
+      if (auto change = live->TakeMissionChange()) return change;
+    }
+    return watch ? watch->Poll(current, monitor.LatestPoses()) : std::nullopt;
+  };
+  const SupervisionResult result = Supervise(scenario, start_version, monitor, run.get(), options, stop, {});
   const nlohmann::json summary = RunSummary(scenario, "supervise", result, {});
   if (run) WriteRunOutputs(*run, scenario, result, summary);
   std::printf("%s: %s after %.1f s with %zu agents, H %.10g\n", scenario.name.c_str(),
@@ -157,6 +169,9 @@ void AddSuperviseCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--dashboard", o->dashboard,
                   "Serve a live page of the run at [ADDR:]PORT (loopback unless ADDR is given; 0: any free port); "
                   "the URL with its control token is printed on start");
+  cmd->add_flag("--watch", o->watch,
+                "Take the scenario file again whenever it changes on disk: the team re-deploys from where it is "
+                "(same robots; a file that fails validation is reported and skipped)");
   o->dds.AddTo(*cmd);
   SetCallback(cmd, "supervise", o, exit_code, RunSupervise);
 }

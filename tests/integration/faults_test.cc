@@ -9,6 +9,7 @@
 #include <iterator>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "runtime_support.h"
@@ -233,6 +234,67 @@ TEST(Faults, KilledSupervisorLeavesTheTeamRunningAndANewSuperviseTakesOver) {
   nlohmann::json summary;
   std::ifstream(dir / "run/summary.json") >> summary;
   EXPECT_TRUE(summary["converged"].get<bool>());
+}
+
+// `umbra supervise --watch`: an edit of the scenario file becomes the next
+// mission version, a broken edit is reported and skipped, and the team ends
+// where `umbra simulate` of the recorded mission (starts where the robots
+// were at the change) ends.
+TEST(Supervise, WatchTakesAnEditedScenarioFileAndSkipsABrokenOne) {
+  const std::filesystem::path dir = TestDir("watch");
+  const auto scenario_file = WriteFile(dir / "team.yaml", kFourRobots);
+  Crew crew(178, dir);
+  for (int id = 1; id <= 4; ++id) crew.agents.push_back(crew.Start("umbra-agent", {"--id", std::to_string(id)}, "agent-" + std::to_string(id)));
+  auto supervise = crew.Start("umbra", {"supervise", scenario_file.string(), "--watch", "--quiet", "--hold", "1",
+                                        "--out", (dir / "run").string()}, "supervise");
+  supervisor::TeamMonitor observer(Observer(178));
+  const auto versions = [&] {
+    std::set<std::uint32_t> seen;
+    for (const auto& [id, r] : observer.Agents()) seen.insert(r.mission_version);
+    return observer.Agents().size() == 4 ? seen : std::set<std::uint32_t>{};
+  };
+  ASSERT_TRUE(WaitUntil([&] { return versions().size() == 1; }, 60s)) << "logs in " << dir;
+  const std::uint32_t first = *versions().begin();
+  std::string broken = kFourRobots;
+  broken.replace(broken.find("k2: 1.0"), 7, "k2: -1.0");
+  WriteFile(dir / "team.yaml", broken);
+  ASSERT_TRUE(WaitUntil([&] { return ReadText(dir / "supervise.log").find("was not taken") != std::string::npos; }, 30s));
+  EXPECT_THAT(ReadText(dir / "supervise.log"), HasSubstr("k2"));
+  EXPECT_EQ(versions(), std::set<std::uint32_t>{first}) << "a broken file was published";
+  const Scenario original = ParseScenario(kFourRobots, "watch");
+  const auto moved_m = [&] {
+    double most = 0.0;
+    for (const auto& [id, r] : observer.Agents()) most = std::max(most, (r.position - original.robots[id.value() - 1].start).norm());
+    return most;
+  };
+  ASSERT_TRUE(WaitUntil([&] { return moved_m() > 0.2; }, 30s)) << "the team did not start";
+  std::string moved = kFourRobots;
+  moved.replace(moved.find("mean: [3.0, 3.0]"), 16, "mean: [3.4, 3.3]");
+  WriteFile(dir / "team.yaml", moved);
+  EXPECT_TRUE(WaitUntil([&] { return versions() == std::set<std::uint32_t>{first + 1}; }, 30s))
+      << "the agents did not all take the edited mission";
+  const std::optional<int> status = supervise->WaitFor(150s);
+  ASSERT_TRUE(status.has_value());
+  ASSERT_EQ(*status, 0) << ReadText(dir / "supervise.log");
+  nlohmann::json summary;
+  std::ifstream(dir / "run/summary.json") >> summary;
+  ASSERT_EQ(summary["missions"].size(), 2u) << summary["missions"].dump();
+  const std::filesystem::path recorded = dir / "run" / summary["missions"][1]["file"].get<std::string>();
+  const Scenario taken = ParseScenario(ReadText(recorded), "recorded");
+  EXPECT_NEAR((taken.avoid.components.at(0).mean - Vec2(3.4, 3.3)).norm(), 0.0, 1e-12);
+  double restarted_m = 0.0;  // the new mission starts where the robots were
+  for (std::size_t i = 0; i < 4; ++i) restarted_m = std::max(restarted_m, (taken.robots[i].start - original.robots[i].start).norm());
+  EXPECT_GT(restarted_m, 0.2);
+  supervisor::ChildProcess simulate({(BinDir() / "umbra").string(), "simulate", recorded.string(), "--out",
+                                     (dir / "sim").string(), "--quiet"}, dir / "simulate.log");
+  ASSERT_EQ(simulate.WaitFor(60s), std::optional<int>(0)) << ReadText(dir / "simulate.log");
+  nlohmann::json simulated;
+  std::ifstream(dir / "sim/summary.json") >> simulated;
+  std::vector<Vec2> team, reference;
+  for (const auto& a : summary["agents"]) team.emplace_back(a["final"][0].get<double>(), a["final"][1].get<double>());
+  for (const auto& a : simulated["agents"]) reference.emplace_back(a["final"][0].get<double>(), a["final"][1].get<double>());
+  const double diameter_m = 6.0 * std::sqrt(2.0);
+  EXPECT_LT(MatchedDistance(team, reference), 1e-3 * diameter_m);
 }
 
 TEST(Faults, SecondAgentWithTheSameIdRefusesToRun) {
