@@ -27,8 +27,25 @@ CsvLog::CsvLog(const std::filesystem::path& file, const std::string& header)
     : out_(file, std::ios::trunc) {
   if (!out_) throw std::runtime_error("cannot write " + file.string());
   out_.precision(17);
+  pending_.precision(17);
   out_ << header << '\n';
   out_.flush();
+}
+
+CsvLog::~CsvLog() {
+  out_ << pending_.str();
+  out_.flush();
+}
+
+void CsvLog::Flush() {
+  const std::string rows = pending_.str();
+  if (rows.empty()) return;
+  pending_.str({});
+  out_ << rows;
+  out_.flush();
+  if (!observer_) return;
+  std::istringstream lines(rows);
+  for (std::string line; std::getline(lines, line);) observer_(line);
 }
 
 RunDirectory::RunDirectory(std::filesystem::path dir)

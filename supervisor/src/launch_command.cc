@@ -165,7 +165,10 @@ int RunLaunch(const LaunchOptions& o) {
   UseDiscoveryServer(o, fleet);
   TeamMonitor monitor(participant);
   std::unique_ptr<LiveDashboard> live;
-  if (dashboard_options) live = std::make_unique<LiveDashboard>(*dashboard_options, monitor, stop);
+  if (dashboard_options) {
+    live = std::make_unique<LiveDashboard>(*dashboard_options, monitor, stop);
+    events.OnRows([&live](const std::string& row) { live->OnEventRow(row); });  // faults, restarts, exits
+  }
   const auto holding = static_cast<std::uint32_t>(std::time(nullptr));
   HoldTeam(monitor, scenario, holding);
   fleet.StartSim();

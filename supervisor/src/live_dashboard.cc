@@ -1,6 +1,7 @@
 #include "live_dashboard.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <nlohmann/json.hpp>
 
 #include "umbra/core/contact_safety.h"
@@ -129,6 +130,16 @@ dashboard::Reply LiveDashboard::OnMissionEdit(const json& request) {
     return {400, json{{"error", e.what()}}.dump()};
   }
   return {202, R"({"done":"the team takes the new mission at the next tick"})"};
+}
+
+void LiveDashboard::OnEventRow(const std::string& csv_row) {
+  const std::size_t comma = csv_row.find(',');
+  char* end = nullptr;
+  const double t_s = std::strtod(csv_row.c_str(), &end);
+  if (comma == std::string::npos || end != csv_row.c_str() + comma) return OnEvent(0.0, csv_row);
+  std::string text = csv_row.substr(comma + 1);
+  for (char& c : text) c = c == ',' ? ' ' : c;
+  OnEvent(t_s, text);
 }
 
 void LiveDashboard::OnEvent(double t_s, const std::string& text) {

@@ -35,6 +35,8 @@ class LiveDashboard {
   void OnFrame(const LiveFrame& frame);
   /// A line for the page's event list (faults, restarts).
   void OnEvent(double t_s, const std::string& text);
+  /// A row of events.csv (`t,event,target,detail`), as the page's event.
+  void OnEventRow(const std::string& csv_row);
   const dashboard::Server& server() const { return *server_; }
 
  private:

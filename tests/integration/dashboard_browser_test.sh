@@ -38,6 +38,7 @@ cleanup() {
   rm -rf "$work"
 }
 trap cleanup EXIT
+[[ -n "${UMBRA_KEEP_WORK:-}" ]] && trap - EXIT
 failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 
@@ -103,6 +104,9 @@ open_page "$base/" lost
 wait_for 60 state_is 3 live || fail "robot 3 never shown back"
 open_page "$base/" back
 [[ -z "$(attr back data-lost)" ]] || fail "robots still shown lost: '$(attr back data-lost)'"
+for event in "kill robot 3" "restart robot 3" "robot 3 lost" "robot 3 back"; do
+  grep -q "$event</div>" "$work/back.dom" || fail "the page's events lack '$event'"
+done
 python3 - "$(attr early data-h)" "$(attr back data-h)" "$(attr early data-positions)" "$(attr back data-positions)" <<'PY' || fail "H or the positions did not change as they should"
 import math, sys
 h0, h1 = float(sys.argv[1]), float(sys.argv[2])

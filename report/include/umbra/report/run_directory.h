@@ -5,8 +5,10 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 
 #include "umbra/core/geometry.h"
@@ -19,12 +21,22 @@ class CsvLog {
  public:
   /// Truncates `file` and writes `header`. Throws std::runtime_error naming the file.
   CsvLog(const std::filesystem::path& file, const std::string& header);
+  /// Writes rows not yet flushed (the observer is not told).
+  ~CsvLog();
+  CsvLog(const CsvLog&) = delete;
+  CsvLog& operator=(const CsvLog&) = delete;
   /// One row; the caller formats the comma-separated cells.
-  std::ostream& row() { return out_; }
-  void Flush() { out_.flush(); }
+  std::ostream& row() { return pending_; }
+  /// Writes the rows since the last Flush to the file and to the observer.
+  void Flush();
+  /// Runs on Flush for every row written since the previous one (without its
+  /// newline), after it reached the file: a live view of the log.
+  void OnRows(std::function<void(const std::string& row)> observer) { observer_ = std::move(observer); }
 
  private:
   std::ofstream out_;
+  std::ostringstream pending_;
+  std::function<void(const std::string&)> observer_;
 };
 
 /// The files of one run: trajectory.csv, objective.csv, summary.json, figure.svg
