@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   umbra::supervisor::AddSuperviseCommand(app, &exit_code);
   umbra::supervisor::AddStatusCommand(app, &exit_code);
   umbra::supervisor::AddStopCommand(app, &exit_code);
+  umbra::supervisor::AddDashboardCommand(app, &exit_code);
 #endif
 #ifdef UMBRA_WITH_SECURITY
   umbra::cli::AddKeysCommand(app, &exit_code);

@@ -202,7 +202,10 @@ int RunLaunch(const LaunchOptions& o) {
     options.on_mission = [&live](const Scenario& s, std::uint32_t version, double t_s) {
       live->OnMission(s, version, t_s);
     };
-    options.next_mission = [&live] { return live->TakeMissionChange(); };
+    options.next_mission = [&live]() -> std::optional<MissionChange> {
+      if (auto change = live->TakeMissionChange()) return MissionChange{std::move(*change)};
+      return std::nullopt;
+    };
   }
   SupervisionResult initial;
   run.WriteSummary(RunSummary(scenario, "launch", initial, fleet.AgentPids()));

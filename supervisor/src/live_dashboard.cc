@@ -37,12 +37,14 @@ json OrNull(double value, bool known) { return known ? json(value) : json(nullpt
 
 }  // namespace
 
-LiveDashboard::LiveDashboard(const dashboard::ServerOptions& options, TeamMonitor& monitor, std::atomic<bool>& stop)
-    : monitor_(monitor), stop_(stop) {
+LiveDashboard::LiveDashboard(const dashboard::ServerOptions& options, TeamMonitor& monitor, std::atomic<bool>& stop,
+                             bool control)
+    : monitor_(monitor), stop_(stop), control_(control) {
   server_ = std::make_unique<dashboard::Server>(
       options, dashboard::Page(),
       [this](std::string_view verb, std::string_view body) { return OnControl(verb, body); });
-  std::fprintf(stderr, "dashboard: %s\n", server_->url().c_str());
+  const std::string url = server_->url();
+  std::fprintf(stderr, "dashboard: %s\n", control ? url.c_str() : url.substr(0, url.find('?')).c_str());
 }
 
 LiveDashboard::~LiveDashboard() = default;
@@ -220,6 +222,7 @@ void LiveDashboard::NoteChanges(const LiveFrame& frame) {
 }
 
 dashboard::Reply LiveDashboard::OnControl(std::string_view verb, std::string_view body) {
+  if (!control_) return {403, R"({"error":"this dashboard only watches the team"})"};
   const json request = json::parse(body, nullptr, false);
   if (request.is_discarded() || !request.is_object()) return {400, R"({"error":"the body must be a JSON object"})"};
   if (verb == "command") return OnCommand(request);

@@ -23,7 +23,10 @@ class LiveDashboard {
   /// Starts the server and prints its URL (with the token) on stderr.
   /// `stop` is set by the page's "stop" action (the run ends as on Ctrl-C).
   /// Throws std::runtime_error when the address cannot be bound.
-  LiveDashboard(const dashboard::ServerOptions& options, TeamMonitor& monitor, std::atomic<bool>& stop);
+  /// Without `control` (a dashboard that only watches) the URL is printed
+  /// without the token and every control request is refused (403).
+  LiveDashboard(const dashboard::ServerOptions& options, TeamMonitor& monitor, std::atomic<bool>& stop,
+                bool control = true);
   ~LiveDashboard();
 
   /// The mission the team now runs (kept and sent to every page).
@@ -47,6 +50,7 @@ class LiveDashboard {
 
   TeamMonitor& monitor_;
   std::atomic<bool>& stop_;
+  const bool control_;
   std::mutex mutex_;  ///< guards scenario_ (the server thread reads it)
   std::shared_ptr<const Scenario> scenario_;
   std::map<RobotId, Vec2> seen_at_;          ///< last frame's positions

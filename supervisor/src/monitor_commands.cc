@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <thread>
@@ -77,11 +78,11 @@ int RunSupervise(const SuperviseOptions& o) {
     if (live) live->OnMission(s, version, t_s);
     if (version != start_version) std::fprintf(stderr, "\nmission version %u from t = %.1f s\n", version, t_s);
   };
-  options.next_mission = [&]() -> std::optional<Scenario> {
-    if (live) {
-      if (auto change = live->TakeMissionChange()) return change;
-    }
-    return watch ? watch->Poll(current, monitor.LatestPoses()) : std::nullopt;
+  options.next_mission = [&]() -> std::optional<MissionChange> {
+    std::optional<Scenario> change = live ? live->TakeMissionChange() : std::nullopt;
+    if (!change && watch) change = watch->Poll(current, monitor.LatestPoses());
+    if (change) return MissionChange{std::move(*change)};
+    return std::nullopt;
   };
   const SupervisionResult result = Supervise(scenario, start_version, monitor, run.get(), options, stop, {});
   const nlohmann::json summary = RunSummary(scenario, "supervise", result, {});
@@ -126,6 +127,46 @@ int RunStatus(const StatusOptions& o) {
     PrintTable(monitor);
   } while (!o.once && !stop);
   return watchdog.Arm(monitor.Agents().empty() ? report::kNotConverged : report::kConverged, std::chrono::seconds(20));
+}
+
+struct DashboardOptions {
+  DdsFlags dds;
+  std::string listen = "8080";
+};
+
+// `umbra dashboard`: the live page of whatever team runs on the domain, for
+// as long as this runs (Ctrl-C ends it). It follows new mission versions.
+int RunDashboard(const DashboardOptions& o) {
+  TeardownWatchdog watchdog;
+  const dashboard::ServerOptions server = dashboard::ParseDashboardFlag(o.listen);
+  std::atomic<bool> stop{false};
+  const transport::StopTarget stop_on_signal([&stop](int) { stop = true; });
+  const transport::ParticipantOptions participant = o.dds.Resolve("umbra-dashboard", {security::Role::kMonitor, 0});
+  TeamMonitor monitor(participant, TeamMonitor::Access::kReadOnly);
+  LiveDashboard live(server, monitor, stop, /*control=*/false);
+  std::fprintf(stderr, "watching domain %d; waiting for a mission\n", participant.domain_id);
+  std::optional<std::pair<Scenario, std::uint32_t>> mission;
+  while (!stop && !(mission = monitor.LatestMission())) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));  // polling a reader, until Ctrl-C
+  }
+  if (!mission) return watchdog.Arm(report::kConverged, std::chrono::seconds(20));
+  std::uint32_t version = mission->second;
+  SupervisionOptions options;
+  options.hold_s = std::numeric_limits<double>::infinity();
+  options.max_time_s = std::numeric_limits<double>::infinity();
+  options.label = "dashboard";
+  options.on_frame = [&live](const LiveFrame& frame) { live.OnFrame(frame); };
+  options.on_mission = [&](const Scenario& s, std::uint32_t v, double t_s) {
+    version = v;
+    live.OnMission(s, v, t_s);
+  };
+  options.next_mission = [&]() -> std::optional<MissionChange> {
+    auto latest = monitor.LatestMission();
+    if (!latest || latest->second <= version) return std::nullopt;
+    return MissionChange{std::move(latest->first), latest->second};
+  };
+  Supervise(mission->first, mission->second, monitor, nullptr, options, stop, {});
+  return watchdog.Arm(report::kConverged, std::chrono::seconds(20));
 }
 
 struct StopOptions {
@@ -183,6 +224,16 @@ void AddStatusCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--window", o->window_s, "Listening time for --once, s")->check(CLI::PositiveNumber);
   o->dds.AddTo(*cmd);
   SetCallback(cmd, "status", o, exit_code, RunStatus);
+}
+
+void AddDashboardCommand(CLI::App& app, int* exit_code) {
+  auto o = std::make_shared<DashboardOptions>();
+  CLI::App* cmd = app.add_subcommand("dashboard", "Serve a live, read-only page of the team on the domain");
+  cmd->add_option("--listen", o->listen,
+                  "[ADDR:]PORT to serve on (loopback unless ADDR is given; 0: any free port)")
+      ->capture_default_str();
+  o->dds.AddTo(*cmd);
+  SetCallback(cmd, "dashboard", o, exit_code, RunDashboard);
 }
 
 void AddStopCommand(CLI::App& app, int* exit_code) {

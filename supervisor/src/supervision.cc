@@ -74,13 +74,17 @@ bool TeamConverged(const std::map<RobotId, AgentRecord>& agents, double now_s, d
 namespace {
 
 // A new mission version from here on: published, recorded, announced.
-void TakeMission(Scenario next, double t_s, TeamMonitor& monitor, report::RunDirectory* run,
+void TakeMission(MissionChange next, double t_s, TeamMonitor& monitor, report::RunDirectory* run,
                  const SupervisionOptions& options, Scenario& scenario, CoverageProblem& problem,
                  std::uint32_t& mission_version, SupervisionResult& result) {
-  scenario = std::move(next);
+  scenario = std::move(next.scenario);
   problem = MakeProblem(scenario);
-  ++mission_version;
-  monitor.PublishMission(scenario, mission_version, 0);  // start at once, from where they are
+  if (next.heard_version == 0) {
+    ++mission_version;
+    monitor.PublishMission(scenario, mission_version, 0);  // start at once, from where they are
+  } else {
+    mission_version = next.heard_version;
+  }
   result.missions.emplace_back(t_s, mission_version);
   if (run) run->RecordMission(mission_version, t_s, ScenarioToYaml(scenario));
   if (options.on_mission) options.on_mission(scenario, mission_version, t_s);
@@ -119,7 +123,7 @@ SupervisionResult Supervise(const Scenario& first_scenario, std::uint32_t first_
     if (options.expected_now) expected = options.expected_now();
     Record(monitor, start_s, run, result, track_index, robot_index, exposure);
     if (options.next_mission) {
-      if (std::optional<Scenario> next = options.next_mission()) {
+      if (std::optional<MissionChange> next = options.next_mission()) {
         TakeMission(std::move(*next), result.time_s, monitor, run, options, scenario, problem, mission_version, result);
         converged_since_s = -1.0;
       }

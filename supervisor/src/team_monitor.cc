@@ -50,10 +50,25 @@ TeamMonitor::TeamMonitor(const transport::ParticipantOptions& options, Access ac
     }
   };
   state_reader_ = participant_.CreateReader<msg::AgentState>(std::move(on_state));
+  if (access == Access::kReadOnly) {
+    transport::ReaderCallbacks<msg::Mission> on_mission;
+    on_mission.on_data = [this](const msg::Mission& m, const transport::SampleMeta&) {
+      Scenario scenario = transport::FromMessage(m);  // the reader validated it
+      std::lock_guard lock(mutex_);
+      if (!latest_mission_ || m.version() > latest_mission_->second) latest_mission_.emplace(std::move(scenario), m.version());
+    };
+    mission_reader_ = participant_.CreateReader<msg::Mission>(std::move(on_mission));
+  }
+}
+
+std::optional<std::pair<Scenario, std::uint32_t>> TeamMonitor::LatestMission() const {
+  std::lock_guard lock(mutex_);
+  return latest_mission_;
 }
 
 TeamMonitor::~TeamMonitor() {
   // Readers first: their callbacks use the mutex and maps declared after them.
+  mission_reader_.reset();
   state_reader_.reset();
   pose_reader_.reset();
 }

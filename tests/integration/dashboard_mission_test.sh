@@ -5,7 +5,9 @@
 # nothing; the good one becomes the next mission version, recorded in the run
 # directory (missions/) with every robot starting where it was; every agent
 # follows it; and the team ends where `umbra simulate` of that recorded
-# mission ends (within 1e-3 of the region's diameter).
+# mission ends (within 1e-3 of the region's diameter). A standalone
+# `umbra dashboard` on the domain shows the same team, follows the new
+# version, and refuses control.
 #
 #   dashboard_mission_test.sh UMBRA_BINARY SCENARIO.yaml DOMAIN COMPARE_RUNS.py
 set -euo pipefail
@@ -17,8 +19,10 @@ compare=${4:?}
 
 work=$(mktemp -d "${TMPDIR:-/tmp}/umbra-dashboard-mission.XXXXXX")
 launch_pid=""
+watcher_pid=""
 cleanup() {
   if [[ -n "$launch_pid" ]] && kill -0 "$launch_pid" 2>/dev/null; then kill -INT "$launch_pid"; wait "$launch_pid" || true; fi
+  if [[ -n "$watcher_pid" ]] && kill -0 "$watcher_pid" 2>/dev/null; then kill -INT "$watcher_pid"; wait "$watcher_pid" || true; fi
   rm -rf "$work"
 }
 trap cleanup EXIT
@@ -40,10 +44,16 @@ url=$(grep -o 'http://127.0.0.1:[0-9]*/?token=[0-9a-f]*' "$work/launch.err" | he
 base=${url%%/?token=*}
 token=${url##*token=}
 
-frame() { curl -s --max-time 2 "$base/api/frame"; }
-# Every robot live on mission version $1.
+UMBRA_DOMAIN=$domain "$umbra" dashboard --listen 0 >"$work/watcher.out" 2>"$work/watcher.err" &
+watcher_pid=$!
+wait_for 60 grep -q '^dashboard: http://127.0.0.1:' "$work/watcher.err" || { cat "$work/watcher.err"; exit 1; }
+watcher=$(grep -o 'http://127.0.0.1:[0-9]*' "$work/watcher.err" | head -n 1)
+grep -q 'token' "$work/watcher.err" && fail "the watching dashboard printed a token"
+
+frame() { curl -s --max-time 2 "${1:-$base}/api/frame"; }
+# Every robot live on mission version $1 (in the frames of dashboard $2).
 all_on() {
-  frame | python3 -c '
+  frame "${2:-}" | python3 -c '
 import json, sys
 f = json.load(sys.stdin) or {}
 robots = f.get("robots", [])
@@ -73,6 +83,13 @@ code=$(post "$edit")
 [[ "$code" == 202 ]] || fail "the edit answered $code: $(cat "$work/reply.json")"
 second=$((first + 1))
 wait_for 60 all_on "$second" || fail "not every agent took mission version $second: $(frame | head -c 600)"
+wait_for 30 all_on "$second" "$watcher" || fail "the watching dashboard did not follow version $second: $(frame "$watcher" | head -c 300)"
+code=$(curl -s -o /dev/null -w '%{http_code}' -X POST -H "X-Umbra-Token: $token" -d '{"action":"stop"}' "$watcher/api/command")
+[[ "$code" == 403 ]] || fail "the watching dashboard answered $code to a stop"
+kill -INT "$watcher_pid"
+wait "$watcher_pid" && status=0 || status=$?
+watcher_pid=""
+[[ $status -eq 0 ]] || fail "umbra dashboard exited $status on Ctrl-C: $(tail -n 3 "$work/watcher.err")"
 
 wait "$launch_pid" && status=0 || status=$?
 launch_pid=""

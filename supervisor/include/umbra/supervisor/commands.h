@@ -11,5 +11,7 @@ void AddLaunchCommand(CLI::App& app, int* exit_code);
 void AddSuperviseCommand(CLI::App& app, int* exit_code);
 void AddStatusCommand(CLI::App& app, int* exit_code);
 void AddStopCommand(CLI::App& app, int* exit_code);
+/// `umbra dashboard`: a live, read-only page of the team on a domain.
+void AddDashboardCommand(CLI::App& app, int* exit_code);
 
 }  // namespace umbra::supervisor

@@ -33,6 +33,14 @@ struct LiveFrame {
   const Evaluation* evaluation = nullptr;  ///< null before any position
 };
 
+/// A mission the team takes during a run.
+struct MissionChange {
+  Scenario scenario;
+  /// 0: a change made here, published as the next version; else the version
+  /// already published by someone else (a watching dashboard).
+  std::uint32_t heard_version = 0;
+};
+
 struct SupervisionOptions {
   /// Every live agent must report converged for this long, s.
   double hold_s = 2.0;
@@ -60,9 +68,9 @@ struct SupervisionOptions {
   std::function<void(const LiveFrame&)> on_frame;
   /// When set, polled every tick: a new mission (already validated, its
   /// robots' starts where they are now) that the team takes from here. The
-  /// loop publishes it as the next version, records it (missions/), and from
-  /// then on judges H and convergence by it.
-  std::function<std::optional<Scenario>()> next_mission;
+  /// loop records it (missions/), and from then on judges H and convergence
+  /// by it; it publishes it as the next version unless it was heard.
+  std::function<std::optional<MissionChange>()> next_mission;
   /// When set, runs for every mission version published (the first included).
   std::function<void(const Scenario&, std::uint32_t version, double t_s)> on_mission;
 };

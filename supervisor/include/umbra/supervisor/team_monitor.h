@@ -8,6 +8,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -82,6 +83,9 @@ class TeamMonitor {
   std::map<RobotId, Vec2> LatestPoses() const;
   /// The latest state of every agent heard (dead ones flagged).
   std::map<RobotId, AgentRecord> Agents() const;
+  /// Read-only monitors only (a supervisor does not listen to itself): the
+  /// newest mission version heard on the domain, or none yet.
+  std::optional<std::pair<Scenario, std::uint32_t>> LatestMission() const;
   /// Seconds since the monitor started.
   double NowS() const;
   std::string guid() const { return participant_.guid(); }
@@ -92,12 +96,14 @@ class TeamMonitor {
   std::unique_ptr<transport::Writer<msg::SupervisorCommand>> command_writer_;
   std::unique_ptr<transport::Reader<msg::Pose>> pose_reader_;
   std::unique_ptr<transport::Reader<msg::AgentState>> state_reader_;
+  std::unique_ptr<transport::Reader<msg::Mission>> mission_reader_;
 
   mutable std::mutex mutex_;
   std::vector<PoseSample> pending_poses_;
   std::vector<AgentRecord> pending_states_;
   std::map<RobotId, Vec2> latest_poses_;
   std::map<RobotId, AgentRecord> agents_;
+  std::optional<std::pair<Scenario, std::uint32_t>> latest_mission_;
   std::atomic<std::uint64_t> command_seq_{0};  // the dashboard sends from its own thread
   const std::chrono::steady_clock::time_point epoch_ = std::chrono::steady_clock::now();
 };
