@@ -8,6 +8,7 @@
 #include "umbra/dashboard/page.h"
 #include "scenario_watch.h"
 #include "umbra/report/json_encoding.h"
+#include "umbra/transport/convert.h"
 
 namespace umbra::supervisor {
 namespace {
@@ -184,6 +185,7 @@ void LiveDashboard::OnFrame(const LiveFrame& frame) {
   }
   const Evaluation* e = frame.evaluation;
   const json out = {{"t", frame.t_s},
+                    {"stamp_unix_s", 1e-9 * static_cast<double>(transport::NowNs())},
                     {"version", frame.mission_version},
                     {"H", e ? e->H : 0.0},
                     {"coverage_term", e ? scenario->k1 * e->coverage : 0.0},
