@@ -47,6 +47,13 @@ add_test(NAME dashboard_mission
 set_tests_properties(dashboard_mission PROPERTIES LABELS integration TIMEOUT 400
   RESOURCE_LOCK umbra_team ENVIRONMENT "SKIP_DEFAULT_XML_FILE=1;UMBRA_TRANSPORT=local")
 
+# The dashboard's server under misuse while the team runs, domain 179.
+add_test(NAME dashboard_abuse
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dashboard_abuse_test.sh $<TARGET_FILE:umbra>
+          ${PROJECT_SOURCE_DIR}/scenarios/paper-fig3a.yaml 179 ${PROJECT_SOURCE_DIR}/scripts/compare_runs.py)
+set_tests_properties(dashboard_abuse PROPERTIES LABELS integration TIMEOUT 300
+  RESOURCE_LOCK umbra_team ENVIRONMENT "SKIP_DEFAULT_XML_FILE=1;UMBRA_TRANSPORT=local")
+
 # Robots with bodies on a pile-up mission with 10% loss, through umbra launch (domains 70-72).
 # One team at a time (they ran alone, RUN_SERIAL, until the default mission's
 # test accepted every end simulate reaches from starts within 1 cm: under a
