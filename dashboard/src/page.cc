@@ -59,7 +59,7 @@ stream: <span id="link">connecting</span></p>
 <table id="components"><thead><tr><th>kind</th><th>x m</th><th>y m</th><th>weight</th></tr></thead><tbody></tbody></table>
 </div>
 <table id="agents"><thead><tr><th>id</th><th>state</th><th>|d| m</th><th>converged</th>
-<th>heard s ago</th><th>version</th><th></th></tr></thead><tbody></tbody></table></div>
+<th>heard s ago</th><th>version</th><th>contacts</th><th>restarts</th><th></th></tr></thead><tbody></tbody></table></div>
 </div>
 <script src="/boot.js"></script>
 <script>
@@ -197,7 +197,8 @@ constexpr std::string_view kScript = R"js(
     var rows = f.robots.map(function (r) {
       var tr = document.createElement('tr');
       var cells = [String(r.id), r.state, r.d === null ? '-' : r.d.toExponential(2), r.converged ? 'yes' : 'no',
-                   r.heard_ago === null ? '-' : r.heard_ago.toFixed(1), r.version === null ? '-' : String(r.version)];
+                   r.heard_ago === null ? '-' : r.heard_ago.toFixed(1), r.version === null ? '-' : String(r.version),
+                   r.contacts.join(' '), String(r.restarts)];
       cells.forEach(function (c, k) {
         var td = document.createElement('td'); td.textContent = c;
         if (k === 1) td.className = r.state;

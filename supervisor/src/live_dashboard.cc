@@ -181,6 +181,8 @@ void LiveDashboard::OnFrame(const LiveFrame& frame) {
                       {"d", OrNull(agent ? agent->direction_m : 0.0, agent != nullptr)},
                       {"heard_ago", OrNull(agent ? frame.now_s - agent->heard_s : 0.0, agent != nullptr)},
                       {"version", agent ? json(agent->mission_version) : json(nullptr)},
+                      {"contacts", agent ? json(agent->contacts) : json::array()},
+                      {"restarts", restarts_.contains(id) ? restarts_.at(id) : 0},
                       {"cell", cell == cells.end() ? json(nullptr) : report::ToJson(*cell->second)}});
   }
   const Evaluation* e = frame.evaluation;
@@ -209,7 +211,10 @@ void LiveDashboard::NoteChanges(const LiveFrame& frame) {
     const std::string state = StateOf(&agent, frame);
     std::string& shown = state_of_[id];
     std::string& writer = writer_of_[id];
-    if (!writer.empty() && writer != agent.writer_guid) OnEvent(frame.t_s, "robot " + id.ToString() + " restarted");
+    if (!writer.empty() && writer != agent.writer_guid) {
+      ++restarts_[id];
+      OnEvent(frame.t_s, "robot " + id.ToString() + " restarted");
+    }
     writer = agent.writer_guid;
     if (shown != state) {
       if (state == "lost" || state == "stale") OnEvent(frame.t_s, "robot " + id.ToString() + " " + state);

@@ -57,6 +57,7 @@ class LiveDashboard {
   std::optional<Scenario> pending_mission_;
   std::map<RobotId, std::string> state_of_;    ///< last state shown per robot
   std::map<RobotId, std::string> writer_of_;   ///< to see restarts
+  std::map<RobotId, int> restarts_;
   bool converged_shown_ = false;
   std::unique_ptr<dashboard::Server> server_;  ///< last: stopped first
 };

@@ -35,6 +35,7 @@ TeamMonitor::TeamMonitor(const transport::ParticipantOptions& options, Access ac
     r.converged = s.converged();
     r.kkt = s.kkt();
     r.active_edges.assign(s.active_edges().begin(), s.active_edges().end());
+    r.contacts.assign(s.contacts().begin(), s.contacts().end());
     r.mission_version = s.mission_version();
     r.seq = s.seq();
     r.heard_s = NowS();

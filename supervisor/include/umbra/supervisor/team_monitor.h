@@ -28,6 +28,7 @@ struct AgentRecord {
   bool converged = false;
   bool kkt = false;
   std::vector<int> active_edges;
+  std::vector<int> contacts;     ///< ids of the robots it touches
   std::uint32_t mission_version = 0;
   std::uint64_t seq = 0;
   double heard_s = 0.0;          ///< monitor clock (s since the monitor started)
