@@ -65,6 +65,12 @@ class Client {
     }
     return true;
   }
+  /// Reads and throws away whatever has arrived, without waiting.
+  void Drain() {
+    char chunk[65536];
+    while (::recv(fd_, chunk, sizeof chunk, MSG_DONTWAIT) > 0) {
+    }
+  }
   /// Reads a whole response (the server closes after each one).
   std::string Response(std::chrono::milliseconds within = std::chrono::seconds(5)) {
     ReadUntil([this](const std::string&) { return closed_; }, within);
@@ -255,12 +261,19 @@ TEST(DashboardServer, AClientThatNeverReadsIsDroppedAndDoesNotHoldTheOthers) {
   // Once the socket's buffers are full, the stuck client's write times out
   // and it is dropped (frames go on arriving meanwhile, as in a run).
   int published = 0;
+  auto next_frame = Clock::now();
   EXPECT_TRUE(Eventually(
       [&] {
-        if (published < 2000) server.PublishFrame("{\"pad\":\"" + filler + "\"}"), ++published;
+        if (Clock::now() >= next_frame) {  // 200 frames a second of 200 kB: a heavy run's stream
+          server.PublishFrame("{\"pad\":\"" + filler + "\"}");
+          ++published;
+          next_frame += std::chrono::milliseconds(5);
+        }
+        reader.Drain();  // the other client goes on reading
         return server.stream_clients() == 1;
       },
-      std::chrono::seconds(10)));
+      std::chrono::seconds(10)))
+      << published << " frames published, " << server.stream_clients() << " stream clients";
 }
 
 TEST(DashboardServer, ARequestThatNeverCompletesIsClosedAfterTheTimeout) {
