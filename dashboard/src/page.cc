@@ -29,14 +29,10 @@ th { background: #f5f5f5; }
 #control-error { color: #c62828; font-size: 13px; }
 #components input { width: 64px; }
 </style>
-<script>
-window.onerror = function (message, source, line, column) {
-  var b = document.body || document.documentElement;
-  var prev = b.getAttribute('data-errors') || '';
-  var text = String(message) + ' (line ' + line + ':' + column + ')';
-  b.setAttribute('data-errors', prev ? prev + ' | ' + text : text);
-};
-</script>
+<script>)html";
+
+// After report::kErrorCatcher.
+constexpr std::string_view kHeadEnd = R"html(</script>
 </head>
 <body data-ready="0" data-frames="0">
 <h1>Umbra live: <span id="name">waiting for the mission</span></h1>
@@ -295,6 +291,8 @@ constexpr std::string_view kScript = R"js(
 
 std::string Page() {
   std::string page(kHead);
+  page += report::kErrorCatcher;
+  page += kHeadEnd;
   page += report::kMapScript;
   page += kScript;
   page += "</script>\n</body>\n</html>\n";

@@ -248,7 +248,7 @@ std::string RenderReplay(const Scenario& scenario, const ReplayInput& input,
   const std::string title = EscapeHtml(options.title.empty() ? scenario.name : options.title);
   std::ostringstream out;
   out << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << title
-      << " - Umbra replay</title>" << detail::kReplayHead << "</head>\n"
+      << " - Umbra replay</title>" << detail::kReplayHead << kErrorCatcher << detail::kReplayHeadEnd << "</head>\n"
       << "<body data-robots=\"" << frames.ids.size() << "\" data-frames=\"" << frames.t_s.size()
       << "\" data-errors=\"\">\n<h1>" << title << "</h1>\n"
       << "<p class=\"info\"><span id=\"robot-count\"></span> robots, <span "

@@ -20,15 +20,9 @@ h1 { font-size: 18px; margin: 0 0 6px 0; }
 .controls input[type=range] { flex: 1; }
 canvas { display: block; border: 1px solid #ccc; margin-bottom: 8px; }
 </style>
-<script>
-window.onerror = function (message, source, line, column) {
-  var b = document.body || document.documentElement;
-  var prev = b.getAttribute('data-errors') || '';
-  var text = String(message) + ' (line ' + line + ':' + column + ')';
-  b.setAttribute('data-errors', prev ? prev + ' | ' + text : text);
-};
-window.addEventListener('unhandledrejection', function (e) { window.onerror(String(e.reason), '', 0, 0); });
-</script>
+<script>)html";
+// Then report::kErrorCatcher, then this.
+inline constexpr std::string_view kReplayHeadEnd = R"html(</script>
 )html";
 
 // After the embedded data (<script type="application/json" id="replay-data">).

@@ -7,6 +7,7 @@
 #
 #   dashboard_abuse_test.sh UMBRA_BINARY SCENARIO.yaml DOMAIN COMPARE_RUNS.py
 set -euo pipefail
+source "$(dirname "$0")/test_lib.sh"
 umbra=${1:?usage: $0 UMBRA_BINARY SCENARIO.yaml DOMAIN COMPARE_RUNS.py}
 scenario=${2:?}
 domain=${3:?}
@@ -14,21 +15,14 @@ compare=${4:?}
 work=$(mktemp -d "${TMPDIR:-/tmp}/umbra-dashboard-abuse.XXXXXX")
 launch_pid=""
 cleanup() {
-  if [[ -n "$launch_pid" ]] && kill -0 "$launch_pid" 2>/dev/null; then kill -INT "$launch_pid"; wait "$launch_pid" || true; fi
+  stop_started "$launch_pid"
   rm -rf "$work"
 }
 trap cleanup EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 
-UMBRA_DOMAIN=$domain "$umbra" launch "$scenario" --out "$work/run" --quiet --dashboard 0 \
-  >"$work/launch.out" 2>"$work/launch.err" &
-launch_pid=$!
-deadline=$((SECONDS + 60))
-until grep -q '^dashboard: http://127.0.0.1:' "$work/launch.err"; do
-  (( SECONDS < deadline )) || fail "no dashboard URL: $(cat "$work/launch.err")"
-  sleep 0.2  # polling the log, with a deadline
-done
-port=$(grep -o 'http://127.0.0.1:[0-9]*' "$work/launch.err" | head -n 1 | sed 's/.*://')
+start_launch "$umbra" "$scenario" "$domain" "$work"
+port=${base##*:}
 
 python3 - "$port" <<'PY' || fail "the server misbehaved under misuse"
 import socket, sys, time

@@ -15,14 +15,8 @@ umbra=${1:?usage: $0 UMBRA_BINARY SCENARIO.yaml DOMAIN}
 scenario=${2:?usage: $0 UMBRA_BINARY SCENARIO.yaml DOMAIN}
 domain=${3:?usage: $0 UMBRA_BINARY SCENARIO.yaml DOMAIN}
 
-browser=""
-for candidate in chromium chromium-browser google-chrome; do
-  if command -v "$candidate" >/dev/null 2>&1; then browser=$(command -v "$candidate"); break; fi
-done
-if [[ -z "$browser" ]]; then
-  echo "SKIP: no chromium found on PATH"
-  exit 77
-fi
+source "$(dirname "$0")/test_lib.sh"
+find_browser
 
 # The browser needs the page's server, so it cannot go without a network:
 # the whole test runs in a network namespace of its own (only its loopback)
@@ -34,32 +28,15 @@ fi
 work=$(mktemp -d "${TMPDIR:-/tmp}/umbra-dashboard-browser.XXXXXX")
 launch_pid=""
 cleanup() {
-  if [[ -n "$launch_pid" ]] && kill -0 "$launch_pid" 2>/dev/null; then kill -INT "$launch_pid"; wait "$launch_pid" || true; fi
+  stop_started "$launch_pid"
   rm -rf "$work"
 }
 trap cleanup EXIT
-[[ -n "${UMBRA_KEEP_WORK:-}" ]] && trap - EXIT
 failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 
-# Polls until the command succeeds, for at most $1 seconds (a condition with a
-# deadline; the 0.2 s is the polling period).
-wait_for() {
-  local deadline=$((SECONDS + $1)); shift
-  until "$@"; do
-    (( SECONDS < deadline )) || return 1
-    sleep 0.2
-  done
-}
-
 { cat "$scenario"; printf 'faults:\n  - {at_s: 8, kill: 3}\n  - {at_s: 16, restart: 3}\n'; } > "$work/mission.yaml"
-UMBRA_DOMAIN=$domain "$umbra" launch "$work/mission.yaml" --out "$work/run" --quiet --dashboard 0 \
-  >"$work/launch.out" 2>"$work/launch.err" &
-launch_pid=$!
-wait_for 60 grep -q '^dashboard: http://127.0.0.1:' "$work/launch.err" || { cat "$work/launch.err"; exit 1; }
-url=$(grep -o 'http://127.0.0.1:[0-9]*/?token=[0-9a-f]*' "$work/launch.err" | head -n 1)
-base=${url%%/?token=*}
-token=${url##*token=}
+start_launch "$umbra" "$work/mission.yaml" "$domain" "$work"
 echo "dashboard at $base"
 
 # The state of robot $1 in the server's latest frame (what the page draws).

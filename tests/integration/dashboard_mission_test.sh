@@ -11,6 +11,7 @@
 #
 #   dashboard_mission_test.sh UMBRA_BINARY SCENARIO.yaml DOMAIN COMPARE_RUNS.py
 set -euo pipefail
+source "$(dirname "$0")/test_lib.sh"
 
 umbra=${1:?usage: $0 UMBRA_BINARY SCENARIO.yaml DOMAIN COMPARE_RUNS.py}
 scenario=${2:?}
@@ -21,28 +22,15 @@ work=$(mktemp -d "${TMPDIR:-/tmp}/umbra-dashboard-mission.XXXXXX")
 launch_pid=""
 watcher_pid=""
 cleanup() {
-  if [[ -n "$launch_pid" ]] && kill -0 "$launch_pid" 2>/dev/null; then kill -INT "$launch_pid"; wait "$launch_pid" || true; fi
-  if [[ -n "$watcher_pid" ]] && kill -0 "$watcher_pid" 2>/dev/null; then kill -INT "$watcher_pid"; wait "$watcher_pid" || true; fi
+  stop_started "$launch_pid"
+  stop_started "$watcher_pid"
   rm -rf "$work"
 }
 trap cleanup EXIT
 failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-wait_for() {  # wait_for SECONDS COMMAND...: polls every 0.2 s until it succeeds
-  local deadline=$((SECONDS + $1)); shift
-  until "$@"; do
-    (( SECONDS < deadline )) || return 1
-    sleep 0.2
-  done
-}
 
-UMBRA_DOMAIN=$domain "$umbra" launch "$scenario" --out "$work/run" --quiet --dashboard 0 \
-  >"$work/launch.out" 2>"$work/launch.err" &
-launch_pid=$!
-wait_for 60 grep -q '^dashboard: http://127.0.0.1:' "$work/launch.err" || { cat "$work/launch.err"; exit 1; }
-url=$(grep -o 'http://127.0.0.1:[0-9]*/?token=[0-9a-f]*' "$work/launch.err" | head -n 1)
-base=${url%%/?token=*}
-token=${url##*token=}
+start_launch "$umbra" "$scenario" "$domain" "$work"
 
 UMBRA_DOMAIN=$domain "$umbra" dashboard --listen 0 >"$work/watcher.out" 2>"$work/watcher.err" &
 watcher_pid=$!

@@ -14,14 +14,8 @@ scenario=${2:?usage: $0 UMBRA_BINARY SCENARIO.yaml}
 # The page's frame bound (ReplayOptions::max_frames).
 readonly kMaxFrames=2000
 
-browser=""
-for candidate in chromium chromium-browser google-chrome; do
-  if command -v "$candidate" >/dev/null 2>&1; then browser=$(command -v "$candidate"); break; fi
-done
-if [[ -z "$browser" ]]; then
-  echo "SKIP: no chromium found on PATH"
-  exit 77
-fi
+source "$(dirname "$0")/test_lib.sh"
+find_browser
 
 work=$(mktemp -d "${TMPDIR:-/tmp}/umbra-replay-browser.XXXXXX")
 trap 'rm -rf "$work"' EXIT

@@ -6,6 +6,19 @@
 
 namespace umbra::report {
 
+/// Catches every later script error (syntax errors of the main script
+/// included) into <body data-errors>, which the browser tests read. Goes in
+/// <head>, before any other script.
+inline constexpr std::string_view kErrorCatcher = R"js(
+window.onerror = function (message, source, line, column) {
+  var b = document.body || document.documentElement;
+  var prev = b.getAttribute('data-errors') || '';
+  var text = String(message) + ' (line ' + line + ':' + column + ')';
+  b.setAttribute('data-errors', prev ? prev + ' | ' + text : text);
+};
+window.addEventListener('unhandledrejection', function (e) { window.onerror(String(e.reason), '', 0, 0); });
+)js";
+
 /// Defines `UmbraMap(canvas, region, width)`: a canvas sized to the region's
 /// box (y up, metres to CSS pixels) and the drawing of region, Voronoi cells,
 /// density means (▽ interest, △ avoid), σ ellipses, bodies with contact bars
