@@ -47,6 +47,13 @@ add_test(NAME dashboard_mission
 set_tests_properties(dashboard_mission PROPERTIES LABELS integration TIMEOUT 400
   RESOURCE_LOCK umbra_team ENVIRONMENT "SKIP_DEFAULT_XML_FILE=1;UMBRA_TRANSPORT=local")
 
+# The page's mission editor driven in headless Chromium (drag, publish, a refused k2, stop), domain 182.
+add_test(NAME dashboard_editor
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/dashboard_editor_test.py $<TARGET_FILE:umbra>
+          ${PROJECT_SOURCE_DIR}/scenarios/paper-fig3a.yaml 182)
+set_tests_properties(dashboard_editor PROPERTIES LABELS integration SKIP_RETURN_CODE 77 TIMEOUT 300
+  RESOURCE_LOCK umbra_team ENVIRONMENT "SKIP_DEFAULT_XML_FILE=1;UMBRA_TRANSPORT=local")
+
 # The dashboard's server under misuse while the team runs, domain 179.
 add_test(NAME dashboard_abuse
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dashboard_abuse_test.sh $<TARGET_FILE:umbra>
