@@ -76,9 +76,10 @@ namespace {
 // A new mission version from here on: published, recorded, announced.
 void TakeMission(MissionChange next, double t_s, TeamMonitor& monitor, report::RunDirectory* run,
                  const SupervisionOptions& options, Scenario& scenario, CoverageProblem& problem,
-                 std::uint32_t& mission_version, SupervisionResult& result) {
+                 PathExposure& exposure, std::uint32_t& mission_version, SupervisionResult& result) {
   scenario = std::move(next.scenario);
   problem = MakeProblem(scenario);
+  exposure.SetDensity(problem.avoid);
   if (next.heard_version == 0) {
     ++mission_version;
     monitor.PublishMission(scenario, mission_version, 0);  // start at once, from where they are
@@ -124,7 +125,8 @@ SupervisionResult Supervise(const Scenario& first_scenario, std::uint32_t first_
     Record(monitor, start_s, run, result, track_index, robot_index, exposure);
     if (options.next_mission) {
       if (std::optional<MissionChange> next = options.next_mission()) {
-        TakeMission(std::move(*next), result.time_s, monitor, run, options, scenario, problem, mission_version, result);
+        TakeMission(std::move(*next), result.time_s, monitor, run, options, scenario, problem, exposure, mission_version,
+                    result);
         converged_since_s = -1.0;
       }
     }

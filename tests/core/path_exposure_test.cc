@@ -54,6 +54,17 @@ TEST(PathExposure, RobotStandingStillOnTheFloorAccruesFloorTimesTime) {
   EXPECT_DOUBLE_EQ(exposure.rate(), 0.25);
 }
 
+TEST(PathExposure, ANewDensityCountsFromTheNextSampleAndKeepsWhatWasAccumulated) {
+  PathExposure exposure(Observer(0.25), 1);
+  const Vec2 far(100.0, 0.0);
+  exposure.Sample(0, 0.0, far);
+  exposure.Sample(0, 4.0, far);  // 0.25 for 4 s
+  exposure.SetDensity(Observer(1.0));
+  EXPECT_DOUBLE_EQ(exposure.Sample(0, 6.0, far), 1.0);  // (0.25 + 1) / 2 for 2 s across the change
+  exposure.Sample(0, 10.0, far);                        // 1 for 4 s
+  EXPECT_DOUBLE_EQ(exposure.cumulative(0), 1.0 + 1.25 + 4.0);
+}
+
 TEST(PathExposure, SampleOlderThanTheLastIsNotIntegrated) {
   PathExposure exposure(Observer(), 1);
   exposure.Sample(0, 0.0, Vec2(1.0, 0.0));

@@ -23,6 +23,10 @@ class PathExposure {
   double Sample(std::size_t index, double t_s, const Vec2& position);
   /// The same for a φ2 value already known (AgentTerms::point_exposure).
   void SampleValue(std::size_t index, double t_s, double phi2);
+  /// φ2 is `avoid` from the next sample on (a new mission version during a
+  /// run); what was accumulated stays, and the interval across the change
+  /// is integrated between the old value and the new.
+  void SetDensity(PreparedMixture avoid) { avoid_ = std::move(avoid); }
 
   /// X_i, φ2 units·s: 0 until the robot's second sample.
   double cumulative(std::size_t index) const { return robots_.at(index).cumulative; }
