@@ -276,6 +276,11 @@ constexpr std::string_view kScript = R"js(
 
   // The state when the page was served, so that it draws before its load event.
   var boot = window.UMBRA_BOOT || {};
+  // The curve before this page was opened (the supervisor keeps it once a second).
+  series = ((boot.kept || {}).history || []).map(function (row) {
+    return {t: row[0], H: row[1], coverage_term: row[2], exposure_term: row[3]};
+  });
+  body.setAttribute('data-history', String(series.length));
   if (boot.mission) onMission(boot.mission);
   if (boot.mission && boot.frame) onFrame(boot.frame);
   var stream = new EventSource('/events');

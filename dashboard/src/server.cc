@@ -1,6 +1,9 @@
 #include "umbra/dashboard/server.h"
 
+#include <algorithm>
 #include <atomic>
+#include <cctype>
+#include <map>
 #include <optional>
 #include <utility>
 #include <boost/asio.hpp>
@@ -111,6 +114,7 @@ struct detail::ServerImpl {
   std::string mission;
   std::string frame;
   std::deque<std::string> events;
+  std::map<std::string, std::string> kept;  ///< GET /api/<name>
   std::list<std::weak_ptr<Session>> sessions;
   std::list<std::shared_ptr<Session>> streams;
 
@@ -191,12 +195,18 @@ class Session : public std::enable_shared_from_this<Session> {
       }
       if (path == "/events") return StartStream();
       if (path == "/boot.js") {  // the page's first picture, before its load event
+        std::string kept;
+        for (const auto& [name, json] : server_.kept) kept += (kept.empty() ? "\"" : ", \"") + name + "\": " + json;
         return Respond(http::status::ok, "text/javascript",
                        "window.UMBRA_BOOT = {\"mission\": " + Or(server_.mission) + ", \"frame\": " +
-                           Or(server_.frame) + "};\n");
+                           Or(server_.frame) + ", \"kept\": {" + kept + "}};\n");
       }
       if (path == "/api/frame") return Respond(http::status::ok, "application/json", Or(server_.frame));
       if (path == "/api/mission") return Respond(http::status::ok, "application/json", Or(server_.mission));
+      if (path.starts_with("/api/")) {
+        const auto kept = server_.kept.find(std::string(path.substr(5)));
+        if (kept != server_.kept.end()) return Respond(http::status::ok, "application/json", kept->second);
+      }
       return Respond(http::status::not_found, "application/json", R"({"error":"no such page"})");
     }
     if (request.method() == http::verb::post && path.starts_with("/api/")) {
@@ -370,6 +380,16 @@ void Server::PublishEvent(std::string json) {
     if (impl->events.size() > kKeptEvents) impl->events.pop_front();
     impl->ForEachStream([&](Session& s) { s.Send("event", json); });
   });
+}
+
+void Server::Keep(const std::string& name, std::string json) {
+  const bool plain = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+  });
+  if (!plain || name == "frame" || name == "mission") {
+    throw std::invalid_argument("dashboard: cannot keep a document named '" + name + "'");
+  }
+  net::post(impl_->io, [impl = impl_.get(), name, json = std::move(json)]() mutable { impl->kept[name] = std::move(json); });
 }
 
 std::size_t Server::stream_clients() const { return impl_->stream_count.load(); }

@@ -197,11 +197,30 @@ void LiveDashboard::OnFrame(const LiveFrame& frame) {
                     {"converged", frame.team_converged},
                     {"robots", robots}};
   server_->PublishFrame(out.dump());
+  if (e) KeepHistory(frame.t_s, e->H, scenario->k1 * e->coverage, -scenario->k2 * e->exposure);
   {
     std::lock_guard lock(mutex_);
     seen_at_ = std::move(seen_at);
   }
   NoteChanges(frame);
+}
+
+// Rows at least history_step_s_ apart; when there are kHistoryRows, every
+// other one goes and the step doubles, so a long run keeps its whole curve.
+// The page fetches it (GET /api/history) once it connects; kept once a second.
+void LiveDashboard::KeepHistory(double t_s, double h, double coverage_term, double exposure_term) {
+  constexpr std::size_t kHistoryRows = 2000;
+  if (!history_.empty() && t_s - history_.back()[0] < history_step_s_) return;
+  history_.push_back({t_s, h, coverage_term, exposure_term});
+  if (history_.size() >= kHistoryRows) {
+    std::vector<std::array<double, 4>> halved;
+    for (std::size_t k = 0; k < history_.size(); k += 2) halved.push_back(history_[k]);
+    history_ = std::move(halved);
+    history_step_s_ *= 2.0;
+  }
+  if (t_s - history_kept_at_s_ < 1.0 && history_kept_at_s_ >= 0.0) return;
+  history_kept_at_s_ = t_s;
+  server_->Keep("history", json(history_).dump());
 }
 
 // Events for the page: an agent lost, back, restarted (a new writer), and the

@@ -3,6 +3,7 @@
 // page's control requests into commands.
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <map>
 #include <memory>
@@ -10,6 +11,7 @@
 #include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "umbra/core/scenario.h"
 #include "umbra/dashboard/server.h"
@@ -47,6 +49,7 @@ class LiveDashboard {
   dashboard::Reply OnCommand(const nlohmann::json& request);
   dashboard::Reply OnMissionEdit(const nlohmann::json& request);
   void NoteChanges(const LiveFrame& frame);
+  void KeepHistory(double t_s, double h, double coverage_term, double exposure_term);
 
   TeamMonitor& monitor_;
   std::atomic<bool>& stop_;
@@ -59,6 +62,11 @@ class LiveDashboard {
   std::map<RobotId, std::string> writer_of_;   ///< to see restarts
   std::map<RobotId, int> restarts_;
   bool converged_shown_ = false;
+  /// H and its terms over the run, for a page opened late: [t, H, coverage, exposure]
+  /// rows, halved (every other row dropped) whenever it reaches kHistoryRows.
+  std::vector<std::array<double, 4>> history_;
+  double history_step_s_ = 0.1;
+  double history_kept_at_s_ = -1.0;
   std::unique_ptr<dashboard::Server> server_;  ///< last: stopped first
 };
 

@@ -127,13 +127,14 @@ TEST(DashboardServer, ServesThePageWithAPolicyThatForbidsOtherHosts) {
 
 TEST(DashboardServer, BootScriptCarriesTheKeptMissionAndFrame) {
   Server server({}, "page", nullptr);
-  EXPECT_TRUE(Contains(Get(server.port(), "/boot.js"), R"(window.UMBRA_BOOT = {"mission": null, "frame": null};)"));
+  EXPECT_TRUE(Contains(Get(server.port(), "/boot.js"), R"(window.UMBRA_BOOT = {"mission": null, "frame": null, "kept": {}};)"));
   server.PublishMission(R"({"version":7})");
   server.PublishFrame(R"({"t":3})");
+  server.Keep("history", "[[0,1]]");
   EXPECT_TRUE(Eventually(
       [&] {
         return Contains(Get(server.port(), "/boot.js"),
-                        R"(window.UMBRA_BOOT = {"mission": {"version":7}, "frame": {"t":3}};)");
+                        R"(window.UMBRA_BOOT = {"mission": {"version":7}, "frame": {"t":3}, "kept": {"history": [[0,1]]}};)");
       },
       std::chrono::seconds(5)));
 }
@@ -202,6 +203,16 @@ TEST(DashboardServer, TheStreamSendsTheMissionEventsAndTheNewestFrame) {
   server.PublishFrame(R"({"t":2})");
   EXPECT_TRUE(c.ReadUntil([](const std::string& s) { return Contains(s, "data: {\"t\":2}"); }, std::chrono::seconds(5)));
   EXPECT_TRUE(Contains(c.received(), "data: {\"version\":2}"));
+}
+
+TEST(DashboardServer, KeptDocumentsAreServedByNameAndReplaced) {
+  Server server({}, "page", nullptr);
+  EXPECT_TRUE(Contains(Get(server.port(), "/api/history"), "HTTP/1.1 404"));
+  server.Keep("history", "[1]");
+  server.Keep("history", "[1,2]");
+  EXPECT_TRUE(Eventually([&] { return Contains(Get(server.port(), "/api/history"), "\r\n\r\n[1,2]"); },
+                         std::chrono::seconds(5)));
+  for (const char* bad : {"", "a/b", "frame", "../x"}) EXPECT_THROW(server.Keep(bad, "{}"), std::invalid_argument) << bad;
 }
 
 TEST(DashboardServer, MalformedRequestsGet400AndTheServerKeepsServing) {

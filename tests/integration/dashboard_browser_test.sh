@@ -81,6 +81,7 @@ open_page "$base/" lost
 wait_for 60 state_is 3 live || fail "robot 3 never shown back"
 open_page "$base/" back
 [[ -z "$(attr back data-lost)" ]] || fail "robots still shown lost: '$(attr back data-lost)'"
+(( $(attr back data-history) > 10 )) || fail "a page opened late got $(attr back data-history) rows of H from before it opened"
 for event in "kill robot 3" "restart robot 3" "robot 3 lost" "robot 3 back"; do
   grep -q "$event</div>" "$work/back.dom" || fail "the page's events lack '$event'"
 done

@@ -69,6 +69,10 @@ class Server {
   void PublishMission(std::string json);
   /// One event (JSON); kept (the last 200) and sent to every client.
   void PublishEvent(std::string json);
+  /// Serves `json` at GET /api/<name> from now on (replacing the last one of
+  /// that name). `name` is letters, digits and '_'; throws
+  /// std::invalid_argument otherwise.
+  void Keep(const std::string& name, std::string json);
   /// Stream clients connected now.
   std::size_t stream_clients() const;
 
