@@ -48,6 +48,9 @@ frames, frame_ms, state_ms, first, last = 0, [], [], None, None
 misuse = [0]
 def misuse_loop(port):  # runs until the server goes away
     import socket
+    # An attacker elsewhere spends none of this machine's CPU: this one only gets what the
+    # team leaves (UMBRA_BENCH_MISUSE_NICE, default 19), so what is measured is the server's cost.
+    os.setpriority(os.PRIO_PROCESS, threading.get_native_id(), int(os.environ.get("UMBRA_BENCH_MISUSE_NICE", "19")))
     held, stuck = [], socket.socket()
     stuck.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 4096)
     stuck.connect(("127.0.0.1", port))

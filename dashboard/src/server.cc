@@ -1,5 +1,8 @@
 #include "umbra/dashboard/server.h"
 
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <atomic>
 #include <cctype>
@@ -71,6 +74,9 @@ void ServerOptions::Validate() const {
   if (max_request_bytes < 1024) {
     throw std::invalid_argument("dashboard max_request_bytes must be >= 1024, got " +
                                 std::to_string(max_request_bytes));
+  }
+  if (thread_nice < 0 || thread_nice > 19) {
+    throw std::invalid_argument("dashboard thread_nice must be in [0, 19], got " + std::to_string(thread_nice));
   }
   if (!(io_timeout_s > 0.0) || !std::isfinite(io_timeout_s)) {
     throw std::invalid_argument("dashboard io_timeout_s must be finite and > 0, got " + std::to_string(io_timeout_s));
@@ -336,7 +342,14 @@ Server::Server(const ServerOptions& options, std::string page_html, ControlHandl
   }
   impl_->port = impl_->acceptor.local_endpoint().port();
   impl_->Accept();
-  impl_->thread = std::thread([impl = impl_.get()] { impl->io.run(); });
+  impl_->thread = std::thread([impl = impl_.get()] {
+    // Only ever lower: a thread may always do that (best effort).
+    const auto self = static_cast<id_t>(::gettid());
+    if (impl->options.thread_nice > ::getpriority(PRIO_PROCESS, self)) {
+      ::setpriority(PRIO_PROCESS, self, impl->options.thread_nice);
+    }
+    impl->io.run();
+  });
 }
 
 Server::~Server() {

@@ -6,9 +6,11 @@
 #include <gtest/gtest.h>
 #include <netinet/in.h>
 #include <poll.h>
+#include <sys/resource.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <functional>
@@ -315,6 +317,22 @@ TEST(DashboardFlag, ParsesAPortOrAnAddressAndPort) {
           << e.what();
     }
   }
+}
+
+TEST(DashboardServer, ItsThreadRunsAtTheNiceValueAsked) {
+  const int base = ::getpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()));
+  ServerOptions options;
+  options.thread_nice = 7;
+  std::atomic<int> nice{-100};
+  Server server(options, "page", [&](std::string_view, std::string_view) {
+    nice = ::getpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()));  // runs on the server's thread
+    return Reply{};
+  });
+  EXPECT_TRUE(Contains(Post(server.port(), "/api/x", "{}", server.token()), "HTTP/1.1 200"));
+  EXPECT_EQ(nice.load(), std::max(base, 7));  // never raised above what it had
+  EXPECT_EQ(::getpriority(PRIO_PROCESS, static_cast<id_t>(::gettid())), base) << "the caller's thread changed";
+  options.thread_nice = 20;
+  EXPECT_THROW(Server(options, "page", nullptr), std::invalid_argument);
 }
 
 TEST(DashboardServer, APortInUseIsNamedInTheError) {

@@ -28,6 +28,11 @@ struct ServerOptions {
   /// A request must arrive, and each write to a client finish, within this, s.
   /// A stream client that stops reading is dropped after it.
   double io_timeout_s = 10.0;
+  /// The server thread's nice value, 0 to 19 (Linux, per thread; only ever
+  /// raised from what the process has): the thread yields to the team's
+  /// processes when the machine is saturated, so a request flood takes CPU the
+  /// team does not need.
+  int thread_nice = 10;
 
   /// Throws std::invalid_argument naming the field and its value.
   void Validate() const;
