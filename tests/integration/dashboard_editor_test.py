@@ -2,9 +2,11 @@
 """The dashboard's mission editor, driven in headless Chromium as a person
 would: `umbra launch --dashboard 0`, the page opened with the token, an
 observer dragged on the map with the mouse, Publish clicked. A new mission
-version must follow with the observer where it was dropped; a bad k2 typed
-into the page must be refused with the reason shown and nothing published;
-"Stop the run" must end the launch. Chromium is driven over the DevTools
+version must follow with the observer where it was dropped, and the team
+must converge where `umbra simulate` of that mission (from the positions at
+the change, as recorded in missions/) ends; a bad k2 typed into the page must
+be refused with the reason shown and nothing published; "Stop the run" must
+end the launch. Chromium is driven over the DevTools
 protocol on a pipe (--remote-debugging-pipe), so it opens no port.
 
   dashboard_editor_test.py UMBRA_BINARY SCENARIO.yaml DOMAIN
@@ -117,7 +119,9 @@ class DevTools:
         self.process.wait()
 
 
-launch = subprocess.Popen([umbra, "launch", scenario, "--out", f"{work}/run", "--quiet", "--dashboard", "0"],
+# A long hold: the run ends by the page's Stop, after the comparison.
+launch = subprocess.Popen([umbra, "launch", scenario, "--out", f"{work}/run", "--quiet", "--dashboard", "0",
+                           "--hold", "1000"],
                           env={**os.environ, "UMBRA_DOMAIN": domain}, stdout=open(f"{work}/launch.out", "w"),
                           stderr=subprocess.PIPE, text=True)
 url = None
@@ -177,6 +181,24 @@ try:
     errors = browser_tools.js("document.body.getAttribute('data-errors')")
     if errors:
         fail(f"script errors in the page: {errors}")
+
+    # The team converges where simulate of the published mission ends.
+    if second:
+        done = wait_for(lambda: (lambda f: f if f["converged"] and f["version"] == second["version"] else None)(
+            get(base + "/api/frame")), 150, "the team never converged on the published mission")
+        recorded = f"{work}/run/missions/v{second['version']}.yaml"
+        subprocess.run([umbra, "simulate", recorded, "--out", f"{work}/sim", "--quiet"], check=True,
+                       stdout=subprocess.DEVNULL)
+        simulated = {a["id"]: a["final"] for a in json.load(open(f"{work}/sim/summary.json"))["agents"]}
+        if done:
+            region = second["region"]
+            diameter = max(((p[0] - q[0]) ** 2 + (p[1] - q[1]) ** 2) ** 0.5 for p in region for q in region)
+            worst = max(((r["x"] - simulated[r["id"]][0]) ** 2 + (r["y"] - simulated[r["id"]][1]) ** 2) ** 0.5
+                        for r in done["robots"])
+            print(f"converged {worst * 1e3:.2f} mm from simulate of the published mission "
+                  f"(bound {1e3 * 1e-3 * diameter:.1f} mm)")
+            if worst > 1e-3 * diameter:
+                fail(f"the team ended {worst:.4f} m from simulate of the published mission")
 
     # "Stop the run" ends the launch, outputs written.
     browser_tools.js("document.getElementById('stop-run').click()")
