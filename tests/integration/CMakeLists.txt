@@ -33,33 +33,27 @@ add_test(NAME replay_browser
           ${PROJECT_SOURCE_DIR}/scenarios/paper-fig3a.yaml)
 set_tests_properties(replay_browser PROPERTIES LABELS integration SKIP_RETURN_CODE 77 TIMEOUT 300)
 
-# The live dashboard of a launched team in a real (headless) browser, domain 174.
-add_test(NAME dashboard_browser
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dashboard_browser_test.sh $<TARGET_FILE:umbra>
-          ${PROJECT_SOURCE_DIR}/scenarios/default.yaml 174)
-set_tests_properties(dashboard_browser PROPERTIES LABELS integration SKIP_RETURN_CODE 77 TIMEOUT 300
-  RESOURCE_LOCK umbra_team ENVIRONMENT "SKIP_DEFAULT_XML_FILE=1;UMBRA_TRANSPORT=local")
-
+# The dashboard's shell/Python tests: one team at a time, pinned transport,
+# 77 means skipped (no Chromium), which CI counts against the run.
+function(umbra_add_dashboard_test name timeout)
+  add_test(NAME ${name} COMMAND ${ARGN})
+  set_tests_properties(${name} PROPERTIES LABELS integration SKIP_RETURN_CODE 77 TIMEOUT ${timeout}
+    RESOURCE_LOCK umbra_team ENVIRONMENT "SKIP_DEFAULT_XML_FILE=1;UMBRA_TRANSPORT=local")
+endfunction()
+set(umbra_scenarios ${PROJECT_SOURCE_DIR}/scenarios)
+set(umbra_compare ${PROJECT_SOURCE_DIR}/scripts/compare_runs.py)
+# A launched team in a real (headless) browser, domain 174.
+umbra_add_dashboard_test(dashboard_browser 300 ${CMAKE_CURRENT_SOURCE_DIR}/dashboard_browser_test.sh
+  $<TARGET_FILE:umbra> ${umbra_scenarios}/default.yaml 174)
 # A mission changed through the dashboard's API mid-run, then re-simulated, domain 177.
-add_test(NAME dashboard_mission
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dashboard_mission_test.sh $<TARGET_FILE:umbra>
-          ${PROJECT_SOURCE_DIR}/scenarios/paper-fig3a.yaml 177 ${PROJECT_SOURCE_DIR}/scripts/compare_runs.py)
-set_tests_properties(dashboard_mission PROPERTIES LABELS integration TIMEOUT 400
-  RESOURCE_LOCK umbra_team ENVIRONMENT "SKIP_DEFAULT_XML_FILE=1;UMBRA_TRANSPORT=local")
-
+umbra_add_dashboard_test(dashboard_mission 400 ${CMAKE_CURRENT_SOURCE_DIR}/dashboard_mission_test.sh
+  $<TARGET_FILE:umbra> ${umbra_scenarios}/paper-fig3a.yaml 177 ${umbra_compare})
 # The page's mission editor driven in headless Chromium (drag, publish, a refused k2, stop), domain 182.
-add_test(NAME dashboard_editor
-  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/dashboard_editor_test.py $<TARGET_FILE:umbra>
-          ${PROJECT_SOURCE_DIR}/scenarios/paper-fig3a.yaml 182)
-set_tests_properties(dashboard_editor PROPERTIES LABELS integration SKIP_RETURN_CODE 77 TIMEOUT 300
-  RESOURCE_LOCK umbra_team ENVIRONMENT "SKIP_DEFAULT_XML_FILE=1;UMBRA_TRANSPORT=local")
-
-# The dashboard's server under misuse while the team runs, domain 179.
-add_test(NAME dashboard_abuse
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dashboard_abuse_test.sh $<TARGET_FILE:umbra>
-          ${PROJECT_SOURCE_DIR}/scenarios/paper-fig3a.yaml 179 ${PROJECT_SOURCE_DIR}/scripts/compare_runs.py)
-set_tests_properties(dashboard_abuse PROPERTIES LABELS integration TIMEOUT 300
-  RESOURCE_LOCK umbra_team ENVIRONMENT "SKIP_DEFAULT_XML_FILE=1;UMBRA_TRANSPORT=local")
+umbra_add_dashboard_test(dashboard_editor 300 python3 ${CMAKE_CURRENT_SOURCE_DIR}/dashboard_editor_test.py
+  $<TARGET_FILE:umbra> ${umbra_scenarios}/paper-fig3a.yaml 182)
+# The server under misuse while the team runs, domain 179.
+umbra_add_dashboard_test(dashboard_abuse 300 ${CMAKE_CURRENT_SOURCE_DIR}/dashboard_abuse_test.sh
+  $<TARGET_FILE:umbra> ${umbra_scenarios}/paper-fig3a.yaml 179 ${umbra_compare})
 
 # Robots with bodies on a pile-up mission with 10% loss, through umbra launch (domains 70-72).
 # One team at a time (they ran alone, RUN_SERIAL, until the default mission's
