@@ -29,7 +29,8 @@ Scenario MakeScenario(int robots, bool pairs = false, double radius_m = 0.0) {
     constexpr double kPairRadius_m = 0.2;
     s.robot_radius_m = radius_m;
     for (Vec2& p : starts) p = p.cwiseMax(Vec2::Constant(0.6)).cwiseMin(Vec2::Constant(side - 1.0));
-    for (std::size_t i = 1; i < starts.size(); i += 2) starts[i] = starts[i - 1] + Vec2(2.0 * kPairRadius_m, 0.0);
+    for (std::size_t i = 1; i < starts.size(); i += 2)
+      starts[i] = starts[i - 1] + Vec2(2.0 * kPairRadius_m, 0.0);
     // Random points may still put two bodies on each other: drop the later one.
     std::vector<Vec2> kept;
     for (const Vec2& p : starts) {
@@ -39,7 +40,8 @@ Scenario MakeScenario(int robots, bool pairs = false, double radius_m = 0.0) {
     }
     starts = kept;
   }
-  for (std::size_t i = 0; i < starts.size(); ++i) s.robots.push_back({RobotId(static_cast<int>(i) + 1), starts[i], {}, {}});
+  for (std::size_t i = 0; i < starts.size(); ++i)
+    s.robots.push_back({RobotId(static_cast<int>(i) + 1), starts[i], {}, {}});
   s.controller.gain_per_s = 4.0;
   s.controller.rate_hz = 10.0;
   s.controller.tolerance = 1e-9;  // never converged: every iteration steps
@@ -64,8 +66,9 @@ void SimulateStep(benchmark::State& state, bool pairs, double radius_m) {
     state.ResumeTiming();
   }
   state.SetComplexityN(n);
-  state.counters["per_robot"] = benchmark::Counter(
-      static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["per_robot"] =
+      benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate |
+                                                     benchmark::Counter::kInvert);
 }
 
 void BM_SimulateStep(benchmark::State& state) { SimulateStep(state, false, 0.0); }
@@ -74,8 +77,18 @@ void BM_SimulateStep(benchmark::State& state) { SimulateStep(state, false, 0.0);
 void BM_SimulateStepPairsAsPoints(benchmark::State& state) { SimulateStep(state, true, 0.0); }
 void BM_SimulateStepPairsAsBodies(benchmark::State& state) { SimulateStep(state, true, 0.2); }
 
-BENCHMARK(BM_SimulateStepPairsAsPoints)->ArgName("n")->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_SimulateStepPairsAsBodies)->ArgName("n")->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SimulateStepPairsAsPoints)
+    ->ArgName("n")
+    ->Arg(10)
+    ->Arg(100)
+    ->Arg(1000)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SimulateStepPairsAsBodies)
+    ->ArgName("n")
+    ->Arg(10)
+    ->Arg(100)
+    ->Arg(1000)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SimulateStep)
     ->ArgName("n")
     ->Arg(10)

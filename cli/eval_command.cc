@@ -30,12 +30,14 @@ TeamPlacement ChooseTeam(const Scenario& scenario, const std::string& positions_
 
 int RunEval(const EvalOptions& options) {
   const Scenario scenario = LoadScenario(options.mission);
-  const TeamEvaluation result = EvaluateTeam(scenario, ChooseTeam(scenario, options.positions),
-                                             options.positions.empty() ? options.mission : options.positions);
+  const TeamEvaluation result =
+      EvaluateTeam(scenario, ChooseTeam(scenario, options.positions),
+                   options.positions.empty() ? options.mission : options.positions);
   const TeamPlacement& team = result.placement;
   const Evaluation& evaluation = result.evaluation;
   const std::vector<AgentControl>& controls = result.controls;
-  const nlohmann::json out = report::EvaluationToJson(team.ids, team.positions, evaluation, controls);
+  const nlohmann::json out =
+      report::EvaluationToJson(team.ids, team.positions, evaluation, controls);
   if (options.json) {
     std::cout << out.dump(2) << '\n';
     return kConverged;
@@ -60,11 +62,14 @@ int RunEval(const EvalOptions& options) {
 void AddEvalCommand(CLI::App& app, int* exit_code) {
   auto options = std::make_shared<EvalOptions>();
   CLI::App* eval = app.add_subcommand("eval", "Evaluate H, cells, gradients and KKT for positions");
-  eval->add_option("mission,--mission", options->mission, "Scenario YAML (--mission: the older spelling)")
+  eval->add_option("mission,--mission", options->mission,
+                   "Scenario YAML (--mission: the older spelling)")
       ->required();
   eval->add_option("--positions", options->positions, "CSV with header id,x,y (default: starts)");
   eval->add_flag("--json", options->json, "Print one JSON object");
-  eval->callback([options, exit_code] { report::RunVerb("eval", exit_code, [&] { return RunEval(*options); }); });
+  eval->callback([options, exit_code] {
+    report::RunVerb("eval", exit_code, [&] { return RunEval(*options); });
+  });
 }
 
 }  // namespace umbra::cli

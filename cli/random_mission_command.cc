@@ -22,8 +22,10 @@ struct RandomMissionFlags {
 
 int RunRandomMission(const RandomMissionFlags& flags) {
   RandomMissionOptions options;
-  if (!flags.robots.empty()) options.min_robots = flags.robots.at(0), options.max_robots = flags.robots.at(1);
-  if (!flags.radius_m.empty()) options.min_radius_m = flags.radius_m.at(0), options.max_radius_m = flags.radius_m.at(1);
+  if (!flags.robots.empty())
+    options.min_robots = flags.robots.at(0), options.max_robots = flags.robots.at(1);
+  if (!flags.radius_m.empty())
+    options.min_radius_m = flags.radius_m.at(0), options.max_radius_m = flags.radius_m.at(1);
   if (!flags.k2.empty()) options.min_k2 = flags.k2.at(0), options.max_k2 = flags.k2.at(1);
   options.max_time_s = flags.max_time_s;
   if (flags.unicycle) options.drive_model = DriveModel::kUnicycle;
@@ -50,14 +52,18 @@ int RunRandomMission(const RandomMissionFlags& flags) {
 
 void AddRandomMissionCommand(CLI::App& app, int* exit_code) {
   auto flags = std::make_shared<RandomMissionFlags>();
-  CLI::App* cmd = app.add_subcommand("random-mission", "Write a random mission (region, densities, robots) from a seed");
-  cmd->add_option("--seed", flags->seed, "The seed; the same seed gives the same mission")->required();
+  CLI::App* cmd = app.add_subcommand(
+      "random-mission", "Write a random mission (region, densities, robots) from a seed");
+  cmd->add_option("--seed", flags->seed, "The seed; the same seed gives the same mission")
+      ->required();
   cmd->add_option("--robots", flags->robots, "MIN MAX robots (default 3 12)")->expected(2);
-  cmd->add_option("--radius", flags->radius_m, "MIN MAX body radius, m (default 0.1 0.3; 0 0: point robots)")
+  cmd->add_option("--radius", flags->radius_m,
+                  "MIN MAX body radius, m (default 0.1 0.3; 0 0: point robots)")
       ->expected(2);
   cmd->add_option("--k2", flags->k2, "MIN MAX weight of exposure (default 0.5 5)")->expected(2);
   cmd->add_option("--max-time", flags->max_time_s, "controller.max_time_s, s (default 300)");
-  cmd->add_flag("--points", flags->points, "The same mission with every radius 0 (the paper's point robots)");
+  cmd->add_flag("--points", flags->points,
+                "The same mission with every radius 0 (the paper's point robots)");
   cmd->add_flag("--unicycle", flags->unicycle,
                 "Differential-drive robots (hardware.model: unicycle) with random start headings");
   cmd->add_option("--out", flags->out, "Scenario file to write (default: standard output)");

@@ -37,7 +37,8 @@ void Record(const Simulation& sim, report::SimulationRecord& record, report::Run
 std::string DescribePairs(const Scenario& scenario, const std::vector<std::pair<int, int>>& pairs) {
   std::string text;
   for (const auto& [a, b] : pairs) {
-    text += (text.empty() ? "" : ", ") + scenario.robots[a].id.ToString() + " and " + scenario.robots[b].id.ToString();
+    text += (text.empty() ? "" : ", ") + scenario.robots[a].id.ToString() + " and " +
+            scenario.robots[b].id.ToString();
   }
   return "robots " + text;
 }
@@ -72,21 +73,26 @@ int RunSimulate(const SimulateOptions& options) {
     }
   }
   if (live) ShowProgress(sim, true);
-  run.WriteFileAtomically("figure.svg", report::SimulationFigure(scenario, sim, record, options.shading_cells));
+  run.WriteFileAtomically("figure.svg",
+                          report::SimulationFigure(scenario, sim, record, options.shading_cells));
   report::WriteReplay(run, scenario);
   run.WriteSummary(report::SimulationSummary(scenario, sim, record, wall_s(), g_interrupted != 0));
   if (sim.singular()) {
-    std::fprintf(stderr,
-                 "umbra simulate: singular: %s met on one point at t = %.2f s (point robots, radius 0: the "
-                 "paper's flow may bring robots together, Sec. VII); give the robots a body with robot_radius_m "
-                 "or radius_m to prevent it\n",
-                 DescribePairs(scenario, sim.coincident_pairs()).c_str(), sim.singular_time_s());
+    std::fprintf(
+        stderr,
+        "umbra simulate: singular: %s met on one point at t = %.2f s (point robots, radius 0: the "
+        "paper's flow may bring robots together, Sec. VII); give the robots a body with "
+        "robot_radius_m "
+        "or radius_m to prevent it\n",
+        DescribePairs(scenario, sim.coincident_pairs()).c_str(), sim.singular_time_s());
   }
   const std::string outcome = report::SimulationOutcome(sim);
-  std::printf("%s: %s after %d steps (%.2f s simulated, %.2f s wall), H %.10g -> %.10g, min separation %.4g m; "
-              "wrote %s\n",
-              scenario.name.c_str(), outcome.c_str(), sim.steps(), sim.time_s(), wall_s(), record.h().front(),
-              sim.evaluation().H, sim.min_separation_m(), out.c_str());
+  std::printf(
+      "%s: %s after %d steps (%.2f s simulated, %.2f s wall), H %.10g -> %.10g, min separation "
+      "%.4g m; "
+      "wrote %s\n",
+      scenario.name.c_str(), outcome.c_str(), sim.steps(), sim.time_s(), wall_s(),
+      record.h().front(), sim.evaluation().H, sim.min_separation_m(), out.c_str());
   if (sim.singular()) return kSingular;
   return sim.converged() ? kConverged : kNotConverged;
 }
@@ -98,7 +104,8 @@ void AddSimulateCommand(CLI::App& app, int* exit_code) {
   CLI::App* sim = app.add_subcommand("simulate", "Run the controller in one process (no DDS)");
   sim->add_option("scenario", options->scenario, "Scenario YAML")->required();
   sim->add_option("--out", options->out, "Run directory (default runs/<scenario name>)");
-  sim->add_option("--shade", options->shading_cells, "Shade k1·φ1 - k2·φ2 on N×N cells in figure.svg")
+  sim->add_option("--shade", options->shading_cells,
+                  "Shade k1·φ1 - k2·φ2 on N×N cells in figure.svg")
       ->check(CLI::Range(0, 400));
   sim->add_flag("--quiet", options->quiet, "No live progress line");
   sim->callback([options, exit_code] {

@@ -30,16 +30,20 @@ void CheckAccepted(const umbra::Scenario& scenario) {
   for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
     const umbra::Vec2& start = scenario.robots[i].start;
     for (std::size_t k = 0; k < scenario.region.size(); ++k) {
-      Require(umbra::BodyHalfPlane(scenario.region, k, scenario.RadiusOf(i)).Slack(start) >= -tolerance_m,
+      Require(umbra::BodyHalfPlane(scenario.region, k, scenario.RadiusOf(i)).Slack(start) >=
+                  -tolerance_m,
               "a start outside the region at its radius");
     }
     starts.push_back(start);
   }
   const umbra::Evaluation eval = umbra::Evaluate(umbra::MakeProblem(scenario), starts);
   Require(std::isfinite(eval.H), "H not finite at the starts");
-  for (const umbra::AgentTerms& agent : eval.agents) Require(agent.gradient.allFinite(), "a gradient not finite");
-  const umbra::Scenario again = umbra::ParseScenario(umbra::ScenarioToYaml(scenario), "written.yaml");
-  Require(umbra::ScenarioToYaml(again) == umbra::ScenarioToYaml(scenario), "the written YAML reads back differently");
+  for (const umbra::AgentTerms& agent : eval.agents)
+    Require(agent.gradient.allFinite(), "a gradient not finite");
+  const umbra::Scenario again =
+      umbra::ParseScenario(umbra::ScenarioToYaml(scenario), "written.yaml");
+  Require(umbra::ScenarioToYaml(again) == umbra::ScenarioToYaml(scenario),
+          "the written YAML reads back differently");
 }
 
 }  // namespace

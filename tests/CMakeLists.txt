@@ -11,6 +11,10 @@ foreach(dir ${umbra_test_dirs})
   add_subdirectory(${dir})
 endforeach()
 
+# Every C++ file follows .clang-format (fix: scripts/check-format.sh --fix).
+add_test(NAME format_check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
+set_tests_properties(format_check PROPERTIES LABELS lint)
+
 get_property(umbra_unit_tests GLOBAL PROPERTY UMBRA_UNIT_TESTS)
 add_custom_target(unit_tests DEPENDS ${umbra_unit_tests})
 

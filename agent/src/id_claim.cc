@@ -17,7 +17,8 @@ bool ClaimBeats(const ClaimRecord& a, const ClaimRecord& b, std::int64_t settle_
 IdClaimBook::IdClaimBook(std::string self, double settle_s) : self_(std::move(self)) {
   if (self_.empty()) throw std::invalid_argument("IdClaimBook: the claimant string is empty");
   if (!(settle_s > 0.0) || !std::isfinite(settle_s)) {
-    throw std::invalid_argument("IdClaimBook: settle window must be > 0 s, got " + std::to_string(settle_s));
+    throw std::invalid_argument("IdClaimBook: settle window must be > 0 s, got " +
+                                std::to_string(settle_s));
   }
   settle_ns_ = static_cast<std::int64_t>(settle_s * 1e9);
 }
@@ -66,7 +67,9 @@ std::vector<RobotId> IdClaimBook::FreeIds(const std::vector<RobotId>& robots) co
 
 std::optional<std::string> IdClaimBook::FindRival(const ClaimRecord& own) const {
   for (const auto& [writer, ids] : states_) {
-    if (ids.count(own.id)) return "an agent already runs as robot " + own.id.ToString() + " (state writer " + writer + ")";
+    if (ids.count(own.id))
+      return "an agent already runs as robot " + own.id.ToString() + " (state writer " + writer +
+             ")";
   }
   for (const auto& [claimant, held] : claims_) {
     if (held.claim.id == own.id && ClaimBeats(held.claim, own, settle_ns_)) {

@@ -1,12 +1,12 @@
 // umbra-agent: one robot's controller. main parses flags and signals;
 // AgentApp owns the DDS entities.
 #include <spdlog/spdlog.h>
+#include <sys/resource.h>
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <fstream>
 #include <iostream>
-#include <sys/resource.h>
-#include <unistd.h>
 
 #include "umbra/agent/agent_app.h"
 #include "umbra/agent/id_claim.h"
@@ -35,25 +35,31 @@ int main(int argc, char** argv) {
   bool tile_partitions = true;
   double startup_wait_s = -1.0;
   cli.add_option("--id", id, "Robot id from the mission's robot list (default: claim a free one)");
-  cli.add_option("--claim-window", claim_window_s, "Settle window of the id claim, s (about 2x discovery time)");
+  cli.add_option("--claim-window", claim_window_s,
+                 "Settle window of the id claim, s (about 2x discovery time)");
   dds.AddTo(cli);
   cli.add_option("--lease", lease_s, "Liveliness lease of this agent's state, s");
-  cli.add_flag("--all-states", all_states,
-               "Hear every agent's state, not only the neighbours' (for comparisons; traffic grows with N)");
-  auto* tiles = cli.add_flag("--tile-partitions,!--no-tile-partitions", tile_partitions,
-                             "Sort states into DDS partitions by tile, so far states stay off the wire (default; "
-                             "--no-tile-partitions: the content filter alone; docs/multihost.md)");
+  cli.add_flag(
+      "--all-states", all_states,
+      "Hear every agent's state, not only the neighbours' (for comparisons; traffic grows with N)");
+  auto* tiles = cli.add_flag(
+      "--tile-partitions,!--no-tile-partitions", tile_partitions,
+      "Sort states into DDS partitions by tile, so far states stay off the wire (default; "
+      "--no-tile-partitions: the content filter alone; docs/multihost.md)");
   cli.add_option("--startup-wait", startup_wait_s,
-                 "After a mission, hold until every listed robot is discovered, or this long, s (default: 10 + 0.3 per robot)");
+                 "After a mission, hold until every listed robot is discovered, or this long, s "
+                 "(default: 10 + 0.3 per robot)");
   cli.add_option("--stats", stats_file, "Write loop statistics (JSON) here on exit");
-  cli.add_option("--log-level", log_level)->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+  cli.add_option("--log-level", log_level)
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return cli.exit(e) == 0 ? 0 : 2;
   }
   if (all_states && tiles->count() > 0 && tile_partitions) {
-    std::cerr << "umbra-agent: --tile-partitions needs the neighbour filter, which --all-states turns off\n";
+    std::cerr << "umbra-agent: --tile-partitions needs the neighbour filter, which --all-states "
+                 "turns off\n";
     return 2;
   }
   spdlog::set_level(spdlog::level::from_str(log_level));
@@ -69,15 +75,16 @@ int main(int argc, char** argv) {
         if (name.role == umbra::security::Role::kRobot) robots.push_back(name.robot_id);
       }
       if (robots.size() != 1) {
-        spdlog::error("--secure {} holds {} robot identities: give --id", secure_dir->string(), robots.size());
+        spdlog::error("--secure {} holds {} robot identities: give --id", secure_dir->string(),
+                      robots.size());
         return 2;
       }
       id = robots.front();
       spdlog::set_pattern("[%H:%M:%S.%e] [agent " + std::to_string(*id) + "] [%l] %v");
     }
     const umbra::security::IdentityName identity{umbra::security::Role::kRobot, id.value_or(0)};
-    options.participant =
-        id ? dds.Resolve("umbra-agent", identity) : dds.Resolve("umbra-agent", {umbra::security::Role::kMonitor, 0});
+    options.participant = id ? dds.Resolve("umbra-agent", identity)
+                             : dds.Resolve("umbra-agent", {umbra::security::Role::kMonitor, 0});
     options.participant.liveliness_lease_s = lease_s;
     options.neighbour_filter = !all_states;
     options.tile_partitions = tile_partitions && !all_states;

@@ -1,7 +1,7 @@
 #include "umbra/agent/neighbour_filter.h"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
@@ -18,7 +18,9 @@ std::string Micrometres(double value_m, bool round_up) {
   return text;
 }
 
-double HalfWidth(const Box& box) { return 0.5 * std::max(box.hi.x() - box.lo.x(), box.hi.y() - box.lo.y()); }
+double HalfWidth(const Box& box) {
+  return 0.5 * std::max(box.hi.x() - box.lo.x(), box.hi.y() - box.lo.y());
+}
 
 }  // namespace
 
@@ -26,17 +28,21 @@ void NeighbourFilterOptions::Validate() const {
   const auto fail = [](const std::string& what, double value) {
     throw std::invalid_argument("NeighbourFilterOptions: " + what + ", got " + FormatValue(value));
   };
-  if (!(top_speed_mps > 0.0) || !std::isfinite(top_speed_mps)) fail("top_speed_mps must be > 0", top_speed_mps);
+  if (!(top_speed_mps > 0.0) || !std::isfinite(top_speed_mps))
+    fail("top_speed_mps must be > 0", top_speed_mps);
   if (!(period_s > 0.0) || !std::isfinite(period_s)) fail("period_s must be > 0", period_s);
   if (!(settle_s >= 0.0) || !std::isfinite(settle_s)) fail("settle_s must be >= 0", settle_s);
-  if (!(slack_fraction >= 0.0) || !std::isfinite(slack_fraction)) fail("slack_fraction must be >= 0", slack_fraction);
-  if (!(shrink_ratio > 1.0 + slack_fraction)) fail("shrink_ratio must exceed 1 + slack_fraction", shrink_ratio);
-  if (!(min_half_width_m >= 0.0) || !std::isfinite(min_half_width_m)) fail("min_half_width_m must be >= 0", min_half_width_m);
+  if (!(slack_fraction >= 0.0) || !std::isfinite(slack_fraction))
+    fail("slack_fraction must be >= 0", slack_fraction);
+  if (!(shrink_ratio > 1.0 + slack_fraction))
+    fail("shrink_ratio must exceed 1 + slack_fraction", shrink_ratio);
+  if (!(min_half_width_m >= 0.0) || !std::isfinite(min_half_width_m))
+    fail("min_half_width_m must be >= 0", min_half_width_m);
 }
 
 std::vector<std::string> NeighbourFilter::Parameters(const Box& box) {
-  return {Micrometres(box.lo.x(), false), Micrometres(box.hi.x(), true), Micrometres(box.lo.y(), false),
-          Micrometres(box.hi.y(), true)};
+  return {Micrometres(box.lo.x(), false), Micrometres(box.hi.x(), true),
+          Micrometres(box.lo.y(), false), Micrometres(box.hi.y(), true)};
 }
 
 NeighbourFilter::NeighbourFilter(const NeighbourFilterOptions& options) : options_(options) {
@@ -73,20 +79,21 @@ bool NeighbourFilter::Trusts(double now_s, const Vec2& position, double age_s) c
 }
 
 FilterDecision NeighbourFilter::Update(double now_s, const Vec2& site, const ConvexPolygon& cell,
-                                      const std::optional<Box>& also_cover) {
+                                       const std::optional<Box>& also_cover) {
   FilterDecision decision;
   const Box heard = HeardBox(now_s);
   double reach_m = std::max(CertificateRadius(cell, site), options_.min_half_width_m);
   if (also_cover) {
-    reach_m = std::max({reach_m, (also_cover->hi - site).maxCoeff(), (site - also_cover->lo).maxCoeff()});
+    reach_m =
+        std::max({reach_m, (also_cover->hi - site).maxCoeff(), (site - also_cover->lo).maxCoeff()});
   }
   decision.certified = Contains(heard, SquareAround(site, reach_m));
   const double margin_m = options_.motion_margin_m();
   const double needed_m = reach_m + margin_m;
   const double padded_m = needed_m * (1.0 + options_.slack_fraction) + margin_m;
   const bool too_small = !Contains(box_, SquareAround(site, needed_m));
-  const bool too_large =
-      decision.certified && now_s >= wide_until_s_ && HalfWidth(box_) > options_.shrink_ratio * padded_m;
+  const bool too_large = decision.certified && now_s >= wide_until_s_ &&
+                         HalfWidth(box_) > options_.shrink_ratio * padded_m;
   if (too_small || too_large) {
     previous_ = heard;  // what is known while the new box settles
     SetBox(now_s, SquareAround(site, padded_m));

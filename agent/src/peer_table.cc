@@ -2,17 +2,19 @@
 
 namespace umbra::agent {
 
-PeerRejection PeerTable::Update(const PeerSample& sample, std::uint32_t current_mission, double now_s) {
+PeerRejection PeerTable::Update(const PeerSample& sample, std::uint32_t current_mission,
+                                double now_s) {
   if (sample.id == self_) return PeerRejection::kOwnId;
   if (!sample.position.allFinite()) return PeerRejection::kNotFinite;
   if (sample.mission_version < current_mission) return PeerRejection::kOldMission;
   std::map<std::string, std::uint64_t>& writers = last_seq_[sample.id];
-  if (const auto it = writers.find(sample.writer); it != writers.end() && sample.seq <= it->second) {
+  if (const auto it = writers.find(sample.writer);
+      it != writers.end() && sample.seq <= it->second) {
     return PeerRejection::kOutOfOrder;
   }
   writers[sample.writer] = sample.seq;
-  peers_[sample.id] = {sample.position, sample.seq, sample.mission_version, now_s, sample.converged, sample.motion,
-                       sample.writer};
+  peers_[sample.id] = {sample.position,  sample.seq,    sample.mission_version, now_s,
+                       sample.converged, sample.motion, sample.writer};
   return PeerRejection::kNone;
 }
 

@@ -12,28 +12,33 @@ void SpatialPartitionsOptions::Validate() const {
                                 std::to_string(match_latency_s));
   }
   if (!(hysteresis_fraction >= 0.0 && hysteresis_fraction <= 0.5)) {
-    throw std::invalid_argument("SpatialPartitionsOptions: hysteresis_fraction must be in [0, 0.5], got " +
-                                std::to_string(hysteresis_fraction));
+    throw std::invalid_argument(
+        "SpatialPartitionsOptions: hysteresis_fraction must be in [0, 0.5], got " +
+        std::to_string(hysteresis_fraction));
   }
   if (!(writer_hold_s >= 0.0) || !std::isfinite(writer_hold_s)) {
     throw std::invalid_argument("SpatialPartitionsOptions: writer_hold_s must be >= 0, got " +
                                 std::to_string(writer_hold_s));
   }
-  if (max_tiles == 0) throw std::invalid_argument("SpatialPartitionsOptions: max_tiles must be >= 1, got 0");
+  if (max_tiles == 0)
+    throw std::invalid_argument("SpatialPartitionsOptions: max_tiles must be >= 1, got 0");
 }
 
-SpatialPartitions::SpatialPartitions(const TileGrid& grid, double top_speed_mps, const SpatialPartitionsOptions& options)
+SpatialPartitions::SpatialPartitions(const TileGrid& grid, double top_speed_mps,
+                                     const SpatialPartitionsOptions& options)
     : grid_(grid), top_speed_mps_(top_speed_mps), options_(options) {
   options_.Validate();
   if (!(grid_.side_m > 0.0) || !std::isfinite(grid_.side_m)) {
-    throw std::invalid_argument("SpatialPartitions: tile side must be > 0 m, got " + std::to_string(grid_.side_m));
+    throw std::invalid_argument("SpatialPartitions: tile side must be > 0 m, got " +
+                                std::to_string(grid_.side_m));
   }
   if (!(top_speed_mps_ > 0.0) || !std::isfinite(top_speed_mps_)) {
     throw std::invalid_argument("SpatialPartitions: top speed must be > 0 m/s, got " +
                                 std::to_string(top_speed_mps_));
   }
   const auto mm = [](double m) { return std::to_string(std::llround(1e3 * m)); };
-  prefix_ = "umbra_tile_" + mm(grid_.side_m) + "_" + mm(grid_.origin.x()) + "_" + mm(grid_.origin.y()) + "_";
+  prefix_ = "umbra_tile_" + mm(grid_.side_m) + "_" + mm(grid_.origin.x()) + "_" +
+            mm(grid_.origin.y()) + "_";
 }
 
 std::string SpatialPartitions::Name(const Tile& tile) const {
@@ -49,14 +54,16 @@ double SpatialPartitions::reader_margin_m() const {
 
 std::optional<std::string> SpatialPartitions::MoveWriter(const Vec2& position) {
   if (writer_tile_ &&
-      Contains(Grown(grid_.Bounds(*writer_tile_), options_.hysteresis_fraction * grid_.side_m), position)) {
+      Contains(Grown(grid_.Bounds(*writer_tile_), options_.hysteresis_fraction * grid_.side_m),
+               position)) {
     return std::nullopt;
   }
   writer_tile_ = grid_.TileOf(position);
   return Name(*writer_tile_);
 }
 
-bool SpatialPartitions::Meet(const std::vector<std::string>& reader, const std::vector<std::string>& writer) {
+bool SpatialPartitions::Meet(const std::vector<std::string>& reader,
+                             const std::vector<std::string>& writer) {
   const auto listed = [&reader](const std::string& name) {
     return std::any_of(reader.begin(), reader.end(), [&name](const std::string& r) {
       return r == name || (r == kEveryTile && !name.empty());

@@ -1,8 +1,9 @@
 #include "umbra/core/cell_integrals.h"
 
 #include <array>
-#include <boost/math/quadrature/gauss.hpp>
 #include <cmath>
+
+#include <boost/math/quadrature/gauss.hpp>
 
 #include "owens_t.h"
 
@@ -155,9 +156,9 @@ double EdgeTriangleMass(double h_distance, double exp_half_h2, double sa, const 
 
 // Moments of the standard bivariate normal over a counter-clockwise polygon.
 struct StandardMoments {
-  double m0 = 0.0;                                 // ∫ φ
-  Vec2 m1 = Vec2::Zero();                          // ∫ z φ
-  Eigen::Matrix2d m2 = Eigen::Matrix2d::Zero();    // ∫ z zᵀ φ
+  double m0 = 0.0;                               // ∫ φ
+  Vec2 m1 = Vec2::Zero();                        // ∫ z φ
+  Eigen::Matrix2d m2 = Eigen::Matrix2d::Zero();  // ∫ z zᵀ φ
 };
 
 // Mass: a signed fan of triangles from the origin, each split at the foot of
@@ -226,8 +227,8 @@ bool BeyondCutoff(const Box& box, const WhitenedGaussian& g) {
   return gap.squaredNorm() > g.cutoff_radius_m * g.cutoff_radius_m;
 }
 
-CellIntegrals IntegrateWithBox(const ConvexPolygon& cell, const Box& box,
-                               const WhitenedGaussian& g, const Vec2& p) {
+CellIntegrals IntegrateWithBox(const ConvexPolygon& cell, const Box& box, const WhitenedGaussian& g,
+                               const Vec2& p) {
   CellIntegrals out;
   if (cell.empty() || BeyondCutoff(box, g)) return out;
   const std::size_t n = cell.size();

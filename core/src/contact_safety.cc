@@ -27,12 +27,13 @@ double Reach_m(double speed_mps, double max_speed_mps, double accel_mps2, double
 // `speed_mps`: in the plane it is exactly the two half-planes
 // (n̂ ± κt̂)·u <= b.
 struct Bound {
-  Vec2 normal;      ///< n̂, towards the neighbour
-  double turn;      ///< κ: how much sideways motion may turn towards it
-  double limit_mps; ///< b = c·Ĝ >= 0
+  Vec2 normal;       ///< n̂, towards the neighbour
+  double turn;       ///< κ: how much sideways motion may turn towards it
+  double limit_mps;  ///< b = c·Ĝ >= 0
 };
 
-Bound NeighbourBound(const OwnMotion& self, const NeighbourMotion& other, double speed_mps, const SafetyOptions& o) {
+Bound NeighbourBound(const OwnMotion& self, const NeighbourMotion& other, double speed_mps,
+                     const SafetyOptions& o) {
   const Vec2 apart = other.position - self.position;
   const double distance = apart.norm();
   const double radii = self.radius_m + other.radius_m;
@@ -44,14 +45,17 @@ Bound NeighbourBound(const OwnMotion& self, const NeighbourMotion& other, double
   // obeys these bounds too, so near this robot it cannot speed up sideways
   // much faster than it closes in.
   const double horizon_s = o.command_valid_s + speed_mps / o.max_accel_mps2;
-  const double drift_m = Reach_m(other.speed_mps, other.max_speed_mps, o.max_accel_mps2, other.age_s) +
-                         other.speed_mps * horizon_s +
-                         Reach_m(self.speed_mps, self.max_speed_mps, o.max_accel_mps2, self.age_s);
+  const double drift_m =
+      Reach_m(other.speed_mps, other.max_speed_mps, o.max_accel_mps2, other.age_s) +
+      other.speed_mps * horizon_s +
+      Reach_m(self.speed_mps, self.max_speed_mps, o.max_accel_mps2, self.age_s);
   const double near_m = std::max(distance - drift_m, radii);
   // The gap is measured from this robot's position now to the neighbour's
   // then; this robot's sideways motion since then overstates it, to second order.
-  const double moved_m = Reach_m(self.speed_mps, self.max_speed_mps, o.max_accel_mps2, other.age_s + self.age_s);
-  const double gap_m = std::max(0.0, distance - radii - moved_m * moved_m / (2.0 * std::max(distance, radii)));
+  const double moved_m =
+      Reach_m(self.speed_mps, self.max_speed_mps, o.max_accel_mps2, other.age_s + self.age_s);
+  const double gap_m =
+      std::max(0.0, distance - radii - moved_m * moved_m / (2.0 * std::max(distance, radii)));
   const double delay_s = other.age_s + self.age_s + o.command_valid_s;
   double limit = ClosingRate_per_s(delay_s) * gap_m;
   // A robot moving faster than that needs time to slow down: a longer delay.
@@ -63,14 +67,18 @@ Bound NeighbourBound(const OwnMotion& self, const NeighbourMotion& other, double
 
 // The velocity closest to `desired` among those of speed <= speed_mps that
 // obey the bounds computed for that speed; nullopt if the solver failed.
-std::optional<SafeVelocity> ProjectAtSpeed(const OwnMotion& self, const Vec2& desired, double speed_mps,
-                                           std::span<const NeighbourMotion> neighbours, const SafetyOptions& options) {
-  const Vec2 wanted = desired.norm() > speed_mps ? Vec2(desired * (speed_mps / desired.norm())) : desired;
+std::optional<SafeVelocity> ProjectAtSpeed(const OwnMotion& self, const Vec2& desired,
+                                           double speed_mps,
+                                           std::span<const NeighbourMotion> neighbours,
+                                           const SafetyOptions& options) {
+  const Vec2 wanted =
+      desired.norm() > speed_mps ? Vec2(desired * (speed_mps / desired.norm())) : desired;
   std::vector<Bound> planes;
   for (const NeighbourMotion& other : neighbours) {
     if (self.radius_m + other.radius_m <= 0.0) continue;
     const Bound b = NeighbourBound(self, other, speed_mps, options);
-    if (b.limit_mps >= speed_mps * std::hypot(1.0, b.turn)) continue;  // it cannot bind at this speed
+    if (b.limit_mps >= speed_mps * std::hypot(1.0, b.turn))
+      continue;  // it cannot bind at this speed
     const Vec2 side(-b.normal.y(), b.normal.x());
     planes.push_back({b.normal + b.turn * side, 0.0, b.limit_mps});
     planes.push_back({b.normal - b.turn * side, 0.0, b.limit_mps});
@@ -93,13 +101,16 @@ std::optional<SafeVelocity> ProjectAtSpeed(const OwnMotion& self, const Vec2& de
     c(a) = planes[a].normal.dot(wanted) - planes[a].limit_mps;
     for (Eigen::Index b = 0; b < k; ++b) q(a, b) = planes[a].normal.dot(planes[b].normal);
   }
-  const internal::NonnegativeQpResult dual = internal::SolveNonnegativeQp(q, c, 1e-12, 20 * static_cast<int>(k) + 20);
+  const internal::NonnegativeQpResult dual =
+      internal::SolveNonnegativeQp(q, c, 1e-12, 20 * static_cast<int>(k) + 20);
   SafeVelocity out{wanted, 0};
   for (Eigen::Index a = 0; a < k; ++a) out.velocity_mps -= dual.nu(a) * planes[a].normal;
   bool feasible = dual.converged;
-  for (const Bound& b : planes) feasible = feasible && b.normal.dot(out.velocity_mps) <= b.limit_mps + 1e-9;
+  for (const Bound& b : planes)
+    feasible = feasible && b.normal.dot(out.velocity_mps) <= b.limit_mps + 1e-9;
   if (!feasible) return std::nullopt;
-  for (std::size_t a = 0; a + 1 < neighbour_planes; a += 2) out.limiting += dual.nu(a) > 0.0 || dual.nu(a + 1) > 0.0;
+  for (std::size_t a = 0; a + 1 < neighbour_planes; a += 2)
+    out.limiting += dual.nu(a) > 0.0 || dual.nu(a + 1) > 0.0;
   if (desired.norm() > speed_mps) out.limiting = std::max(out.limiting, 1);
   return out;
 }
@@ -107,7 +118,8 @@ std::optional<SafeVelocity> ProjectAtSpeed(const OwnMotion& self, const Vec2& de
 }  // namespace
 
 SafeVelocity LimitApproach(const OwnMotion& measured_self, const Vec2& desired_mps,
-                           std::span<const NeighbourMotion> measured, const SafetyOptions& options) {
+                           std::span<const NeighbourMotion> measured,
+                           const SafetyOptions& options) {
   OwnMotion self = measured_self;
   self.age_s = std::max(self.age_s, options.min_own_age_s);
   std::vector<NeighbourMotion> neighbours(measured.begin(), measured.end());
@@ -116,8 +128,10 @@ SafeVelocity LimitApproach(const OwnMotion& measured_self, const Vec2& desired_m
   // speed and a ladder of lower ones, and keep what comes closest.
   SafeVelocity best{Vec2::Zero(), 0};
   double best_miss = desired_mps.norm();
-  for (double speed_mps = desired_mps.norm(); speed_mps > 1e-4 * desired_mps.norm(); speed_mps *= 0.5) {
-    const std::optional<SafeVelocity> candidate = ProjectAtSpeed(self, desired_mps, speed_mps, neighbours, options);
+  for (double speed_mps = desired_mps.norm(); speed_mps > 1e-4 * desired_mps.norm();
+       speed_mps *= 0.5) {
+    const std::optional<SafeVelocity> candidate =
+        ProjectAtSpeed(self, desired_mps, speed_mps, neighbours, options);
     if (!candidate) continue;
     const double miss = (candidate->velocity_mps - desired_mps).norm();
     if (miss < best_miss) {
@@ -126,12 +140,13 @@ SafeVelocity LimitApproach(const OwnMotion& measured_self, const Vec2& desired_m
     }
     if (candidate->limiting == 0) break;  // nothing binds: slower cannot come closer
   }
-  if (best_miss >= desired_mps.norm() && desired_mps.norm() > 0.0) best.limiting = std::max(best.limiting, 1);
+  if (best_miss >= desired_mps.norm() && desired_mps.norm() > 0.0)
+    best.limiting = std::max(best.limiting, 1);
   return best;
 }
 
-Vec2 LargestSafeShare(const OwnMotion& self, const Vec2& wanted_mps, std::span<const NeighbourMotion> neighbours,
-                      const SafetyOptions& options) {
+Vec2 LargestSafeShare(const OwnMotion& self, const Vec2& wanted_mps,
+                      std::span<const NeighbourMotion> neighbours, const SafetyOptions& options) {
   constexpr int kHalvings = 20;
   Vec2 share = wanted_mps;
   for (int k = 0; k < kHalvings; ++k) {
@@ -164,7 +179,8 @@ ContactKeeping ContactKeepingFor(const Scenario& scenario) {
   const double standoff_m = ContactClearance_m(scenario);
   if (standoff_m <= 0.0) return {};
   const SafetyOptions o = SafetyOptionsFor(scenario);
-  return {standoff_m, ClosingRate_per_s(o.min_neighbour_age_s + o.min_own_age_s + o.command_valid_s)};
+  return {standoff_m,
+          ClosingRate_per_s(o.min_neighbour_age_s + o.min_own_age_s + o.command_valid_s)};
 }
 
 double TouchingGap_m(const Scenario& scenario) {
@@ -173,10 +189,12 @@ double TouchingGap_m(const Scenario& scenario) {
 
 double SafetyRange_m(double largest_radii_sum_m, double top_speed_mps, const SafetyOptions& options,
                      double information_age_s) {
-  const double delay_s = information_age_s + options.command_valid_s + 2.0 * top_speed_mps / options.max_accel_mps2;
+  const double delay_s =
+      information_age_s + options.command_valid_s + 2.0 * top_speed_mps / options.max_accel_mps2;
   // A bound binds only below the top speed: gap < top_speed / c; plus a
   // second in which both robots may come closer at top speed.
-  return largest_radii_sum_m + top_speed_mps / ClosingRate_per_s(delay_s) + 2.0 * top_speed_mps * 1.0;
+  return largest_radii_sum_m + top_speed_mps / ClosingRate_per_s(delay_s) +
+         2.0 * top_speed_mps * 1.0;
 }
 
 }  // namespace umbra

@@ -12,8 +12,10 @@ AgentControl ControlAlone(const ConvexPolygon& region, const TeamMemberState& ro
   AgentControl control;
   control.gradient_scale = robot.gradient_scale;
   // A robot whose cell carries no density has a zero gradient and nothing to do.
-  const double zero_threshold = options.tolerance * region.Diameter() * std::max(control.gradient_scale, 0.0);
-  const std::vector<int> active = FindActiveEdges(region, robot.position, ActiveTolerance(region), robot.radius_m);
+  const double zero_threshold =
+      options.tolerance * region.Diameter() * std::max(control.gradient_scale, 0.0);
+  const std::vector<int> active =
+      FindActiveEdges(region, robot.position, ActiveTolerance(region), robot.radius_m);
   control.projection = ProjectGradient(region, active, robot.gradient, zero_threshold);
   if (control.gradient_scale > 0.0) {
     control.normalized_direction_m = control.projection.direction.norm() / control.gradient_scale;
@@ -28,30 +30,34 @@ AgentControl ControlAlone(const ConvexPolygon& region, const TeamMemberState& ro
     tangent -= n * n.transpose();
   }
   if (control.projection.active_edges.size() >= 2) tangent.setZero();
-  const Vec2 command =
-      CommandVelocity(control.projection.direction, control.gradient_scale, options.gain_per_s, robot.max_speed_mps);
+  const Vec2 command = CommandVelocity(control.projection.direction, control.gradient_scale,
+                                       options.gain_per_s, robot.max_speed_mps);
   control.velocity_mps = tangent * (robot.step_metric * command);
   const Projection& p = control.projection;
   for (std::size_t e = 0; e < p.active_edges.size(); ++e) {
-    const double slack = BodyHalfPlane(region, p.active_edges[e], robot.radius_m).Slack(robot.position);
-    control.constraints.push_back({{ConstraintRef::Kind::kEdge, p.active_edges[e]}, p.multipliers[e], slack});
+    const double slack =
+        BodyHalfPlane(region, p.active_edges[e], robot.radius_m).Slack(robot.position);
+    control.constraints.push_back(
+        {{ConstraintRef::Kind::kEdge, p.active_edges[e]}, p.multipliers[e], slack});
   }
   return control;
 }
 
 // The controls of one contact cluster (team indices `members`).
-void ControlCluster(const ConvexPolygon& region, std::span<const TeamMemberState> team, const std::vector<int>& members,
-                    const ControllerOptions& options, const ContactKeeping& keeping, std::vector<AgentControl>& out) {
+void ControlCluster(const ConvexPolygon& region, std::span<const TeamMemberState> team,
+                    const std::vector<int>& members, const ControllerOptions& options,
+                    const ContactKeeping& keeping, std::vector<AgentControl>& out) {
   const double standoff_m = keeping.standoff_m;
   std::vector<ClusterMember> cluster;
   for (int i : members) {
     const TeamMemberState& t = team[i];
-    cluster.push_back({t.position, t.radius_m, t.gradient, t.gradient_scale, t.max_speed_mps, t.step_metric});
+    cluster.push_back(
+        {t.position, t.radius_m, t.gradient, t.gradient_scale, t.max_speed_mps, t.step_metric});
   }
   const double contact_m = ContactTolerance(region, options);
-  const ClusterStep step =
-      SolveClusterStep(region, cluster,
-                       {options.period_s(), options.gain_per_s, contact_m, standoff_m, keeping.closing_rate_per_s});
+  const ClusterStep step = SolveClusterStep(
+      region, cluster,
+      {options.period_s(), options.gain_per_s, contact_m, standoff_m, keeping.closing_rate_per_s});
   const double converged_m = options.tolerance * region.Diameter();
   for (std::size_t c = 0; c < members.size(); ++c) {
     const MemberStep& s = step.members[c];
@@ -79,8 +85,8 @@ void ControlCluster(const ConvexPolygon& region, std::span<const TeamMemberState
 
 }  // namespace
 
-TeamMemberState MakeMemberState(const CoverageProblem& problem, const AgentTerms& terms, const Vec2& x,
-                                double radius_m, double max_speed_mps) {
+TeamMemberState MakeMemberState(const CoverageProblem& problem, const AgentTerms& terms,
+                                const Vec2& x, double radius_m, double max_speed_mps) {
   return {x, radius_m, max_speed_mps, terms.gradient,
           GradientScale(problem.k1, terms.interest.mass, problem.k2, terms.avoid.mass)};
 }
@@ -96,7 +102,8 @@ StepDamping NextStepDamping(const StepDamping& damping, const Vec2& previous, co
     next.metric += 0.25 * (Eigen::Matrix2d::Identity() - damping.metric);
   }
   // Keep it symmetric with eigenvalues in [1/64, 1].
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(0.5 * (next.metric + next.metric.transpose()));
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(
+      0.5 * (next.metric + next.metric.transpose()));
   const Eigen::Vector2d values = eigen.eigenvalues().cwiseMax(1.0 / 64.0).cwiseMin(1.0);
   next.metric = eigen.eigenvectors() * values.asDiagonal() * eigen.eigenvectors().transpose();
   return next;
@@ -106,13 +113,17 @@ double ContactTolerance(const ConvexPolygon& region, const ControllerOptions& op
   return options.tolerance * region.Diameter();
 }
 
-AgentControl ComputeAgentControl(const CoverageProblem& problem, const AgentTerms& terms, const Vec2& x,
-                                 const ControllerOptions& options, double max_speed_mps, double radius_m) {
-  return ControlAlone(problem.region, MakeMemberState(problem, terms, x, radius_m, max_speed_mps), options);
+AgentControl ComputeAgentControl(const CoverageProblem& problem, const AgentTerms& terms,
+                                 const Vec2& x, const ControllerOptions& options,
+                                 double max_speed_mps, double radius_m) {
+  return ControlAlone(problem.region, MakeMemberState(problem, terms, x, radius_m, max_speed_mps),
+                      options);
 }
 
-std::vector<AgentControl> ComputeTeamControls(const ConvexPolygon& region, std::span<const TeamMemberState> team,
-                                              const ControllerOptions& options, std::optional<std::size_t> only,
+std::vector<AgentControl> ComputeTeamControls(const ConvexPolygon& region,
+                                              std::span<const TeamMemberState> team,
+                                              const ControllerOptions& options,
+                                              std::optional<std::size_t> only,
                                               const ContactKeeping& keeping) {
   std::vector<Vec2> positions;
   std::vector<double> radii, reach;
@@ -122,8 +133,10 @@ std::vector<AgentControl> ComputeTeamControls(const ConvexPolygon& region, std::
     reach.push_back(t.max_speed_mps * options.period_s());
   }
   std::vector<AgentControl> out(team.size());
-  for (const std::vector<int>& members : FindContactClusters(positions, radii, reach, keeping.standoff_m)) {
-    if (only && std::find(members.begin(), members.end(), static_cast<int>(*only)) == members.end()) continue;
+  for (const std::vector<int>& members :
+       FindContactClusters(positions, radii, reach, keeping.standoff_m)) {
+    if (only && std::find(members.begin(), members.end(), static_cast<int>(*only)) == members.end())
+      continue;
     if (members.size() == 1) {
       out[members[0]] = ControlAlone(region, team[members[0]], options);
     } else {

@@ -12,8 +12,8 @@ namespace umbra {
 namespace {
 
 // d = (I - Aᵀ(AAᵀ)⁻¹A) g and λ = -(AAᵀ)⁻¹A g for the given rows.
-void ProjectOnto(const ConvexPolygon& region, const std::vector<int>& edges, const Vec2& g,
-                 Vec2* d, std::vector<double>* lambda) {
+void ProjectOnto(const ConvexPolygon& region, const std::vector<int>& edges, const Vec2& g, Vec2* d,
+                 std::vector<double>* lambda) {
   lambda->clear();
   if (edges.empty()) {
     *d = g;
@@ -122,9 +122,9 @@ Vec2 StepInside(const ConvexPolygon& region, const Vec2& x, const Vec2& velocity
   // round-off that left the region.
   for (std::size_t k = 0; k < region.size(); ++k) {
     const HalfPlane h = BodyHalfPlane(region, k, radius_m);
-    const bool pinned = static_cast<int>(k) == stop_edge ||
-                        std::find(sliding_edges.begin(), sliding_edges.end(),
-                                  static_cast<int>(k)) != sliding_edges.end();
+    const bool pinned =
+        static_cast<int>(k) == stop_edge || std::find(sliding_edges.begin(), sliding_edges.end(),
+                                                      static_cast<int>(k)) != sliding_edges.end();
     const double slack = h.Slack(next);
     if (pinned || slack < 0.0) next += slack * h.normal;
   }
@@ -141,8 +141,8 @@ std::vector<int> SlidingEdges(const ConvexPolygon& region, const std::vector<int
   return sliding;
 }
 
-Vec2 VelocityStoppingAtEdges(const ConvexPolygon& region, const Vec2& x, const Vec2& velocity_mps, double dt_s,
-                             const std::vector<int>& active_edges, double radius_m) {
+Vec2 VelocityStoppingAtEdges(const ConvexPolygon& region, const Vec2& x, const Vec2& velocity_mps,
+                             double dt_s, const std::vector<int>& active_edges, double radius_m) {
   const std::vector<int> sliding = SlidingEdges(region, active_edges, velocity_mps);
   return (StepInside(region, x, velocity_mps, dt_s, sliding, radius_m) - x) / dt_s;
 }

@@ -24,12 +24,18 @@ void CheckProbability(std::size_t i, const char* field, double p) {
 
 const char* ToString(FaultKind kind) {
   switch (kind) {
-    case FaultKind::kKill: return "kill";
-    case FaultKind::kRestart: return "restart";
-    case FaultKind::kPause: return "pause";
-    case FaultKind::kLoss: return "loss";
-    case FaultKind::kKillSim: return "kill_sim";
-    case FaultKind::kRestartSim: return "restart_sim";
+    case FaultKind::kKill:
+      return "kill";
+    case FaultKind::kRestart:
+      return "restart";
+    case FaultKind::kPause:
+      return "pause";
+    case FaultKind::kLoss:
+      return "loss";
+    case FaultKind::kKillSim:
+      return "kill_sim";
+    case FaultKind::kRestartSim:
+      return "restart_sim";
   }
   return "?";
 }
@@ -39,10 +45,17 @@ std::string Fault::Describe() const {
   out << ToString(kind);
   switch (kind) {
     case FaultKind::kKill:
-    case FaultKind::kRestart: out << " robot " << robot.value(); break;
-    case FaultKind::kPause: out << " robot " << robot.value() << " for " << for_s << " s"; break;
-    case FaultKind::kLoss: out << " cmd " << cmd_loss << " pose " << pose_loss; break;
-    default: break;
+    case FaultKind::kRestart:
+      out << " robot " << robot.value();
+      break;
+    case FaultKind::kPause:
+      out << " robot " << robot.value() << " for " << for_s << " s";
+      break;
+    case FaultKind::kLoss:
+      out << " cmd " << cmd_loss << " pose " << pose_loss;
+      break;
+    default:
+      break;
   }
   return out.str();
 }
@@ -54,7 +67,8 @@ void ValidateFaults(const std::vector<Fault>& faults, const std::vector<RobotSpe
   double previous_s = 0.0;
   for (std::size_t i = 0; i < faults.size(); ++i) {
     const Fault& f = faults[i];
-    if (!std::isfinite(f.at_s) || f.at_s < 0.0) Reject(i, "at_s must be >= 0, got " + std::to_string(f.at_s));
+    if (!std::isfinite(f.at_s) || f.at_s < 0.0)
+      Reject(i, "at_s must be >= 0, got " + std::to_string(f.at_s));
     if (f.at_s < previous_s) {
       Reject(i, "at_s " + std::to_string(f.at_s) + " comes before the previous fault's " +
                     std::to_string(previous_s) + " (list faults in time order)");

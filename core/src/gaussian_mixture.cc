@@ -52,7 +52,8 @@ double GaussianMixture::Evaluate(const Vec2& q) const {
   for (const GaussianComponent& c : components) {
     const Vec2 d = q - c.mean;
     const double quad = d.dot(c.covariance.inverse() * d);
-    value += c.weight * std::exp(-0.5 * quad) / (2.0 * M_PI * std::sqrt(c.covariance.determinant()));
+    value +=
+        c.weight * std::exp(-0.5 * quad) / (2.0 * M_PI * std::sqrt(c.covariance.determinant()));
   }
   return value;
 }

@@ -17,7 +17,8 @@ std::string Describe(const Vec2& v) {
 bool SegmentsCross(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
   const double d1 = Cross(b - a, c - a), d2 = Cross(b - a, d - a);
   const double d3 = Cross(d - c, a - c), d4 = Cross(d - c, b - c);
-  return ((d1 > 0) != (d2 > 0) || d1 == 0 || d2 == 0) && ((d3 > 0) != (d4 > 0) || d3 == 0 || d4 == 0) &&
+  return ((d1 > 0) != (d2 > 0) || d1 == 0 || d2 == 0) &&
+         ((d3 > 0) != (d4 > 0) || d3 == 0 || d4 == 0) &&
          !(d1 == 0 && d2 == 0);  // collinear overlap is reported as collinear instead
 }
 
@@ -45,7 +46,8 @@ double SignedArea2(const std::vector<Vec2>& v) {
 
 ConvexPolygon ConvexPolygon::FromVertices(std::vector<Vec2> v) {
   if (v.size() < 3) {
-    throw std::invalid_argument("region needs at least 3 vertices, got " + std::to_string(v.size()));
+    throw std::invalid_argument("region needs at least 3 vertices, got " +
+                                std::to_string(v.size()));
   }
   for (std::size_t k = 0; k < v.size(); ++k) {
     if (!v[k].allFinite()) {

@@ -25,13 +25,18 @@ std::vector<Row> BuildRows(const ConvexPolygon& region, std::span<const ClusterM
                            const ClusterOptions& options) {
   const double period_s = options.period_s, standoff_m = options.standoff_m;
   // The share of its gap a pair may close in one step.
-  const double closing_share = options.closing_rate_per_s > 0.0 ? std::min(1.0, options.closing_rate_per_s * period_s) : 1.0;
+  const double closing_share =
+      options.closing_rate_per_s > 0.0 ? std::min(1.0, options.closing_rate_per_s * period_s) : 1.0;
   std::vector<Row> rows;
   for (std::size_t i = 0; i < m.size(); ++i) {
     for (std::size_t k = 0; k < region.size(); ++k) {
       const HalfPlane h = BodyHalfPlane(region, k, m[i].radius_m);
       const double slack = h.Slack(m[i].position);
-      rows.push_back({static_cast<int>(i), -1, h.normal, std::max(0.0, slack), slack,
+      rows.push_back({static_cast<int>(i),
+                      -1,
+                      h.normal,
+                      std::max(0.0, slack),
+                      slack,
                       {ConstraintRef::Kind::kEdge, static_cast<int>(k)}});
     }
   }
@@ -45,8 +50,11 @@ std::vector<Row> BuildRows(const ConvexPolygon& region, std::span<const ClusterM
       // Closer than the standoff (or overlapping by round-off) is a negative
       // bound: the step undoes it.
       const double beyond_m = gap - standoff_m;
-      rows.push_back({static_cast<int>(i), static_cast<int>(j), apart.normalized(),
-                      beyond_m > 0.0 ? closing_share * beyond_m : beyond_m, gap,
+      rows.push_back({static_cast<int>(i),
+                      static_cast<int>(j),
+                      apart.normalized(),
+                      beyond_m > 0.0 ? closing_share * beyond_m : beyond_m,
+                      gap,
                       {ConstraintRef::Kind::kRobot, static_cast<int>(j)}});
     }
   }
@@ -98,7 +106,8 @@ ClusterStep SolveClusterStep(const ConvexPolygon& region, std::span<const Cluste
   ClusterStep out;
   out.members.resize(m.size());
   double largest_scale = 0.0;
-  for (const ClusterMember& member : m) largest_scale = std::max(largest_scale, member.gradient_scale);
+  for (const ClusterMember& member : m)
+    largest_scale = std::max(largest_scale, member.gradient_scale);
   if (!(largest_scale > 0.0)) {  // no density anywhere in the cluster: nothing to do
     out.solved = true;
     return out;
@@ -112,7 +121,8 @@ ClusterStep SolveClusterStep(const ConvexPolygon& region, std::span<const Cluste
   Eigen::VectorXd c(n);
   // M_i⁻¹ = W_i/k_i, the members' blocks of the inverse metric.
   std::vector<Eigen::Matrix2d> inverse_metric;
-  for (std::size_t i = 0; i < m.size(); ++i) inverse_metric.push_back(m[i].step_metric / stiffness[i]);
+  for (std::size_t i = 0; i < m.size(); ++i)
+    inverse_metric.push_back(m[i].step_metric / stiffness[i]);
   std::vector<Vec2> free_step(m.size());
   for (std::size_t i = 0; i < m.size(); ++i) free_step[i] = inverse_metric[i] * m[i].gradient;
   for (Eigen::Index r = 0; r < n; ++r) {
@@ -170,7 +180,8 @@ ClusterStep SolveClusterStep(const ConvexPolygon& region, std::span<const Cluste
   double fraction = 1.0;
   for (const Row& row : rows) {
     const double rate = RowDot(row, delta);
-    if (row.bound_m >= 0.0 && rate > row.bound_m + roundoff_m) fraction = std::min(fraction, row.bound_m / rate);
+    if (row.bound_m >= 0.0 && rate > row.bound_m + roundoff_m)
+      fraction = std::min(fraction, row.bound_m / rate);
   }
   for (std::size_t i = 0; i < m.size(); ++i) {
     const double reach = m[i].max_speed_mps * options.period_s;
@@ -192,14 +203,17 @@ ClusterStep SolveClusterStep(const ConvexPolygon& region, std::span<const Cluste
     if (dual.nu(r) <= 0.0 && row.gap_m > touching_m) continue;
     out.members[row.a].constraints.push_back({row.ref, -dual.nu(r), row.gap_m});
     if (row.b >= 0) {
-      out.members[row.b].constraints.push_back({{ConstraintRef::Kind::kRobot, row.a}, -dual.nu(r), row.gap_m});
+      out.members[row.b].constraints.push_back(
+          {{ConstraintRef::Kind::kRobot, row.a}, -dual.nu(r), row.gap_m});
     }
   }
   return out;
 }
 
-std::vector<std::vector<int>> FindContactClusters(std::span<const Vec2> positions, std::span<const double> radii_m,
-                                                  std::span<const double> max_step_m, double standoff_m) {
+std::vector<std::vector<int>> FindContactClusters(std::span<const Vec2> positions,
+                                                  std::span<const double> radii_m,
+                                                  std::span<const double> max_step_m,
+                                                  double standoff_m) {
   std::vector<int> parent(positions.size());
   std::iota(parent.begin(), parent.end(), 0);
   const auto root = [&parent](int i) {

@@ -19,8 +19,8 @@ Box SquareAround(const Vec2& center, double half_width_m) {
 }
 
 bool Contains(const Box& outer, const Box& inner) {
-  return outer.lo.x() <= inner.lo.x() && outer.lo.y() <= inner.lo.y() && inner.hi.x() <= outer.hi.x() &&
-         inner.hi.y() <= outer.hi.y();
+  return outer.lo.x() <= inner.lo.x() && outer.lo.y() <= inner.lo.y() &&
+         inner.hi.x() <= outer.hi.x() && inner.hi.y() <= outer.hi.y();
 }
 
 bool Contains(const Box& box, const Vec2& point) { return Contains(box, Box{point, point}); }
@@ -40,22 +40,26 @@ TileGrid TileGrid::For(const ConvexPolygon& region, std::size_t robots) {
   const double area_m2 = region.Area();
   if (!(area_m2 > 0.0) || robots == 0) {
     throw std::invalid_argument("TileGrid::For: needs a region with area and robots, got area " +
-                                std::to_string(area_m2) + " m2 and " + std::to_string(robots) + " robots");
+                                std::to_string(area_m2) + " m2 and " + std::to_string(robots) +
+                                " robots");
   }
   return {region.BoundingBox().lo, std::sqrt(area_m2 / static_cast<double>(robots))};
 }
 
 Tile TileGrid::TileOf(const Vec2& point) const {
   const Vec2 scaled = (point - origin) / side_m;
-  return {static_cast<long long>(std::floor(scaled.x())), static_cast<long long>(std::floor(scaled.y()))};
+  return {static_cast<long long>(std::floor(scaled.x())),
+          static_cast<long long>(std::floor(scaled.y()))};
 }
 
 Box TileGrid::Bounds(const Tile& tile) const {
-  const Vec2 lo = origin + side_m * Vec2(static_cast<double>(tile.ix), static_cast<double>(tile.iy));
+  const Vec2 lo =
+      origin + side_m * Vec2(static_cast<double>(tile.ix), static_cast<double>(tile.iy));
   return {lo, lo + Vec2(side_m, side_m)};
 }
 
-std::optional<std::vector<Tile>> TileGrid::TilesMeeting(const Box& box, std::size_t max_tiles) const {
+std::optional<std::vector<Tile>> TileGrid::TilesMeeting(const Box& box,
+                                                        std::size_t max_tiles) const {
   // Counted in doubles first: an unbounded box spans ~1e9 tiles per axis.
   const Vec2 lo = ((box.lo - origin) / side_m).array().floor();
   const Vec2 hi = ((box.hi - origin) / side_m).array().floor();
@@ -63,7 +67,8 @@ std::optional<std::vector<Tile>> TileGrid::TilesMeeting(const Box& box, std::siz
   if (span.x() * span.y() > static_cast<double>(max_tiles)) return std::nullopt;
   std::vector<Tile> tiles;
   for (auto iy = static_cast<long long>(lo.y()); iy <= static_cast<long long>(hi.y()); ++iy) {
-    for (auto ix = static_cast<long long>(lo.x()); ix <= static_cast<long long>(hi.x()); ++ix) tiles.push_back({ix, iy});
+    for (auto ix = static_cast<long long>(lo.x()); ix <= static_cast<long long>(hi.x()); ++ix)
+      tiles.push_back({ix, iy});
   }
   return tiles;
 }

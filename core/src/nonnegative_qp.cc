@@ -8,7 +8,8 @@ namespace umbra::internal {
 namespace {
 
 // Solves Q_FF z = c_F for the free set F, with a small relative ridge.
-Eigen::VectorXd SolveFree(const Eigen::MatrixXd& q, const Eigen::VectorXd& c, const std::vector<int>& free) {
+Eigen::VectorXd SolveFree(const Eigen::MatrixXd& q, const Eigen::VectorXd& c,
+                          const std::vector<int>& free) {
   const auto n = static_cast<Eigen::Index>(free.size());
   Eigen::MatrixXd qff(n, n);
   Eigen::VectorXd cf(n);
@@ -29,8 +30,8 @@ Eigen::VectorXd SolveFree(const Eigen::MatrixXd& q, const Eigen::VectorXd& c, co
 
 }  // namespace
 
-NonnegativeQpResult SolveNonnegativeQp(const Eigen::MatrixXd& q, const Eigen::VectorXd& c, double tolerance,
-                                       int max_iterations) {
+NonnegativeQpResult SolveNonnegativeQp(const Eigen::MatrixXd& q, const Eigen::VectorXd& c,
+                                       double tolerance, int max_iterations) {
   const Eigen::Index n = c.size();
   NonnegativeQpResult out;
   out.nu = Eigen::VectorXd::Zero(n);

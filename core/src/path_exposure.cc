@@ -17,8 +17,8 @@ double PathExposure::Sample(std::size_t index, double t_s, const Vec2& position)
 
 void PathExposure::SampleValue(std::size_t index, double t_s, double phi2) {
   if (index >= robots_.size()) {
-    throw std::out_of_range("PathExposure: robot index " + std::to_string(index) + " of a team of " +
-                            std::to_string(robots_.size()));
+    throw std::out_of_range("PathExposure: robot index " + std::to_string(index) +
+                            " of a team of " + std::to_string(robots_.size()));
   }
   Track& track = robots_[index];
   if (track.last_t_s && t_s < *track.last_t_s) return;  // out of order: not integrated

@@ -1,7 +1,7 @@
 #include "umbra/core/random_mission.h"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <numbers>
 #include <optional>
 #include <random>
@@ -13,7 +13,9 @@ namespace {
 class Draw {
  public:
   explicit Draw(std::uint64_t seed) : rng_(seed) {}
-  double Uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng_); }
+  double Uniform(double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(rng_);
+  }
   int Integer(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng_); }
   bool Chance(double p) { return Uniform(0.0, 1.0) < p; }
 
@@ -24,7 +26,8 @@ class Draw {
 ConvexPolygon RandomRegion(Draw& draw) {
   while (true) {
     const int n = draw.Integer(3, 8);
-    const double a = draw.Uniform(3.0, 6.0), b = draw.Uniform(3.0, 6.0), turn = draw.Uniform(0.0, std::numbers::pi);
+    const double a = draw.Uniform(3.0, 6.0), b = draw.Uniform(3.0, 6.0),
+                 turn = draw.Uniform(0.0, std::numbers::pi);
     std::vector<double> angles;
     for (int k = 0; k < n; ++k) angles.push_back(draw.Uniform(0.0, 2.0 * std::numbers::pi));
     std::sort(angles.begin(), angles.end());
@@ -50,14 +53,15 @@ std::optional<Vec2> PointInside(Draw& draw, const ConvexPolygon& region, double 
   for (int attempt = 0; attempt < 2000; ++attempt) {
     const Vec2 q(draw.Uniform(box.lo.x(), box.hi.x()), draw.Uniform(box.lo.y(), box.hi.y()));
     bool inside = true;
-    for (std::size_t k = 0; k < region.size() && inside; ++k) inside = region.EdgeHalfPlane(k).Slack(q) >= margin_m;
+    for (std::size_t k = 0; k < region.size() && inside; ++k)
+      inside = region.EdgeHalfPlane(k).Slack(q) >= margin_m;
     if (inside) return q;
   }
   return std::nullopt;
 }
 
-GaussianMixture RandomMixture(Draw& draw, const ConvexPolygon& region, double sigma2_lo, double sigma2_hi,
-                              double weight_lo, double weight_hi) {
+GaussianMixture RandomMixture(Draw& draw, const ConvexPolygon& region, double sigma2_lo,
+                              double sigma2_hi, double weight_lo, double weight_hi) {
   GaussianMixture mixture;
   const int count = draw.Integer(1, 5);
   for (int j = 0; j < count; ++j) {
@@ -76,9 +80,11 @@ void PlaceRobots(Draw& draw, const RandomMissionOptions& o, Scenario& s) {
   for (int i = 0; i < wanted; ++i) {
     RobotSpec robot;
     robot.id = RobotId(static_cast<std::int32_t>(s.robots.size() + 1));
-    if (draw.Chance(o.own_radius_share)) robot.radius_m = draw.Uniform(o.min_radius_m, o.max_radius_m);
-    const double radius_m = robot.radius_m.value_or(s.robot_radius_m) +
-                            (s.hardware.model == DriveModel::kUnicycle ? s.hardware.lookahead_m : 0.0);
+    if (draw.Chance(o.own_radius_share))
+      robot.radius_m = draw.Uniform(o.min_radius_m, o.max_radius_m);
+    const double radius_m =
+        robot.radius_m.value_or(s.robot_radius_m) +
+        (s.hardware.model == DriveModel::kUnicycle ? s.hardware.lookahead_m : 0.0);
     for (int attempt = 0; attempt < 200; ++attempt) {
       const std::optional<Vec2> start = PointInside(draw, s.region, radius_m);
       if (!start) break;
@@ -88,7 +94,8 @@ void PlaceRobots(Draw& draw, const RandomMissionOptions& o, Scenario& s) {
       }
       if (!apart) continue;
       robot.start = *start;
-      if (s.hardware.model == DriveModel::kUnicycle) robot.heading_rad = draw.Uniform(-std::numbers::pi, std::numbers::pi);
+      if (s.hardware.model == DriveModel::kUnicycle)
+        robot.heading_rad = draw.Uniform(-std::numbers::pi, std::numbers::pi);
       s.robots.push_back(robot);
       break;
     }
@@ -103,12 +110,15 @@ void RandomMissionOptions::Validate() const {
   };
   if (min_robots < 1) fail("min_robots must be >= 1", min_robots);
   if (max_robots < min_robots) fail("max_robots must be >= min_robots", max_robots);
-  if (!(min_radius_m >= 0.0) || !std::isfinite(min_radius_m)) fail("min_radius_m must be >= 0", min_radius_m);
+  if (!(min_radius_m >= 0.0) || !std::isfinite(min_radius_m))
+    fail("min_radius_m must be >= 0", min_radius_m);
   if (!(max_radius_m >= min_radius_m) || !std::isfinite(max_radius_m)) {
     fail("max_radius_m must be >= min_radius_m", max_radius_m);
   }
-  if (max_radius_m > 1.0) fail("max_radius_m must be <= 1 (regions are 6-12 m across)", max_radius_m);
-  if (!(own_radius_share >= 0.0 && own_radius_share <= 1.0)) fail("own_radius_share must be in [0, 1]", own_radius_share);
+  if (max_radius_m > 1.0)
+    fail("max_radius_m must be <= 1 (regions are 6-12 m across)", max_radius_m);
+  if (!(own_radius_share >= 0.0 && own_radius_share <= 1.0))
+    fail("own_radius_share must be in [0, 1]", own_radius_share);
   if (!(min_k2 > 0.0) || !std::isfinite(min_k2)) fail("min_k2 must be > 0", min_k2);
   if (!(max_k2 >= min_k2) || !std::isfinite(max_k2)) fail("max_k2 must be >= min_k2", max_k2);
   if (!(max_time_s > 0.0) || !std::isfinite(max_time_s)) fail("max_time_s must be > 0", max_time_s);

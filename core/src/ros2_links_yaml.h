@@ -13,6 +13,7 @@ namespace umbra::internal {
 
 // `node` is hardware.ros2. Every robot listed must be one of `robots`, once;
 // namespaces must be distinct. Fails through `r` naming the field.
-Ros2Links ReadRos2Links(const Reader& r, const YAML::Node& node, const std::vector<RobotSpec>& robots);
+Ros2Links ReadRos2Links(const Reader& r, const YAML::Node& node,
+                        const std::vector<RobotSpec>& robots);
 
 }  // namespace umbra::internal

@@ -2,9 +2,6 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "ros2_links_yaml.h"
-#include "yaml_reader.h"
-
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -12,6 +9,9 @@
 #include <set>
 #include <sstream>
 #include <system_error>
+
+#include "ros2_links_yaml.h"
+#include "yaml_reader.h"
 
 namespace umbra {
 namespace {
@@ -46,15 +46,16 @@ constexpr NumberField<HardwareOptions> kHardwareFields[] = {
 };
 
 // Top-level keys.
-const std::set<std::string> kTopLevelKeys = {"name",     "region",         "k1",       "k2",
-                                             "interest", "interest_floor", "avoid",    "avoid_floor",
-                                             "robots",   "robot_radius_m", "controller", "hardware",
-                                             "faults"};
-const std::set<std::string> kFaultKeys = {"at_s", "kill", "restart", "pause", "for_s",
-                                          "loss", "kill_sim", "restart_sim"};
+const std::set<std::string> kTopLevelKeys = {
+    "name",           "region",   "k1",          "k2",     "interest",
+    "interest_floor", "avoid",    "avoid_floor", "robots", "robot_radius_m",
+    "controller",     "hardware", "faults"};
+const std::set<std::string> kFaultKeys = {"at_s",  "kill", "restart",  "pause",
+                                          "for_s", "loss", "kill_sim", "restart_sim"};
 const std::set<std::string> kLossKeys = {"cmd", "pose"};
 const std::set<std::string> kComponentKeys = {"mean", "sigma2", "cov", "weight"};
-const std::set<std::string> kRobotKeys = {"id", "start", "max_speed_mps", "radius_m", "heading_rad"};
+const std::set<std::string> kRobotKeys = {"id", "start", "max_speed_mps", "radius_m",
+                                          "heading_rad"};
 
 // A robot rule broken: robots[index].key, and why.
 struct RobotProblem {
@@ -68,13 +69,14 @@ std::string Describe(const Vec2& p) { return "[" + Format(p.x()) + ", " + Format
 // Why robot i's body is not inside the region (an edge closer than its radius).
 std::optional<std::string> BodyOutside(const Scenario& s, std::size_t i, double tolerance_m) {
   const Vec2& start = s.robots[i].start;
-  if (!start.allFinite() || !s.region.Contains(start, tolerance_m)) return Describe(start) + " is outside the region";
+  if (!start.allFinite() || !s.region.Contains(start, tolerance_m))
+    return Describe(start) + " is outside the region";
   const double radius_m = s.RadiusOf(i);
   for (std::size_t k = 0; k < s.region.size(); ++k) {
     const double slack_m = s.region.EdgeHalfPlane(k).Slack(start);
     if (slack_m < radius_m - tolerance_m) {
-      return Describe(start) + " is " + Format(slack_m) + " m from region edge " + std::to_string(k) +
-             ", closer than the robot's radius " + Format(radius_m) + " m";
+      return Describe(start) + " is " + Format(slack_m) + " m from region edge " +
+             std::to_string(k) + ", closer than the robot's radius " + Format(radius_m) + " m";
     }
   }
   return std::nullopt;
@@ -87,11 +89,13 @@ std::optional<std::string> StartsClash(const Scenario& s, std::size_t i, double 
   for (std::size_t j = 0; j < i; ++j) {
     const double distance_m = (s.robots[j].start - robot.start).norm();
     const double radii_m = s.RadiusOf(i) + s.RadiusOf(j);
-    const std::string other = "robots[" + std::to_string(j) + "] (id " + s.robots[j].id.ToString() + ")";
+    const std::string other =
+        "robots[" + std::to_string(j) + "] (id " + s.robots[j].id.ToString() + ")";
     if (distance_m <= tolerance_m) return Describe(robot.start) + " is also the start of " + other;
     if (distance_m < radii_m - tolerance_m) {
-      return Describe(robot.start) + " overlaps " + other + ": the starts are " + Format(distance_m) +
-             " m apart, less than the radii " + Format(s.RadiusOf(i)) + " + " + Format(s.RadiusOf(j)) + " m";
+      return Describe(robot.start) + " overlaps " + other + ": the starts are " +
+             Format(distance_m) + " m apart, less than the radii " + Format(s.RadiusOf(i)) + " + " +
+             Format(s.RadiusOf(j)) + " m";
     }
   }
   return std::nullopt;
@@ -110,9 +114,11 @@ std::optional<RobotProblem> FindRobotProblem(const Scenario& s) {
       return RobotProblem{i, "id", "repeats robot id " + robot.id.ToString()};
     }
     if (robot.radius_m) {
-      if (auto why = CheckBound(*robot.radius_m, Bound::kNonNegative)) return RobotProblem{i, "radius_m", *why};
+      if (auto why = CheckBound(*robot.radius_m, Bound::kNonNegative))
+        return RobotProblem{i, "radius_m", *why};
     }
-    if (auto why = CheckBound(robot.heading_rad, Bound::kAny)) return RobotProblem{i, "heading_rad", *why};
+    if (auto why = CheckBound(robot.heading_rad, Bound::kAny))
+      return RobotProblem{i, "heading_rad", *why};
     if (auto why = BodyOutside(s, i, tolerance_m)) return RobotProblem{i, "start", *why};
     if (auto why = StartsClash(s, i, tolerance_m)) return RobotProblem{i, "start", *why};
     if (robot.max_speed_mps) {
@@ -209,8 +215,10 @@ std::vector<RobotSpec> ReadRobots(const Reader& r, const YAML::Node& root) {
     if (node["max_speed_mps"]) {
       robot.max_speed_mps = r.Number(node["max_speed_mps"], field + ".max_speed_mps", Bound::kAny);
     }
-    if (node["radius_m"]) robot.radius_m = r.Number(node["radius_m"], field + ".radius_m", Bound::kNonNegative);
-    if (node["heading_rad"]) robot.heading_rad = r.Number(node["heading_rad"], field + ".heading_rad", Bound::kAny);
+    if (node["radius_m"])
+      robot.radius_m = r.Number(node["radius_m"], field + ".radius_m", Bound::kNonNegative);
+    if (node["heading_rad"])
+      robot.heading_rad = r.Number(node["heading_rad"], field + ".heading_rad", Bound::kAny);
     robots.push_back(robot);
   }
   return robots;
@@ -222,14 +230,18 @@ Fault ReadFault(const Reader& r, const YAML::Node& node, const std::string& fiel
   Fault f;
   f.at_s = r.Number(node["at_s"], field + ".at_s", Bound::kNonNegative);
   int kinds = 0;
-  for (const auto& [key, kind] : {std::pair{"kill", FaultKind::kKill}, {"restart", FaultKind::kRestart},
-                                  {"pause", FaultKind::kPause}, {"loss", FaultKind::kLoss},
-                                  {"kill_sim", FaultKind::kKillSim}, {"restart_sim", FaultKind::kRestartSim}}) {
+  for (const auto& [key, kind] : {std::pair{"kill", FaultKind::kKill},
+                                  {"restart", FaultKind::kRestart},
+                                  {"pause", FaultKind::kPause},
+                                  {"loss", FaultKind::kLoss},
+                                  {"kill_sim", FaultKind::kKillSim},
+                                  {"restart_sim", FaultKind::kRestartSim}}) {
     if (!node[key]) continue;
     ++kinds;
     f.kind = kind;
   }
-  if (kinds != 1) r.Fail(node, field, "give exactly one of kill, restart, pause, loss, kill_sim, restart_sim");
+  if (kinds != 1)
+    r.Fail(node, field, "give exactly one of kill, restart, pause, loss, kill_sim, restart_sim");
   const std::string key = ToString(f.kind);
   const YAML::Node value = node[key];
   if (f.kind == FaultKind::kKill || f.kind == FaultKind::kRestart || f.kind == FaultKind::kPause) {
@@ -237,18 +249,21 @@ Fault ReadFault(const Reader& r, const YAML::Node& node, const std::string& fiel
   } else if (f.kind == FaultKind::kLoss) {
     r.ExpectMap(value, field + ".loss", kLossKeys);
     if (value["cmd"]) f.cmd_loss = r.Number(value["cmd"], field + ".loss.cmd", Bound::kProbability);
-    if (value["pose"]) f.pose_loss = r.Number(value["pose"], field + ".loss.pose", Bound::kProbability);
+    if (value["pose"])
+      f.pose_loss = r.Number(value["pose"], field + ".loss.pose", Bound::kProbability);
   } else if (!value.IsScalar() || value.Scalar() != "true") {
     r.Fail(value, field + "." + key, "expected true");
   }
   if (node["for_s"]) {
-    if (f.kind != FaultKind::kPause) r.Fail(node["for_s"], field + ".for_s", "only a pause takes for_s");
+    if (f.kind != FaultKind::kPause)
+      r.Fail(node["for_s"], field + ".for_s", "only a pause takes for_s");
     f.for_s = r.Number(node["for_s"], field + ".for_s", Bound::kPositive);
   }
   return f;
 }
 
-std::vector<Fault> ReadFaults(const Reader& r, const YAML::Node& root, const std::vector<RobotSpec>& robots) {
+std::vector<Fault> ReadFaults(const Reader& r, const YAML::Node& root,
+                              const std::vector<RobotSpec>& robots) {
   std::vector<Fault> faults;
   const YAML::Node list = root["faults"];
   if (!list) return faults;
@@ -272,7 +287,8 @@ HardwareOptions ReadHardware(const Reader& r, const YAML::Node& root) {
   if (!root["hardware"] || !root["hardware"]["model"]) return hardware;
   const YAML::Node model = root["hardware"]["model"];
   const std::string name = model.IsScalar() ? model.Scalar() : "";
-  if (name == ToString(DriveModel::kUnicycle)) hardware.model = DriveModel::kUnicycle;
+  if (name == ToString(DriveModel::kUnicycle))
+    hardware.model = DriveModel::kUnicycle;
   else if (name != ToString(DriveModel::kSingleIntegrator)) {
     r.Fail(model, "hardware.model", "expected single_integrator or unicycle, got '" + name + "'");
   }
@@ -308,7 +324,8 @@ Scenario ParseRoot(const Reader& r, const YAML::Node& root) {
   s.controller = r.Section(root, "controller", kControllerFields);
   s.hardware = ReadHardware(r, root);
   s.robots = ReadRobots(r, root);
-  if (root["hardware"]) s.hardware.ros2 = internal::ReadRos2Links(r, root["hardware"]["ros2"], s.robots);
+  if (root["hardware"])
+    s.hardware.ros2 = internal::ReadRos2Links(r, root["hardware"]["ros2"], s.robots);
   if (auto problem = FindRobotProblem(s)) {
     r.Fail(root["robots"][problem->index][problem->key],
            "robots[" + std::to_string(problem->index) + "]." + problem->key, problem->message);
@@ -348,10 +365,13 @@ const char* ToString(DriveModel model) {
   return model == DriveModel::kUnicycle ? "unicycle" : "single_integrator";
 }
 
-double Scenario::BodyRadiusOf(std::size_t index) const { return robots.at(index).radius_m.value_or(robot_radius_m); }
+double Scenario::BodyRadiusOf(std::size_t index) const {
+  return robots.at(index).radius_m.value_or(robot_radius_m);
+}
 
 double Scenario::RadiusOf(std::size_t index) const {
-  return BodyRadiusOf(index) + (hardware.model == DriveModel::kUnicycle ? hardware.lookahead_m : 0.0);
+  return BodyRadiusOf(index) +
+         (hardware.model == DriveModel::kUnicycle ? hardware.lookahead_m : 0.0);
 }
 
 std::vector<double> Scenario::Radii() const {

@@ -55,9 +55,9 @@ void WriteRos2(YAML::Emitter& out, const Ros2Links& links) {
     out << YAML::Key << "pose_topic" << YAML::Value << l.pose_topic;
     out << YAML::Key << "command_sink" << YAML::Value << ToString(l.command_sink);
     out << YAML::Key << "command_topic" << YAML::Value << l.command_topic;
-    out << YAML::Key << "frame" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "x_m" << YAML::Value
-        << l.frame.x_m << YAML::Key << "y_m" << YAML::Value << l.frame.y_m << YAML::Key << "yaw_rad" << YAML::Value
-        << l.frame.yaw_rad << YAML::EndMap;
+    out << YAML::Key << "frame" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "x_m"
+        << YAML::Value << l.frame.x_m << YAML::Key << "y_m" << YAML::Value << l.frame.y_m
+        << YAML::Key << "yaw_rad" << YAML::Value << l.frame.yaw_rad << YAML::EndMap;
     out << YAML::EndMap;
   }
   out << YAML::EndSeq << YAML::EndMap;
@@ -66,20 +66,26 @@ void WriteRos2(YAML::Emitter& out, const Ros2Links& links) {
 void WriteOptions(YAML::Emitter& out, const Scenario& s) {
   const ControllerOptions& c = s.controller;
   out << YAML::Key << "controller" << YAML::Value << YAML::Flow << YAML::BeginMap;
-  out << YAML::Key << "gain" << YAML::Value << c.gain_per_s << YAML::Key << "rate_hz" << YAML::Value << c.rate_hz;
-  out << YAML::Key << "tolerance" << YAML::Value << c.tolerance << YAML::Key << "max_time_s" << YAML::Value
-      << c.max_time_s;
-  if (c.path_exposure_weight > 0.0) out << YAML::Key << "path_exposure_weight" << YAML::Value << c.path_exposure_weight;
+  out << YAML::Key << "gain" << YAML::Value << c.gain_per_s << YAML::Key << "rate_hz" << YAML::Value
+      << c.rate_hz;
+  out << YAML::Key << "tolerance" << YAML::Value << c.tolerance << YAML::Key << "max_time_s"
+      << YAML::Value << c.max_time_s;
+  if (c.path_exposure_weight > 0.0)
+    out << YAML::Key << "path_exposure_weight" << YAML::Value << c.path_exposure_weight;
   if (c.transit_exposure_weight > 0.0) {
     out << YAML::Key << "transit_exposure_weight" << YAML::Value << c.transit_exposure_weight;
   }
   out << YAML::EndMap;
   const HardwareOptions& h = s.hardware;
   out << YAML::Key << "hardware" << YAML::Value << YAML::Flow << YAML::BeginMap;
-  for (const auto& [key, value] : {std::pair{"max_speed_mps", h.max_speed_mps}, {"max_accel_mps2", h.max_accel_mps2},
-                                   {"cmd_loss", h.cmd_loss}, {"pose_loss", h.pose_loss},
-                                   {"cmd_timeout_s", h.cmd_timeout_s}, {"rate_hz", h.rate_hz},
-                                   {"pose_rate_hz", h.pose_rate_hz}, {"max_turn_rate_rps", h.max_turn_rate_rps},
+  for (const auto& [key, value] : {std::pair{"max_speed_mps", h.max_speed_mps},
+                                   {"max_accel_mps2", h.max_accel_mps2},
+                                   {"cmd_loss", h.cmd_loss},
+                                   {"pose_loss", h.pose_loss},
+                                   {"cmd_timeout_s", h.cmd_timeout_s},
+                                   {"rate_hz", h.rate_hz},
+                                   {"pose_rate_hz", h.pose_rate_hz},
+                                   {"max_turn_rate_rps", h.max_turn_rate_rps},
                                    {"lookahead_m", h.lookahead_m}}) {
     out << YAML::Key << key << YAML::Value << value;
   }
@@ -96,14 +102,20 @@ void WriteFaults(YAML::Emitter& out, const std::vector<Fault>& faults) {
     out << YAML::Key << ToString(f.kind) << YAML::Value;
     switch (f.kind) {
       case FaultKind::kKill:
-      case FaultKind::kRestart: out << f.robot.value(); break;
-      case FaultKind::kPause: out << f.robot.value() << YAML::Key << "for_s" << YAML::Value << f.for_s; break;
+      case FaultKind::kRestart:
+        out << f.robot.value();
+        break;
+      case FaultKind::kPause:
+        out << f.robot.value() << YAML::Key << "for_s" << YAML::Value << f.for_s;
+        break;
       case FaultKind::kLoss:
-        out << YAML::Flow << YAML::BeginMap << YAML::Key << "cmd" << YAML::Value << f.cmd_loss << YAML::Key
-            << "pose" << YAML::Value << f.pose_loss << YAML::EndMap;
+        out << YAML::Flow << YAML::BeginMap << YAML::Key << "cmd" << YAML::Value << f.cmd_loss
+            << YAML::Key << "pose" << YAML::Value << f.pose_loss << YAML::EndMap;
         break;
       case FaultKind::kKillSim:
-      case FaultKind::kRestartSim: out << true; break;
+      case FaultKind::kRestartSim:
+        out << true;
+        break;
     }
     out << YAML::EndMap;
   }

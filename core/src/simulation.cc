@@ -26,12 +26,13 @@ CoverageProblem MakeProblem(const Scenario& scenario) {
           0.1 * scenario.region.Diameter()};
 }
 
-double SmallestGapAlong(const Vec2& a0, const Vec2& a1, double radius_a_m, const Vec2& b0, const Vec2& b1,
-                        double radius_b_m) {
+double SmallestGapAlong(const Vec2& a0, const Vec2& a1, double radius_a_m, const Vec2& b0,
+                        const Vec2& b1, double radius_b_m) {
   const Vec2 start = b0 - a0;
   const Vec2 change = (b1 - a1) - start;
   double t = 0.0;
-  if (change.squaredNorm() > 0.0) t = std::clamp(-start.dot(change) / change.squaredNorm(), 0.0, 1.0);
+  if (change.squaredNorm() > 0.0)
+    t = std::clamp(-start.dot(change) / change.squaredNorm(), 0.0, 1.0);
   return (start + t * change).norm() - radius_a_m - radius_b_m;
 }
 
@@ -77,11 +78,13 @@ std::vector<TeamMemberState> Simulation::Team() {
 
 void Simulation::Refresh() {
   for (std::size_t i = 0; i < positions_.size(); ++i) {
-    if (in_transit_[i] && ArrivedFromTransit(problem_, evaluation_.agents[i])) in_transit_[i] = false;
+    if (in_transit_[i] && ArrivedFromTransit(problem_, evaluation_.agents[i]))
+      in_transit_[i] = false;
   }
   std::vector<TeamMemberState> team = Team();
   const std::vector<AgentControl> previous = std::move(controls_);
-  controls_ = ComputeTeamControls(problem_.region, team, scenario_.controller, std::nullopt, keeping_);
+  controls_ =
+      ComputeTeamControls(problem_.region, team, scenario_.controller, std::nullopt, keeping_);
   // Stalled on the way (its transit direction vanished): transit ends there,
   // so a robot never counts as converged at a point that is not J's.
   bool stalled = false;
@@ -92,20 +95,22 @@ void Simulation::Refresh() {
   }
   if (stalled) {
     team = Team();
-    controls_ = ComputeTeamControls(problem_.region, team, scenario_.controller, std::nullopt, keeping_);
+    controls_ =
+        ComputeTeamControls(problem_.region, team, scenario_.controller, std::nullopt, keeping_);
   }
   if (previous.size() != controls_.size()) return;
   // A robot whose direction turned back overshot: damp it (and only it).
   bool changed = false;
   for (std::size_t i = 0; i < controls_.size(); ++i) {
-    const StepDamping next =
-        NextStepDamping(dampings_[i], previous[i].projection.direction, controls_[i].projection.direction);
+    const StepDamping next = NextStepDamping(dampings_[i], previous[i].projection.direction,
+                                             controls_[i].projection.direction);
     changed = changed || (next.metric - dampings_[i].metric).norm() > 0.0;
     dampings_[i] = next;
   }
   if (changed) {
     for (std::size_t i = 0; i < positions_.size(); ++i) team[i].step_metric = dampings_[i].metric;
-    controls_ = ComputeTeamControls(problem_.region, team, scenario_.controller, std::nullopt, keeping_);
+    controls_ =
+        ComputeTeamControls(problem_.region, team, scenario_.controller, std::nullopt, keeping_);
   }
   if (keeping_.standoff_m > 0.0) KeepClear();
 }
@@ -130,11 +135,13 @@ void Simulation::KeepClear() {
     c.velocity_mps = LimitApproach(self, wanted_mps, others, options).velocity_mps;
     // Turned against its gradient (off a wall it presses, away from a
     // neighbour): a safe share of what it wanted, so that H still rises.
-    if (ascent_[i].dot(c.velocity_mps) < 0.0) c.velocity_mps = LargestSafeShare(self, wanted_mps, others, options);
+    if (ascent_[i].dot(c.velocity_mps) < 0.0)
+      c.velocity_mps = LargestSafeShare(self, wanted_mps, others, options);
   }
 }
 
-std::vector<double> Simulation::UnicycleFractions(double duration_s, std::vector<double>& headings_rad) const {
+std::vector<double> Simulation::UnicycleFractions(double duration_s,
+                                                  std::vector<double>& headings_rad) const {
   const HardwareOptions& hw = scenario_.hardware;
   const double dt_s = scenario_.controller.period_s();
   // As umbra-sim integrates: at hardware.rate_hz.
@@ -152,8 +159,8 @@ std::vector<double> Simulation::UnicycleFractions(double duration_s, std::vector
       headings.push_back(headings_rad_[j]);
       velocities.push_back(c.displacement_m ? Vec2(*c.displacement_m / dt_s) : c.velocity_mps);
     }
-    const UnicycleGroupMotion motion =
-        AdvanceUnicycleGroup(headings, velocities, duration_s, substeps, hw.lookahead_m, hw.max_turn_rate_rps);
+    const UnicycleGroupMotion motion = AdvanceUnicycleGroup(
+        headings, velocities, duration_s, substeps, hw.lookahead_m, hw.max_turn_rate_rps);
     for (std::size_t k = 0; k < group.size(); ++k) {
       fractions[group[k]] = motion.fraction;
       headings_rad[group[k]] = motion.headings_rad[k];
@@ -180,8 +187,10 @@ std::vector<Vec2> Simulation::Candidate(double fraction, std::vector<double>& he
     }
     // It slides along the active edges its velocity does not leave (the
     // closing-speed bounds may turn it off a wall: that is not undone).
-    const std::vector<int> sliding = SlidingEdges(problem_.region, c.projection.active_edges, c.velocity_mps);
-    next[i] = StepInside(problem_.region, positions_[i], c.velocity_mps, moved[i] * dt_s, sliding, radii_[i]);
+    const std::vector<int> sliding =
+        SlidingEdges(problem_.region, c.projection.active_edges, c.velocity_mps);
+    next[i] = StepInside(problem_.region, positions_[i], c.velocity_mps, moved[i] * dt_s, sliding,
+                         radii_[i]);
   }
   return next;
 }
@@ -190,7 +199,8 @@ void Simulation::RecordSeparations(const std::vector<Vec2>& before) {
   const double coincide_m = 1e-9 * problem_.region.Diameter();
   for (std::size_t i = 0; i < positions_.size(); ++i) {
     for (std::size_t j = i + 1; j < positions_.size(); ++j) {
-      const double gap = SmallestGapAlong(before[i], positions_[i], radii_[i], before[j], positions_[j], radii_[j]);
+      const double gap = SmallestGapAlong(before[i], positions_[i], radii_[i], before[j],
+                                          positions_[j], radii_[j]);
       min_separation_m_ = std::min(min_separation_m_, gap);
       if (gap < -coincide_m) ++overlaps_;
       // Point robots meet when they pass through one point, also between steps.
@@ -227,7 +237,8 @@ bool Simulation::Step() {
   if (last_halvings_ > kMaxHalvings) in_transit_.assign(in_transit_.size(), false);
   time_s_ += dt_s;
   ++steps_;
-  for (std::size_t i = 0; i < positions_.size(); ++i) speeds_mps_[i] = (positions_[i] - before[i]).norm() / dt_s;
+  for (std::size_t i = 0; i < positions_.size(); ++i)
+    speeds_mps_[i] = (positions_[i] - before[i]).norm() / dt_s;
   RecordSeparations(before);
   Refresh();
   return true;

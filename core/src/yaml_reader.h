@@ -98,8 +98,8 @@ class Reader {
   }
 
   template <typename T, std::size_t N>
-  T Section(const YAML::Node& root, const std::string& name,
-            const NumberField<T> (&fields)[N], std::set<std::string> keys = {}) const {
+  T Section(const YAML::Node& root, const std::string& name, const NumberField<T> (&fields)[N],
+            std::set<std::string> keys = {}) const {
     T options;
     const YAML::Node node = root[name];
     if (!node) return options;

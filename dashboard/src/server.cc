@@ -6,19 +6,20 @@
 #include <algorithm>
 #include <atomic>
 #include <cctype>
-#include <map>
-#include <optional>
-#include <utility>
-#include <boost/asio.hpp>
-#include <boost/beast/core.hpp>
-#include <boost/beast/http.hpp>
 #include <cmath>
 #include <cstdio>
 #include <deque>
 #include <list>
+#include <map>
+#include <optional>
 #include <random>
 #include <stdexcept>
 #include <thread>
+#include <utility>
+
+#include <boost/asio.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/http.hpp>
 
 namespace umbra::dashboard {
 namespace {
@@ -32,7 +33,8 @@ constexpr std::size_t kKeptEvents = 200;
 // A stream client that falls this far behind on events is dropped.
 constexpr std::size_t kMaxQueuedEvents = 1000;
 constexpr std::string_view kPageSecurity =
-    "default-src 'none'; script-src 'self' 'unsafe-inline'; style-src 'unsafe-inline'; connect-src 'self'";
+    "default-src 'none'; script-src 'self' 'unsafe-inline'; style-src 'unsafe-inline'; connect-src "
+    "'self'";
 
 std::string RandomToken() {
   std::random_device device;
@@ -69,17 +71,20 @@ void ServerOptions::Validate() const {
   net::ip::make_address(address, ec);
   if (ec) throw std::invalid_argument("dashboard address '" + address + "' is not an IP address");
   if (max_connections < 2) {
-    throw std::invalid_argument("dashboard max_connections must be >= 2, got " + std::to_string(max_connections));
+    throw std::invalid_argument("dashboard max_connections must be >= 2, got " +
+                                std::to_string(max_connections));
   }
   if (max_request_bytes < 1024) {
     throw std::invalid_argument("dashboard max_request_bytes must be >= 1024, got " +
                                 std::to_string(max_request_bytes));
   }
   if (thread_nice < 0 || thread_nice > 19) {
-    throw std::invalid_argument("dashboard thread_nice must be in [0, 19], got " + std::to_string(thread_nice));
+    throw std::invalid_argument("dashboard thread_nice must be in [0, 19], got " +
+                                std::to_string(thread_nice));
   }
   if (!(io_timeout_s > 0.0) || !std::isfinite(io_timeout_s)) {
-    throw std::invalid_argument("dashboard io_timeout_s must be finite and > 0, got " + std::to_string(io_timeout_s));
+    throw std::invalid_argument("dashboard io_timeout_s must be finite and > 0, got " +
+                                std::to_string(io_timeout_s));
   }
 }
 
@@ -91,8 +96,8 @@ ServerOptions ParseDashboardFlag(const std::string& text) {
   char* end = nullptr;
   const long port = port_text.empty() ? -1 : std::strtol(port_text.c_str(), &end, 10);
   if (port < 0 || port > 65535 || end == nullptr || *end != '\0' || options.address.empty()) {
-    throw std::invalid_argument("--dashboard must be PORT or ADDR:PORT (e.g. 8080 or 127.0.0.1:8080), got '" + text +
-                                "'");
+    throw std::invalid_argument(
+        "--dashboard must be PORT or ADDR:PORT (e.g. 8080 or 127.0.0.1:8080), got '" + text + "'");
   }
   options.port = static_cast<std::uint16_t>(port);
   options.Validate();
@@ -131,7 +136,8 @@ struct detail::ServerImpl {
 
 class Session : public std::enable_shared_from_this<Session> {
  public:
-  Session(tcp::socket socket, detail::ServerImpl& server) : stream_(std::move(socket)), server_(server) {
+  Session(tcp::socket socket, detail::ServerImpl& server)
+      : stream_(std::move(socket)), server_(server) {
     ++server_.connections;
   }
   ~Session() {
@@ -141,7 +147,8 @@ class Session : public std::enable_shared_from_this<Session> {
 
   void Start(bool over_limit) {
     if (over_limit) {
-      Respond(http::status::service_unavailable, "application/json", R"({"error":"too many connections"})");
+      Respond(http::status::service_unavailable, "application/json",
+              R"({"error":"too many connections"})");
       return;
     }
     parser_.emplace();
@@ -149,8 +156,9 @@ class Session : public std::enable_shared_from_this<Session> {
     parser_->header_limit(limit);
     parser_->body_limit(limit);
     stream_.expires_after(Timeout());
-    http::async_read(stream_, buffer_, *parser_,
-                     [self = shared_from_this()](beast::error_code ec, std::size_t) { self->OnRead(ec); });
+    http::async_read(
+        stream_, buffer_, *parser_,
+        [self = shared_from_this()](beast::error_code ec, std::size_t) { self->OnRead(ec); });
   }
 
   void Close() {
@@ -178,17 +186,21 @@ class Session : public std::enable_shared_from_this<Session> {
 
   void OnRead(beast::error_code ec) {
     if (ec == http::error::body_limit) {
-      return Respond(http::status::payload_too_large, "application/json", R"({"error":"request body too large"})");
+      return Respond(http::status::payload_too_large, "application/json",
+                     R"({"error":"request body too large"})");
     }
     if (ec == http::error::header_limit) {
       return Respond(http::status::request_header_fields_too_large, "application/json",
                      R"({"error":"request header too large"})");
     }
-    if (ec == beast::error::timeout || ec == http::error::end_of_stream || ec == net::error::operation_aborted ||
-        ec == net::error::eof || ec == net::error::connection_reset) {
+    if (ec == beast::error::timeout || ec == http::error::end_of_stream ||
+        ec == net::error::operation_aborted || ec == net::error::eof ||
+        ec == net::error::connection_reset) {
       return Close();
     }
-    if (ec) return Respond(http::status::bad_request, "application/json", R"({"error":"malformed request"})");
+    if (ec)
+      return Respond(http::status::bad_request, "application/json",
+                     R"({"error":"malformed request"})");
     Route(parser_->get());
   }
 
@@ -202,27 +214,33 @@ class Session : public std::enable_shared_from_this<Session> {
       if (path == "/events") return StartStream();
       if (path == "/boot.js") {  // the page's first picture, before its load event
         std::string kept;
-        for (const auto& [name, json] : server_.kept) kept += (kept.empty() ? "\"" : ", \"") + name + "\": " + json;
+        for (const auto& [name, json] : server_.kept)
+          kept += (kept.empty() ? "\"" : ", \"") + name + "\": " + json;
         return Respond(http::status::ok, "text/javascript",
-                       "window.UMBRA_BOOT = {\"mission\": " + Or(server_.mission) + ", \"frame\": " +
-                           Or(server_.frame) + ", \"kept\": {" + kept + "}};\n");
+                       "window.UMBRA_BOOT = {\"mission\": " + Or(server_.mission) +
+                           ", \"frame\": " + Or(server_.frame) + ", \"kept\": {" + kept + "}};\n");
       }
-      if (path == "/api/frame") return Respond(http::status::ok, "application/json", Or(server_.frame));
-      if (path == "/api/mission") return Respond(http::status::ok, "application/json", Or(server_.mission));
+      if (path == "/api/frame")
+        return Respond(http::status::ok, "application/json", Or(server_.frame));
+      if (path == "/api/mission")
+        return Respond(http::status::ok, "application/json", Or(server_.mission));
       if (path.starts_with("/api/")) {
         const auto kept = server_.kept.find(std::string(path.substr(5)));
-        if (kept != server_.kept.end()) return Respond(http::status::ok, "application/json", kept->second);
+        if (kept != server_.kept.end())
+          return Respond(http::status::ok, "application/json", kept->second);
       }
       return Respond(http::status::not_found, "application/json", R"({"error":"no such page"})");
     }
     if (request.method() == http::verb::post && path.starts_with("/api/")) {
       const auto header = request.find("X-Umbra-Token");
-      const std::string_view given = header == request.end()
-                                         ? std::string_view()
-                                         : std::string_view(header->value().data(), header->value().size());
+      const std::string_view given =
+          header == request.end()
+              ? std::string_view()
+              : std::string_view(header->value().data(), header->value().size());
       if (!SameSecret(given, server_.token)) {
-        return Respond(http::status::forbidden, "application/json",
-                       R"j({"error":"control needs the token printed at start (header X-Umbra-Token)"})j");
+        return Respond(
+            http::status::forbidden, "application/json",
+            R"j({"error":"control needs the token printed at start (header X-Umbra-Token)"})j");
       }
       Reply reply{404, R"({"error":"no control handler"})"};
       if (server_.on_control) {
@@ -234,7 +252,8 @@ class Session : public std::enable_shared_from_this<Session> {
       }
       return Respond(static_cast<http::status>(reply.status), "application/json", reply.json_body);
     }
-    Respond(http::status::method_not_allowed, "application/json", R"({"error":"method not allowed"})");
+    Respond(http::status::method_not_allowed, "application/json",
+            R"({"error":"method not allowed"})");
   }
 
   static std::string Or(const std::string& json) { return json.empty() ? "null" : json; }
@@ -244,14 +263,16 @@ class Session : public std::enable_shared_from_this<Session> {
     response->set(http::field::content_type, beast::string_view(type.data(), type.size()));
     response->set(http::field::cache_control, "no-store");
     response->set("X-Content-Type-Options", "nosniff");
-    if (page) response->set("Content-Security-Policy", beast::string_view(kPageSecurity.data(), kPageSecurity.size()));
+    if (page)
+      response->set("Content-Security-Policy",
+                    beast::string_view(kPageSecurity.data(), kPageSecurity.size()));
     response->keep_alive(false);
     response->body() = std::move(body);
     response->prepare_payload();
     stream_.expires_after(Timeout());
-    http::async_write(stream_, *response, [self = shared_from_this(), response](beast::error_code, std::size_t) {
-      self->Close();
-    });
+    http::async_write(
+        stream_, *response,
+        [self = shared_from_this(), response](beast::error_code, std::size_t) { self->Close(); });
   }
 
   void StartStream() {
@@ -277,12 +298,13 @@ class Session : public std::enable_shared_from_this<Session> {
     if (writing_text_.empty()) return;
     writing_ = true;
     stream_.expires_after(Timeout());
-    net::async_write(stream_, net::buffer(writing_text_), [self = shared_from_this()](beast::error_code ec, std::size_t) {
-      self->writing_ = false;
-      if (ec) return self->Drop();
-      self->stream_.expires_never();  // an idle stream is not a slow one
-      self->WriteNext();
-    });
+    net::async_write(stream_, net::buffer(writing_text_),
+                     [self = shared_from_this()](beast::error_code ec, std::size_t) {
+                       self->writing_ = false;
+                       if (ec) return self->Drop();
+                       self->stream_.expires_never();  // an idle stream is not a slow one
+                       self->WriteNext();
+                     });
   }
 
   // A stream client that failed or fell behind: close it and forget it.
@@ -337,8 +359,8 @@ Server::Server(const ServerOptions& options, std::string page_html, ControlHandl
   if (!ec) impl_->acceptor.bind(endpoint, ec);
   if (!ec) impl_->acceptor.listen(net::socket_base::max_listen_connections, ec);
   if (ec) {
-    throw std::runtime_error("dashboard: cannot listen on " + options.address + ":" + std::to_string(options.port) +
-                             ": " + ec.message());
+    throw std::runtime_error("dashboard: cannot listen on " + options.address + ":" +
+                             std::to_string(options.port) + ": " + ec.message());
   }
   impl_->port = impl_->acceptor.local_endpoint().port();
   impl_->Accept();
@@ -366,7 +388,8 @@ Server::~Server() {
 }
 
 std::string Server::url() const {
-  return "http://" + impl_->options.address + ":" + std::to_string(impl_->port) + "/?token=" + impl_->token;
+  return "http://" + impl_->options.address + ":" + std::to_string(impl_->port) +
+         "/?token=" + impl_->token;
 }
 
 std::uint16_t Server::port() const { return impl_->port; }
@@ -402,7 +425,9 @@ void Server::Keep(const std::string& name, std::string json) {
   if (!plain || name == "frame" || name == "mission") {
     throw std::invalid_argument("dashboard: cannot keep a document named '" + name + "'");
   }
-  net::post(impl_->io, [impl = impl_.get(), name, json = std::move(json)]() mutable { impl->kept[name] = std::move(json); });
+  net::post(impl_->io, [impl = impl_.get(), name, json = std::move(json)]() mutable {
+    impl->kept[name] = std::move(json);
+  });
 }
 
 std::size_t Server::stream_clients() const { return impl_->stream_count.load(); }

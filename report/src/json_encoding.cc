@@ -9,7 +9,8 @@ nlohmann::json OptionalJson(const std::optional<Vec2>& v) {
 
 }  // namespace
 
-nlohmann::json ConstraintsToJson(const std::vector<ActiveConstraint>& constraints, const std::vector<RobotId>& ids) {
+nlohmann::json ConstraintsToJson(const std::vector<ActiveConstraint>& constraints,
+                                 const std::vector<RobotId>& ids) {
   nlohmann::json out = nlohmann::json::array();
   for (const ActiveConstraint& a : constraints) {
     const bool edge = a.ref.kind == ConstraintRef::Kind::kEdge;

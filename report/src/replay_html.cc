@@ -1,7 +1,5 @@
 #include "umbra/report/replay_html.h"
 
-#include "umbra/core/contact_safety.h"
-
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -11,8 +9,9 @@
 #include <stdexcept>
 
 #include "replay_page.h"
-#include "umbra/report/map_script.h"
 #include "seen_scale.h"
+#include "umbra/core/contact_safety.h"
+#include "umbra/report/map_script.h"
 
 namespace umbra::report {
 namespace {
@@ -248,7 +247,8 @@ std::string RenderReplay(const Scenario& scenario, const ReplayInput& input,
   const std::string title = EscapeHtml(options.title.empty() ? scenario.name : options.title);
   std::ostringstream out;
   out << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << title
-      << " - Umbra replay</title>" << detail::kReplayHead << kErrorCatcher << detail::kReplayHeadEnd << "</head>\n"
+      << " - Umbra replay</title>" << detail::kReplayHead << kErrorCatcher << detail::kReplayHeadEnd
+      << "</head>\n"
       << "<body data-robots=\"" << frames.ids.size() << "\" data-frames=\"" << frames.t_s.size()
       << "\" data-errors=\"\">\n<h1>" << title << "</h1>\n"
       << "<p class=\"info\"><span id=\"robot-count\"></span> robots, <span "

@@ -1,9 +1,10 @@
 #include "umbra/report/run_directory.h"
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <stdexcept>
 #include <system_error>
-#include <unistd.h>
 
 namespace umbra::report {
 namespace {
@@ -55,20 +56,21 @@ RunDirectory::RunDirectory(std::filesystem::path dir)
 
 CsvLog& RunDirectory::states() {
   if (!states_) {
-    states_ = std::make_unique<CsvLog>(
-        dir_ / "states.csv", "t,id,x,y,vx,vy,mass1,mass2,direction_m,converged,kkt,seq");
+    states_ = std::make_unique<CsvLog>(dir_ / "states.csv",
+                                       "t,id,x,y,vx,vy,mass1,mass2,direction_m,converged,kkt,seq");
   }
   return *states_;
 }
 
 void RunDirectory::AppendPose(double t_s, RobotId id, const Vec2& position) {
-  trajectory_.row() << t_s << ',' << id.value() << ',' << position.x() << ',' << position.y() << '\n';
+  trajectory_.row() << t_s << ',' << id.value() << ',' << position.x() << ',' << position.y()
+                    << '\n';
 }
 
-void RunDirectory::AppendObjective(double t_s, double h, double coverage, double exposure, double exposure_rate,
-                                   double j) {
-  objective_.row() << t_s << ',' << h << ',' << coverage << ',' << exposure << ',' << exposure_rate << ',' << j
-                   << '\n';
+void RunDirectory::AppendObjective(double t_s, double h, double coverage, double exposure,
+                                   double exposure_rate, double j) {
+  objective_.row() << t_s << ',' << h << ',' << coverage << ',' << exposure << ',' << exposure_rate
+                   << ',' << j << '\n';
 }
 
 void RunDirectory::Flush() {
@@ -79,7 +81,8 @@ void RunDirectory::Flush() {
 
 void RunDirectory::WriteFileAtomically(const std::string& name, const std::string& content) const {
   const std::filesystem::path target = dir_ / name;
-  const std::filesystem::path temporary = target.parent_path() / ("." + target.filename().string() + ".tmp");
+  const std::filesystem::path temporary =
+      target.parent_path() / ("." + target.filename().string() + ".tmp");
   {
     std::ofstream out(temporary, std::ios::trunc | std::ios::binary);
     out << content;
@@ -95,7 +98,8 @@ void RunDirectory::RecordMission(std::uint32_t version, double t_s, const std::s
   const std::string file = "v" + std::to_string(version) + ".yaml";
   CreateWritable(dir_ / "missions");
   WriteFileAtomically("missions/" + file, yaml);
-  if (!missions_) missions_ = std::make_unique<CsvLog>(dir_ / "missions" / "missions.csv", "t,version,file");
+  if (!missions_)
+    missions_ = std::make_unique<CsvLog>(dir_ / "missions" / "missions.csv", "t,version,file");
   missions_->row() << t_s << ',' << version << ",missions/" << file << '\n';
   missions_->Flush();
 }

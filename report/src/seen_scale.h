@@ -17,7 +17,8 @@ class SeenScale {
  public:
   /// Points no observer sees (φ2 below 1e-3 of the observers' peak) leave the
   /// scale empty: nothing is shaded.
-  SeenScale(const GaussianMixture& avoid, std::span<const Vec2> points) : avoid_(PreparedMixture::From(avoid)) {
+  SeenScale(const GaussianMixture& avoid, std::span<const Vec2> points)
+      : avoid_(PreparedMixture::From(avoid)) {
     avoid_.floor = 0.0;  // a floor is the same everywhere
     double peak = 0.0;
     for (const GaussianComponent& c : avoid.components) peak = std::max(peak, avoid_.Value(c.mean));
@@ -32,7 +33,8 @@ class SeenScale {
   /// 0 (unseen) to kSeenLevels (the darkest).
   int Level(const Vec2& q) const {
     if (empty()) return 0;
-    return std::min(kSeenLevels, static_cast<int>(std::floor(kSeenLevels * avoid_.Value(q) / largest_)));
+    return std::min(kSeenLevels,
+                    static_cast<int>(std::floor(kSeenLevels * avoid_.Value(q) / largest_)));
   }
 
  private:

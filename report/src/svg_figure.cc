@@ -1,15 +1,14 @@
 #include "umbra/report/svg_figure.h"
 
-#include <map>
-
-#include "umbra/core/contact_safety.h"
-#include "umbra/core/joint_projection.h"
-#include "seen_scale.h"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <sstream>
+
+#include "seen_scale.h"
+#include "umbra/core/contact_safety.h"
+#include "umbra/core/joint_projection.h"
 
 namespace umbra::report {
 namespace {
@@ -129,11 +128,20 @@ std::string EscapeXml(const std::string& text) {
   std::string out;
   for (char c : text) {
     switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -184,8 +192,9 @@ void DrawSeenPath(const Canvas& canvas, const SeenScale& scale, const std::vecto
     if (level >= 1) {
       const std::vector<Vec2> run(path.begin() + static_cast<std::ptrdiff_t>(k),
                                   path.begin() + static_cast<std::ptrdiff_t>(end) + 1);
-      out << "<polyline class=\"seen\" stroke=\"" << Tint(kSeenRgb, static_cast<double>(level) / kSeenLevels)
-          << "\" points=\"" << canvas.Points(run) << "\"/>\n";
+      out << "<polyline class=\"seen\" stroke=\""
+          << Tint(kSeenRgb, static_cast<double>(level) / kSeenLevels) << "\" points=\""
+          << canvas.Points(run) << "\"/>\n";
     }
     k = end;
   }
@@ -198,22 +207,24 @@ void DrawSeenLegend(const Canvas& canvas, const SeenScale& scale, std::ostringst
     out << "<rect x=\"" << x0 + 10.0 * (level - 1) << "\" y=\"9\" width=\"10\" height=\"8\" fill=\""
         << Tint(kSeenRgb, static_cast<double>(level) / kSeenLevels) << "\"/>\n";
   }
-  out << "<text class=\"caption\" x=\"" << x0 + 10.0 * kSeenLevels + 4.0 << "\" y=\"17\">seen: \u03c6\u2082 on the path, to "
-      << scale.largest() << "</text>\n";
+  out << "<text class=\"caption\" x=\"" << x0 + 10.0 * kSeenLevels + 4.0
+      << "\" y=\"17\">seen: \u03c6\u2082 on the path, to " << scale.largest() << "</text>\n";
 }
 
 // Each robot's body at its final position, to scale, and a bar across every
 // contact (bodies within TouchingGap_m).
-void DrawBodies(const Scenario& scenario, const Canvas& canvas, const std::vector<RobotTrack>& tracks,
-                std::ostringstream& out) {
+void DrawBodies(const Scenario& scenario, const Canvas& canvas,
+                const std::vector<RobotTrack>& tracks, std::ostringstream& out) {
   std::map<RobotId, double> radius;
-  for (std::size_t i = 0; i < scenario.robots.size(); ++i) radius[scenario.robots[i].id] = scenario.RadiusOf(i);
+  for (std::size_t i = 0; i < scenario.robots.size(); ++i)
+    radius[scenario.robots[i].id] = scenario.RadiusOf(i);
   const double px_per_m = (canvas.Map(Vec2(1.0, 0.0)) - canvas.Map(Vec2::Zero())).norm();
   for (const RobotTrack& track : tracks) {
     const double r = radius.count(track.id) ? radius[track.id] : 0.0;
     if (r <= 0.0 || track.path.empty()) continue;
     const Vec2 end = canvas.Map(track.path.back());
-    out << "<circle class=\"body\" cx=\"" << end.x() << "\" cy=\"" << end.y() << "\" r=\"" << r * px_per_m << "\"/>\n";
+    out << "<circle class=\"body\" cx=\"" << end.x() << "\" cy=\"" << end.y() << "\" r=\""
+        << r * px_per_m << "\"/>\n";
   }
   const double touching_m = TouchingGap_m(scenario);
   for (std::size_t a = 0; a < tracks.size(); ++a) {
@@ -226,15 +237,16 @@ void DrawBodies(const Scenario& scenario, const Canvas& canvas, const std::vecto
       const Vec2 along = (canvas.Map(pb) - canvas.Map(pa)).normalized();
       const Vec2 across(-along.y(), along.x());
       const Vec2 p = mid + 5.0 * across, q = mid - 5.0 * across;
-      out << "<line class=\"contact\" x1=\"" << p.x() << "\" y1=\"" << p.y() << "\" x2=\"" << q.x() << "\" y2=\"" << q.y()
-          << "\"/>\n";
+      out << "<line class=\"contact\" x1=\"" << p.x() << "\" y1=\"" << p.y() << "\" x2=\"" << q.x()
+          << "\" y2=\"" << q.y() << "\"/>\n";
     }
   }
 }
 
 }  // namespace
 
-std::string RunNote(const Scenario& scenario, double h_final, double j_final, double cumulative_exposure) {
+std::string RunNote(const Scenario& scenario, double h_final, double j_final,
+                    double cumulative_exposure) {
   std::ostringstream note;
   note.precision(4);
   note << "H " << h_final;
@@ -269,14 +281,19 @@ std::string RenderFigure(const Scenario& scenario, const std::vector<ConvexPolyg
   }
   if (options.shading_cells > 0) DrawShading(scenario, canvas, box, options.shading_cells, out);
   for (const ConvexPolygon& cell : final_cells) {
-    if (!cell.empty()) out << "<polygon class=\"cell\" points=\"" << canvas.Points(cell.vertices()) << "\"/>\n";
+    if (!cell.empty())
+      out << "<polygon class=\"cell\" points=\"" << canvas.Points(cell.vertices()) << "\"/>\n";
   }
-  out << "<polygon class=\"region\" points=\"" << canvas.Points(scenario.region.vertices()) << "\"/>\n";
-  for (const GaussianComponent& c : scenario.interest.components) DrawMarker(canvas, c.mean, true, out);
-  for (const GaussianComponent& c : scenario.avoid.components) DrawMarker(canvas, c.mean, false, out);
+  out << "<polygon class=\"region\" points=\"" << canvas.Points(scenario.region.vertices())
+      << "\"/>\n";
+  for (const GaussianComponent& c : scenario.interest.components)
+    DrawMarker(canvas, c.mean, true, out);
+  for (const GaussianComponent& c : scenario.avoid.components)
+    DrawMarker(canvas, c.mean, false, out);
   const Vec2 centre = scenario.region.Centroid();
   std::vector<std::vector<Vec2>> drawn;
-  for (const RobotTrack& track : tracks) drawn.push_back(DropSubPixelSteps(canvas, Decimate(track.path)));
+  for (const RobotTrack& track : tracks)
+    drawn.push_back(DropSubPixelSteps(canvas, Decimate(track.path)));
   std::vector<Vec2> points;
   for (const std::vector<Vec2>& path : drawn) points.insert(points.end(), path.begin(), path.end());
   const SeenScale seen(scenario.avoid, points);
@@ -284,7 +301,8 @@ std::string RenderFigure(const Scenario& scenario, const std::vector<ConvexPolyg
     const Vec2 start = canvas.Map(tracks[t].path.front());
     out << "<polyline class=\"track\" points=\"" << canvas.Points(drawn[t]) << "\"/>\n";
     if (!seen.empty()) DrawSeenPath(canvas, seen, drawn[t], out);
-    out << "<circle class=\"start\" cx=\"" << start.x() << "\" cy=\"" << start.y() << "\" r=\"2.5\"/>\n";
+    out << "<circle class=\"start\" cx=\"" << start.x() << "\" cy=\"" << start.y()
+        << "\" r=\"2.5\"/>\n";
   }
   if (!seen.empty()) DrawSeenLegend(canvas, seen, out);
   DrawBodies(scenario, canvas, tracks, out);
@@ -303,7 +321,8 @@ std::string RenderFigure(const Scenario& scenario, const std::vector<ConvexPolyg
     out << "<text class=\"caption\" x=\"" << canvas.width() / 2 << "\" y=\""
         << canvas.plot_height() + 12 << "\" text-anchor=\"middle\">" << EscapeXml(options.title)
         << "  (k1 = " << scenario.k1 << ", k2 = " << scenario.k2 << ", " << tracks.size()
-        << " robots)" << (options.note.empty() ? "" : "  " + EscapeXml(options.note)) << "</text>\n";
+        << " robots)" << (options.note.empty() ? "" : "  " + EscapeXml(options.note))
+        << "</text>\n";
   }
   out << "</svg>\n";
   return out.str();

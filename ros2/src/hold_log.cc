@@ -6,11 +6,16 @@ namespace umbra::ros2 {
 
 const char* ToString(HoldReason reason) {
   switch (reason) {
-    case HoldReason::kNone: return "driven";
-    case HoldReason::kNoPose: return "no pose received yet";
-    case HoldReason::kStalePose: return "its pose stopped";
-    case HoldReason::kOutsideRegion: return "its pose is outside the region";
-    case HoldReason::kNoCommand: return "no valid command (watchdog)";
+    case HoldReason::kNone:
+      return "driven";
+    case HoldReason::kNoPose:
+      return "no pose received yet";
+    case HoldReason::kStalePose:
+      return "its pose stopped";
+    case HoldReason::kOutsideRegion:
+      return "its pose is outside the region";
+    case HoldReason::kNoCommand:
+      return "no valid command (watchdog)";
   }
   return "?";
 }
@@ -39,9 +44,13 @@ HoldLog::Line HoldLog::Emit(HoldReason state, bool news, double t_s) {
 }
 
 std::string FormatHoldLine(RobotId id, const HoldLog::Line& line) {
-  std::string text = line.state == HoldReason::kNone ? fmt::format("robot {}: driven", id.value())
-                                                     : fmt::format("robot {}: zero Twist: {}", id.value(), ToString(line.state));
-  if (line.left_out > 0) text += fmt::format(" ({} changes in the last {:.1f} s not shown)", line.left_out, line.left_out_over_s);
+  std::string text =
+      line.state == HoldReason::kNone
+          ? fmt::format("robot {}: driven", id.value())
+          : fmt::format("robot {}: zero Twist: {}", id.value(), ToString(line.state));
+  if (line.left_out > 0)
+    text += fmt::format(" ({} changes in the last {:.1f} s not shown)", line.left_out,
+                        line.left_out_over_s);
   return text;
 }
 

@@ -15,18 +15,21 @@ int main(int argc, char** argv) {
   dds.AddTo(cli);
   std::string scenario_file;
   cli.add_option("--scenario", scenario_file,
-                 "The mission's scenario file, for its hardware.ros2 section (without: every robot gets the "
+                 "The mission's scenario file, for its hardware.ros2 section (without: every robot "
+                 "gets the "
                  "defaults, /robot<id>/odom and /robot<id>/cmd_vel)")
       ->check(CLI::ExistingFile);
   std::string ros_profile;
   cli.add_option("--ros-transport", ros_profile,
                  "Participant profile of the ROS 2 side (default: the Umbra side's --transport)");
   std::string state_file;
-  cli.add_option("--state-file", state_file, "Keep the separations seen (and the last positions) here");
+  cli.add_option("--state-file", state_file,
+                 "Keep the separations seen (and the last positions) here");
   std::string events_file;
   cli.add_option("--events", events_file, "Append overlaps of bodies here (CSV unix_s,a,b,gap_m)");
   std::string log_level = "info";
-  cli.add_option("--log-level", log_level)->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+  cli.add_option("--log-level", log_level)
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

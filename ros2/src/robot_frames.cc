@@ -28,14 +28,16 @@ MissionPose ToMission(const MeasuredPose& measured, const PlanarTransform& frame
   return pose;
 }
 
-BodyTwist ToBodyTwist(const Vec2& velocity_mps, double heading_rad, const HardwareOptions& hardware) {
+BodyTwist ToBodyTwist(const Vec2& velocity_mps, double heading_rad,
+                      const HardwareOptions& hardware) {
   if (hardware.model == DriveModel::kUnicycle) {
     const UnicycleCommand wheels =
         ToUnicycle(velocity_mps, heading_rad, hardware.lookahead_m, hardware.max_turn_rate_rps);
     return {wheels.forward_mps, 0.0, wheels.turn_rps};
   }
   const Vec2 heading = HeadingVector(heading_rad);
-  return {heading.dot(velocity_mps), heading.x() * velocity_mps.y() - heading.y() * velocity_mps.x(), 0.0};
+  return {heading.dot(velocity_mps),
+          heading.x() * velocity_mps.y() - heading.y() * velocity_mps.x(), 0.0};
 }
 
 }  // namespace umbra::ros2

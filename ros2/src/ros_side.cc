@@ -1,9 +1,8 @@
 #include "ros_side.h"
 
+#include <chrono>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
-
-#include <chrono>
 #include <stdexcept>
 
 #include "umbra/ros2/wire/ros2_wirePubSubTypes.h"
@@ -26,7 +25,8 @@ builtin_interfaces::msg::dds_::Time_ Now() {
   const auto s = std::chrono::duration_cast<std::chrono::seconds>(since_epoch);
   builtin_interfaces::msg::dds_::Time_ time;
   time.sec(static_cast<std::int32_t>(s.count()));
-  time.nanosec(static_cast<std::uint32_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(since_epoch - s).count()));
+  time.nanosec(static_cast<std::uint32_t>(
+      std::chrono::duration_cast<std::chrono::nanoseconds>(since_epoch - s).count()));
   return time;
 }
 
@@ -47,7 +47,8 @@ MeasuredPose FromMessage(const geo::Pose_& pose) {
 }
 
 bool Finite(const MeasuredPose& pose) {
-  return pose.base_m.allFinite() && std::isfinite(pose.yaw_rad) && std::isfinite(pose.yaw_rate_rps) &&
+  return pose.base_m.allFinite() && std::isfinite(pose.yaw_rad) &&
+         std::isfinite(pose.yaw_rate_rps) &&
          (!pose.body_velocity_mps || pose.body_velocity_mps->allFinite());
 }
 
@@ -57,14 +58,17 @@ RosParticipant::RosParticipant(const RosSideOptions& options) {
   auto* factory = dds::DomainParticipantFactory::get_instance();
   dds::DomainParticipantQos qos;
   if (factory->get_participant_qos_from_profile(options.profile, qos) != ReturnCode_t::RETCODE_OK) {
-    throw std::runtime_error("no participant profile '" + options.profile + "' in " + options.profiles_file);
+    throw std::runtime_error("no participant profile '" + options.profile + "' in " +
+                             options.profiles_file);
   }
   qos.name(options.name);
   // What rmw_fastrtps and rmw_cyclonedds announce (ROS 2 Foxy and later).
   const std::string enclave = "enclave=/;";
-  qos.user_data().data_vec(std::vector<eprosima::fastrtps::rtps::octet>(enclave.begin(), enclave.end()));
-  participant_ = Require(factory->create_participant(static_cast<dds::DomainId_t>(options.domain_id), qos),
-                         "participant on domain " + std::to_string(options.domain_id));
+  qos.user_data().data_vec(
+      std::vector<eprosima::fastrtps::rtps::octet>(enclave.begin(), enclave.end()));
+  participant_ =
+      Require(factory->create_participant(static_cast<dds::DomainId_t>(options.domain_id), qos),
+              "participant on domain " + std::to_string(options.domain_id));
   publisher_ = Require(participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT), "publisher");
   subscriber_ = Require(participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT), "subscriber");
 }
@@ -79,7 +83,8 @@ dds::Topic* RosParticipant::TopicFor(const std::string& name, dds::TypeSupport t
   if (auto it = topics_.find(name); it != topics_.end()) return it->second;
   const std::string type_name = type.get_type_name();
   if (participant_->find_type(type_name).empty()) type.register_type(participant_);
-  dds::Topic* topic = Require(participant_->create_topic(name, type_name, dds::TOPIC_QOS_DEFAULT), "topic " + name);
+  dds::Topic* topic =
+      Require(participant_->create_topic(name, type_name, dds::TOPIC_QOS_DEFAULT), "topic " + name);
   topics_[name] = topic;
   return topic;
 }
@@ -107,18 +112,23 @@ dds::DataWriterQos RosWriterQos(Ros2Qos qos) {
   return w;
 }
 
-dds::DataReaderQos RosReaderQos(Ros2Qos qos) { return WithRosQos(dds::DATAREADER_QOS_DEFAULT, qos); }
+dds::DataReaderQos RosReaderQos(Ros2Qos qos) {
+  return WithRosQos(dds::DATAREADER_QOS_DEFAULT, qos);
+}
 
-RobotEndpoints::RobotEndpoints(RosParticipant& ros, const Ros2RobotLink& link, Ros2Qos pose_qos, PoseCallback on_pose)
+RobotEndpoints::RobotEndpoints(RosParticipant& ros, const Ros2RobotLink& link, Ros2Qos pose_qos,
+                               PoseCallback on_pose)
     : ros_(ros), link_(link), on_pose_(std::move(on_pose)) {
   const bool stamped = link.command_sink == Ros2CommandSink::kTwistStamped;
-  dds::Topic* command = ros.TopicFor(link.CommandTopicDds(), stamped ? dds::TypeSupport(new geo::TwistStamped_PubSubType())
-                                                                      : dds::TypeSupport(new geo::Twist_PubSubType()));
+  dds::Topic* command = ros.TopicFor(link.CommandTopicDds(),
+                                     stamped ? dds::TypeSupport(new geo::TwistStamped_PubSubType())
+                                             : dds::TypeSupport(new geo::Twist_PubSubType()));
   writer_ = Require(ros.publisher()->create_datawriter(command, RosWriterQos(Ros2Qos::kDefault)),
                     "writer on " + link.CommandTopicDds());
   const bool odometry = link.pose_source == Ros2PoseSource::kOdometry;
-  dds::Topic* pose = ros.TopicFor(link.PoseTopicDds(), odometry ? dds::TypeSupport(new nav::Odometry_PubSubType())
-                                                                : dds::TypeSupport(new geo::PoseStamped_PubSubType()));
+  dds::Topic* pose = ros.TopicFor(link.PoseTopicDds(),
+                                  odometry ? dds::TypeSupport(new nav::Odometry_PubSubType())
+                                           : dds::TypeSupport(new geo::PoseStamped_PubSubType()));
   reader_ = Require(ros.subscriber()->create_datareader(pose, RosReaderQos(pose_qos), this,
                                                         dds::StatusMask::data_available()),
                     "reader on " + link.PoseTopicDds());
@@ -145,9 +155,9 @@ void RobotEndpoints::Write(const BodyTwist& twist) {
 
 bool RobotEndpoints::WaitForAcknowledgments(double timeout_s) {
   const auto ns = static_cast<std::int64_t>(timeout_s * 1e9);
-  return writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(static_cast<std::int32_t>(ns / 1000000000),
-                                                                          static_cast<std::uint32_t>(ns % 1000000000))) ==
-         ReturnCode_t::RETCODE_OK;
+  return writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(
+             static_cast<std::int32_t>(ns / 1000000000),
+             static_cast<std::uint32_t>(ns % 1000000000))) == ReturnCode_t::RETCODE_OK;
 }
 
 void RobotEndpoints::on_data_available(dds::DataReader* reader) {
@@ -157,7 +167,8 @@ void RobotEndpoints::on_data_available(dds::DataReader* reader) {
     while (reader->take_next_sample(&odometry, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
       MeasuredPose measured = FromMessage(odometry.pose().pose());
-      measured.body_velocity_mps = Vec2(odometry.twist().twist().linear().x(), odometry.twist().twist().linear().y());
+      measured.body_velocity_mps =
+          Vec2(odometry.twist().twist().linear().x(), odometry.twist().twist().linear().y());
       measured.yaw_rate_rps = odometry.twist().twist().angular().z();
       if (Finite(measured)) on_pose_(measured);
     }

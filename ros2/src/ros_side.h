@@ -63,7 +63,8 @@ using PoseCallback = std::function<void(const MeasuredPose&)>;
 /// Deleting it deletes both (after the last callback has returned).
 class RobotEndpoints : private dds::DataReaderListener {
  public:
-  RobotEndpoints(RosParticipant& ros, const Ros2RobotLink& link, Ros2Qos pose_qos, PoseCallback on_pose);
+  RobotEndpoints(RosParticipant& ros, const Ros2RobotLink& link, Ros2Qos pose_qos,
+                 PoseCallback on_pose);
   ~RobotEndpoints() override;
   RobotEndpoints(const RobotEndpoints&) = delete;
   RobotEndpoints& operator=(const RobotEndpoints&) = delete;

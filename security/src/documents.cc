@@ -8,7 +8,8 @@ namespace umbra::security {
 namespace {
 
 // Fast DDS's port formula allows domain ids 0..232 (transport/options.h).
-constexpr const char* kDomains = "<domains><id_range><min>0</min><max>232</max></id_range></domains>";
+constexpr const char* kDomains =
+    "<domains><id_range><min>0</min><max>232</max></id_range></domains>";
 
 struct TopicAccess {
   std::vector<const char*> publish;
@@ -19,18 +20,22 @@ TopicAccess AccessOf(Role role) {
   switch (role) {
     case Role::kRobot:
       return {{"umbra_agent_state", "umbra_velocity_command", "umbra_id_claim"},
-              {"umbra_mission", "umbra_pose", "umbra_agent_state", "umbra_supervisor_command", "umbra_id_claim"}};
+              {"umbra_mission", "umbra_pose", "umbra_agent_state", "umbra_supervisor_command",
+               "umbra_id_claim"}};
     case Role::kBridge:
-      return {{"umbra_pose"}, {"umbra_mission", "umbra_velocity_command", "umbra_supervisor_command"}};
+      return {{"umbra_pose"},
+              {"umbra_mission", "umbra_velocity_command", "umbra_supervisor_command"}};
     case Role::kSupervisor:
-      return {{"umbra_mission", "umbra_supervisor_command"}, {"umbra_mission", "umbra_pose", "umbra_agent_state"}};
+      return {{"umbra_mission", "umbra_supervisor_command"},
+              {"umbra_mission", "umbra_pose", "umbra_agent_state"}};
     case Role::kMonitor:
       return {{}, {"umbra_mission", "umbra_pose", "umbra_agent_state"}};
   }
   return {};
 }
 
-void TopicRule(std::ostringstream& xml, const char* expression, const char* metadata, const char* data) {
+void TopicRule(std::ostringstream& xml, const char* expression, const char* metadata,
+               const char* data) {
   xml << "      <topic_rule><topic_expression>" << expression << "</topic_expression>"
       << "<enable_discovery_protection>true</enable_discovery_protection>"
       << "<enable_liveliness_protection>true</enable_liveliness_protection>"
@@ -46,7 +51,8 @@ void Block(std::ostringstream& xml, const char* tag, const std::vector<const cha
   xml << "        <" << tag << "><topics>";
   for (const char* topic : topics) xml << "<topic>" << topic << "</topic>";
   xml << "</topics><partitions>";
-  for (const std::string& partition : partitions) xml << "<partition>" << partition << "</partition>";
+  for (const std::string& partition : partitions)
+    xml << "<partition>" << partition << "</partition>";
   xml << "</partitions></" << tag << ">\n";
 }
 
@@ -65,7 +71,8 @@ std::string GovernanceXml() {
   std::ostringstream xml;
   xml << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
       << "<dds xmlns:xsi=\"http://www.w3.org/2001/XMLSchema-instance\" "
-         "xsi:noNamespaceSchemaLocation=\"http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_governance.xsd\">\n"
+         "xsi:noNamespaceSchemaLocation=\"http://www.omg.org/spec/DDS-SECURITY/20170901/"
+         "omg_shared_ca_governance.xsd\">\n"
       << "  <domain_access_rules><domain_rule>" << kDomains << "\n"
       << "    <allow_unauthenticated_participants>false</allow_unauthenticated_participants>\n"
       << "    <enable_join_access_control>true</enable_join_access_control>\n"
@@ -82,12 +89,14 @@ std::string GovernanceXml() {
   return xml.str();
 }
 
-std::string PermissionsXml(const IdentityName& name, const std::string& not_before, const std::string& not_after) {
+std::string PermissionsXml(const IdentityName& name, const std::string& not_before,
+                           const std::string& not_after) {
   const TopicAccess access = AccessOf(name.role);
   std::ostringstream xml;
   xml << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
       << "<dds xmlns:xsi=\"http://www.w3.org/2001/XMLSchema-instance\" "
-         "xsi:noNamespaceSchemaLocation=\"http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_permissions.xsd\">\n"
+         "xsi:noNamespaceSchemaLocation=\"http://www.omg.org/spec/DDS-SECURITY/20170901/"
+         "omg_shared_ca_permissions.xsd\">\n"
       << "  <permissions><grant name=\"" << name.ToString() << "\">\n"
       << "    <subject_name>" << name.Subject() << "</subject_name>\n"
       << "    <validity><not_before>" << not_before << "</not_before><not_after>" << not_after

@@ -15,12 +15,20 @@
 namespace umbra::security::internal {
 namespace {
 
-struct BioFree { void operator()(BIO* p) const { BIO_free_all(p); } };
+struct BioFree {
+  void operator()(BIO* p) const { BIO_free_all(p); }
+};
 using Bio = std::unique_ptr<BIO, BioFree>;
-struct Pkcs7Free { void operator()(PKCS7* p) const { PKCS7_free(p); } };
-struct StoreFree { void operator()(X509_STORE* p) const { X509_STORE_free(p); } };
+struct Pkcs7Free {
+  void operator()(PKCS7* p) const { PKCS7_free(p); }
+};
+struct StoreFree {
+  void operator()(X509_STORE* p) const { X509_STORE_free(p); }
+};
 
-[[noreturn]] void Fail(const std::string& what) { throw std::runtime_error(what + ": " + OpenSslErrors()); }
+[[noreturn]] void Fail(const std::string& what) {
+  throw std::runtime_error(what + ": " + OpenSslErrors());
+}
 
 template <typename T>
 T* Check(T* p, const std::string& what) {
@@ -44,7 +52,8 @@ void AddExtension(X509* cert, X509* issuer, int nid, const char* value) {
   X509V3_CTX ctx;
   X509V3_set_ctx_nodb(&ctx);
   X509V3_set_ctx(&ctx, issuer, cert, nullptr, nullptr, 0);
-  X509_EXTENSION* ext = Check(X509V3_EXT_conf_nid(nullptr, &ctx, nid, value), std::string("extension ") + value);
+  X509_EXTENSION* ext =
+      Check(X509V3_EXT_conf_nid(nullptr, &ctx, nid, value), std::string("extension ") + value);
   const int ok = X509_add_ext(cert, ext, -1);
   X509_EXTENSION_free(ext);
   Check(ok, "X509_add_ext");
@@ -98,15 +107,21 @@ std::string OpenSslErrors() {
   return out.empty() ? "no OpenSSL error recorded" : out;
 }
 
-Key NewP256Key() { return Key(Check(EVP_PKEY_Q_keygen(nullptr, nullptr, "EC", "P-256"), "P-256 key generation")); }
+Key NewP256Key() {
+  return Key(Check(EVP_PKEY_Q_keygen(nullptr, nullptr, "EC", "P-256"), "P-256 key generation"));
+}
 
-Cert MakeCertificate(const CertificateRequest& request, EVP_PKEY* key, X509* issuer, EVP_PKEY* issuer_key) {
+Cert MakeCertificate(const CertificateRequest& request, EVP_PKEY* key, X509* issuer,
+                     EVP_PKEY* issuer_key) {
   Cert cert(Check(X509_new(), "X509_new"));
   Check(X509_set_version(cert.get(), 2), "X509_set_version");
   Check(ASN1_INTEGER_set_uint64(X509_get_serialNumber(cert.get()), request.serial), "serial");
-  const std::time_t from = request.not_before_unix_s ? static_cast<std::time_t>(*request.not_before_unix_s) : std::time(nullptr);
+  const std::time_t from = request.not_before_unix_s
+                               ? static_cast<std::time_t>(*request.not_before_unix_s)
+                               : std::time(nullptr);
   Check(ASN1_TIME_adj(X509_getm_notBefore(cert.get()), from, 0, 0) != nullptr, "notBefore");
-  Check(ASN1_TIME_adj(X509_getm_notAfter(cert.get()), from, request.days, 0) != nullptr, "notAfter");
+  Check(ASN1_TIME_adj(X509_getm_notAfter(cert.get()), from, request.days, 0) != nullptr,
+        "notAfter");
   Check(X509_set_pubkey(cert.get(), key), "X509_set_pubkey");
   X509_NAME* name = X509_get_subject_name(cert.get());
   const auto* org = reinterpret_cast<const unsigned char*>("Umbra");
@@ -118,7 +133,8 @@ Cert MakeCertificate(const CertificateRequest& request, EVP_PKEY* key, X509* iss
   if (request.is_ca) {
     AddExtension(cert.get(), signer, NID_basic_constraints, "critical,CA:TRUE");
     // digitalSignature too: Fast DDS's S/MIME check needs it on the CA.
-    AddExtension(cert.get(), signer, NID_key_usage, "critical,keyCertSign,cRLSign,digitalSignature");
+    AddExtension(cert.get(), signer, NID_key_usage,
+                 "critical,keyCertSign,cRLSign,digitalSignature");
   } else {
     AddExtension(cert.get(), signer, NID_basic_constraints, "critical,CA:FALSE");
     AddExtension(cert.get(), signer, NID_key_usage, "critical,digitalSignature,keyAgreement");
@@ -133,8 +149,10 @@ Crl MakeCrl(X509* ca, EVP_PKEY* ca_key, const std::vector<std::uint64_t>& revoke
   Crl crl(Check(X509_CRL_new(), "X509_CRL_new"));
   Check(X509_CRL_set_version(crl.get(), 1), "CRL version");
   Check(X509_CRL_set_issuer_name(crl.get(), X509_get_subject_name(ca)), "CRL issuer");
-  std::unique_ptr<ASN1_TIME, decltype(&ASN1_TIME_free)> now(X509_gmtime_adj(nullptr, 0), ASN1_TIME_free);
-  std::unique_ptr<ASN1_TIME, decltype(&ASN1_TIME_free)> next(X509_gmtime_adj(nullptr, 86400L * 3650), ASN1_TIME_free);
+  std::unique_ptr<ASN1_TIME, decltype(&ASN1_TIME_free)> now(X509_gmtime_adj(nullptr, 0),
+                                                            ASN1_TIME_free);
+  std::unique_ptr<ASN1_TIME, decltype(&ASN1_TIME_free)> next(
+      X509_gmtime_adj(nullptr, 86400L * 3650), ASN1_TIME_free);
   Check(X509_CRL_set1_lastUpdate(crl.get(), now.get()), "CRL lastUpdate");
   Check(X509_CRL_set1_nextUpdate(crl.get(), next.get()), "CRL nextUpdate");
   for (std::uint64_t serial : revoked_serials) {
@@ -154,7 +172,8 @@ Crl MakeCrl(X509* ca, EVP_PKEY* ca_key, const std::vector<std::uint64_t>& revoke
 std::string SmimeSign(const std::string& document, X509* signer, EVP_PKEY* signer_key) {
   const int flags = PKCS7_DETACHED | PKCS7_TEXT | PKCS7_STREAM;
   Bio content = MemoryBio(document);
-  std::unique_ptr<PKCS7, Pkcs7Free> p7(Check(PKCS7_sign(signer, signer_key, nullptr, content.get(), flags), "PKCS7_sign"));
+  std::unique_ptr<PKCS7, Pkcs7Free> p7(
+      Check(PKCS7_sign(signer, signer_key, nullptr, content.get(), flags), "PKCS7_sign"));
   Bio out(Check(BIO_new(BIO_s_mem()), "BIO_new"));
   Bio again = MemoryBio(document);  // streaming signs while writing: read the content again
   Check(SMIME_write_PKCS7(out.get(), p7.get(), again.get(), flags), "SMIME_write_PKCS7");
@@ -177,7 +196,9 @@ std::string SmimeVerify(const std::string& smime, X509* ca) {
 }
 
 void WriteKey(const std::filesystem::path& path, EVP_PKEY* key) {
-  WritePem(path, 0600, [&](FILE* f) { return PEM_write_PrivateKey(f, key, nullptr, nullptr, 0, nullptr, nullptr); });
+  WritePem(path, 0600, [&](FILE* f) {
+    return PEM_write_PrivateKey(f, key, nullptr, nullptr, 0, nullptr, nullptr);
+  });
 }
 void WriteCert(const std::filesystem::path& path, X509* cert) {
   WritePem(path, 0644, [&](FILE* f) { return PEM_write_X509(f, cert); });
@@ -185,9 +206,15 @@ void WriteCert(const std::filesystem::path& path, X509* cert) {
 void WriteCrl(const std::filesystem::path& path, X509_CRL* crl) {
   WritePem(path, 0644, [&](FILE* f) { return PEM_write_X509_CRL(f, crl); });
 }
-Key ReadKey(const std::filesystem::path& path) { return Key(ReadPem<EVP_PKEY>(path, PEM_read_PrivateKey, "private key")); }
-Cert ReadCert(const std::filesystem::path& path) { return Cert(ReadPem<X509>(path, PEM_read_X509, "certificate")); }
-Crl ReadCrl(const std::filesystem::path& path) { return Crl(ReadPem<X509_CRL>(path, PEM_read_X509_CRL, "CRL")); }
+Key ReadKey(const std::filesystem::path& path) {
+  return Key(ReadPem<EVP_PKEY>(path, PEM_read_PrivateKey, "private key"));
+}
+Cert ReadCert(const std::filesystem::path& path) {
+  return Cert(ReadPem<X509>(path, PEM_read_X509, "certificate"));
+}
+Crl ReadCrl(const std::filesystem::path& path) {
+  return Crl(ReadPem<X509_CRL>(path, PEM_read_X509_CRL, "CRL"));
+}
 
 void WriteText(const std::filesystem::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);

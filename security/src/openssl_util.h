@@ -16,9 +16,15 @@
 
 namespace umbra::security::internal {
 
-struct KeyFree { void operator()(EVP_PKEY* p) const { EVP_PKEY_free(p); } };
-struct CertFree { void operator()(X509* p) const { X509_free(p); } };
-struct CrlFree { void operator()(X509_CRL* p) const { X509_CRL_free(p); } };
+struct KeyFree {
+  void operator()(EVP_PKEY* p) const { EVP_PKEY_free(p); }
+};
+struct CertFree {
+  void operator()(X509* p) const { X509_free(p); }
+};
+struct CrlFree {
+  void operator()(X509_CRL* p) const { X509_CRL_free(p); }
+};
 using Key = std::unique_ptr<EVP_PKEY, KeyFree>;
 using Cert = std::unique_ptr<X509, CertFree>;
 using Crl = std::unique_ptr<X509_CRL, CrlFree>;
@@ -36,7 +42,8 @@ struct CertificateRequest {
   std::optional<std::int64_t> not_before_unix_s;  ///< nullopt: now
 };
 /// Signed by `issuer`/`issuer_key`, or self-signed when `issuer` is null.
-Cert MakeCertificate(const CertificateRequest& request, EVP_PKEY* key, X509* issuer, EVP_PKEY* issuer_key);
+Cert MakeCertificate(const CertificateRequest& request, EVP_PKEY* key, X509* issuer,
+                     EVP_PKEY* issuer_key);
 Crl MakeCrl(X509* ca, EVP_PKEY* ca_key, const std::vector<std::uint64_t>& revoked_serials);
 
 /// Clear-signed S/MIME (multipart/signed, text), as `openssl smime -sign -text`.

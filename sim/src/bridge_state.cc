@@ -18,13 +18,15 @@ BridgeState LoadBridgeState(const std::filesystem::path& file) {
     spdlog::warn("ignoring unreadable state file {}", file.string());
     return loaded;
   }
-  if (state.contains("min_separation_m") && state["min_separation_m"].is_number() && state.contains("overlaps") &&
-      state["overlaps"].is_number_unsigned()) {
-    loaded.separations = SeparationRecord{state["min_separation_m"].get<double>(), state["overlaps"].get<std::uint64_t>()};
+  if (state.contains("min_separation_m") && state["min_separation_m"].is_number() &&
+      state.contains("overlaps") && state["overlaps"].is_number_unsigned()) {
+    loaded.separations = SeparationRecord{state["min_separation_m"].get<double>(),
+                                          state["overlaps"].get<std::uint64_t>()};
   }
   for (const auto& [id, xy] : state["positions"].items()) {
     if (xy.is_array() && xy.size() == 2 && xy[0].is_number() && xy[1].is_number()) {
-      loaded.positions_m[RobotId(std::atoi(id.c_str()))] = Vec2(xy[0].get<double>(), xy[1].get<double>());
+      loaded.positions_m[RobotId(std::atoi(id.c_str()))] =
+          Vec2(xy[0].get<double>(), xy[1].get<double>());
     }
   }
   spdlog::info("resuming {} robots from {}", loaded.positions_m.size(), file.string());
@@ -36,23 +38,28 @@ void SaveBridgeState(const std::filesystem::path& file, const BridgeState& state
   nlohmann::json positions = nlohmann::json::object();
   for (const auto& [id, p] : state.positions_m) positions[id.ToString()] = {p.x(), p.y()};
   const SeparationRecord record = state.separations.value_or(SeparationRecord{});
-  const nlohmann::json json = {
-      {"positions", positions}, {"min_separation_m", record.min_separation_m}, {"overlaps", record.overlaps}};
+  const nlohmann::json json = {{"positions", positions},
+                               {"min_separation_m", record.min_separation_m},
+                               {"overlaps", record.overlaps}};
   const std::filesystem::path temporary = file.string() + ".tmp";
   std::ofstream(temporary) << json.dump() << '\n';
   std::error_code error;
   std::filesystem::rename(temporary, file, error);
 }
 
-void ReportOverlaps(const std::vector<OverlapEvent>& overlaps, const std::filesystem::path& events_file) {
+void ReportOverlaps(const std::vector<OverlapEvent>& overlaps,
+                    const std::filesystem::path& events_file) {
   if (overlaps.empty()) return;
   std::ofstream events;
   if (!events_file.empty()) events.open(events_file, std::ios::app);
   const double unix_s =
       std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
   for (const OverlapEvent& o : overlaps) {
-    spdlog::error("bodies of robots {} and {} overlap by {:.6f} m", o.a.value(), o.b.value(), -o.gap_m);
-    if (events) events << std::fixed << unix_s << ',' << o.a.value() << ',' << o.b.value() << ',' << o.gap_m << '\n';
+    spdlog::error("bodies of robots {} and {} overlap by {:.6f} m", o.a.value(), o.b.value(),
+                  -o.gap_m);
+    if (events)
+      events << std::fixed << unix_s << ',' << o.a.value() << ',' << o.b.value() << ',' << o.gap_m
+             << '\n';
   }
 }
 

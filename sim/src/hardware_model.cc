@@ -15,10 +15,11 @@ namespace {
 // A wall absorbs the velocity's outward part and keeps the tangential part,
 // so a robot pressed against an edge slides along it and never creeps out.
 // Returns the edges the velocity now runs along.
-std::vector<int> AbsorbWallContact(const ConvexPolygon& region, const Vec2& position, double radius_m,
-                                   Vec2* velocity) {
+std::vector<int> AbsorbWallContact(const ConvexPolygon& region, const Vec2& position,
+                                   double radius_m, Vec2* velocity) {
   std::vector<int> sliding;
-  const std::vector<int> touching = FindActiveEdges(region, position, ActiveTolerance(region), radius_m);
+  const std::vector<int> touching =
+      FindActiveEdges(region, position, ActiveTolerance(region), radius_m);
   for (int pass = 0; pass < 2; ++pass) {
     for (int k : touching) {
       const Vec2 normal = region.EdgeHalfPlane(k).normal;
@@ -43,7 +44,8 @@ void HardwareModel::ApplyMission(const Scenario& scenario) {
   for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
     const RobotSpec& spec = scenario.robots[i];
     SimRobot robot;
-    if (const SimRobot* existing = Find(spec.id)) robot = *existing;
+    if (const SimRobot* existing = Find(spec.id))
+      robot = *existing;
     else {
       robot.position = spec.start;
       robot.heading_rad = spec.heading_rad;
@@ -54,8 +56,8 @@ void HardwareModel::ApplyMission(const Scenario& scenario) {
     // A robot carried over from another region is brought inside this one.
     const ConvexPolygon room = scenario.region.Eroded(robot.radius_m);
     if (!room.empty() && !room.Contains(robot.position)) {
-      robot.position = StepInside(scenario.region, room.Centroid(), robot.position - room.Centroid(), 1.0, {},
-                                  robot.radius_m);
+      robot.position = StepInside(scenario.region, room.Centroid(),
+                                  robot.position - room.Centroid(), 1.0, {}, robot.radius_m);
       robot.velocity = robot.setpoint = Vec2::Zero();
     }
     next.push_back(robot);
@@ -67,12 +69,13 @@ void HardwareModel::ApplyMission(const Scenario& scenario) {
 }
 
 SimRobot* HardwareModel::Find(RobotId id) {
-  const auto it = std::find_if(robots_.begin(), robots_.end(),
-                               [id](const SimRobot& r) { return r.id == id; });
+  const auto it =
+      std::find_if(robots_.begin(), robots_.end(), [id](const SimRobot& r) { return r.id == id; });
   return it == robots_.end() ? nullptr : &*it;
 }
 
-bool HardwareModel::OfferCommand(RobotId id, const Vec2& velocity_mps, double now_s, double valid_for_s) {
+bool HardwareModel::OfferCommand(RobotId id, const Vec2& velocity_mps, double now_s,
+                                 double valid_for_s) {
   SimRobot* robot = Find(id);
   if (robot == nullptr || !velocity_mps.allFinite()) {
     ++counters_.commands_unknown;
@@ -93,7 +96,8 @@ void HardwareModel::Step(double now_s, double dt_s) {
   const HardwareOptions& hw = scenario_.hardware;
   const double max_dv = hw.max_accel_mps2 * dt_s;
   for (SimRobot& robot : robots_) {
-    const bool silent = now_s - robot.last_command_s > hw.cmd_timeout_s || now_s > robot.command_expires_s;
+    const bool silent =
+        now_s - robot.last_command_s > hw.cmd_timeout_s || now_s > robot.command_expires_s;
     if (silent && robot.setpoint != Vec2::Zero()) {
       robot.setpoint = Vec2::Zero();
       ++counters_.watchdog_stops;
@@ -106,11 +110,14 @@ void HardwareModel::Step(double now_s, double dt_s) {
     const std::vector<int> sliding =
         AbsorbWallContact(scenario_.region, robot.position, robot.radius_m, &robot.velocity);
     if (hw.model == DriveModel::kUnicycle) {
-      const UnicycleCommand wheels = ToUnicycle(robot.velocity, robot.heading_rad, hw.lookahead_m, hw.max_turn_rate_rps);
+      const UnicycleCommand wheels =
+          ToUnicycle(robot.velocity, robot.heading_rad, hw.lookahead_m, hw.max_turn_rate_rps);
       robot.velocity *= wheels.scale;
-      robot.heading_rad = std::remainder(robot.heading_rad + wheels.turn_rps * dt_s, 2.0 * std::numbers::pi);
+      robot.heading_rad =
+          std::remainder(robot.heading_rad + wheels.turn_rps * dt_s, 2.0 * std::numbers::pi);
     }
-    robot.position = StepInside(scenario_.region, robot.position, robot.velocity, dt_s, sliding, robot.radius_m);
+    robot.position =
+        StepInside(scenario_.region, robot.position, robot.velocity, dt_s, sliding, robot.radius_m);
     AbsorbWallContact(scenario_.region, robot.position, robot.radius_m, &robot.velocity);
   }
   CheckSeparations(now_s);

@@ -16,10 +16,12 @@ int main(int argc, char** argv) {
   dds.AddTo(cli);
   cli.add_option("--seed", seed, "Seed of the loss draws");
   std::string state_file;
-  cli.add_option("--state-file", state_file, "Keep robot positions (and the separations seen) here across restarts");
+  cli.add_option("--state-file", state_file,
+                 "Keep robot positions (and the separations seen) here across restarts");
   std::string events_file;
   cli.add_option("--events", events_file, "Append overlaps of bodies here (CSV unix_s,a,b,gap_m)");
-  cli.add_option("--log-level", log_level)->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+  cli.add_option("--log-level", log_level)
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

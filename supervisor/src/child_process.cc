@@ -23,8 +23,8 @@ int DecodeStatus(int status) {
 
 }  // namespace
 
-ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::filesystem::path& log_file,
-                           const std::string& netns)
+ChildProcess::ChildProcess(const std::vector<std::string>& argv,
+                           const std::filesystem::path& log_file, const std::string& netns)
     : log_file_(log_file) {
   // Everything the child needs is prepared before fork: only async-signal-safe
   // calls may run between fork and exec in a multithreaded parent.
@@ -82,8 +82,10 @@ std::optional<int> ChildProcess::Poll() {
   if (status_) return status_;
   int status = 0;
   const pid_t r = waitpid(pid_, &status, WNOHANG);
-  if (r == pid_) status_ = DecodeStatus(status);
-  else if (r < 0) status_ = -1;  // not our child any more
+  if (r == pid_)
+    status_ = DecodeStatus(status);
+  else if (r < 0)
+    status_ = -1;  // not our child any more
   return status_;
 }
 

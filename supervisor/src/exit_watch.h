@@ -26,7 +26,8 @@ class ExitWatch {
   /// target,detail) each exit the schedule did not cause, once. Returns why
   /// the run cannot go on (the bridge exited, or every agent the schedule
   /// runs did), else nullopt.
-  std::optional<std::string> Poll(Fleet& fleet, const FaultInjector& faults, double t_s, report::CsvLog& events);
+  std::optional<std::string> Poll(Fleet& fleet, const FaultInjector& faults, double t_s,
+                                  report::CsvLog& events);
 
   /// After Poll gave a reason: the others exit too, moments apart (a
   /// shutdown reaches each at its own time). Polls until every child has
@@ -35,7 +36,8 @@ class ExitWatch {
               std::chrono::milliseconds grace);
 
  private:
-  std::string Report(ChildProcess& child, int status, const std::string& name, double t_s, report::CsvLog& events);
+  std::string Report(ChildProcess& child, int status, const std::string& name, double t_s,
+                     report::CsvLog& events);
 
   std::set<pid_t> reported_;
 };

@@ -10,7 +10,11 @@ namespace umbra::supervisor {
 
 FaultInjector::FaultInjector(const Scenario& scenario, FleetControl& fleet, SendLoss send_loss,
                              report::CsvLog& events, double hold_s)
-    : faults_(scenario.faults), fleet_(fleet), send_loss_(std::move(send_loss)), events_(events), hold_s_(hold_s),
+    : faults_(scenario.faults),
+      fleet_(fleet),
+      send_loss_(std::move(send_loss)),
+      events_(events),
+      hold_s_(hold_s),
       outcomes_(scenario.faults.size()) {
   for (const RobotSpec& r : scenario.robots) running_.insert(r.id);
 }
@@ -50,19 +54,27 @@ void FaultInjector::Execute(const Fault& f, double t_s) {
       break;
   }
   spdlog::info("t {:.2f} s: fault {}", t_s, f.Describe());
-  Log(t_s, "fault", f.kind == FaultKind::kLoss || f.kind == FaultKind::kKillSim ||
-                            f.kind == FaultKind::kRestartSim ? "sim" : robot, f.Describe());
+  Log(t_s, "fault",
+      f.kind == FaultKind::kLoss || f.kind == FaultKind::kKillSim ||
+              f.kind == FaultKind::kRestartSim
+          ? "sim"
+          : robot,
+      f.Describe());
 }
 
 void FaultInjector::OnTick(double t_s, bool team_converged) {
   while (next_ < faults_.size() && faults_[next_].at_s <= t_s) {
     Execute(faults_[next_], t_s);
     outcomes_[next_].executed_at_s = t_s;
-    outcomes_[next_].settled_at_s = t_s + (faults_[next_].kind == FaultKind::kPause ? faults_[next_].for_s : 0.0);
+    outcomes_[next_].settled_at_s =
+        t_s + (faults_[next_].kind == FaultKind::kPause ? faults_[next_].for_s : 0.0);
     ++next_;
   }
   for (auto it = resumes_.begin(); it != resumes_.end();) {
-    if (it->first > t_s) { ++it; continue; }
+    if (it->first > t_s) {
+      ++it;
+      continue;
+    }
     fleet_.SignalAgent(it->second, SIGCONT);
     paused_.erase(it->second);
     Log(t_s, "resume", it->second.ToString(), "SIGCONT");
@@ -81,8 +93,9 @@ void FaultInjector::OnTick(double t_s, bool team_converged) {
     if (o.recovered_at_s >= 0) continue;
     if (t_s - std::max(streak_start_s_, o.settled_at_s) < hold_s_) continue;
     o.recovered_at_s = std::max(streak_start_s_, o.settled_at_s);
-    Log(t_s, "recovered", "team", faults_[i].Describe() + " after " +
-                                      std::to_string(o.recovered_at_s - o.settled_at_s) + " s");
+    Log(t_s, "recovered", "team",
+        faults_[i].Describe() + " after " + std::to_string(o.recovered_at_s - o.settled_at_s) +
+            " s");
   }
 }
 
@@ -99,8 +112,10 @@ nlohmann::json FaultInjector::Report() const {
   for (std::size_t i = 0; i < faults_.size(); ++i) {
     const Fault& f = faults_[i];
     const Outcome& o = outcomes_[i];
-    nlohmann::json entry = {{"at_s", f.at_s}, {"kind", ToString(f.kind)}, {"describe", f.Describe()}};
-    entry["executed_at_s"] = o.executed_at_s >= 0 ? nlohmann::json(o.executed_at_s) : nlohmann::json(nullptr);
+    nlohmann::json entry = {
+        {"at_s", f.at_s}, {"kind", ToString(f.kind)}, {"describe", f.Describe()}};
+    entry["executed_at_s"] =
+        o.executed_at_s >= 0 ? nlohmann::json(o.executed_at_s) : nlohmann::json(nullptr);
     if (o.recovered_at_s >= 0) {
       entry["recovered_at_s"] = o.recovered_at_s;
       entry["recovery_s"] = o.recovered_at_s - o.settled_at_s;

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "fleet_control.h"
-#include "umbra/core/scenario.h"
 #include "umbra/core/fault_schedule.h"
+#include "umbra/core/scenario.h"
 #include "umbra/report/run_directory.h"
 
 namespace umbra::supervisor {
@@ -21,8 +21,8 @@ class FaultInjector {
 
   /// `events` receives one row per fault and per recovery: t,event,target,detail.
   /// A fault counts as recovered once the team has stayed converged for hold_s.
-  FaultInjector(const Scenario& scenario, FleetControl& fleet, SendLoss send_loss, report::CsvLog& events,
-                double hold_s);
+  FaultInjector(const Scenario& scenario, FleetControl& fleet, SendLoss send_loss,
+                report::CsvLog& events, double hold_s);
 
   /// Executes the faults due at t_s and records recoveries.
   void OnTick(double t_s, bool team_converged);
@@ -41,7 +41,8 @@ class FaultInjector {
 
  private:
   void Execute(const Fault& fault, double t_s);
-  void Log(double t_s, const std::string& event, const std::string& target, const std::string& detail);
+  void Log(double t_s, const std::string& event, const std::string& target,
+           const std::string& detail);
 
   std::vector<Fault> faults_;
   FleetControl& fleet_;
@@ -56,7 +57,7 @@ class FaultInjector {
   bool sim_running_ = true;
   struct Outcome {
     double executed_at_s = -1.0;
-    double settled_at_s = -1.0;    ///< when the fault's effect ends (pause: SIGCONT)
+    double settled_at_s = -1.0;  ///< when the fault's effect ends (pause: SIGCONT)
     double recovered_at_s = -1.0;
   };
   std::vector<Outcome> outcomes_;

@@ -17,7 +17,7 @@ namespace umbra::supervisor {
 
 struct FleetOptions {
   transport::ParticipantOptions participant;
-  std::filesystem::path logs;      ///< per-process logs, stats and the bridge's state file
+  std::filesystem::path logs;  ///< per-process logs, stats and the bridge's state file
   double lease_s = 1.0;
   std::string child_log_level = "info";
   /// Network namespaces ("hosts") the agents are spread over, round robin in

@@ -12,20 +12,20 @@
 #include "exit_watch.h"
 #include "fault_injector.h"
 #include "fleet.h"
-#include "teardown_watchdog.h"
-#include "umbra/security/keystore.h"
+#include "live_dashboard.h"
 #include "run_summary.h"
 #include "silent_restart.h"
-#include "live_dashboard.h"
 #include "team_start.h"
+#include "teardown_watchdog.h"
 #include "umbra/report/exit_codes.h"
+#include "umbra/security/keystore.h"
 #include "umbra/supervisor/child_process.h"
 #include "umbra/supervisor/commands.h"
+#include "umbra/supervisor/supervision.h"
 #include "umbra/transport/convert.h"
 #include "umbra/transport/dds_flags.h"
-#include "umbra/transport/stop_signals.h"
-#include "umbra/supervisor/supervision.h"
 #include "umbra/transport/shm_cleanup.h"
+#include "umbra/transport/stop_signals.h"
 
 namespace umbra::supervisor {
 namespace {
@@ -45,10 +45,10 @@ struct LaunchOptions {
   bool start_discovery_server = false;
   bool all_states = false;
   bool tile_partitions = true;
-  std::string bridge = "sim";  ///< "sim" (umbra-sim) or "ros2" (umbra-ros2-bridge)
+  std::string bridge = "sim";           ///< "sim" (umbra-sim) or "ros2" (umbra-ros2-bridge)
   std::optional<double> start_delay_s;  ///< default: 1 s + 0.02 s per robot
   std::optional<double> restart_silent_after_s;  ///< default: 20 s + 0.2 s per robot
-  std::string dashboard;  ///< [ADDR:]PORT, empty: none
+  std::string dashboard;                         ///< [ADDR:]PORT, empty: none
 };
 
 // "IP:PORT" of a Discovery Server, split; throws std::invalid_argument.
@@ -57,7 +57,8 @@ std::pair<std::string, int> SplitServer(const std::string& text) {
   int port = 0;
   if (colon == std::string::npos || colon == 0 ||
       std::sscanf(text.c_str() + colon + 1, "%d", &port) != 1 || port <= 0 || port > 65535) {
-    throw std::invalid_argument("--discovery-server must be IPV4:PORT (e.g. 10.0.0.1:11811), got '" + text + "'");
+    throw std::invalid_argument(
+        "--discovery-server must be IPV4:PORT (e.g. 10.0.0.1:11811), got '" + text + "'");
   }
   return {text.substr(0, colon), port};
 }
@@ -99,8 +100,8 @@ nlohmann::json AggregateAgentStats(const std::filesystem::path& logs, const Scen
 void CheckHosts(const std::vector<std::string>& hosts) {
   for (const std::string& host : hosts) {
     if (!std::filesystem::exists("/run/netns/" + host)) {
-      throw std::invalid_argument("--hosts: no network namespace '" + host + "' (/run/netns/" + host +
-                                  "; create it with `ip netns add`)");
+      throw std::invalid_argument("--hosts: no network namespace '" + host + "' (/run/netns/" +
+                                  host + "; create it with `ip netns add`)");
     }
   }
 }
@@ -117,21 +118,26 @@ void UseDiscoveryServer(const LaunchOptions& o, Fleet& fleet) {
 
 // A secure launch issues nothing: every identity the team needs must exist
 // and stay valid for the whole run (max_time_s and 10 minutes to start).
-void CheckSecureTeam(const LaunchOptions& o, const Scenario& scenario, const std::filesystem::path& dir) {
+void CheckSecureTeam(const LaunchOptions& o, const Scenario& scenario,
+                     const std::filesystem::path& dir) {
   if (!o.discovery_server.empty()) {
-    throw std::invalid_argument("--secure with --discovery-server: Fast DDS 2.9 cannot secure a Discovery Server "
-                                "(it needs Fast DDS >= 2.10); use simple discovery (docs/security.md)");
+    throw std::invalid_argument(
+        "--secure with --discovery-server: Fast DDS 2.9 cannot secure a Discovery Server "
+        "(it needs Fast DDS >= 2.10); use simple discovery (docs/security.md)");
   }
   std::vector<security::IdentityName> needed{kSupervisorIdentity, {security::Role::kBridge, 0}};
-  for (const RobotSpec& robot : scenario.robots) needed.push_back({security::Role::kRobot, robot.id.value()});
+  for (const RobotSpec& robot : scenario.robots)
+    needed.push_back({security::Role::kRobot, robot.id.value()});
   std::string problems;
   for (const security::IdentityName& name : needed) {
-    for (const auto& p : security::CheckIdentity(dir, name, scenario.controller.max_time_s + 600.0)) {
+    for (const auto& p :
+         security::CheckIdentity(dir, name, scenario.controller.max_time_s + 600.0)) {
       problems += "\n  " + name.ToString() + ": " + p.file.string() + ": " + p.what;
     }
   }
   if (!problems.empty()) {
-    throw std::invalid_argument("--secure " + dir.string() + " cannot run this mission (umbra keys issue " + dir.string() +
+    throw std::invalid_argument("--secure " + dir.string() +
+                                " cannot run this mission (umbra keys issue " + dir.string() +
                                 " ...):" + problems);
   }
 }
@@ -141,7 +147,8 @@ int RunLaunch(const LaunchOptions& o) {
   const Scenario scenario = LoadScenario(o.scenario);
   CheckHosts(o.hosts);
   const std::optional<dashboard::ServerOptions> dashboard_options =
-      o.dashboard.empty() ? std::nullopt : std::optional(dashboard::ParseDashboardFlag(o.dashboard));
+      o.dashboard.empty() ? std::nullopt
+                          : std::optional(dashboard::ParseDashboardFlag(o.dashboard));
   const std::filesystem::path out = o.out.empty() ? "runs/" + scenario.name : o.out;
   report::RunDirectory run(out);
   const std::filesystem::path logs = out / "logs";
@@ -157,35 +164,43 @@ int RunLaunch(const LaunchOptions& o) {
     spdlog::info("removed {} dead shared-memory segments and {} ports", cleaned.segments_removed,
                  cleaned.ports_removed);
   }
-  const transport::ParticipantOptions participant = o.dds.Resolve("umbra-supervisor", kSupervisorIdentity);
+  const transport::ParticipantOptions participant =
+      o.dds.Resolve("umbra-supervisor", kSupervisorIdentity);
   if (participant.secure_dir) CheckSecureTeam(o, scenario, *participant.secure_dir);
   const bool tile_partitions = o.tile_partitions && !o.all_states;
-  Fleet fleet({participant, logs, o.lease_s, o.child_log_level, o.hosts, o.all_states, tile_partitions,
+  Fleet fleet({participant, logs, o.lease_s, o.child_log_level, o.hosts, o.all_states,
+               tile_partitions,
                o.bridge == "ros2" ? std::filesystem::path(o.scenario) : std::filesystem::path()});
   UseDiscoveryServer(o, fleet);
   TeamMonitor monitor(participant);
   std::unique_ptr<LiveDashboard> live;
   if (dashboard_options) {
     live = std::make_unique<LiveDashboard>(*dashboard_options, monitor, stop);
-    events.OnRows([&live](const std::string& row) { live->OnEventRow(row); });  // faults, restarts, exits
+    events.OnRows(
+        [&live](const std::string& row) { live->OnEventRow(row); });  // faults, restarts, exits
   }
   const auto holding = static_cast<std::uint32_t>(std::time(nullptr));
   HoldTeam(monitor, scenario, holding);
   fleet.StartSim();
   for (const RobotSpec& robot : scenario.robots) fleet.StartAgent(robot.id);
-  FaultInjector faults(scenario, fleet, [&monitor](double cmd_loss, double pose_loss) {
-    monitor.SendLoss(cmd_loss, pose_loss, std::chrono::seconds(1));
-  }, events, o.hold_s);
+  FaultInjector faults(
+      scenario, fleet,
+      [&monitor](double cmd_loss, double pose_loss) {
+        monitor.SendLoss(cmd_loss, pose_loss, std::chrono::seconds(1));
+      },
+      events, o.hold_s);
   const double robots = static_cast<double>(scenario.robots.size());
   // Secure discovery does a handshake per pair: restarting an agent that is
   // still handshaking adds a participant to the storm.
-  const double silent_default_s = participant.secure_dir ? 60.0 + 1.0 * robots : 20.0 + 0.2 * robots;
+  const double silent_default_s =
+      participant.secure_dir ? 60.0 + 1.0 * robots : 20.0 + 0.2 * robots;
   const auto heard = [&monitor] {
     std::set<RobotId> ids;
     for (const auto& [id, record] : monitor.Agents()) ids.insert(id);
     return ids;
   };
-  SilentAgentRestarter silent(scenario, fleet, heard, events, o.restart_silent_after_s.value_or(silent_default_s));
+  SilentAgentRestarter silent(scenario, fleet, heard, events,
+                              o.restart_silent_after_s.value_or(silent_default_s));
   TeamStartOptions start_options;
   start_options.delay_s = o.start_delay_s;
   start_options.on_tick = [&silent] { silent.OnTick(0.0); };
@@ -214,7 +229,8 @@ int RunLaunch(const LaunchOptions& o) {
   const double supervised_since_unix_s = 1e-9 * static_cast<double>(transport::NowNs());
   const SupervisionResult result =
       Supervise(scenario, start.version, monitor, &run, options, stop, [&](const Tick& tick) {
-        if (auto why = exits.Poll(fleet, faults, tick.t_s, events); why && stopped_because.empty()) {
+        if (auto why = exits.Poll(fleet, faults, tick.t_s, events);
+            why && stopped_because.empty()) {
           stopped_because = *why;
           stop = true;
         }
@@ -222,7 +238,8 @@ int RunLaunch(const LaunchOptions& o) {
         faults.OnTick(tick.t_s, tick.team_converged);
       });
   const std::int64_t finished_ns = transport::NowNs();
-  if (!stopped_because.empty()) exits.Settle(fleet, faults, result.time_s, events, std::chrono::seconds(5));
+  if (!stopped_because.empty())
+    exits.Settle(fleet, faults, result.time_s, events, std::chrono::seconds(5));
   fleet.StopAll(monitor);
   nlohmann::json summary = RunSummary(scenario, "launch", result, fleet.AgentPids());
   // Wall-clock bounds of the run proper, to cut traffic counters to it.
@@ -239,57 +256,68 @@ int RunLaunch(const LaunchOptions& o) {
   if (!stopped_because.empty()) summary["stopped_because"] = stopped_because;
   AddBridgeSeparations(logs, supervised_since_unix_s, events, summary);
   WriteRunOutputs(run, scenario, result, summary);
-  const std::string outcome = result.converged             ? "converged"
+  const std::string outcome = result.converged           ? "converged"
                               : !stopped_because.empty() ? "stopped: " + stopped_because + ";"
                               : result.interrupted       ? "interrupted"
                                                          : "not converged";
-  std::printf("%s: %s after %.1f s, H %.10g -> %.10g; wrote %s\n", scenario.name.c_str(), outcome.c_str(),
-              result.time_s, result.h_initial, result.h_final, out.c_str());
-  return watchdog.Arm(result.converged ? report::kConverged : report::kNotConverged, std::chrono::seconds(20));
+  std::printf("%s: %s after %.1f s, H %.10g -> %.10g; wrote %s\n", scenario.name.c_str(),
+              outcome.c_str(), result.time_s, result.h_initial, result.h_final, out.c_str());
+  return watchdog.Arm(result.converged ? report::kConverged : report::kNotConverged,
+                      std::chrono::seconds(20));
 }
 
 }  // namespace
 
 void AddLaunchCommand(CLI::App& app, int* exit_code) {
   auto o = std::make_shared<LaunchOptions>();
-  CLI::App* cmd = app.add_subcommand("launch", "Run the mission: umbra-sim plus one umbra-agent per robot");
+  CLI::App* cmd =
+      app.add_subcommand("launch", "Run the mission: umbra-sim plus one umbra-agent per robot");
   cmd->add_option("scenario", o->scenario, "Scenario YAML")->required();
   cmd->add_option("--out", o->out, "Run directory (default runs/<scenario name>)");
-  cmd->add_option("--hold", o->hold_s, "Seconds every agent must stay converged")->check(CLI::PositiveNumber);
+  cmd->add_option("--hold", o->hold_s, "Seconds every agent must stay converged")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--lease", o->lease_s, "Agents' liveliness lease, s")->check(CLI::PositiveNumber);
   cmd->add_option("--child-log-level", o->child_log_level, "Log level of the children")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
   cmd->add_flag("--quiet", o->quiet, "No live progress line");
-  cmd->add_option("--hosts", o->hosts,
-                  "Network namespaces (ip netns) to spread the agents over, round robin: one per host")
+  cmd->add_option(
+         "--hosts", o->hosts,
+         "Network namespaces (ip netns) to spread the agents over, round robin: one per host")
       ->delimiter(',');
-  cmd->add_option("--discovery-server", o->discovery_server,
-                  "Discover through the Fast DDS Discovery Server at IPV4:PORT (sets ROS_DISCOVERY_SERVER)");
+  cmd->add_option(
+      "--discovery-server", o->discovery_server,
+      "Discover through the Fast DDS Discovery Server at IPV4:PORT (sets ROS_DISCOVERY_SERVER)");
   cmd->add_flag("--start-discovery-server", o->start_discovery_server,
                 "Run fast-discovery-server on the --discovery-server address, beside the launcher")
       ->needs(cmd->get_option("--discovery-server"));
   cmd->add_option("--bridge", o->bridge,
-                  "The hardware: sim (umbra-sim, simulated robots) or ros2 (umbra-ros2-bridge, the ROS 2 robots "
+                  "The hardware: sim (umbra-sim, simulated robots) or ros2 (umbra-ros2-bridge, the "
+                  "ROS 2 robots "
                   "of the scenario's hardware.ros2; docs/ros2.md)")
       ->check(CLI::IsMember({"sim", "ros2"}));
   cmd->add_option("--dashboard", o->dashboard,
-                  "Serve a live page of the run at [ADDR:]PORT (loopback unless ADDR is given; 0: any free port); "
+                  "Serve a live page of the run at [ADDR:]PORT (loopback unless ADDR is given; 0: "
+                  "any free port); "
                   "the URL with its control token is printed on start");
-  cmd->add_flag("--all-states", o->all_states, "Agents hear every state, not only their neighbours'");
-  auto* tiles = cmd->add_flag("--tile-partitions,!--no-tile-partitions", o->tile_partitions,
-                              "Agents sort states into DDS partitions by tile (default; --no-tile-partitions: "
-                              "the content filter alone; docs/multihost.md)");
+  cmd->add_flag("--all-states", o->all_states,
+                "Agents hear every state, not only their neighbours'");
+  auto* tiles = cmd->add_flag(
+      "--tile-partitions,!--no-tile-partitions", o->tile_partitions,
+      "Agents sort states into DDS partitions by tile (default; --no-tile-partitions: "
+      "the content filter alone; docs/multihost.md)");
   cmd->add_option("--start-delay", o->start_delay_s,
                   "Once every agent is heard, the team starts moving together this much later, s "
                   "(default 1 + 0.02 per robot)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--restart-silent-after", o->restart_silent_after_s,
-                  "Restart an agent not heard this long after its start, s (default 20 + 0.2 per robot; twice at most)")
+                  "Restart an agent not heard this long after its start, s (default 20 + 0.2 per "
+                  "robot; twice at most)")
       ->check(CLI::PositiveNumber);
   o->dds.AddTo(*cmd);
   cmd->callback([o, exit_code, tiles] {
     if (o->all_states && tiles->count() > 0 && o->tile_partitions) {
-      std::cerr << "umbra launch: error: --tile-partitions needs the neighbour filter, which --all-states turns off\n";
+      std::cerr << "umbra launch: error: --tile-partitions needs the neighbour filter, which "
+                   "--all-states turns off\n";
       *exit_code = report::kBadInput;
       return;
     }

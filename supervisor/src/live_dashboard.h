@@ -27,8 +27,8 @@ class LiveDashboard {
   /// Throws std::runtime_error when the address cannot be bound.
   /// Without `control` (a dashboard that only watches) the URL is printed
   /// without the token and every control request is refused (403).
-  LiveDashboard(const dashboard::ServerOptions& options, TeamMonitor& monitor, std::atomic<bool>& stop,
-                bool control = true);
+  LiveDashboard(const dashboard::ServerOptions& options, TeamMonitor& monitor,
+                std::atomic<bool>& stop, bool control = true);
   ~LiveDashboard();
 
   /// The mission the team now runs (kept and sent to every page).
@@ -56,10 +56,10 @@ class LiveDashboard {
   const bool control_;
   std::mutex mutex_;  ///< guards scenario_ (the server thread reads it)
   std::shared_ptr<const Scenario> scenario_;
-  std::map<RobotId, Vec2> seen_at_;          ///< last frame's positions
+  std::map<RobotId, Vec2> seen_at_;  ///< last frame's positions
   std::optional<Scenario> pending_mission_;
-  std::map<RobotId, std::string> state_of_;    ///< last state shown per robot
-  std::map<RobotId, std::string> writer_of_;   ///< to see restarts
+  std::map<RobotId, std::string> state_of_;   ///< last state shown per robot
+  std::map<RobotId, std::string> writer_of_;  ///< to see restarts
   std::map<RobotId, int> restarts_;
   bool converged_shown_ = false;
   /// H and its terms over the run, for a page opened late: [t, H, coverage, exposure]

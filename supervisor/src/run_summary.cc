@@ -12,12 +12,14 @@ namespace umbra::supervisor {
 namespace {
 
 // Pairs of bodies (by index) within the contact tolerance at the last poses.
-std::vector<std::pair<int, int>> FinalContacts(const Scenario& scenario, const SupervisionResult& result) {
+std::vector<std::pair<int, int>> FinalContacts(const Scenario& scenario,
+                                               const SupervisionResult& result) {
   const double touching_m = TouchingGap_m(scenario);
   std::vector<std::pair<int, int>> contacts;
   for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
     const auto a = result.final_positions.find(scenario.robots[i].id);
-    for (std::size_t j = i + 1; j < scenario.robots.size() && a != result.final_positions.end(); ++j) {
+    for (std::size_t j = i + 1; j < scenario.robots.size() && a != result.final_positions.end();
+         ++j) {
       const auto b = result.final_positions.find(scenario.robots[j].id);
       const double radii = scenario.RadiusOf(i) + scenario.RadiusOf(j);
       if (b == result.final_positions.end() || radii <= 0.0) continue;
@@ -36,11 +38,12 @@ double TeamCumulativeExposure(const SupervisionResult& result) {
 
 }  // namespace
 
-void AddBridgeSeparations(const std::filesystem::path& logs, double supervised_since_unix_s, report::CsvLog& events,
-                          nlohmann::json& summary) {
+void AddBridgeSeparations(const std::filesystem::path& logs, double supervised_since_unix_s,
+                          report::CsvLog& events, nlohmann::json& summary) {
   std::ifstream state_file(logs / "sim-state.json");
   const nlohmann::json state = nlohmann::json::parse(state_file, nullptr, false);
-  if (state.is_object() && state.contains("min_separation_m") && state["min_separation_m"].is_number()) {
+  if (state.is_object() && state.contains("min_separation_m") &&
+      state["min_separation_m"].is_number()) {
     summary["min_separation_m"] = state["min_separation_m"];
     summary["overlaps"] = state.value("overlaps", 0);
   }
@@ -49,7 +52,8 @@ void AddBridgeSeparations(const std::filesystem::path& logs, double supervised_s
   int a = 0, b = 0;
   char comma = 0;
   while (overlaps >> unix_s >> comma >> a >> comma >> b >> comma >> gap_m) {
-    events.row() << unix_s - supervised_since_unix_s << ",overlap," << a << '-' << b << ",gap " << gap_m << " m\n";
+    events.row() << unix_s - supervised_since_unix_s << ",overlap," << a << '-' << b << ",gap "
+                 << gap_m << " m\n";
   }
   events.Flush();
 }
@@ -63,7 +67,8 @@ nlohmann::json RunSummary(const Scenario& scenario, const std::string& mode,
                             {"radius_m", scenario.RadiusOf(agents.size())},
                             {"start", report::ToJson(robot.start)}};
     const std::size_t index = agents.size();
-    if (index < result.cumulative_exposure.size()) entry["cumulative_exposure"] = result.cumulative_exposure[index];
+    if (index < result.cumulative_exposure.size())
+      entry["cumulative_exposure"] = result.cumulative_exposure[index];
     const auto pose = result.final_positions.find(robot.id);
     entry["final"] = pose != result.final_positions.end() ? report::ToJson(pose->second) : nullptr;
     const auto state = result.agents.find(robot.id);
@@ -95,7 +100,9 @@ nlohmann::json RunSummary(const Scenario& scenario, const std::string& mode,
   }
   nlohmann::json missions = nlohmann::json::array();
   for (const auto& [t_s, version] : result.missions) {
-    missions.push_back({{"t", t_s}, {"version", version}, {"file", "missions/v" + std::to_string(version) + ".yaml"}});
+    missions.push_back({{"t", t_s},
+                        {"version", version},
+                        {"file", "missions/v" + std::to_string(version) + ".yaml"}});
   }
   return {{"scenario", scenario.name},
           {"mode", mode},
@@ -121,12 +128,14 @@ void WriteRunOutputs(report::RunDirectory& run, const Scenario& scenario,
   run.WriteSummary(summary);
   report::FigureOptions figure;
   figure.title = scenario.name;
-  figure.note = report::RunNote(scenario, result.h_final, result.j_final, TeamCumulativeExposure(result));
+  figure.note =
+      report::RunNote(scenario, result.h_final, result.j_final, TeamCumulativeExposure(result));
   std::vector<report::RobotTrack> tracks;
   for (const report::RobotTrack& t : result.tracks) {
     if (!t.path.empty()) tracks.push_back(t);
   }
-  run.WriteFileAtomically("figure.svg", report::RenderFigure(scenario, result.final_cells, tracks, figure));
+  run.WriteFileAtomically("figure.svg",
+                          report::RenderFigure(scenario, result.final_cells, tracks, figure));
   report::WriteReplay(run, scenario);
 }
 

@@ -3,9 +3,9 @@
 
 #include <sys/types.h>
 
+#include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <filesystem>
 #include <string>
 
 #include "umbra/supervisor/supervision.h"
@@ -23,8 +23,8 @@ nlohmann::json RunSummary(const Scenario& scenario, const std::string& mode,
 /// `logs`): summary["min_separation_m"] and ["overlaps"], and one events.csv
 /// row per overlap ("overlap", "A-B", the gap), its time t measured from
 /// `supervised_since_unix_s`.
-void AddBridgeSeparations(const std::filesystem::path& logs, double supervised_since_unix_s, report::CsvLog& events,
-                          nlohmann::json& summary);
+void AddBridgeSeparations(const std::filesystem::path& logs, double supervised_since_unix_s,
+                          report::CsvLog& events, nlohmann::json& summary);
 
 /// Writes summary.json (atomically), figure.svg and replay.html.
 void WriteRunOutputs(report::RunDirectory& run, const Scenario& scenario,

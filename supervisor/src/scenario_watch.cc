@@ -7,7 +7,8 @@
 
 namespace umbra::supervisor {
 
-Scenario Redeployed(Scenario next, const Scenario& current, const std::map<RobotId, Vec2>& positions) {
+Scenario Redeployed(Scenario next, const Scenario& current,
+                    const std::map<RobotId, Vec2>& positions) {
   std::string now, then;
   for (const RobotSpec& r : current.robots) now += " " + r.id.ToString();
   for (const RobotSpec& r : next.robots) then += " " + r.id.ToString();
@@ -21,7 +22,8 @@ Scenario Redeployed(Scenario next, const Scenario& current, const std::map<Robot
   return ParseScenario(ScenarioToYaml(next), "the new mission, from where the robots are");
 }
 
-ScenarioWatch::ScenarioWatch(std::filesystem::path file) : file_(std::move(file)), seen_(ModifiedAt()) {}
+ScenarioWatch::ScenarioWatch(std::filesystem::path file)
+    : file_(std::move(file)), seen_(ModifiedAt()) {}
 
 std::optional<std::filesystem::file_time_type> ScenarioWatch::ModifiedAt() const {
   std::error_code error;
@@ -30,15 +32,16 @@ std::optional<std::filesystem::file_time_type> ScenarioWatch::ModifiedAt() const
   return at;
 }
 
-std::optional<Scenario> ScenarioWatch::Poll(const Scenario& current, const std::map<RobotId, Vec2>& positions) {
+std::optional<Scenario> ScenarioWatch::Poll(const Scenario& current,
+                                            const std::map<RobotId, Vec2>& positions) {
   const auto at = ModifiedAt();
   if (!at || at == seen_) return std::nullopt;
   seen_ = at;
   try {
     return Redeployed(LoadScenario(file_), current, positions);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "\n%s changed but was not taken (the team keeps its mission): %s\n", file_.c_str(),
-                 e.what());
+    std::fprintf(stderr, "\n%s changed but was not taken (the team keeps its mission): %s\n",
+                 file_.c_str(), e.what());
     return std::nullopt;
   }
 }

@@ -14,7 +14,8 @@ namespace umbra::supervisor {
 /// std::invalid_argument naming them otherwise), each starting where it is
 /// (`positions`, where known), then validated exactly as a YAML mission
 /// (ParseScenario of its YAML; throws std::invalid_argument with the reason).
-Scenario Redeployed(Scenario next, const Scenario& current, const std::map<RobotId, Vec2>& positions);
+Scenario Redeployed(Scenario next, const Scenario& current,
+                    const std::map<RobotId, Vec2>& positions);
 
 /// Watches a scenario file by its modification time.
 class ScenarioWatch {

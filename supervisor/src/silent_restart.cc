@@ -15,10 +15,16 @@ double SteadySeconds() {
 
 }  // namespace
 
-SilentAgentRestarter::SilentAgentRestarter(const Scenario& scenario, FleetControl& fleet, Heard heard,
-                                           report::CsvLog& events, double after_s, int max_restarts, Clock clock_s)
-    : fleet_(fleet), heard_(std::move(heard)), clock_s_(clock_s ? std::move(clock_s) : Clock(SteadySeconds)),
-      events_(events), after_s_(after_s), max_restarts_(max_restarts), epoch_s_(clock_s_()) {
+SilentAgentRestarter::SilentAgentRestarter(const Scenario& scenario, FleetControl& fleet,
+                                           Heard heard, report::CsvLog& events, double after_s,
+                                           int max_restarts, Clock clock_s)
+    : fleet_(fleet),
+      heard_(std::move(heard)),
+      clock_s_(clock_s ? std::move(clock_s) : Clock(SteadySeconds)),
+      events_(events),
+      after_s_(after_s),
+      max_restarts_(max_restarts),
+      epoch_s_(clock_s_()) {
   std::set<RobotId> faulted;
   for (const Fault& f : scenario.faults) faulted.insert(f.robot);
   for (const RobotSpec& r : scenario.robots) {
@@ -42,9 +48,10 @@ void SilentAgentRestarter::OnTick(double t_s) {
     if (now_s - started_s_[id] >= after_s_) {
       ++restarts_[id];
       started_s_[id] = now_s;
-      spdlog::warn("agent {} not heard {:.0f} s after its start: restarting it ({} of {})", id.value(), after_s_,
-                   restarts_[id], max_restarts_);
-      events_.row() << t_s << ",restart_silent," << id.value() << ",not heard " << after_s_ << " s after start\n";
+      spdlog::warn("agent {} not heard {:.0f} s after its start: restarting it ({} of {})",
+                   id.value(), after_s_, restarts_[id], max_restarts_);
+      events_.row() << t_s << ",restart_silent," << id.value() << ",not heard " << after_s_
+                    << " s after start\n";
       events_.Flush();
       fleet_.TerminateAgent(id, std::chrono::seconds(1));
       fleet_.StartAgent(id);

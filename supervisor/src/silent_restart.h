@@ -25,8 +25,9 @@ class SilentAgentRestarter {
   using Clock = std::function<double()>;
 
   /// `clock_s`: the ages' clock, a steady clock by default.
-  SilentAgentRestarter(const Scenario& scenario, FleetControl& fleet, Heard heard, report::CsvLog& events,
-                       double after_s, int max_restarts = 2, Clock clock_s = {});
+  SilentAgentRestarter(const Scenario& scenario, FleetControl& fleet, Heard heard,
+                       report::CsvLog& events, double after_s, int max_restarts = 2,
+                       Clock clock_s = {});
 
   /// Restarts the agents due. t_s (seconds since supervision started, 0
   /// before) is only the time written to events.csv; ages come from clock_s,

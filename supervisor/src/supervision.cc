@@ -37,24 +37,26 @@ std::vector<std::pair<RobotId, Vec2>> TeamPositions(const Scenario& scenario,
 // clock), as objective.csv and events.csv do; samples from the start-up hold
 // before it get negative times.
 // Cumulative exposure counts from t = 0, as in umbra simulate.
-void Record(TeamMonitor& monitor, double start_s, report::RunDirectory* run, SupervisionResult& result,
-            std::map<RobotId, std::size_t>& track_index, const std::map<RobotId, std::size_t>& robot_index,
-            PathExposure& exposure) {
+void Record(TeamMonitor& monitor, double start_s, report::RunDirectory* run,
+            SupervisionResult& result, std::map<RobotId, std::size_t>& track_index,
+            const std::map<RobotId, std::size_t>& robot_index, PathExposure& exposure) {
   for (const PoseSample& p : monitor.DrainPoses()) {
     auto [it, inserted] = track_index.emplace(p.id, result.tracks.size());
     if (inserted) result.tracks.push_back({p.id, {}});
     result.tracks[it->second].path.push_back(p.position);
     if (run) run->AppendPose(p.t_s - start_s, p.id, p.position);
     const auto robot = robot_index.find(p.id);
-    if (robot != robot_index.end() && p.t_s >= start_s) exposure.Sample(robot->second, p.t_s - start_s, p.position);
+    if (robot != robot_index.end() && p.t_s >= start_s)
+      exposure.Sample(robot->second, p.t_s - start_s, p.position);
   }
   const std::vector<AgentRecord> states = monitor.DrainStates();
   if (!run) return;
   for (const AgentRecord& s : states) {
-    run->states().row() << s.heard_s - start_s << ',' << s.id.value() << ',' << s.position.x() << ','
-                        << s.position.y() << ',' << s.velocity_mps.x() << ',' << s.velocity_mps.y()
-                        << ',' << s.mass1 << ',' << s.mass2 << ',' << s.direction_m << ','
-                        << s.converged << ',' << s.kkt << ',' << s.seq << '\n';
+    run->states().row() << s.heard_s - start_s << ',' << s.id.value() << ',' << s.position.x()
+                        << ',' << s.position.y() << ',' << s.velocity_mps.x() << ','
+                        << s.velocity_mps.y() << ',' << s.mass1 << ',' << s.mass2 << ','
+                        << s.direction_m << ',' << s.converged << ',' << s.kkt << ',' << s.seq
+                        << '\n';
   }
 }
 
@@ -76,7 +78,8 @@ namespace {
 // A new mission version from here on: published, recorded, announced.
 void TakeMission(MissionChange next, double t_s, TeamMonitor& monitor, report::RunDirectory* run,
                  const SupervisionOptions& options, Scenario& scenario, CoverageProblem& problem,
-                 PathExposure& exposure, std::uint32_t& mission_version, SupervisionResult& result) {
+                 PathExposure& exposure, std::uint32_t& mission_version,
+                 SupervisionResult& result) {
   scenario = std::move(next.scenario);
   problem = MakeProblem(scenario);
   exposure.SetDensity(problem.avoid);
@@ -125,8 +128,8 @@ SupervisionResult Supervise(const Scenario& first_scenario, std::uint32_t first_
     Record(monitor, start_s, run, result, track_index, robot_index, exposure);
     if (options.next_mission) {
       if (std::optional<MissionChange> next = options.next_mission()) {
-        TakeMission(std::move(*next), result.time_s, monitor, run, options, scenario, problem, exposure, mission_version,
-                    result);
+        TakeMission(std::move(*next), result.time_s, monitor, run, options, scenario, problem,
+                    exposure, mission_version, result);
         converged_since_s = -1.0;
       }
     }
@@ -134,7 +137,8 @@ SupervisionResult Supervise(const Scenario& first_scenario, std::uint32_t first_
     const std::map<RobotId, Vec2> poses = monitor.LatestPoses();
     std::vector<Vec2> positions;
     LiveFrame frame;
-    for (const auto& [id, x] : TeamPositions(scenario, poses, result.agents, now_s, options.stale_s, mission_version)) {
+    for (const auto& [id, x] :
+         TeamPositions(scenario, poses, result.agents, now_s, options.stale_s, mission_version)) {
       positions.push_back(x);
       frame.team.push_back(id);
     }
@@ -151,18 +155,20 @@ SupervisionResult Supervise(const Scenario& first_scenario, std::uint32_t first_
       const Evaluation& e = evaluation.emplace(Evaluate(problem, positions));
       result.h_final = e.H;
       result.j_final = e.J;
-      if (run) run->AppendObjective(result.time_s, e.H, e.coverage, e.exposure, e.point_exposure, e.J);
+      if (run)
+        run->AppendObjective(result.time_s, e.H, e.coverage, e.exposure, e.point_exposure, e.J);
       result.final_cells.clear();
       for (const AgentTerms& a : e.agents) result.final_cells.push_back(a.cell);
     }
     if (run) run->Flush();
     if (options.progress) {
-      std::fprintf(stderr, "\r[%s] t %7.1f s  live %zu/%zu  converged %zu  H %.8g  max|d| %.2e m   ",
+      std::fprintf(stderr,
+                   "\r[%s] t %7.1f s  live %zu/%zu  converged %zu  H %.8g  max|d| %.2e m   ",
                    options.label.c_str(), result.time_s, live, expected, converged, result.h_final,
                    max_direction_m);
     }
-    const bool team_converged =
-        TeamConverged(result.agents, now_s, options.stale_s, mission_version, expected, options.exact_expected);
+    const bool team_converged = TeamConverged(result.agents, now_s, options.stale_s,
+                                              mission_version, expected, options.exact_expected);
     if (options.on_frame) {
       frame.t_s = result.time_s;
       frame.now_s = now_s;
@@ -196,7 +202,8 @@ SupervisionResult Supervise(const Scenario& first_scenario, std::uint32_t first_
   if (options.progress) std::fprintf(stderr, "\n");
   Record(monitor, start_s, run, result, track_index, robot_index, exposure);
   result.cumulative_exposure.clear();
-  for (std::size_t i = 0; i < scenario.robots.size(); ++i) result.cumulative_exposure.push_back(exposure.cumulative(i));
+  for (std::size_t i = 0; i < scenario.robots.size(); ++i)
+    result.cumulative_exposure.push_back(exposure.cumulative(i));
   if (run) run->Flush();
   result.final_positions = monitor.LatestPoses();
   result.final_version = mission_version;

@@ -11,13 +11,16 @@ namespace umbra::supervisor {
 
 void HoldTeam(TeamMonitor& monitor, const Scenario& scenario, std::uint32_t version) {
   constexpr double kHour_s = 3600.0;
-  monitor.PublishMission(scenario, version, transport::NowNs() + static_cast<std::int64_t>(kHour_s * 1e9));
+  monitor.PublishMission(scenario, version,
+                         transport::NowNs() + static_cast<std::int64_t>(kHour_s * 1e9));
 }
 
 TeamStart StartTogether(const Scenario& scenario, TeamMonitor& monitor, std::uint32_t holding,
                         const TeamStartOptions& options, const std::atomic<bool>& stop) {
   const auto begin = std::chrono::steady_clock::now();
-  const auto elapsed_s = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count(); };
+  const auto elapsed_s = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  };
   const std::size_t expected = options.expected ? options.expected : scenario.robots.size();
   const double robots = static_cast<double>(scenario.robots.size());
   const double deadline_s = options.deadline_s.value_or(60.0 + 0.5 * robots);
@@ -35,14 +38,15 @@ TeamStart StartTogether(const Scenario& scenario, TeamMonitor& monitor, std::uin
     }
     if (heard >= expected && posed >= expected) break;
     if (options.on_tick) options.on_tick();
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));  // polling interval, not synchronisation
+    std::this_thread::sleep_for(
+        std::chrono::milliseconds(50));  // polling interval, not synchronisation
   }
   if (heard < expected || posed < expected) {
-    spdlog::warn("starting with {} of {} agents and {} of {} poses heard after {:.1f} s", heard, expected, posed,
-                 expected, elapsed_s());
+    spdlog::warn("starting with {} of {} agents and {} of {} poses heard after {:.1f} s", heard,
+                 expected, posed, expected, elapsed_s());
   } else {
-    spdlog::info("all {} agents and their poses heard after {:.1f} s; starting in {:.1f} s", heard, elapsed_s(),
-                 delay_s);
+    spdlog::info("all {} agents and their poses heard after {:.1f} s; starting in {:.1f} s", heard,
+                 elapsed_s(), delay_s);
   }
   const TeamStart start{holding, transport::NowNs() + static_cast<std::int64_t>(delay_s * 1e9)};
   monitor.PublishMission(scenario, start.version, start.start_ns);

@@ -12,8 +12,10 @@ int TeardownWatchdog::Arm(int exit_code, std::chrono::seconds grace) {
   thread_ = std::thread([this, exit_code, grace] {
     std::unique_lock lock(mutex_);
     if (disarmed_cv_.wait_for(lock, grace, [this] { return disarmed_; })) return;
-    spdlog::warn("DDS teardown still blocked after {} s (a Fast DDS 2.9 deadlock); outputs are written, exiting {}",
-                 grace.count(), exit_code);
+    spdlog::warn(
+        "DDS teardown still blocked after {} s (a Fast DDS 2.9 deadlock); outputs are written, "
+        "exiting {}",
+        grace.count(), exit_code);
     std::fflush(stdout);
     std::fflush(stderr);
     ::_exit(exit_code);

@@ -41,9 +41,11 @@ TEST(AgentBodies, PileUpMissionConvergesWithoutOverlapToAJointKktPoint) {
   }
   const std::vector<Vec2> expected = SimulatedFinal(scenario);
   {
-    const test::JointKkt reference = test::CheckJointKkt(scenario, expected, TouchingGap_m(scenario),
-                                                         10.0 * scenario.controller.tolerance * scenario.region.Diameter());
-    EXPECT_TRUE(reference.kkt) << "simulate's end: worst residual " << reference.worst_residual_m << " m";
+    const test::JointKkt reference =
+        test::CheckJointKkt(scenario, expected, TouchingGap_m(scenario),
+                            10.0 * scenario.controller.tolerance * scenario.region.Diameter());
+    EXPECT_TRUE(reference.kkt) << "simulate's end: worst residual " << reference.worst_residual_m
+                               << " m";
   }
   const test::LockstepResult run = test::RunLockstepTeam(scenario);
   EXPECT_TRUE(run.converged) << "the agents did not converge";
@@ -55,7 +57,8 @@ TEST(AgentBodies, PileUpMissionConvergesWithoutOverlapToAJointKktPoint) {
     from_simulate_m = std::max(from_simulate_m, (final_positions[i] - expected[i]).norm());
   }
   const double tolerance_m = scenario.controller.tolerance * scenario.region.Diameter();
-  const test::JointKkt kkt = test::CheckJointKkt(scenario, final_positions, TouchingGap_m(scenario), 10.0 * tolerance_m);
+  const test::JointKkt kkt =
+      test::CheckJointKkt(scenario, final_positions, TouchingGap_m(scenario), 10.0 * tolerance_m);
   EXPECT_TRUE(kkt.kkt) << "worst residual " << kkt.worst_residual_m << " m";
   EXPECT_GT(kkt.constraints, 0);  // it ends pressed together
   // Which optimum it reached, against umbra simulate's (the agents' paths
@@ -74,13 +77,17 @@ TEST(AgentBodies, NoRobotDrivesIntoOneWhoseAgentNeverRan) {
     const auto observe = [&](double, std::size_t, const StepOutput& out) {
       for (RobotId id : out.unheard) reported = reported || id == scenario.robots[dead].id;
     };
-    const test::LockstepResult run = test::RunLockstepTeam(scenario, 0.0, 1, observe, {{dead, 0.0}});
+    const test::LockstepResult run =
+        test::RunLockstepTeam(scenario, 0.0, 1, observe, {{dead, 0.0}});
     EXPECT_TRUE(reported) << "robot " << scenario.robots[dead].id.value() << " dead";
-    EXPECT_EQ(run.separations.overlaps, 0u) << "robot " << scenario.robots[dead].id.value() << " dead";
-    EXPECT_GE(run.separations.min_separation_m, 0.0) << "robot " << scenario.robots[dead].id.value() << " dead";
+    EXPECT_EQ(run.separations.overlaps, 0u)
+        << "robot " << scenario.robots[dead].id.value() << " dead";
+    EXPECT_GE(run.separations.min_separation_m, 0.0)
+        << "robot " << scenario.robots[dead].id.value() << " dead";
     double moved_m = 0.0;  // the live ones still cover: they are not frozen
     for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
-      if (i != dead) moved_m = std::max(moved_m, (run.positions[i] - scenario.robots[i].start).norm());
+      if (i != dead)
+        moved_m = std::max(moved_m, (run.positions[i] - scenario.robots[i].start).norm());
     }
     EXPECT_GT(moved_m, 0.1) << "robot " << scenario.robots[dead].id.value() << " dead";
   }
@@ -93,8 +100,10 @@ TEST(AgentBodies, NoRobotDrivesIntoOneWhoseAgentDied) {
   scenario.controller.max_time_s = 60.0;
   for (std::size_t dead = 0; dead < scenario.robots.size(); ++dead) {
     for (const double death_s : {1.0, 3.0, 6.0}) {
-      const test::LockstepResult run = test::RunLockstepTeam(scenario, 0.0, 1, {}, {{dead, death_s}});
-      EXPECT_EQ(run.separations.overlaps, 0u) << "robot " << scenario.robots[dead].id.value() << " dead at " << death_s;
+      const test::LockstepResult run =
+          test::RunLockstepTeam(scenario, 0.0, 1, {}, {{dead, death_s}});
+      EXPECT_EQ(run.separations.overlaps, 0u)
+          << "robot " << scenario.robots[dead].id.value() << " dead at " << death_s;
       EXPECT_GE(run.separations.min_separation_m, 0.0)
           << "robot " << scenario.robots[dead].id.value() << " dead at " << death_s;
     }

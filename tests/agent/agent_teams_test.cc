@@ -47,8 +47,8 @@ void ExpectNoOverlapAndJointKktWhenConverged(const TeamRun& run) {
   EXPECT_GE(run.result.separations.min_separation_m, -1e-9 * diameter_m);
   if (!run.result.converged) return;  // counted by the tallies
   const double tolerance_m = run.scenario.controller.tolerance * diameter_m;
-  const test::JointKkt kkt =
-      test::CheckJointKkt(run.scenario, run.result.positions, TouchingGap_m(run.scenario), 10.0 * tolerance_m);
+  const test::JointKkt kkt = test::CheckJointKkt(run.scenario, run.result.positions,
+                                                 TouchingGap_m(run.scenario), 10.0 * tolerance_m);
   EXPECT_TRUE(kkt.kkt) << "worst residual " << kkt.worst_residual_m << " m";
 }
 
@@ -61,7 +61,8 @@ TEST_P(AgentTeams, NeverOverlapAndEndAtAJointKktPointWhenConverged) {
   ExpectNoOverlapAndJointKktWhenConverged(run);
 }
 
-INSTANTIATE_TEST_SUITE_P(Seeds, AgentTeams, ::testing::Range<std::uint64_t>(kFirstSeed, kLastSeed + 1));
+INSTANTIATE_TEST_SUITE_P(Seeds, AgentTeams,
+                         ::testing::Range<std::uint64_t>(kFirstSeed, kLastSeed + 1));
 
 // How many teams of seeds first..last converged, and the seeds that did not.
 struct Tally {
@@ -72,15 +73,18 @@ struct Tally {
 Tally CountConverged(std::uint64_t first, std::uint64_t last, DriveModel model) {
   Tally tally;
   for (std::uint64_t seed = first; seed <= last; ++seed) {
-    if (RunOf(seed, model).result.converged) ++tally.converged;
-    else tally.not_converged += " " + std::to_string(seed);
+    if (RunOf(seed, model).result.converged)
+      ++tally.converged;
+    else
+      tally.not_converged += " " + std::to_string(seed);
   }
   return tally;
 }
 
 TEST(AgentTeamsTally, MostConvergeWithinTheBudget) {
   const Tally tally = CountConverged(kFirstSeed, kLastSeed, DriveModel::kSingleIntegrator);
-  EXPECT_GE(tally.converged, kMustConverge) << "not converged within max_time_s:" << tally.not_converged;
+  EXPECT_GE(tally.converged, kMustConverge)
+      << "not converged within max_time_s:" << tally.not_converged;
   RecordProperty("converged", std::to_string(tally.converged));
   RecordProperty("not_converged", tally.not_converged);
 }
@@ -105,11 +109,13 @@ TEST_P(UnicycleTeams, NeverOverlapAndEndAtAJointKktPointWhenConverged) {
   ExpectNoOverlapAndJointKktWhenConverged(run);
 }
 
-INSTANTIATE_TEST_SUITE_P(Seeds, UnicycleTeams, ::testing::Range<std::uint64_t>(kFirstSeed, kLastUnicycleSeed + 1));
+INSTANTIATE_TEST_SUITE_P(Seeds, UnicycleTeams,
+                         ::testing::Range<std::uint64_t>(kFirstSeed, kLastUnicycleSeed + 1));
 
 TEST(UnicycleTeamsTally, MostConvergeWithinTheBudget) {
   const Tally tally = CountConverged(kFirstSeed, kLastUnicycleSeed, DriveModel::kUnicycle);
-  EXPECT_GE(tally.converged, kUnicyclesMustConverge) << "not converged within max_time_s:" << tally.not_converged;
+  EXPECT_GE(tally.converged, kUnicyclesMustConverge)
+      << "not converged within max_time_s:" << tally.not_converged;
 }
 
 }  // namespace

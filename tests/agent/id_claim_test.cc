@@ -51,7 +51,8 @@ TEST(ClaimBeats, IsAntisymmetricForDistinctClaimants) {
       EXPECT_FALSE(ClaimBeats(a, b, kSettle_ns));
       EXPECT_FALSE(ClaimBeats(b, a, kSettle_ns));
     } else {
-      EXPECT_NE(ClaimBeats(a, b, kSettle_ns), ClaimBeats(b, a, kSettle_ns)) << a.claimant << " " << b.claimant;
+      EXPECT_NE(ClaimBeats(a, b, kSettle_ns), ClaimBeats(b, a, kSettle_ns))
+          << a.claimant << " " << b.claimant;
     }
   }
 }

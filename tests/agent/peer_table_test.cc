@@ -11,15 +11,18 @@ namespace {
 
 constexpr std::uint32_t kMission = 3;
 
-PeerSample State(int id, const std::string& writer, std::uint64_t seq, const Vec2& position = Vec2(1, 2)) {
+PeerSample State(int id, const std::string& writer, std::uint64_t seq,
+                 const Vec2& position = Vec2(1, 2)) {
   return {RobotId(id), writer, position, seq, kMission, false, {}};
 }
 
 TEST(PeerTable, RefusesItsOwnIdNonFinitePositionsAndOldMissions) {
   PeerTable table(RobotId(1));
   EXPECT_EQ(table.Update(State(1, "w1", 5), kMission, 0.0), PeerRejection::kOwnId);
-  EXPECT_EQ(table.Update(State(2, "w2", 5, Vec2(std::nan(""), 0)), kMission, 0.0), PeerRejection::kNotFinite);
-  EXPECT_EQ(table.Update(State(2, "w2", 5, Vec2(0, INFINITY)), kMission, 0.0), PeerRejection::kNotFinite);
+  EXPECT_EQ(table.Update(State(2, "w2", 5, Vec2(std::nan(""), 0)), kMission, 0.0),
+            PeerRejection::kNotFinite);
+  EXPECT_EQ(table.Update(State(2, "w2", 5, Vec2(0, INFINITY)), kMission, 0.0),
+            PeerRejection::kNotFinite);
   PeerSample old = State(2, "w2", 5);
   old.mission_version = kMission - 1;
   EXPECT_EQ(table.Update(old, kMission, 0.0), PeerRejection::kOldMission);
@@ -32,7 +35,8 @@ TEST(PeerTable, RefusesItsOwnIdNonFinitePositionsAndOldMissions) {
 TEST(PeerTable, KeepsTheNewestStateOfEachWriterAndRefusesReplays) {
   PeerTable table(RobotId(1));
   ASSERT_EQ(table.Update(State(2, "w2", 10, Vec2(1, 1)), kMission, 1.0), PeerRejection::kNone);
-  EXPECT_EQ(table.Update(State(2, "w2", 10, Vec2(9, 9)), kMission, 1.1), PeerRejection::kOutOfOrder);
+  EXPECT_EQ(table.Update(State(2, "w2", 10, Vec2(9, 9)), kMission, 1.1),
+            PeerRejection::kOutOfOrder);
   EXPECT_EQ(table.Update(State(2, "w2", 7, Vec2(9, 9)), kMission, 1.1), PeerRejection::kOutOfOrder);
   EXPECT_EQ(table.Update(State(2, "w2", 1, Vec2(9, 9)), kMission, 1.1), PeerRejection::kOutOfOrder)
       << "seq 1 from the same writer is a replay, not a restart";
@@ -45,7 +49,8 @@ TEST(PeerTable, KeepsTheNewestStateOfEachWriterAndRefusesReplays) {
 TEST(PeerTable, AForgedHugeSeqFromAnotherWriterCannotBlockTheRealRobot) {
   PeerTable table(RobotId(1));
   ASSERT_EQ(table.Update(State(2, "real", 100, Vec2(1, 1)), kMission, 0.0), PeerRejection::kNone);
-  ASSERT_EQ(table.Update(State(2, "forger", UINT64_MAX, Vec2(50, 50)), kMission, 0.1), PeerRejection::kNone);
+  ASSERT_EQ(table.Update(State(2, "forger", UINT64_MAX, Vec2(50, 50)), kMission, 0.1),
+            PeerRejection::kNone);
   EXPECT_EQ(table.Update(State(2, "real", 101, Vec2(1.1, 1)), kMission, 0.2), PeerRejection::kNone);
   EXPECT_EQ(table.entries().at(RobotId(2)).position, Vec2(1.1, 1));
   EXPECT_EQ(table.entries().at(RobotId(2)).writer, "real");

@@ -47,7 +47,8 @@ TEST(SpatialPartitions, MeetLikeDdsPartitions) {
 
 TEST(SpatialPartitions, AnUnboundedBoxListensToEveryTile) {
   SpatialPartitions partitions(TileGrid{Vec2(1.0, 0.5), 2.0}, kTopSpeed_mps);
-  EXPECT_THAT(partitions.ReaderPartitions(UnboundedBox()), ElementsAre("", SpatialPartitions::kEveryTile));
+  EXPECT_THAT(partitions.ReaderPartitions(UnboundedBox()),
+              ElementsAre("", SpatialPartitions::kEveryTile));
   const auto near = partitions.ReaderPartitions(Box{Vec2(3.0, 3.0), Vec2(3.5, 3.5)});
   EXPECT_EQ(near.front(), "");
   EXPECT_THAT(near, Contains("umbra_tile_2000_1000_500_1_1"));
@@ -93,7 +94,8 @@ TEST(SpatialPartitions, BadOptionsAreRejectedWithTheValue) {
   } catch (const std::invalid_argument& e) {
     EXPECT_THAT(e.what(), HasSubstr("hysteresis_fraction must be in [0, 0.5], got 0.7"));
   }
-  EXPECT_THROW(SpatialPartitions(TileGrid{Vec2::Zero(), 0.0}, kTopSpeed_mps), std::invalid_argument);
+  EXPECT_THROW(SpatialPartitions(TileGrid{Vec2::Zero(), 0.0}, kTopSpeed_mps),
+               std::invalid_argument);
   EXPECT_THROW(SpatialPartitions(TileGrid{Vec2::Zero(), 1.0}, 0.0), std::invalid_argument);
 }
 

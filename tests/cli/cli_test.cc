@@ -21,7 +21,8 @@ using ::testing::HasSubstr;
 namespace fs = std::filesystem;
 
 fs::path Dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("umbra-cli-" + name + "-" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("umbra-cli-" + name + "-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -39,7 +40,8 @@ struct Outcome {
   std::string output;
 };
 
-Outcome RunProgram(const std::string& program, const std::vector<std::string>& args, const fs::path& dir) {
+Outcome RunProgram(const std::string& program, const std::vector<std::string>& args,
+                   const fs::path& dir) {
   std::vector<std::string> argv{(fs::path(UMBRA_BIN_DIR) / program).string()};
   argv.insert(argv.end(), args.begin(), args.end());
   const fs::path log = dir / "out.log";
@@ -77,19 +79,31 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         Misuse{"UnknownVerb", "umbra", {"fly"}, "fly"},
         Misuse{"UnknownFlag", "umbra", {"simulate", kDefault, "--bogus"}, "bogus"},
-        Misuse{"MissingScenario", "umbra", {"simulate", "/nonexistent/x.yaml"}, "/nonexistent/x.yaml"},
-        Misuse{"UnwritableOut", "umbra", {"simulate", kDefault, "--out", "/proc/umbra/out"},
+        Misuse{
+            "MissingScenario", "umbra", {"simulate", "/nonexistent/x.yaml"}, "/nonexistent/x.yaml"},
+        Misuse{"UnwritableOut",
+               "umbra",
+               {"simulate", kDefault, "--out", "/proc/umbra/out"},
                "cannot create output directory /proc/umbra/out"},
         Misuse{"EvalWithoutMission", "umbra", {"eval"}, "--mission"},
-        Misuse{"EvalMissingPositions", "umbra", {"eval", "--mission", kDefault, "--positions", "/nonexistent.csv"},
+        Misuse{"EvalMissingPositions",
+               "umbra",
+               {"eval", "--mission", kDefault, "--positions", "/nonexistent.csv"},
                "cannot read positions file /nonexistent.csv"},
-        Misuse{"LaunchUnwritableOut", "umbra", {"launch", kDefault, "--out", "/proc/umbra/out"},
+        Misuse{"LaunchUnwritableOut",
+               "umbra",
+               {"launch", kDefault, "--out", "/proc/umbra/out"},
                "cannot create output directory"},
-        Misuse{"LaunchMissingScenario", "umbra", {"launch", "/nonexistent.yaml"}, "/nonexistent.yaml"},
-        Misuse{"LaunchTilesWithoutFilter", "umbra", {"launch", kDefault, "--all-states", "--tile-partitions"},
+        Misuse{
+            "LaunchMissingScenario", "umbra", {"launch", "/nonexistent.yaml"}, "/nonexistent.yaml"},
+        Misuse{"LaunchTilesWithoutFilter",
+               "umbra",
+               {"launch", kDefault, "--all-states", "--tile-partitions"},
                "--tile-partitions needs the neighbour filter"},
         Misuse{"AgentBadId", "umbra-agent", {"--id", "-3"}, "--id"},
-        Misuse{"AgentTilesWithoutFilter", "umbra-agent", {"--id", "1", "--tile-partitions", "--all-states"},
+        Misuse{"AgentTilesWithoutFilter",
+               "umbra-agent",
+               {"--id", "1", "--tile-partitions", "--all-states"},
                "--tile-partitions needs the neighbour filter"},
         Misuse{"AgentUnknownFlag", "umbra-agent", {"--id", "1", "--fast"}, "fast"},
         Misuse{"SimBadDomain", "umbra-sim", {"--domain", "999"}, "999"}),
@@ -98,7 +112,8 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(Cli, EvalRejectsAPositionsFileWithNaNNamingTheLine) {
   const fs::path dir = Dir("nan");
   std::ofstream(dir / "p.csv") << "id,x,y\n1,1.0,1.0\n2,nan,1.0\n";
-  const Outcome o = RunProgram("umbra", {"eval", "--mission", kDefault, "--positions", (dir / "p.csv").string()}, dir);
+  const Outcome o = RunProgram(
+      "umbra", {"eval", "--mission", kDefault, "--positions", (dir / "p.csv").string()}, dir);
   EXPECT_EQ(o.status, 2);
   EXPECT_THAT(o.output, HasSubstr("p.csv:3"));
 }
@@ -110,15 +125,17 @@ TEST(Cli, AKilledSimulationLeavesReadableData) {
   scenario = scenario.substr(0, scenario.find("controller:")) +
              "controller: {gain: 1.0, rate_hz: 20, tolerance: 1.0e-15, max_time_s: 100000}\n";
   std::ofstream(dir / "long.yaml") << scenario;
-  supervisor::ChildProcess run({(fs::path(UMBRA_BIN_DIR) / "umbra").string(), "simulate",
-                                (dir / "long.yaml").string(), "--out", (dir / "run").string(), "--quiet"},
-                               dir / "run.log");
+  supervisor::ChildProcess run(
+      {(fs::path(UMBRA_BIN_DIR) / "umbra").string(), "simulate", (dir / "long.yaml").string(),
+       "--out", (dir / "run").string(), "--quiet"},
+      dir / "run.log");
   const auto rows = [&] {
     std::ifstream in(dir / "run/trajectory.csv");
     return std::count(std::istreambuf_iterator<char>(in), {}, '\n');
   };
   const auto deadline = std::chrono::steady_clock::now() + 60s;
-  while (rows() < 5000 && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(20ms);
+  while (rows() < 5000 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(20ms);
   ASSERT_GE(rows(), 5000) << "the run wrote nothing";
   run.Signal(SIGKILL);
   ASSERT_EQ(run.WaitFor(10s).value_or(0), 128 + SIGKILL);

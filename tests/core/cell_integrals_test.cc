@@ -2,15 +2,14 @@
 
 #include <gtest/gtest.h>
 
-#include <boost/math/special_functions/owens_t.hpp>
-
-#include <limits>
-
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 #include <string>
+
+#include <boost/math/special_functions/owens_t.hpp>
 
 #include "reference_quadrature.h"
 #include "test_support.h"
@@ -271,7 +270,8 @@ TEST(CellIntegrals, TriangleOnTheMeanMatchesOwensTInLongDouble) {
   test::Rng rng(31);
   double worst = 0.0;
   for (int instance = 0; instance < 20000; ++instance) {
-    const double h = instance % 3 == 0 ? test::Uniform(rng, 1e-3, 1.0) : test::Uniform(rng, 0.0, 9.0);
+    const double h =
+        instance % 3 == 0 ? test::Uniform(rng, 1e-3, 1.0) : test::Uniform(rng, 0.0, 9.0);
     const double sa = test::Uniform(rng, -10.0, 10.0);
     const double sb = sa + test::Uniform(rng, 1e-3, 8.0);
     // Quarter turns keep the vertices exact; the edges through the mean then
@@ -283,8 +283,8 @@ TEST(CellIntegrals, TriangleOnTheMeanMatchesOwensTInLongDouble) {
     };
     const ConvexPolygon cell =
         ConvexPolygon::FromVertices({Vec2::Zero(), turn(Vec2(sa, -h)), turn(Vec2(sb, -h))});
-    const CellIntegrals got =
-        IntegrateGaussian(cell, Prepare(Vec2::Zero(), Eigen::Matrix2d::Identity(), 1.0), Vec2::Zero());
+    const CellIntegrals got = IntegrateGaussian(
+        cell, Prepare(Vec2::Zero(), Eigen::Matrix2d::Identity(), 1.0), Vec2::Zero());
     const double error = std::abs(got.mass - TriangleMassInLongDouble(h, sa, sb));
     worst = std::max(worst, error);
     ASSERT_LE(error, 1e-15) << "h " << h << " sa " << sa << " sb " << sb;
@@ -380,13 +380,15 @@ TEST(CellIntegrals, TailCellsAreAccurateRelativeToTheirSizeDownToRoundOff) {
             FromLibrary(IntegrateGaussian(cell, Prepare(c.Mean(), c.Covariance(), c.weight), c.p));
         const double scale = MomentScale(c.Vertices(), c.Mean(), c.p);
         const double floor = kRoundoffOfTerms * c.weight;
-        const std::string where = std::to_string(distance_sigma) + "σ away, σ " + std::to_string(sigma) +
-                                  ", angle " + std::to_string(angle);
+        const std::string where = std::to_string(distance_sigma) + "σ away, σ " +
+                                  std::to_string(sigma) + ", angle " + std::to_string(angle);
         EXPECT_LE(std::abs(got.mass - want.mass), kRelative * want.mass + floor) << where;
         EXPECT_LE((got.first_moment - want.first_moment).norm(),
-                  kRelative * want.first_moment.norm() + floor * scale) << where;
+                  kRelative * want.first_moment.norm() + floor * scale)
+            << where;
         EXPECT_LE(std::abs(got.second_moment - want.second_moment),
-                  kRelative * want.second_moment + floor * scale * scale) << where;
+                  kRelative * want.second_moment + floor * scale * scale)
+            << where;
         worst_relative_mass = MaxOrNan(worst_relative_mass, std::abs(got.mass / want.mass - 1.0));
       }
     }

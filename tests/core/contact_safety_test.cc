@@ -43,13 +43,14 @@ struct Outcome {
 // every period at its own phase on the others' last heard states (which arrive
 // `delay_s` late and are lost with probability `loss`), and its commands are
 // lost with the same probability.
-Outcome Play(std::vector<Body> bodies, double delay_s, double loss, std::uint64_t seed, double duration_s) {
+Outcome Play(std::vector<Body> bodies, double delay_s, double loss, std::uint64_t seed,
+             double duration_s) {
   const SafetyOptions options{2.0, 2.5 * kPeriod_s};
   const double top_speed = 0.5;
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u01(0.0, 1.0);
   const std::size_t n = bodies.size();
-  std::vector<std::deque<Heard>> in_flight(n);   // states published by robot j, in flight
+  std::vector<std::deque<Heard>> in_flight(n);  // states published by robot j, in flight
   std::vector<std::vector<std::optional<Heard>>> heard(n, std::vector<std::optional<Heard>>(n));
   std::vector<double> phase(n);
   for (std::size_t i = 0; i < n; ++i) phase[i] = u01(rng) * kPeriod_s;
@@ -68,11 +69,13 @@ Outcome Play(std::vector<Body> bodies, double delay_s, double loss, std::uint64_
       next_step[i] += kPeriod_s;
       Body& b = bodies[i];
       const Vec2 to_goal = b.goal - b.position;
-      const Vec2 desired = to_goal.norm() > 1e-9 ? Vec2(top_speed * to_goal.normalized()) : Vec2::Zero();
+      const Vec2 desired =
+          to_goal.norm() > 1e-9 ? Vec2(top_speed * to_goal.normalized()) : Vec2::Zero();
       std::vector<NeighbourMotion> others;
       for (std::size_t j = 0; j < n; ++j) {
-        if (heard[i][j]) others.push_back({heard[i][j]->position, bodies[j].radius_m, t - heard[i][j]->measured_s,
-                                           heard[i][j]->speed_mps, top_speed});
+        if (heard[i][j])
+          others.push_back({heard[i][j]->position, bodies[j].radius_m, t - heard[i][j]->measured_s,
+                            heard[i][j]->speed_mps, top_speed});
       }
       const OwnMotion self{b.position, b.radius_m, 0.0, b.velocity.norm(), top_speed, {}};
       const Vec2 command = LimitApproach(self, desired, others, options).velocity_mps;
@@ -85,13 +88,15 @@ Outcome Play(std::vector<Body> bodies, double delay_s, double loss, std::uint64_
     for (Body& b : bodies) {  // the bridge
       const Vec2 target = t > b.expires_s ? Vec2::Zero() : b.setpoint;
       Vec2 dv = target - b.velocity;
-      if (dv.norm() > options.max_accel_mps2 * kBridgeStep_s) dv *= options.max_accel_mps2 * kBridgeStep_s / dv.norm();
+      if (dv.norm() > options.max_accel_mps2 * kBridgeStep_s)
+        dv *= options.max_accel_mps2 * kBridgeStep_s / dv.norm();
       b.velocity += dv;
       b.position += kBridgeStep_s * b.velocity;
     }
     for (std::size_t i = 0; i < n; ++i) {
       for (std::size_t j = i + 1; j < n; ++j) {
-        const double gap = (bodies[i].position - bodies[j].position).norm() - bodies[i].radius_m - bodies[j].radius_m;
+        const double gap = (bodies[i].position - bodies[j].position).norm() - bodies[i].radius_m -
+                           bodies[j].radius_m;
         run.min_gap_m = std::min(run.min_gap_m, gap);
       }
     }
@@ -108,7 +113,8 @@ Outcome Play(std::vector<Body> bodies, double delay_s, double loss, std::uint64_
 
 TEST(ContactSafety, HeadOnPairNeverOverlapsAndEndsTouching) {
   for (double delay_s : {0.0, 0.02, 0.08}) {
-    const Outcome run = Play({MakeBody({0, 0}, 0.2, {10, 0}), MakeBody({3, 0}, 0.3, {-7, 0})}, delay_s, 0.0, 1, 30.0);
+    const Outcome run = Play({MakeBody({0, 0}, 0.2, {10, 0}), MakeBody({3, 0}, 0.3, {-7, 0})},
+                             delay_s, 0.0, 1, 30.0);
     EXPECT_GE(run.min_gap_m, 0.0) << "delay " << delay_s;
     EXPECT_LT(run.final_gap_m, 1e-3) << "delay " << delay_s;  // pressed together in the end
   }
@@ -122,8 +128,10 @@ TEST(ContactSafety, CrowdsRushingThroughOneAnotherWithTenPercentLossNeverOverlap
       const Vec2 at(test::Uniform(rng, 0, 4), test::Uniform(rng, 0, 4));
       const double radius = test::Uniform(rng, 0.1, 0.3);
       bool apart = true;
-      for (const Body& b : bodies) apart = apart && (b.position - at).norm() > b.radius_m + radius + 0.05;
-      if (apart) bodies.push_back(MakeBody(at, radius, Vec2(4, 4) - at + Vec2(2, 2)));  // through the middle
+      for (const Body& b : bodies)
+        apart = apart && (b.position - at).norm() > b.radius_m + radius + 0.05;
+      if (apart)
+        bodies.push_back(MakeBody(at, radius, Vec2(4, 4) - at + Vec2(2, 2)));  // through the middle
     }
     const Outcome run = Play(bodies, 0.03, 0.1, 1000 + trial, 20.0);
     EXPECT_GE(run.min_gap_m, 0.0) << "trial " << trial;
@@ -131,7 +139,8 @@ TEST(ContactSafety, CrowdsRushingThroughOneAnotherWithTenPercentLossNeverOverlap
 }
 
 TEST(ContactSafety, StayingStillIsAlwaysAllowed) {
-  const std::vector<NeighbourMotion> around = {{{0.5, 0}, 0.25, 0.1, 0.3, 0.5}, {{-0.5, 0}, 0.25, 0.1, 0.3, 0.5}};
+  const std::vector<NeighbourMotion> around = {{{0.5, 0}, 0.25, 0.1, 0.3, 0.5},
+                                               {{-0.5, 0}, 0.25, 0.1, 0.3, 0.5}};
   const OwnMotion self{{0, 0}, 0.25, 0.0, 0.0, 0.5, {}};
   EXPECT_EQ(LimitApproach(self, Vec2::Zero(), around, {}).velocity_mps, Vec2::Zero());
   // Pinned between two touching neighbours and asked to go through one.
@@ -161,7 +170,8 @@ TEST(ContactSafety, ARobotTheBoundsTurnAgainstItsGradientSlidesOnAtASafeShareOfI
   const FloorSlide f;
   const std::vector<NeighbourMotion> lower = {{{0.5, 0.1}, 0.1, 0.05, 0.0, 0.5}};
   // The nearest safe velocity lifts it off the floor, lowering H.
-  ASSERT_LT(f.gradient.dot(LimitApproach(f.self, f.wanted_mps, lower, f.options).velocity_mps), 0.0);
+  ASSERT_LT(f.gradient.dot(LimitApproach(f.self, f.wanted_mps, lower, f.options).velocity_mps),
+            0.0);
   const Vec2 share = LargestSafeShare(f.self, f.wanted_mps, lower, f.options);
   EXPECT_GT(share.x(), 0.0);
   EXPECT_LE(share.x(), 0.5 * f.wanted_mps.x());
@@ -170,7 +180,9 @@ TEST(ContactSafety, ARobotTheBoundsTurnAgainstItsGradientSlidesOnAtASafeShareOfI
   // Every bound leaves it as it is, and twice as much would not be.
   EXPECT_LE((LimitApproach(f.self, share, lower, f.options).velocity_mps - share).norm(), 1e-12);
   if (share.x() < 0.5 * f.wanted_mps.x()) {
-    EXPECT_GT((LimitApproach(f.self, 2.0 * share, lower, f.options).velocity_mps - 2.0 * share).norm(), 1e-12);
+    EXPECT_GT(
+        (LimitApproach(f.self, 2.0 * share, lower, f.options).velocity_mps - 2.0 * share).norm(),
+        1e-12);
   }
 }
 

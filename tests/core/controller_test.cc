@@ -224,7 +224,8 @@ TEST(StepDamping, ALimitCycleIsDampedAtEveryFlipAndCalmLetsItRecover) {
   EXPECT_NEAR(damping.metric(0, 0), 1.0 / 64.0, 1e-12);
   EXPECT_NEAR(damping.metric(1, 1), 1.0, 1e-12);
   // Calm: nothing for kCalmStepsBeforeRecovery steps, then growth.
-  for (int step = 0; step < kCalmStepsBeforeRecovery; ++step) damping = NextStepDamping(damping, previous, previous);
+  for (int step = 0; step < kCalmStepsBeforeRecovery; ++step)
+    damping = NextStepDamping(damping, previous, previous);
   EXPECT_NEAR(damping.metric(0, 0), 1.0 / 64.0, 1e-12);
   damping = NextStepDamping(damping, previous, previous);
   EXPECT_NEAR(damping.metric(0, 0), 1.0 / 64.0 + 0.25 * (1.0 - 1.0 / 64.0), 1e-12);

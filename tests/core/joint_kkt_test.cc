@@ -23,7 +23,8 @@ Scenario PeakBeyondTheTopEdge(const std::vector<Vec2>& starts) {
   s.interest.components = {{{5.0, 11.0}, 0.09 * Eigen::Matrix2d::Identity(), 1.0}};
   s.avoid.components = {{{5.0, -20.0}, Eigen::Matrix2d::Identity(), 1.0}};
   for (std::size_t i = 0; i < starts.size(); ++i) {
-    s.robots.push_back({RobotId(static_cast<std::int32_t>(i + 1)), starts[i], std::nullopt, std::nullopt});
+    s.robots.push_back(
+        {RobotId(static_cast<std::int32_t>(i + 1)), starts[i], std::nullopt, std::nullopt});
   }
   s.robot_radius_m = kRadius_m;
   s.controller.tolerance = kTolerance;

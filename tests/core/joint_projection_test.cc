@@ -30,14 +30,16 @@ struct Linear {
   double bound;
 };
 
-std::vector<Linear> Constraints(const ConvexPolygon& region, const std::vector<ClusterMember>& m, double period_s) {
+std::vector<Linear> Constraints(const ConvexPolygon& region, const std::vector<ClusterMember>& m,
+                                double period_s) {
   const int n = static_cast<int>(m.size());
   std::vector<Linear> out;
   for (int i = 0; i < n; ++i) {
     for (std::size_t k = 0; k < region.size(); ++k) {
       const Vec2 a = region.vertex(k), b = region.vertex((k + 1) % region.size());
       const Vec2 outward = Vec2((b - a).y(), -(b - a).x()).normalized();
-      Linear c{Eigen::VectorXd::Zero(2 * n), std::max(0.0, outward.dot(a) - m[i].radius_m - outward.dot(m[i].position))};
+      Linear c{Eigen::VectorXd::Zero(2 * n),
+               std::max(0.0, outward.dot(a) - m[i].radius_m - outward.dot(m[i].position))};
       c.row.segment<2>(2 * i) = outward;
       out.push_back(c);
     }
@@ -57,14 +59,17 @@ std::vector<Linear> Constraints(const ConvexPolygon& region, const std::vector<C
 }
 
 // min Σ (s_i/2τ)|Δ_i|² - g·Δ s.t. the constraints, by trying every active set.
-Eigen::VectorXd BruteForceStep(const std::vector<ClusterMember>& m, const std::vector<Linear>& constraints, double tau) {
+Eigen::VectorXd BruteForceStep(const std::vector<ClusterMember>& m,
+                               const std::vector<Linear>& constraints, double tau) {
   const int n = static_cast<int>(m.size());
   Eigen::VectorXd stiffness(2 * n), g(2 * n);
   for (int i = 0; i < n; ++i) {
     stiffness.segment<2>(2 * i).setConstant(m[i].gradient_scale / tau);
     g.segment<2>(2 * i) = m[i].gradient;
   }
-  const auto objective = [&](const Eigen::VectorXd& d) { return 0.5 * d.dot(stiffness.cwiseProduct(d)) - g.dot(d); };
+  const auto objective = [&](const Eigen::VectorXd& d) {
+    return 0.5 * d.dot(stiffness.cwiseProduct(d)) - g.dot(d);
+  };
   std::optional<Eigen::VectorXd> best;
   const int k = static_cast<int>(constraints.size());
   for (long mask = 0; mask < (1L << k); ++mask) {
@@ -94,18 +99,22 @@ Eigen::VectorXd BruteForceStep(const std::vector<ClusterMember>& m, const std::v
   return *best;
 }
 
-void ExpectMatchesBruteForce(const ConvexPolygon& region, const std::vector<ClusterMember>& members) {
+void ExpectMatchesBruteForce(const ConvexPolygon& region,
+                             const std::vector<ClusterMember>& members) {
   const ClusterStep step = SolveClusterStep(region, members, Options());
   ASSERT_TRUE(step.solved);
   const Eigen::VectorXd expected =
       BruteForceStep(members, Constraints(region, members, Options().period_s), step.step_size_s);
   for (std::size_t i = 0; i < members.size(); ++i) {
-    EXPECT_NEAR(step.members[i].displacement_m.x(), expected(2 * i), kStepTolerance_m) << "member " << i;
-    EXPECT_NEAR(step.members[i].displacement_m.y(), expected(2 * i + 1), kStepTolerance_m) << "member " << i;
+    EXPECT_NEAR(step.members[i].displacement_m.x(), expected(2 * i), kStepTolerance_m)
+        << "member " << i;
+    EXPECT_NEAR(step.members[i].displacement_m.y(), expected(2 * i + 1), kStepTolerance_m)
+        << "member " << i;
   }
 }
 
-ClusterMember Robot(const Vec2& at, const Vec2& gradient, double radius_m = 0.5, double scale = 2.0) {
+ClusterMember Robot(const Vec2& at, const Vec2& gradient, double radius_m = 0.5,
+                    double scale = 2.0) {
   return {at, radius_m, gradient, scale, 1.0};
 }
 
@@ -123,18 +132,21 @@ TEST(JointProjection, MatchesBruteForceOnRandomClustersOfTwoToFourRobots) {
       const double radius = test::Uniform(rng, 0.2, 0.4);
       if (i > 0) {
         const double angle = test::Uniform(rng, -1.0, 1.0);
-        at += (members.back().radius_m + radius + test::Uniform(rng, 0.0, 0.02)) * Vec2(std::cos(angle), std::sin(angle));
+        at += (members.back().radius_m + radius + test::Uniform(rng, 0.0, 0.02)) *
+              Vec2(std::cos(angle), std::sin(angle));
       }
       const Vec2 push(test::Uniform(rng, -0.3, 0.3), test::Uniform(rng, -0.3, 0.3));
       members.push_back(Robot(at, push, radius, test::Uniform(rng, 1.0, 3.0)));
     }
     bool apart = true;
     for (const ClusterMember& m : members) {
-      for (std::size_t k = 0; k < region.size(); ++k) apart = apart && region.EdgeHalfPlane(k).Slack(m.position) >= m.radius_m;
+      for (std::size_t k = 0; k < region.size(); ++k)
+        apart = apart && region.EdgeHalfPlane(k).Slack(m.position) >= m.radius_m;
     }
     for (int i = 0; i < n; ++i) {
       for (int j = i + 1; j < n; ++j) {
-        apart = apart && BodyGap(members[i].position, members[i].radius_m, members[j].position, members[j].radius_m) >= 0.0;
+        apart = apart && BodyGap(members[i].position, members[i].radius_m, members[j].position,
+                                 members[j].radius_m) >= 0.0;
       }
     }
     if (!apart) continue;  // a body outside the region, or two bent onto each other
@@ -160,13 +172,15 @@ TEST(JointProjection, AMemberWithoutDensityIsJudgedInTheClustersUnits) {
   EXPECT_NEAR(pushed.members[2].normalized_direction_m, 1e-7 / (1e-5 * 2.0), 1e-9);
   const ClusterStep resting = SolveClusterStep(region, cluster(1e-13), Options());
   EXPECT_LT(resting.members[2].normalized_direction_m, 1e-7);
-  for (const ClusterStep& step : {pushed, resting}) EXPECT_LT(step.members[0].normalized_direction_m, 1e-12);
+  for (const ClusterStep& step : {pushed, resting})
+    EXPECT_LT(step.members[0].normalized_direction_m, 1e-12);
 }
 
 TEST(JointProjection, SymmetricPressedPairStopsWithOneSharedMultiplier) {
   const ConvexPolygon region = test::Square(10.0);
   // Each pushes into the other equally: g_1 = μn, g_2 = -μn with μ = 0.8.
-  const std::vector<ClusterMember> pair = {Robot({4.5, 5.0}, {0.8, 0.0}), Robot({5.5, 5.0}, {-0.8, 0.0})};
+  const std::vector<ClusterMember> pair = {Robot({4.5, 5.0}, {0.8, 0.0}),
+                                           Robot({5.5, 5.0}, {-0.8, 0.0})};
   const ClusterStep step = SolveClusterStep(region, pair, Options());
   for (const MemberStep& s : step.members) {
     EXPECT_LT(s.displacement_m.norm(), 1e-12);
@@ -184,7 +198,8 @@ TEST(JointProjection, AsymmetricPressedPairSlidesTogether) {
   // Robot 0 pushes right three times harder than robot 1 pushes left: the
   // pair moves right together, robot 1 against its own gradient (a wall
   // model would stop both: not a KKT point).
-  const std::vector<ClusterMember> pair = {Robot({4.5, 5.0}, {0.3, 0.0}), Robot({5.5, 5.0}, {-0.1, 0.0})};
+  const std::vector<ClusterMember> pair = {Robot({4.5, 5.0}, {0.3, 0.0}),
+                                           Robot({5.5, 5.0}, {-0.1, 0.0})};
   const ClusterStep step = SolveClusterStep(region, pair, Options());
   const Vec2 first = step.members[0].displacement_m, second = step.members[1].displacement_m;
   EXPECT_GT(first.x(), 1e-4);
@@ -202,12 +217,14 @@ TEST(JointProjection, ClosingPairSharesThePushAndClosesAtTheBoundedRate) {
   // 1.75 mm and robot 1 moves 0.25 mm on its own. At 0.8/s robot 0 may
   // close 4% of the gap per step: the pair's constraint binds and the push
   // is shared, ν = 0.031 (equal stiffness s/τ = 40), robot 1 moving 1.025 mm.
-  const std::vector<ClusterMember> pair = {Robot({4.5, 5.0}, {0.08, 0.0}), Robot({5.505, 5.0}, {0.01, 0.0})};
+  const std::vector<ClusterMember> pair = {Robot({4.5, 5.0}, {0.08, 0.0}),
+                                           Robot({5.505, 5.0}, {0.01, 0.0})};
   ClusterOptions bounded = Options();
   bounded.closing_rate_per_s = 0.8;
   const ClusterStep free_step = SolveClusterStep(region, pair, Options());
   const ClusterStep step = SolveClusterStep(region, pair, bounded);
-  const double closing_free = free_step.members[0].displacement_m.x() - free_step.members[1].displacement_m.x();
+  const double closing_free =
+      free_step.members[0].displacement_m.x() - free_step.members[1].displacement_m.x();
   const double closing = step.members[0].displacement_m.x() - step.members[1].displacement_m.x();
   EXPECT_NEAR(closing_free, 0.00175, 1e-12);
   EXPECT_NEAR(free_step.members[1].displacement_m.x(), 0.00025, 1e-12);
@@ -216,7 +233,8 @@ TEST(JointProjection, ClosingPairSharesThePushAndClosesAtTheBoundedRate) {
   ASSERT_THAT(step.members[1].constraints, SizeIs(1));
   EXPECT_NEAR(step.members[1].constraints[0].multiplier, -0.031, kMultiplierTolerance);
   // Touching, the bound is the contact itself: the pair slides as before.
-  const std::vector<ClusterMember> touching = {Robot({4.5, 5.0}, {0.3, 0.0}), Robot({5.5, 5.0}, {-0.1, 0.0})};
+  const std::vector<ClusterMember> touching = {Robot({4.5, 5.0}, {0.3, 0.0}),
+                                               Robot({5.5, 5.0}, {-0.1, 0.0})};
   const ClusterStep a = SolveClusterStep(region, touching, Options());
   const ClusterStep b = SolveClusterStep(region, touching, bounded);
   EXPECT_NEAR((a.members[0].displacement_m - b.members[0].displacement_m).norm(), 0.0, 1e-12);
@@ -225,7 +243,8 @@ TEST(JointProjection, ClosingPairSharesThePushAndClosesAtTheBoundedRate) {
 TEST(JointProjection, TouchingPairSlidesPastEachOtherTangentially) {
   const ConvexPolygon region = test::Square(10.0);
   // Pressed together and pulled in opposite directions along the contact.
-  const std::vector<ClusterMember> pair = {Robot({4.5, 5.0}, {0.2, 0.3}), Robot({5.5, 5.0}, {-0.2, -0.3})};
+  const std::vector<ClusterMember> pair = {Robot({4.5, 5.0}, {0.2, 0.3}),
+                                           Robot({5.5, 5.0}, {-0.2, -0.3})};
   const ClusterStep step = SolveClusterStep(region, pair, Options());
   EXPECT_GT(step.members[0].displacement_m.y(), 1e-4);
   EXPECT_LT(step.members[1].displacement_m.y(), -1e-4);
@@ -257,20 +276,27 @@ TEST(JointProjection, NoStepLetsBodiesOverlapOrLeaveTheRegion) {
       const Vec2 at(test::Uniform(rng, 0.5, 5.5), test::Uniform(rng, 0.5, 5.5));
       const double radius = test::Uniform(rng, 0.1, 0.4);
       bool fits = true;
-      for (std::size_t k = 0; k < region.size(); ++k) fits = fits && region.EdgeHalfPlane(k).Slack(at) >= radius;
-      for (const ClusterMember& m : members) fits = fits && BodyGap(at, radius, m.position, m.radius_m) >= 0.0;
-      if (fits) members.push_back(Robot(at, {test::Uniform(rng, -50, 50), test::Uniform(rng, -50, 50)}, radius));
+      for (std::size_t k = 0; k < region.size(); ++k)
+        fits = fits && region.EdgeHalfPlane(k).Slack(at) >= radius;
+      for (const ClusterMember& m : members)
+        fits = fits && BodyGap(at, radius, m.position, m.radius_m) >= 0.0;
+      if (fits)
+        members.push_back(
+            Robot(at, {test::Uniform(rng, -50, 50), test::Uniform(rng, -50, 50)}, radius));
     }
     const ClusterStep step = SolveClusterStep(region, members, Options());
     for (std::size_t i = 0; i < members.size(); ++i) {
       const Vec2 next = members[i].position + step.members[i].displacement_m;
-      EXPECT_LE(step.members[i].displacement_m.norm(), members[i].max_speed_mps * Options().period_s + 1e-12);
+      EXPECT_LE(step.members[i].displacement_m.norm(),
+                members[i].max_speed_mps * Options().period_s + 1e-12);
       for (std::size_t k = 0; k < region.size(); ++k) {
-        EXPECT_GE(region.EdgeHalfPlane(k).Slack(next), members[i].radius_m - 1e-12) << "trial " << trial;
+        EXPECT_GE(region.EdgeHalfPlane(k).Slack(next), members[i].radius_m - 1e-12)
+            << "trial " << trial;
       }
       for (std::size_t j = 0; j < i; ++j) {
         const Vec2 other = members[j].position + step.members[j].displacement_m;
-        EXPECT_GE(BodyGap(next, members[i].radius_m, other, members[j].radius_m), -1e-12) << "trial " << trial;
+        EXPECT_GE(BodyGap(next, members[i].radius_m, other, members[j].radius_m), -1e-12)
+            << "trial " << trial;
       }
     }
   }
@@ -280,12 +306,14 @@ TEST(JointProjection, StepRaisesTheLinearisedObjective) {
   test::Rng rng(11);
   const ConvexPolygon region = test::Square(6.0);
   for (int trial = 0; trial < 100; ++trial) {
-    std::vector<ClusterMember> members = {Robot({2.0, 3.0}, {test::Uniform(rng, -1, 1), test::Uniform(rng, -1, 1)}),
-                                          Robot({3.0 + test::Uniform(rng, 0.0, 0.05), 3.0},
-                                                {test::Uniform(rng, -1, 1), test::Uniform(rng, -1, 1)})};
+    std::vector<ClusterMember> members = {
+        Robot({2.0, 3.0}, {test::Uniform(rng, -1, 1), test::Uniform(rng, -1, 1)}),
+        Robot({3.0 + test::Uniform(rng, 0.0, 0.05), 3.0},
+              {test::Uniform(rng, -1, 1), test::Uniform(rng, -1, 1)})};
     const ClusterStep step = SolveClusterStep(region, members, Options());
     double ascent = 0.0;
-    for (std::size_t i = 0; i < members.size(); ++i) ascent += members[i].gradient.dot(step.members[i].displacement_m);
+    for (std::size_t i = 0; i < members.size(); ++i)
+      ascent += members[i].gradient.dot(step.members[i].displacement_m);
     EXPECT_GE(ascent, 0.0);
   }
 }

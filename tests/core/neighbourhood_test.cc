@@ -46,7 +46,8 @@ TEST(Neighbourhood, CertifiedCellsFromABoxEqualCellsFromEveryRobot) {
         continue;
       }
       ++certified;
-      EXPECT_LE(test::PolygonMismatch(cell, full[i]), kLengthTolerance) << "trial " << trial << " site " << i;
+      EXPECT_LE(test::PolygonMismatch(cell, full[i]), kLengthTolerance)
+          << "trial " << trial << " site " << i;
     }
   }
   // Both branches are exercised, so the check above is not vacuous.

@@ -112,9 +112,10 @@ TEST_P(Objective, PointExposureIsPhi2AtTheRobotWithItsGradient) {
     const Vec2 dx(h, 0.0), dy(0.0, h);
     const Vec2 difference((c.avoid.Evaluate(x + dx) - c.avoid.Evaluate(x - dx)) / (2.0 * h),
                           (c.avoid.Evaluate(x + dy) - c.avoid.Evaluate(x - dy)) / (2.0 * h));
-    EXPECT_LE((a.point_exposure_gradient - difference).norm(), kGradientTolerance * (difference.norm() + phi2))
-        << "robot " << i << " gradient " << a.point_exposure_gradient.transpose() << " central difference "
-        << difference.transpose();
+    EXPECT_LE((a.point_exposure_gradient - difference).norm(),
+              kGradientTolerance * (difference.norm() + phi2))
+        << "robot " << i << " gradient " << a.point_exposure_gradient.transpose()
+        << " central difference " << difference.transpose();
     sum += phi2;
   }
   EXPECT_NEAR(eval.point_exposure, sum, kRoundoff * sum);

@@ -3,19 +3,20 @@
 
 #include <gtest/gtest.h>
 
-#include <boost/math/special_functions/owens_t.hpp>
 #include <cmath>
 #include <random>
 #include <sstream>
 #include <vector>
+
+#include <boost/math/special_functions/owens_t.hpp>
 
 namespace umbra::internal {
 namespace {
 
 // Reference: Boost in long double (64-bit mantissa), rounded to double.
 double ReferenceT(double h, double a) {
-  return static_cast<double>(boost::math::owens_t(static_cast<long double>(h),
-                                                  static_cast<long double>(a)));
+  return static_cast<double>(
+      boost::math::owens_t(static_cast<long double>(h), static_cast<long double>(a)));
 }
 
 // Right-triangle mass atan(a)/2π - T, in long double.
@@ -28,9 +29,9 @@ double ReferenceComplement(double h, double a) {
 // h and a on a log grid across every Patefield–Tandy region, and around the
 // region boundaries and a = 1, where a method switch could leave a step.
 std::vector<double> Arguments() {
-  std::vector<double> values = {1e-12, 1e-6, 0.02, 0.06, 0.09, 0.125, 0.26, 0.4, 0.6, 0.67,
-                                1.6,   1.7,  2.33, 2.4,  3.36, 3.4,   4.8,  0.025, 0.15,
-                                0.36,  0.5,  0.9,  0.99999, 1.0, 1.00001, 8.0, 9.0, 40.0};
+  std::vector<double> values = {1e-12, 1e-6, 0.02,    0.06, 0.09,    0.125, 0.26, 0.4,   0.6,  0.67,
+                                1.6,   1.7,  2.33,    2.4,  3.36,    3.4,   4.8,  0.025, 0.15, 0.36,
+                                0.5,   0.9,  0.99999, 1.0,  1.00001, 8.0,   9.0,  40.0};
   const std::size_t fixed = values.size();
   for (std::size_t i = 0; i < fixed; ++i) {
     values.push_back(std::nextafter(values[i], 0.0));

@@ -13,7 +13,8 @@ constexpr double kWeight = 3.0;
 constexpr double kSigma2_m2 = 0.5;
 
 PreparedMixture Observer(double floor = 0.0) {
-  GaussianMixture mixture{floor, {{Vec2::Zero(), kSigma2_m2 * Eigen::Matrix2d::Identity(), kWeight}}};
+  GaussianMixture mixture{floor,
+                          {{Vec2::Zero(), kSigma2_m2 * Eigen::Matrix2d::Identity(), kWeight}}};
   return PreparedMixture::From(mixture);
 }
 
@@ -21,7 +22,8 @@ PreparedMixture Observer(double floor = 0.0) {
 // Gaussian in x integrates to an erf.
 double StraightPassExposure(double speed_mps, double offset_m, double half_duration_s) {
   const double sigma_m = std::sqrt(kSigma2_m2);
-  const double peak = kWeight / (2.0 * M_PI * kSigma2_m2) * std::exp(-0.5 * offset_m * offset_m / kSigma2_m2);
+  const double peak =
+      kWeight / (2.0 * M_PI * kSigma2_m2) * std::exp(-0.5 * offset_m * offset_m / kSigma2_m2);
   const double reach = speed_mps * half_duration_s / sigma_m;
   return peak * sigma_m * std::sqrt(2.0 * M_PI) / speed_mps * std::erf(reach / std::sqrt(2.0));
 }

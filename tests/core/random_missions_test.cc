@@ -23,15 +23,18 @@ void ExpectJointKktWithoutOverlapAndHNeverFalls(const Scenario& scenario) {
   Simulation sim(scenario);
   double previous_h = sim.evaluation().H;
   while (sim.time_s() < scenario.controller.max_time_s && sim.Step()) {
-    ASSERT_GE(sim.evaluation().H, previous_h - kHRoundoff * std::max(1.0, std::abs(previous_h))) << "step " << sim.steps();
+    ASSERT_GE(sim.evaluation().H, previous_h - kHRoundoff * std::max(1.0, std::abs(previous_h)))
+        << "step " << sim.steps();
     previous_h = sim.evaluation().H;
   }
   ASSERT_TRUE(sim.converged()) << "not converged after " << sim.time_s() << " s";
   EXPECT_EQ(sim.overlaps(), 0);
   EXPECT_GE(sim.min_separation_m(), -1e-9 * scenario.region.Diameter());
   const double tolerance_m = scenario.controller.tolerance * scenario.region.Diameter();
-  const test::JointKkt kkt = test::CheckJointKkt(scenario, sim.positions(), TouchingGap_m(scenario), kKktSlack * tolerance_m);
-  EXPECT_TRUE(kkt.kkt) << "worst residual " << kkt.worst_residual_m << " m with " << kkt.constraints << " constraints";
+  const test::JointKkt kkt = test::CheckJointKkt(scenario, sim.positions(), TouchingGap_m(scenario),
+                                                 kKktSlack * tolerance_m);
+  EXPECT_TRUE(kkt.kkt) << "worst residual " << kkt.worst_residual_m << " m with " << kkt.constraints
+                       << " constraints";
 }
 
 TEST_P(RandomMissions, BodiesConvergeToAJointKktPointWithoutOverlapAndHNeverFalls) {
@@ -60,7 +63,8 @@ TEST_P(RandomMissions, PointRobotsThatMeetAreReportedSingularAndStop) {
   EXPECT_EQ(sim.coincident_pairs().empty(), !met);
   EXPECT_FALSE(sim.singular() && sim.converged());
   EXPECT_FALSE(sim.Step() && sim.singular());  // a singular run takes no further step
-  RecordProperty("outcome", sim.singular() ? "singular" : (sim.converged() ? "converged" : "not_converged"));
+  RecordProperty("outcome",
+                 sim.singular() ? "singular" : (sim.converged() ? "converged" : "not_converged"));
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, RandomMissions, ::testing::Range<std::uint64_t>(1, 31));

@@ -74,7 +74,8 @@ TEST(Ros2Links, SurviveWritingTheScenarioBack) {
   EXPECT_EQ(link.command_sink, Ros2CommandSink::kTwistStamped);
   EXPECT_DOUBLE_EQ(link.frame.x_m, 0.25);
   EXPECT_DOUBLE_EQ(link.frame.yaw_rad, -1.0);
-  EXPECT_TRUE(ParseScenario(ScenarioToYaml(WithRos2("    qos: default\n")), "plain.yaml").hardware.ros2.robots.empty());
+  EXPECT_TRUE(ParseScenario(ScenarioToYaml(WithRos2("    qos: default\n")), "plain.yaml")
+                  .hardware.ros2.robots.empty());
 }
 
 TEST(Ros2Links, FrameMapsOwnPointsIntoTheMissionAndVectorsBack) {
@@ -108,18 +109,27 @@ TEST_P(Ros2LinksRefuse, NamingTheFieldAndWhy) {
 INSTANTIATE_TEST_SUITE_P(
     Cases, Ros2LinksRefuse,
     ::testing::Values(
-        BadRos2{"    robots: [{id: 3}]\n", "hardware.ros2.robots[0].id (line 11): robot 3 is not in robots"},
-        BadRos2{"    robots: [{id: 1}, {id: 1}]\n", "robots[1].id (line 11): robot 1 is listed twice"},
-        BadRos2{"    robots: [{id: 1, namespace: tb1}]\n", "namespace (line 11): 'tb1' must be absolute"},
+        BadRos2{"    robots: [{id: 3}]\n",
+                "hardware.ros2.robots[0].id (line 11): robot 3 is not in robots"},
+        BadRos2{"    robots: [{id: 1}, {id: 1}]\n",
+                "robots[1].id (line 11): robot 1 is listed twice"},
+        BadRos2{"    robots: [{id: 1, namespace: tb1}]\n",
+                "namespace (line 11): 'tb1' must be absolute"},
         BadRos2{"    robots: [{id: 1, namespace: /a//b}]\n", "has an empty token"},
         BadRos2{"    robots: [{id: 1, namespace: /1tb}]\n", "token '1tb' must start with a letter"},
-        BadRos2{"    robots: [{id: 1, pose_topic: /odom}]\n", "pose_topic (line 11): '/odom' must be relative"},
-        BadRos2{"    robots: [{id: 1, command_topic: cmd-vel}]\n", "may hold only letters, digits and '_'"},
-        BadRos2{"    robots: [{id: 1, pose_source: gps}]\n", "expected odometry or pose_stamped, got 'gps'"},
+        BadRos2{"    robots: [{id: 1, pose_topic: /odom}]\n",
+                "pose_topic (line 11): '/odom' must be relative"},
+        BadRos2{"    robots: [{id: 1, command_topic: cmd-vel}]\n",
+                "may hold only letters, digits and '_'"},
+        BadRos2{"    robots: [{id: 1, pose_source: gps}]\n",
+                "expected odometry or pose_stamped, got 'gps'"},
         BadRos2{"    robots: [{id: 1, command_sink: wrench}]\n", "expected twist or twist_stamped"},
-        BadRos2{"    robots: [{id: 1, frame: {yaw: 1}}]\n", "frame.yaw (line 11): unknown key 'yaw'"},
-        BadRos2{"    robots: [{id: 1, namespace: /robot2}]\n", "robots 1 and 2 share the namespace /robot2"},
-        BadRos2{"    domain_id: 233\n", "hardware.ros2.domain_id (line 11): must be in [0, 232], got 233"},
+        BadRos2{"    robots: [{id: 1, frame: {yaw: 1}}]\n",
+                "frame.yaw (line 11): unknown key 'yaw'"},
+        BadRos2{"    robots: [{id: 1, namespace: /robot2}]\n",
+                "robots 1 and 2 share the namespace /robot2"},
+        BadRos2{"    domain_id: 233\n",
+                "hardware.ros2.domain_id (line 11): must be in [0, 232], got 233"},
         BadRos2{"    pose_timeout_s: 0\n", "hardware.ros2.pose_timeout_s (line 11): must be > 0"},
         BadRos2{"    qos: fast\n", "expected default or sensor_data, got 'fast'"},
         BadRos2{"    robot: []\n", "hardware.ros2.robot (line 11): unknown key 'robot'"}));

@@ -128,10 +128,11 @@ INSTANTIATE_TEST_SUITE_P(
     EditName);
 
 TEST(Scenario, ParsesAFaultSchedule) {
-  const Document doc = Build({{"faults",
-                               "[{at_s: 2, loss: {cmd: 0.3, pose: 0.1}}, {at_s: 4, pause: 2, for_s: 3},"
-                               " {at_s: 5, kill: 1}, {at_s: 9, restart: 1},"
-                               " {at_s: 10, kill_sim: true}, {at_s: 12, restart_sim: true}]"}});
+  const Document doc =
+      Build({{"faults",
+              "[{at_s: 2, loss: {cmd: 0.3, pose: 0.1}}, {at_s: 4, pause: 2, for_s: 3},"
+              " {at_s: 5, kill: 1}, {at_s: 9, restart: 1},"
+              " {at_s: 10, kill_sim: true}, {at_s: 12, restart_sim: true}]"}});
   const Scenario s = ParseScenario(doc.text, kSource);
   ASSERT_EQ(s.faults.size(), 6u);
   EXPECT_EQ(s.faults[0].kind, FaultKind::kLoss);
@@ -332,8 +333,10 @@ const NumericSite kNumericSites[] = {
     {"ControllerRate", "controller", "{rate_hz: X}", "controller.rate_hz"},
     {"Tolerance", "controller", "{tolerance: X}", "controller.tolerance"},
     {"MaxTime", "controller", "{max_time_s: X}", "controller.max_time_s"},
-    {"PathExposureWeight", "controller", "{path_exposure_weight: X}", "controller.path_exposure_weight"},
-    {"TransitExposureWeight", "controller", "{transit_exposure_weight: X}", "controller.transit_exposure_weight"},
+    {"PathExposureWeight", "controller", "{path_exposure_weight: X}",
+     "controller.path_exposure_weight"},
+    {"TransitExposureWeight", "controller", "{transit_exposure_weight: X}",
+     "controller.transit_exposure_weight"},
     {"HardwareSpeed", "hardware", "{max_speed_mps: X}", "hardware.max_speed_mps"},
     {"Acceleration", "hardware", "{max_accel_mps2: X}", "hardware.max_accel_mps2"},
     {"CmdLoss", "hardware", "{cmd_loss: X}", "hardware.cmd_loss"},
@@ -602,20 +605,26 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         BadEdit{"NegativeRobotRadius", "robot_radius_m", "-0.1", "robot_radius_m", "must be >= 0"},
         BadEdit{"NonFiniteRobotRadius", "robot_radius_m", ".inf", "robot_radius_m", "finite"},
-        BadEdit{"NegativeOwnRadius", "robots", "[{id: 1, start: [1, 1], radius_m: -1}, {id: 2, start: [5, 5]}]",
+        BadEdit{"NegativeOwnRadius", "robots",
+                "[{id: 1, start: [1, 1], radius_m: -1}, {id: 2, start: [5, 5]}]",
                 "robots[0].radius_m", "must be >= 0"},
-        BadEdit{"BodyThroughAnEdge", "robots", "[{id: 1, start: [0.1, 5], radius_m: 0.2}, {id: 2, start: [5, 5]}]",
-                "robots[0].start", "is 0.1 m from region edge 3, closer than the robot's radius 0.2 m"},
+        BadEdit{"BodyThroughAnEdge", "robots",
+                "[{id: 1, start: [0.1, 5], radius_m: 0.2}, {id: 2, start: [5, 5]}]",
+                "robots[0].start",
+                "is 0.1 m from region edge 3, closer than the robot's radius 0.2 m"},
         BadEdit{"OverlappingStarts", "robots",
-                "[{id: 1, start: [1, 1], radius_m: 0.6}, {id: 2, start: [2, 1], radius_m: 0.6}]", "robots[1].start",
-                "overlaps robots[0] (id 1): the starts are 1 m apart, less than the radii 0.6 + 0.6 m"}),
+                "[{id: 1, start: [1, 1], radius_m: 0.6}, {id: 2, start: [2, 1], radius_m: 0.6}]",
+                "robots[1].start",
+                "overlaps robots[0] (id 1): the starts are 1 m apart, less than the radii 0.6 + "
+                "0.6 m"}),
     EditName);
 
 TEST(ScenarioBodies, TouchingStartsAndBodiesOnTheBoundaryAreAccepted) {
-  const Scenario s = ParseScenario(Build({{"robots", "[{id: 1, start: [0.5, 5], radius_m: 0.5}, {id: 2, start: [1.5, 5]}]"},
-                                          {"robot_radius_m", "0.5"}})
-                                       .text,
-                                   kSource);
+  const Scenario s = ParseScenario(
+      Build({{"robots", "[{id: 1, start: [0.5, 5], radius_m: 0.5}, {id: 2, start: [1.5, 5]}]"},
+             {"robot_radius_m", "0.5"}})
+          .text,
+      kSource);
   EXPECT_EQ(s.RadiusOf(0), 0.5);
   EXPECT_EQ(s.RadiusOf(1), 0.5);  // the mission's robot_radius_m
 }
@@ -635,10 +644,11 @@ TEST(ScenarioBodies, ARegionTooSmallForTheLargestBodyIsRejected) {
 }
 
 TEST(ScenarioBodies, RoundTripsThroughYamlWithRadii) {
-  const Scenario s = ParseScenario(Build({{"robots", "[{id: 1, start: [1, 1], radius_m: 0.25}, {id: 2, start: [3, 1]}]"},
-                                          {"robot_radius_m", "0.4"}})
-                                       .text,
-                                   kSource);
+  const Scenario s = ParseScenario(
+      Build({{"robots", "[{id: 1, start: [1, 1], radius_m: 0.25}, {id: 2, start: [3, 1]}]"},
+             {"robot_radius_m", "0.4"}})
+          .text,
+      kSource);
   const Scenario back = ParseScenario(ScenarioToYaml(s), "back.yaml");
   EXPECT_EQ(back.Radii(), s.Radii());
   EXPECT_EQ(back.robots[1].start, s.robots[1].start);
@@ -647,8 +657,9 @@ TEST(ScenarioBodies, RoundTripsThroughYamlWithRadii) {
 
 TEST(ScenarioPathExposure, WeightIsReadDefaultsToThePaperAndRoundTrips) {
   EXPECT_EQ(ParseScenario(Build({}).text, kSource).controller.path_exposure_weight, 0.0);
-  const Scenario s =
-      ParseScenario(Build({{"controller", "{path_exposure_weight: 2.5, transit_exposure_weight: 300}"}}).text, kSource);
+  const Scenario s = ParseScenario(
+      Build({{"controller", "{path_exposure_weight: 2.5, transit_exposure_weight: 300}"}}).text,
+      kSource);
   EXPECT_EQ(s.controller.path_exposure_weight, 2.5);
   EXPECT_EQ(s.controller.transit_exposure_weight, 300.0);
   const Scenario back = ParseScenario(ScenarioToYaml(s), "back.yaml");
@@ -664,19 +675,22 @@ namespace {
 
 INSTANTIATE_TEST_SUITE_P(
     BadUnicycles, ScenarioRejectsEdit,
-    ::testing::Values(
-        BadEdit{"UnknownDriveModel", "hardware", "{model: tank}", "hardware.model",
-                "expected single_integrator or unicycle, got 'tank'"},
-        BadEdit{"ZeroLookahead", "hardware", "{model: unicycle, lookahead_m: 0}", "hardware.lookahead_m", "must be > 0"},
-        BadEdit{"NegativeTurnRate", "hardware", "{model: unicycle, max_turn_rate_rps: -1}", "hardware.max_turn_rate_rps",
-                "must be > 0"},
-        BadEdit{"NonFiniteHeading", "robots", "[{id: 1, start: [1, 1], heading_rad: .nan}, {id: 2, start: [5, 5]}]",
-                "robots[0].heading_rad", "finite"}),
+    ::testing::Values(BadEdit{"UnknownDriveModel", "hardware", "{model: tank}", "hardware.model",
+                              "expected single_integrator or unicycle, got 'tank'"},
+                      BadEdit{"ZeroLookahead", "hardware", "{model: unicycle, lookahead_m: 0}",
+                              "hardware.lookahead_m", "must be > 0"},
+                      BadEdit{"NegativeTurnRate", "hardware",
+                              "{model: unicycle, max_turn_rate_rps: -1}",
+                              "hardware.max_turn_rate_rps", "must be > 0"},
+                      BadEdit{"NonFiniteHeading", "robots",
+                              "[{id: 1, start: [1, 1], heading_rad: .nan}, {id: 2, start: [5, 5]}]",
+                              "robots[0].heading_rad", "finite"}),
     EditName);
 
 TEST(ScenarioUnicycle, TheLookaheadJoinsTheFootprintAndRoundTrips) {
   const Scenario s = ParseScenario(
-      Build({{"robots", "[{id: 1, start: [1, 1], radius_m: 0.25, heading_rad: 1.5}, {id: 2, start: [3, 1]}]"},
+      Build({{"robots",
+              "[{id: 1, start: [1, 1], radius_m: 0.25, heading_rad: 1.5}, {id: 2, start: [3, 1]}]"},
              {"robot_radius_m", "0.1"},
              {"hardware", "{model: unicycle, lookahead_m: 0.125, max_turn_rate_rps: 1.75}"}})
           .text,

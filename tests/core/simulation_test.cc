@@ -32,7 +32,8 @@ Scenario MakeScenario(std::string name, double k2, std::vector<GaussianComponent
   s.interest.components = std::move(interest);
   s.avoid.components = std::move(avoid);
   for (std::size_t i = 0; i < starts.size(); ++i) {
-    s.robots.push_back({RobotId(static_cast<std::int32_t>(i + 1)), starts[i], std::nullopt, std::nullopt});
+    s.robots.push_back(
+        {RobotId(static_cast<std::int32_t>(i + 1)), starts[i], std::nullopt, std::nullopt});
   }
   s.controller.gain_per_s = 2.0;
   s.controller.rate_hz = 10.0;
@@ -44,7 +45,8 @@ Scenario MakeScenario(std::string name, double k2, std::vector<GaussianComponent
 }
 
 // Σ_i ∇_iH(x)·(y_i - x_i), from a fresh Evaluate at x.
-double DirectionalRise(const CoverageProblem& problem, const std::vector<Vec2>& x, const std::vector<Vec2>& y) {
+double DirectionalRise(const CoverageProblem& problem, const std::vector<Vec2>& x,
+                       const std::vector<Vec2>& y) {
   const Evaluation eval = Evaluate(problem, x);
   double rise = 0.0;
   for (std::size_t i = 0; i < x.size(); ++i) rise += eval.agents[i].gradient.dot(y[i] - x[i]);
@@ -143,7 +145,8 @@ TEST(Simulation, CoverageRunRaisesHStaysInsideAndConvergesToAKktPoint) {
 // against J, ends at a KKT point of J, and ends less seen than the paper's.
 TEST(Simulation, PathExposureWeightAscendsJToAKktPointOfJLessSeenThanThePaper) {
   // An observer beside the interest peak: the paper's robot sits in its view.
-  Scenario s = MakeScenario("observer-beside-peak", 0.5, {Isotropic({5.0, 5.0}, 1.0, 2.0), Isotropic({2.0, 8.0}, 1.0)},
+  Scenario s = MakeScenario("observer-beside-peak", 0.5,
+                            {Isotropic({5.0, 5.0}, 1.0, 2.0), Isotropic({2.0, 8.0}, 1.0)},
                             {Isotropic({5.8, 5.0}, 0.3)}, {{1.0, 1.0}, {2.0, 1.5}, {8.0, 2.0}});
   Simulation paper(s);
   while (paper.Step()) {
@@ -215,7 +218,8 @@ TEST(Simulation, TeamUnderStrongAvoidanceEndsWithBoundaryRobotsAtKktPoints) {
 double RunToEnd(const Scenario& scenario, Simulation& sim) {
   PathExposure exposure(MakeProblem(scenario).avoid, scenario.robots.size());
   const auto sample = [&] {
-    for (std::size_t i = 0; i < sim.positions().size(); ++i) exposure.Sample(i, sim.time_s(), sim.positions()[i]);
+    for (std::size_t i = 0; i < sim.positions().size(); ++i)
+      exposure.Sample(i, sim.time_s(), sim.positions()[i]);
   };
   sample();
   while (sim.time_s() < scenario.controller.max_time_s && sim.Step()) sample();
@@ -225,7 +229,8 @@ double RunToEnd(const Scenario& scenario, Simulation& sim) {
 // scenarios/detour.yaml: an observer on the straight routes. In transit the
 // robots bend around it, are seen much less, and end where the paper's end.
 TEST(SimulationPathExposure, DetourScenarioBendsAroundTheObserverAndEndsAtTheSameKktPoint) {
-  const Scenario bent = LoadScenario(std::filesystem::path(UMBRA_SOURCE_DIR) / "scenarios/detour.yaml");
+  const Scenario bent =
+      LoadScenario(std::filesystem::path(UMBRA_SOURCE_DIR) / "scenarios/detour.yaml");
   ASSERT_GT(bent.controller.transit_exposure_weight, 0.0);
   Scenario straight = bent;
   straight.controller.transit_exposure_weight = 0.0;
@@ -237,12 +242,14 @@ TEST(SimulationPathExposure, DetourScenarioBendsAroundTheObserverAndEndsAtTheSam
   ASSERT_TRUE(sim.converged());
   EXPECT_LE(seen_bent, 0.7 * seen_straight);
   EXPECT_NEAR(sim.evaluation().H, paper.evaluation().H, 0.05 * std::abs(paper.evaluation().H));
-  for (std::size_t i = 0; i < bent.robots.size(); ++i) EXPECT_FALSE(sim.in_transit(i)) << "robot " << i;
+  for (std::size_t i = 0; i < bent.robots.size(); ++i)
+    EXPECT_FALSE(sim.in_transit(i)) << "robot " << i;
   ExpectKkt(bent, sim);
 }
 
 TEST(SimulationPathExposure, BentRunStillRaisesJEveryStepAndStaysInside) {
-  const Scenario bent = LoadScenario(std::filesystem::path(UMBRA_SOURCE_DIR) / "scenarios/detour.yaml");
+  const Scenario bent =
+      LoadScenario(std::filesystem::path(UMBRA_SOURCE_DIR) / "scenarios/detour.yaml");
   Simulation sim(bent);
   RunChecked(bent, sim);
 }
@@ -250,7 +257,8 @@ TEST(SimulationPathExposure, BentRunStillRaisesJEveryStepAndStaysInside) {
 // Without exposure weights the controller is the paper's, unchanged: the run
 // of scenarios/two-robots.yaml as the code before them (90d3c85) made it.
 TEST(SimulationPathExposure, WithoutExposureWeightsTheRunIsTheOneBeforeThem) {
-  const Scenario s = LoadScenario(std::filesystem::path(UMBRA_SOURCE_DIR) / "scenarios/two-robots.yaml");
+  const Scenario s =
+      LoadScenario(std::filesystem::path(UMBRA_SOURCE_DIR) / "scenarios/two-robots.yaml");
   ASSERT_EQ(s.controller.path_exposure_weight, 0.0);
   ASSERT_EQ(s.controller.transit_exposure_weight, 0.0);
   Simulation sim(s);
@@ -273,10 +281,12 @@ namespace {
 // every step, it changes the paths, and the run still raises H and converges
 // with no body overlapping another.
 TEST(SimulationUnicycle, DefaultMissionTurnsWithinTheLimitRaisesHAndConverges) {
-  Scenario holonomic = LoadScenario(std::filesystem::path(UMBRA_SOURCE_DIR) / "scenarios/default.yaml");
+  Scenario holonomic =
+      LoadScenario(std::filesystem::path(UMBRA_SOURCE_DIR) / "scenarios/default.yaml");
   Scenario unicycle = holonomic;
   unicycle.hardware.model = DriveModel::kUnicycle;
-  for (std::size_t i = 0; i < unicycle.robots.size(); ++i) unicycle.robots[i].heading_rad = 0.5 * static_cast<double>(i);
+  for (std::size_t i = 0; i < unicycle.robots.size(); ++i)
+    unicycle.robots[i].heading_rad = 0.5 * static_cast<double>(i);
   unicycle.Validate();
   Simulation sim(unicycle);
   const double max_turn_rad = unicycle.hardware.max_turn_rate_rps * unicycle.controller.period_s();
@@ -285,11 +295,14 @@ TEST(SimulationUnicycle, DefaultMissionTurnsWithinTheLimitRaisesHAndConverges) {
     const std::vector<double> before = sim.headings_rad();
     if (!sim.Step()) break;
     for (std::size_t i = 0; i < before.size(); ++i) {
-      const double turn_rad = std::abs(std::remainder(sim.headings_rad()[i] - before[i], 2.0 * M_PI));
-      ASSERT_LE(turn_rad, max_turn_rad * (1 + 1e-12)) << "robot " << i << " at step " << sim.steps();
+      const double turn_rad =
+          std::abs(std::remainder(sim.headings_rad()[i] - before[i], 2.0 * M_PI));
+      ASSERT_LE(turn_rad, max_turn_rad * (1 + 1e-12))
+          << "robot " << i << " at step " << sim.steps();
       largest_turn_rad = std::max(largest_turn_rad, turn_rad);
     }
-    ASSERT_GE(sim.evaluation().H, previous_h - 1e-12 * std::max(1.0, std::abs(previous_h))) << "step " << sim.steps();
+    ASSERT_GE(sim.evaluation().H, previous_h - 1e-12 * std::max(1.0, std::abs(previous_h)))
+        << "step " << sim.steps();
     previous_h = sim.evaluation().H;
   }
   EXPECT_TRUE(sim.converged());

@@ -16,8 +16,9 @@ constexpr double kMaxTurn_rps = 2.0;
 
 // ṗ for wheel speeds (v, ω): v·h + l·ω·h⊥, written out independently.
 Vec2 PointVelocity(const UnicycleCommand& c, double heading_rad) {
-  return {c.forward_mps * std::cos(heading_rad) - kLookahead_m * c.turn_rps * std::sin(heading_rad),
-          c.forward_mps * std::sin(heading_rad) + kLookahead_m * c.turn_rps * std::cos(heading_rad)};
+  return {
+      c.forward_mps * std::cos(heading_rad) - kLookahead_m * c.turn_rps * std::sin(heading_rad),
+      c.forward_mps * std::sin(heading_rad) + kLookahead_m * c.turn_rps * std::cos(heading_rad)};
 }
 
 double Cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
@@ -60,13 +61,14 @@ TEST(Unicycle, ARobotCommandedSidewaysTurnsTowardsTheCommandAndThenFollowsIt) {
   const std::vector<double> heading{0.0};
   const std::vector<Vec2> north{Vec2(0, 0.5)};
   // One second at 100 Hz: the heading turns at the limit, the point is slowed.
-  const UnicycleGroupMotion first = AdvanceUnicycleGroup(heading, north, 1.0, 100, kLookahead_m, kMaxTurn_rps);
+  const UnicycleGroupMotion first =
+      AdvanceUnicycleGroup(heading, north, 1.0, 100, kLookahead_m, kMaxTurn_rps);
   EXPECT_GT(first.headings_rad[0], 1.2);
   EXPECT_LT(first.headings_rad[0], M_PI / 2 + 1e-9);
   EXPECT_LT(first.fraction, 0.6);  // turning cost the point about 46 % of its move
   // Facing the command, nothing limits it any more.
-  const UnicycleGroupMotion later =
-      AdvanceUnicycleGroup(std::vector<double>{M_PI / 2}, north, 1.0, 100, kLookahead_m, kMaxTurn_rps);
+  const UnicycleGroupMotion later = AdvanceUnicycleGroup(std::vector<double>{M_PI / 2}, north, 1.0,
+                                                         100, kLookahead_m, kMaxTurn_rps);
   EXPECT_DOUBLE_EQ(later.fraction, 1.0);
   EXPECT_NEAR(later.headings_rad[0], M_PI / 2, 1e-12);
 }
@@ -77,8 +79,8 @@ TEST(Unicycle, AGroupMovesByOneFractionTheSlowestMembersOwn) {
   const UnicycleGroupMotion group =
       AdvanceUnicycleGroup(aligned_and_crossed, east, 0.5, 50, kLookahead_m, kMaxTurn_rps);
   const UnicycleGroupMotion crossed_alone =
-      AdvanceUnicycleGroup(std::vector<double>{M_PI / 2}, std::vector<Vec2>{east[1]}, 0.5, 50, kLookahead_m,
-                           kMaxTurn_rps);
+      AdvanceUnicycleGroup(std::vector<double>{M_PI / 2}, std::vector<Vec2>{east[1]}, 0.5, 50,
+                           kLookahead_m, kMaxTurn_rps);
   EXPECT_LT(group.fraction, 1.0);
   EXPECT_DOUBLE_EQ(group.fraction, crossed_alone.fraction);
   EXPECT_NEAR(group.headings_rad[0], 0.0, 1e-15);  // already facing east: it only waits

@@ -1,7 +1,5 @@
 // The dashboard's web server on loopback: the page, the stream, the token,
 // and requests that misbehave.
-#include "umbra/dashboard/server.h"
-
 #include <arpa/inet.h>
 #include <gtest/gtest.h>
 #include <netinet/in.h>
@@ -18,6 +16,7 @@
 #include <thread>
 
 #include "umbra/dashboard/page.h"
+#include "umbra/dashboard/server.h"
 
 namespace umbra::dashboard {
 namespace {
@@ -50,10 +49,12 @@ class Client {
   }
   /// Reads until `done(received)` holds, the peer closes, or the deadline.
   /// Returns whether `done` held.
-  bool ReadUntil(const std::function<bool(const std::string&)>& done, std::chrono::milliseconds within) {
+  bool ReadUntil(const std::function<bool(const std::string&)>& done,
+                 std::chrono::milliseconds within) {
     const auto deadline = Clock::now() + within;
     while (!done(received_)) {
-      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
+      const auto left =
+          std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
       if (left <= 0) return false;
       pollfd p{fd_, POLLIN, 0};
       if (::poll(&p, 1, static_cast<int>(left)) <= 0) continue;
@@ -88,11 +89,15 @@ class Client {
   std::string received_;
 };
 
-bool Contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+bool Contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
 
-std::string Post(std::uint16_t port, const std::string& path, const std::string& body, const std::string& token) {
+std::string Post(std::uint16_t port, const std::string& path, const std::string& body,
+                 const std::string& token) {
   Client c(port);
-  std::string request = "POST " + path + " HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: application/json\r\n";
+  std::string request =
+      "POST " + path + " HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: application/json\r\n";
   if (!token.empty()) request += "X-Umbra-Token: " + token + "\r\n";
   request += "Content-Length: " + std::to_string(body.size()) + "\r\n\r\n" + body;
   c.Send(request);
@@ -120,7 +125,8 @@ TEST(DashboardServer, ServesThePageWithAPolicyThatForbidsOtherHosts) {
   const std::string response = Get(server.port(), "/");
   EXPECT_TRUE(Contains(response, "HTTP/1.1 200")) << response.substr(0, 200);
   EXPECT_TRUE(Contains(response, "Content-Type: text/html"));
-  EXPECT_TRUE(Contains(response, "Content-Security-Policy: default-src 'none'; script-src 'self' 'unsafe-inline'"));
+  EXPECT_TRUE(Contains(
+      response, "Content-Security-Policy: default-src 'none'; script-src 'self' 'unsafe-inline'"));
   EXPECT_TRUE(Contains(response, "connect-src 'self'"));
   EXPECT_TRUE(Contains(response, "function UmbraMap("));
   EXPECT_FALSE(Contains(response, "http://")) << "the page names a network URL";
@@ -129,14 +135,16 @@ TEST(DashboardServer, ServesThePageWithAPolicyThatForbidsOtherHosts) {
 
 TEST(DashboardServer, BootScriptCarriesTheKeptMissionAndFrame) {
   Server server({}, "page", nullptr);
-  EXPECT_TRUE(Contains(Get(server.port(), "/boot.js"), R"(window.UMBRA_BOOT = {"mission": null, "frame": null, "kept": {}};)"));
+  EXPECT_TRUE(Contains(Get(server.port(), "/boot.js"),
+                       R"(window.UMBRA_BOOT = {"mission": null, "frame": null, "kept": {}};)"));
   server.PublishMission(R"({"version":7})");
   server.PublishFrame(R"({"t":3})");
   server.Keep("history", "[[0,1]]");
   EXPECT_TRUE(Eventually(
       [&] {
-        return Contains(Get(server.port(), "/boot.js"),
-                        R"(window.UMBRA_BOOT = {"mission": {"version":7}, "frame": {"t":3}, "kept": {"history": [[0,1]]}};)");
+        return Contains(
+            Get(server.port(), "/boot.js"),
+            R"(window.UMBRA_BOOT = {"mission": {"version":7}, "frame": {"t":3}, "kept": {"history": [[0,1]]}};)");
       },
       std::chrono::seconds(5)));
 }
@@ -145,7 +153,8 @@ TEST(DashboardServer, TheUrlCarriesTheTokenAndAPortWasChosen) {
   Server server({}, "page", nullptr);
   EXPECT_GT(server.port(), 0);
   EXPECT_EQ(server.token().size(), 32u);
-  EXPECT_EQ(server.url(), "http://127.0.0.1:" + std::to_string(server.port()) + "/?token=" + server.token());
+  EXPECT_EQ(server.url(),
+            "http://127.0.0.1:" + std::to_string(server.port()) + "/?token=" + server.token());
   Server other({}, "page", nullptr);
   EXPECT_NE(other.token(), server.token());
 }
@@ -156,8 +165,10 @@ TEST(DashboardServer, ControlWithoutTheTokenIsForbiddenAndNeverReachesTheHandler
     ++calls;
     return Reply{};
   });
-  EXPECT_TRUE(Contains(Post(server.port(), "/api/command", R"({"action":"stop"})", ""), "HTTP/1.1 403"));
-  EXPECT_TRUE(Contains(Post(server.port(), "/api/command", R"({"action":"stop"})", "0123"), "HTTP/1.1 403"));
+  EXPECT_TRUE(
+      Contains(Post(server.port(), "/api/command", R"({"action":"stop"})", ""), "HTTP/1.1 403"));
+  EXPECT_TRUE(Contains(Post(server.port(), "/api/command", R"({"action":"stop"})", "0123"),
+                       "HTTP/1.1 403"));
   std::string wrong = server.token();
   wrong.back() = wrong.back() == 'a' ? 'b' : 'a';
   EXPECT_TRUE(Contains(Post(server.port(), "/api/command", "{}", wrong), "HTTP/1.1 403"));
@@ -171,7 +182,8 @@ TEST(DashboardServer, ControlWithTheTokenGetsTheHandlersReply) {
     body_seen = body;
     return Reply{409, R"({"error":"busy"})"};
   });
-  const std::string response = Post(server.port(), "/api/command", R"({"action":"pause","robot":3})", server.token());
+  const std::string response =
+      Post(server.port(), "/api/command", R"({"action":"pause","robot":3})", server.token());
   EXPECT_TRUE(Contains(response, "HTTP/1.1 409")) << response;
   EXPECT_TRUE(Contains(response, R"({"error":"busy"})"));
   EXPECT_EQ(verb_seen, "command");
@@ -179,7 +191,8 @@ TEST(DashboardServer, ControlWithTheTokenGetsTheHandlersReply) {
 }
 
 TEST(DashboardServer, AHandlerThatThrowsGives500AndTheServerGoesOn) {
-  Server server({}, "page", [](std::string_view, std::string_view) -> Reply { throw std::runtime_error("x"); });
+  Server server({}, "page",
+                [](std::string_view, std::string_view) -> Reply { throw std::runtime_error("x"); });
   EXPECT_TRUE(Contains(Post(server.port(), "/api/command", "{}", server.token()), "HTTP/1.1 500"));
   EXPECT_TRUE(Contains(Get(server.port(), "/"), "HTTP/1.1 200"));
 }
@@ -194,16 +207,19 @@ TEST(DashboardServer, TheStreamSendsTheMissionEventsAndTheNewestFrame) {
                          std::chrono::seconds(5)));
   Client c(server.port());
   c.Send("GET /events HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n");
-  ASSERT_TRUE(c.ReadUntil([](const std::string& s) { return Contains(s, "event: frame\ndata: {\"t\":1}\n\n"); },
-                          std::chrono::seconds(5)))
+  ASSERT_TRUE(c.ReadUntil(
+      [](const std::string& s) { return Contains(s, "event: frame\ndata: {\"t\":1}\n\n"); },
+      std::chrono::seconds(5)))
       << c.received();
   EXPECT_TRUE(Contains(c.received(), "Content-Type: text/event-stream"));
-  EXPECT_LT(c.received().find("event: mission\ndata: {\"version\":1}"), c.received().find("event: frame"));
+  EXPECT_LT(c.received().find("event: mission\ndata: {\"version\":1}"),
+            c.received().find("event: frame"));
   EXPECT_TRUE(Contains(c.received(), "event: event\ndata: {\"text\":\"first\"}"));
   EXPECT_TRUE(Eventually([&] { return server.stream_clients() == 1; }, std::chrono::seconds(5)));
   server.PublishMission(R"({"version":2})");
   server.PublishFrame(R"({"t":2})");
-  EXPECT_TRUE(c.ReadUntil([](const std::string& s) { return Contains(s, "data: {\"t\":2}"); }, std::chrono::seconds(5)));
+  EXPECT_TRUE(c.ReadUntil([](const std::string& s) { return Contains(s, "data: {\"t\":2}"); },
+                          std::chrono::seconds(5)));
   EXPECT_TRUE(Contains(c.received(), "data: {\"version\":2}"));
 }
 
@@ -212,15 +228,18 @@ TEST(DashboardServer, KeptDocumentsAreServedByNameAndReplaced) {
   EXPECT_TRUE(Contains(Get(server.port(), "/api/history"), "HTTP/1.1 404"));
   server.Keep("history", "[1]");
   server.Keep("history", "[1,2]");
-  EXPECT_TRUE(Eventually([&] { return Contains(Get(server.port(), "/api/history"), "\r\n\r\n[1,2]"); },
-                         std::chrono::seconds(5)));
-  for (const char* bad : {"", "a/b", "frame", "../x"}) EXPECT_THROW(server.Keep(bad, "{}"), std::invalid_argument) << bad;
+  EXPECT_TRUE(
+      Eventually([&] { return Contains(Get(server.port(), "/api/history"), "\r\n\r\n[1,2]"); },
+                 std::chrono::seconds(5)));
+  for (const char* bad : {"", "a/b", "frame", "../x"})
+    EXPECT_THROW(server.Keep(bad, "{}"), std::invalid_argument) << bad;
 }
 
 TEST(DashboardServer, MalformedRequestsGet400AndTheServerKeepsServing) {
   Server server({}, "page", nullptr);
-  for (const std::string junk : {"NOT HTTP AT ALL\r\n\r\n", "GET / HTTP/9\r\n\r\n", "\x01\x02\x03\r\n\r\n",
-                                 "GET / HTTP/1.1\r\nContent-Length: -4\r\n\r\n"}) {
+  for (const std::string junk :
+       {"NOT HTTP AT ALL\r\n\r\n", "GET / HTTP/9\r\n\r\n", "\x01\x02\x03\r\n\r\n",
+        "GET / HTTP/1.1\r\nContent-Length: -4\r\n\r\n"}) {
     Client c(server.port());
     c.Send(junk);
     EXPECT_TRUE(Contains(c.Response(), "HTTP/1.1 400")) << "for " << junk;
@@ -234,7 +253,8 @@ TEST(DashboardServer, OversizedRequestsAreRefusedByName) {
   options.max_request_bytes = 4096;
   Server server(options, "page", [](std::string_view, std::string_view) { return Reply{}; });
   const std::string big_body(100000, 'x');
-  EXPECT_TRUE(Contains(Post(server.port(), "/api/command", big_body, server.token()), "HTTP/1.1 413"));
+  EXPECT_TRUE(
+      Contains(Post(server.port(), "/api/command", big_body, server.token()), "HTTP/1.1 413"));
   Client c(server.port());
   c.Send("GET / HTTP/1.1\r\nHost: 127.0.0.1\r\nX-Big: " + std::string(10000, 'y') + "\r\n\r\n");
   EXPECT_TRUE(Contains(c.Response(), "HTTP/1.1 431"));
@@ -254,7 +274,8 @@ TEST(DashboardServer, ConnectionsBeyondTheLimitGet503AndServiceResumesWhenTheyCl
   EXPECT_TRUE(Contains(Get(server.port(), "/"), "HTTP/1.1 503"));
   streams.clear();
   server.PublishFrame("{}");  // a write finds the closed streams
-  EXPECT_TRUE(Eventually([&] { return Contains(Get(server.port(), "/"), "HTTP/1.1 200"); }, std::chrono::seconds(5)));
+  EXPECT_TRUE(Eventually([&] { return Contains(Get(server.port(), "/"), "HTTP/1.1 200"); },
+                         std::chrono::seconds(5)));
 }
 
 TEST(DashboardServer, AClientThatNeverReadsIsDroppedAndDoesNotHoldTheOthers) {
@@ -267,10 +288,12 @@ TEST(DashboardServer, AClientThatNeverReadsIsDroppedAndDoesNotHoldTheOthers) {
   reader.Send("GET /events HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n");
   ASSERT_TRUE(Eventually([&] { return server.stream_clients() == 2; }, std::chrono::seconds(5)));
   const std::string filler(200000, 'f');
-  for (int i = 0; i < 50; ++i) server.PublishFrame("{\"i\":" + std::to_string(i) + ",\"pad\":\"" + filler + "\"}");
+  for (int i = 0; i < 50; ++i)
+    server.PublishFrame("{\"i\":" + std::to_string(i) + ",\"pad\":\"" + filler + "\"}");
   server.PublishFrame(R"({"i":"last"})");
-  EXPECT_TRUE(reader.ReadUntil([](const std::string& s) { return Contains(s, R"(data: {"i":"last"})"); },
-                               std::chrono::seconds(10)));
+  EXPECT_TRUE(
+      reader.ReadUntil([](const std::string& s) { return Contains(s, R"(data: {"i":"last"})"); },
+                       std::chrono::seconds(10)));
   // Once the socket's buffers are full, the stuck client's write times out
   // and it is dropped (frames go on arriving meanwhile, as in a run).
   int published = 0;
@@ -313,7 +336,8 @@ TEST(DashboardFlag, ParsesAPortOrAnAddressAndPort) {
       ParseDashboardFlag(bad);
       ADD_FAILURE() << "accepted '" << bad << "'";
     } catch (const std::invalid_argument& e) {
-      EXPECT_TRUE(Contains(e.what(), std::string("'") + bad + "'") || Contains(e.what(), "not an IP address"))
+      EXPECT_TRUE(Contains(e.what(), std::string("'") + bad + "'") ||
+                  Contains(e.what(), "not an IP address"))
           << e.what();
     }
   }
@@ -325,12 +349,14 @@ TEST(DashboardServer, ItsThreadRunsAtTheNiceValueAsked) {
   options.thread_nice = 7;
   std::atomic<int> nice{-100};
   Server server(options, "page", [&](std::string_view, std::string_view) {
-    nice = ::getpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()));  // runs on the server's thread
+    nice =
+        ::getpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()));  // runs on the server's thread
     return Reply{};
   });
   EXPECT_TRUE(Contains(Post(server.port(), "/api/x", "{}", server.token()), "HTTP/1.1 200"));
   EXPECT_EQ(nice.load(), std::max(base, 7));  // never raised above what it had
-  EXPECT_EQ(::getpriority(PRIO_PROCESS, static_cast<id_t>(::gettid())), base) << "the caller's thread changed";
+  EXPECT_EQ(::getpriority(PRIO_PROCESS, static_cast<id_t>(::gettid())), base)
+      << "the caller's thread changed";
   options.thread_nice = 20;
   EXPECT_THROW(Server(options, "page", nullptr), std::invalid_argument);
 }

@@ -48,7 +48,8 @@ std::set<std::pair<int, int>> Contacts(const Scenario& scenario, const Simulatio
   std::set<std::pair<int, int>> pairs;
   for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
     for (int j : sim.controls()[i].contacts) {
-      if (static_cast<int>(i) < j) pairs.emplace(scenario.robots[i].id.value(), scenario.robots[j].id.value());
+      if (static_cast<int>(i) < j)
+        pairs.emplace(scenario.robots[i].id.value(), scenario.robots[j].id.value());
     }
   }
   return pairs;
@@ -56,14 +57,15 @@ std::set<std::pair<int, int>> Contacts(const Scenario& scenario, const Simulatio
 
 // Runs `umbra launch` on `scenario` (written to DIR/mission.yaml) and returns
 // its summary; the launch must exit 0 (converged), or also 1 unless `converge`.
-nlohmann::json Launch(const Scenario& scenario, const std::string& name, int domain, bool converge = true) {
+nlohmann::json Launch(const Scenario& scenario, const std::string& name, int domain,
+                      bool converge = true) {
   const std::filesystem::path dir = TestDir(name);
   const std::filesystem::path mission = dir / "mission.yaml";
   std::ofstream(mission) << ScenarioToYaml(scenario);
-  supervisor::ChildProcess launch({(BinDir() / "umbra").string(), "launch", mission.string(), "--out",
-                                   (dir / "run").string(), "--domain", std::to_string(domain), "--quiet",
-                                   "--profiles", ProfilesFile()},
-                                  dir / "launch.log");
+  supervisor::ChildProcess launch(
+      {(BinDir() / "umbra").string(), "launch", mission.string(), "--out", (dir / "run").string(),
+       "--domain", std::to_string(domain), "--quiet", "--profiles", ProfilesFile()},
+      dir / "launch.log");
   const std::optional<int> status = launch.WaitFor(420s);
   EXPECT_TRUE(status.has_value()) << "umbra launch did not finish";
   if (converge) {
@@ -75,13 +77,15 @@ nlohmann::json Launch(const Scenario& scenario, const std::string& name, int dom
   std::ifstream(dir / "run/summary.json") >> summary;
   std::ifstream events(dir / "run/events.csv");
   std::string line;
-  while (std::getline(events, line)) EXPECT_THAT(line, ::testing::Not(::testing::HasSubstr("overlap")));
+  while (std::getline(events, line))
+    EXPECT_THAT(line, ::testing::Not(::testing::HasSubstr("overlap")));
   return summary;
 }
 
 std::vector<Vec2> Finals(const nlohmann::json& summary) {
   std::vector<Vec2> out;
-  for (const auto& agent : summary["agents"]) out.emplace_back(agent["final"][0].get<double>(), agent["final"][1].get<double>());
+  for (const auto& agent : summary["agents"])
+    out.emplace_back(agent["final"][0].get<double>(), agent["final"][1].get<double>());
   return out;
 }
 
@@ -111,7 +115,8 @@ TEST(Bodies, LaunchWithTenPercentLossOnAPileUpMissionNeverOverlapsAndAnEndIsAJoi
   EXPECT_FALSE(summary["contacts"].empty());
   const std::vector<Vec2> launched = Finals(summary);
   const double tolerance_m = scenario.controller.tolerance * scenario.region.Diameter();
-  const test::JointKkt kkt = test::CheckJointKkt(scenario, launched, TouchingGap_m(scenario), 10.0 * tolerance_m);
+  const test::JointKkt kkt =
+      test::CheckJointKkt(scenario, launched, TouchingGap_m(scenario), 10.0 * tolerance_m);
   RecordProperty("outcome", summary["outcome"].get<std::string>());
   RecordProperty("joint_kkt", kkt.kkt ? "yes" : "no");
   if (summary["outcome"] == "converged") {
@@ -119,8 +124,10 @@ TEST(Bodies, LaunchWithTenPercentLossOnAPileUpMissionNeverOverlapsAndAnEndIsAJoi
   }
   // Which KKT point, against umbra simulate's (a cluster that must push moves
   // more cautiously over a lossy network, so the two need not agree).
-  RecordProperty("from_simulate_m", std::to_string(MatchedDistance(launched, reference.positions())));
-  RecordProperty("contacts_as_simulate", Pairs(summary["contacts"]) == simulated_contacts ? "yes" : "no");
+  RecordProperty("from_simulate_m",
+                 std::to_string(MatchedDistance(launched, reference.positions())));
+  RecordProperty("contacts_as_simulate",
+                 Pairs(summary["contacts"]) == simulated_contacts ? "yes" : "no");
 }
 
 // Where umbra simulate ends from `scenario` and from kNudges starts, each
@@ -175,8 +182,8 @@ TEST(Bodies, LaunchOfTheDefaultMissionEndsWhereSimulateEndsFromAStartWithinACent
     const double distance_m = MatchedDistance(Finals(summary), ends[k].positions);
     if (distance_m < nearest_m) nearest_m = distance_m, nearest = k;
   }
-  EXPECT_LE(nearest_m, same_m) << "launch ended " << nearest_m << " m from the nearest of " << ends.size()
-                               << " ends of simulate, H " << summary["H_final"];
+  EXPECT_LE(nearest_m, same_m) << "launch ended " << nearest_m << " m from the nearest of "
+                               << ends.size() << " ends of simulate, H " << summary["H_final"];
   std::string simulated_h;
   for (const SimulatedEnd& end : ends) simulated_h += std::to_string(end.h) + " ";
   RecordProperty("simulate_end_H", simulated_h);
@@ -202,7 +209,8 @@ TEST(Bodies, LaunchOfARandomMissionWithContactsEndsAtSimulatesConfigurationConta
   EXPECT_EQ(summary["overlaps"], 0);
   EXPECT_GE(summary["min_separation_m"].get<double>(), 0.0);
   const double distance_m = MatchedDistance(Finals(summary), reference.positions());
-  EXPECT_LE(distance_m, 1e-3 * scenario.region.Diameter()) << "H " << summary["H_final"] << " against " << reference.evaluation().H;
+  EXPECT_LE(distance_m, 1e-3 * scenario.region.Diameter())
+      << "H " << summary["H_final"] << " against " << reference.evaluation().H;
   EXPECT_EQ(Pairs(summary["contacts"]), simulated_contacts);
   RecordProperty("from_simulate_m", std::to_string(distance_m));
 }

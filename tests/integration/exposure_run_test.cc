@@ -48,7 +48,8 @@ Reference Simulate(const Scenario& scenario) {
   Simulation sim(scenario);
   PathExposure exposure(MakeProblem(scenario).avoid, scenario.robots.size());
   const auto sample = [&] {
-    for (std::size_t i = 0; i < sim.positions().size(); ++i) exposure.Sample(i, sim.time_s(), sim.positions()[i]);
+    for (std::size_t i = 0; i < sim.positions().size(); ++i)
+      exposure.Sample(i, sim.time_s(), sim.positions()[i]);
   };
   sample();
   while (sim.time_s() < scenario.controller.max_time_s && sim.Step()) sample();
@@ -56,11 +57,12 @@ Reference Simulate(const Scenario& scenario) {
 }
 
 // `umbra launch MISSION` to convergence (exit 0); its summary.
-nlohmann::json Launch(const std::filesystem::path& mission, const std::filesystem::path& dir, int domain) {
-  supervisor::ChildProcess launch({(BinDir() / "umbra").string(), "launch", mission.string(), "--out",
-                                   (dir / "run").string(), "--domain", std::to_string(domain), "--quiet",
-                                   "--profiles", ProfilesFile()},
-                                  dir / "launch.log");
+nlohmann::json Launch(const std::filesystem::path& mission, const std::filesystem::path& dir,
+                      int domain) {
+  supervisor::ChildProcess launch(
+      {(BinDir() / "umbra").string(), "launch", mission.string(), "--out", (dir / "run").string(),
+       "--domain", std::to_string(domain), "--quiet", "--profiles", ProfilesFile()},
+      dir / "launch.log");
   const std::optional<int> status = launch.WaitFor(300s);
   EXPECT_TRUE(status.has_value()) << "umbra launch did not finish";
   EXPECT_EQ(status.value_or(-1), 0) << "see " << dir / "launch.log";
@@ -91,7 +93,8 @@ TEST(ExposureRun, LaunchBendsAroundTheObserverAndEndsWhereSimulateEnds) {
   const nlohmann::json summary = Launch(mission, dir, kDetourDomain);
   ASSERT_EQ(summary["agents"].size(), scenario.robots.size());
   double per_agent_sum = 0.0;
-  for (const auto& agent : summary["agents"]) per_agent_sum += agent["cumulative_exposure"].get<double>();
+  for (const auto& agent : summary["agents"])
+    per_agent_sum += agent["cumulative_exposure"].get<double>();
   const double distance_m = MatchedDistance(Finals(summary), bent.positions);
   EXPECT_LE(distance_m, 1e-3 * scenario.region.Diameter());
   // Seen on the way: the bent paths' exposure, well below the straight ones'.

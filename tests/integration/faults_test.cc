@@ -22,8 +22,6 @@ namespace {
 using namespace std::chrono_literals;
 using ::testing::HasSubstr;
 
-
-
 constexpr const char* kSchedule = R"(faults:
   - {at_s: 2, loss: {cmd: 0.3, pose: 0.1}}
   - {at_s: 3, pause: 2, for_s: 2}
@@ -65,7 +63,10 @@ std::vector<Row> ReadRows(const std::filesystem::path& path, std::size_t columns
     for (std::string cell; std::getline(fields, cell, ',');) {
       std::size_t used = 0;
       double value = std::nan("");
-      try { value = std::stod(cell, &used); } catch (const std::exception&) {}
+      try {
+        value = std::stod(cell, &used);
+      } catch (const std::exception&) {
+      }
       EXPECT_TRUE(used == cell.size() && std::isfinite(value)) << path.filename() << ": " << line;
       cells.push_back(value);
     }
@@ -118,18 +119,21 @@ TEST(Faults, LaunchExecutesTheScheduleAndTheTeamRecoversFromEachFault) {
     EXPECT_FALSE(fault["recovery_s"].is_null()) << fault.dump();
   }
   const std::string events = ReadText(dir / "run/events.csv");
-  for (const char* kind : {"loss", "pause", "kill robot 3", "restart robot 3", "kill_sim", "restart_sim"}) {
+  for (const char* kind :
+       {"loss", "pause", "kill robot 3", "restart robot 3", "kill_sim", "restart_sim"}) {
     EXPECT_THAT(events, HasSubstr(kind));
   }
   // Robots stayed in E and nothing recorded is NaN.
   const Scenario scenario = ParseScenario(kFourRobots, "faults");
   const std::vector<Row> poses = ReadRows(dir / "run/trajectory.csv", 4);
   ASSERT_GT(poses.size(), 1000u);
-  for (const Row& r : poses) ASSERT_TRUE(scenario.region.Contains(r.xy, 1e-9)) << r.t_s << " robot " << r.id;
+  for (const Row& r : poses)
+    ASSERT_TRUE(scenario.region.Contains(r.xy, 1e-9)) << r.t_s << " robot " << r.id;
   const std::vector<Row> states = ReadRows(dir / "run/states.csv", 12);
   // Each fault did what it says, seen in what the supervisor recorded.
   const auto at = [&](const std::string& what) { return FaultTime(dir / "run/events.csv", what); };
-  const double pause_s = at("pause robot 2"), kill_s = at("kill robot 3"), restart_s = at("restart robot 3");
+  const double pause_s = at("pause robot 2"), kill_s = at("kill robot 3"),
+               restart_s = at("restart robot 3");
   const double kill_sim_s = at("kill_sim"), restart_sim_s = at("restart_sim");
   EXPECT_EQ(Count(states, 2, pause_s + 0.5, pause_s + 1.9), 0) << "paused agent 2 published";
   // Deadlines, not timing goals: resuming and rejoining at all is the behaviour
@@ -140,9 +144,11 @@ TEST(Faults, LaunchExecutesTheScheduleAndTheTeamRecoversFromEachFault) {
   EXPECT_GT(Count(states, 3, restart_s, end_s), 0) << "restarted agent 3 not heard";
   const std::vector<Row> idle = Between(poses, 3, kill_s + 1.5, restart_s);
   ASSERT_FALSE(idle.empty());
-  EXPECT_LT((idle.back().xy - idle.front().xy).norm(), 1e-9) << "the bridge's watchdog did not stop robot 3";
+  EXPECT_LT((idle.back().xy - idle.front().xy).norm(), 1e-9)
+      << "the bridge's watchdog did not stop robot 3";
   for (int id = 1; id <= 4; ++id) {
-    EXPECT_EQ(Count(poses, id, kill_sim_s + 0.3, restart_sim_s), 0) << "poses of robot " << id << " without a bridge";
+    EXPECT_EQ(Count(poses, id, kill_sim_s + 0.3, restart_sim_s), 0)
+        << "poses of robot " << id << " without a bridge";
     const std::vector<Row> before = Between(poses, id, kill_sim_s - 1.0, kill_sim_s);
     const std::vector<Row> after = Between(poses, id, restart_sim_s, restart_sim_s + 10.0);
     ASSERT_FALSE(before.empty() || after.empty()) << "robot " << id;
@@ -157,7 +163,8 @@ struct Crew {
   Crew(int domain, const std::filesystem::path& dir) : domain(domain), dir(dir) {
     sim = Start("umbra-sim", {}, "sim");
   }
-  std::unique_ptr<supervisor::ChildProcess> Start(const std::string& program, std::vector<std::string> args,
+  std::unique_ptr<supervisor::ChildProcess> Start(const std::string& program,
+                                                  std::vector<std::string> args,
                                                   const std::string& log) {
     args.insert(args.begin(), (BinDir() / program).string());
     for (const std::string& a : DdsArgs(domain)) args.push_back(a);
@@ -185,18 +192,25 @@ TEST(Faults, LaunchRestartsAnAgentThatIsNeverHeard) {
   const std::filesystem::path marker = dir / "robot-2-was-silent";
   std::filesystem::remove(marker);
   // Robot 2's first process only sleeps; its second one is the real agent.
-  const auto wrapper = WriteFile(dir / "agent.sh", "#!/bin/sh\n"
-                                 "if [ \"$2\" = 2 ] && [ ! -e '" + marker.string() + "' ]; then\n"
-                                 "  touch '" + marker.string() + "'; exec sleep 600\n"
-                                 "fi\n"
-                                 "exec '" + (BinDir() / "umbra-agent").string() + "' \"$@\"\n");
+  const auto wrapper = WriteFile(dir / "agent.sh",
+                                 "#!/bin/sh\n"
+                                 "if [ \"$2\" = 2 ] && [ ! -e '" +
+                                     marker.string() +
+                                     "' ]; then\n"
+                                     "  touch '" +
+                                     marker.string() +
+                                     "'; exec sleep 600\n"
+                                     "fi\n"
+                                     "exec '" +
+                                     (BinDir() / "umbra-agent").string() + "' \"$@\"\n");
   std::filesystem::permissions(wrapper, std::filesystem::perms::owner_all);
   setenv("UMBRA_AGENT_BIN", wrapper.c_str(), 1);
   const std::string scenario_file = (SourceDir() / "scenarios/two-robots.yaml").string();
-  supervisor::ChildProcess launch({(BinDir() / "umbra").string(), "launch", scenario_file, "--out",
-                                   (dir / "run").string(), "--domain", "68", "--quiet", "--start-delay", "0.5",
-                                   "--restart-silent-after", "3", "--profiles", ProfilesFile()},
-                                  dir / "launch.log");
+  supervisor::ChildProcess launch(
+      {(BinDir() / "umbra").string(), "launch", scenario_file, "--out", (dir / "run").string(),
+       "--domain", "68", "--quiet", "--start-delay", "0.5", "--restart-silent-after", "3",
+       "--profiles", ProfilesFile()},
+      dir / "launch.log");
   const std::optional<int> status = launch.WaitFor(180s);
   unsetenv("UMBRA_AGENT_BIN");
   ASSERT_TRUE(status.has_value());
@@ -210,8 +224,11 @@ TEST(Faults, KilledSupervisorLeavesTheTeamRunningAndANewSuperviseTakesOver) {
   const std::filesystem::path dir = TestDir("supervisor");
   const auto scenario_file = WriteFile(dir / "team.yaml", kFourRobots);
   Crew crew(65, dir);
-  for (int id = 1; id <= 4; ++id) crew.agents.push_back(crew.Start("umbra-agent", {"--id", std::to_string(id)}, "agent-" + std::to_string(id)));
-  auto first = crew.Start("umbra", {"supervise", scenario_file.string(), "--quiet", "--hold", "1000"}, "supervise-1");
+  for (int id = 1; id <= 4; ++id)
+    crew.agents.push_back(
+        crew.Start("umbra-agent", {"--id", std::to_string(id)}, "agent-" + std::to_string(id)));
+  auto first = crew.Start(
+      "umbra", {"supervise", scenario_file.string(), "--quiet", "--hold", "1000"}, "supervise-1");
   // The supervise args go before the DDS flags: CLI11 takes them in any order.
   supervisor::TeamMonitor observer(Observer(65));
   ASSERT_TRUE(WaitUntil([&] { return observer.Agents().size() == 4; }, 30s)) << "logs in " << dir;
@@ -220,14 +237,19 @@ TEST(Faults, KilledSupervisorLeavesTheTeamRunningAndANewSuperviseTakesOver) {
   // Agents and bridge keep running on the last mission: their states keep coming.
   std::map<RobotId, std::uint64_t> seq_at_kill;
   for (const auto& [id, r] : observer.Agents()) seq_at_kill[id] = r.seq;
-  EXPECT_TRUE(WaitUntil([&] {
-    const auto agents = observer.Agents();
-    for (const auto& [id, seq] : seq_at_kill)
-      if (agents.at(id).seq < seq + 40) return false;
-    return true;
-  }, 20s)) << "the team stopped when its supervisor died";
-  auto second = crew.Start("umbra", {"supervise", scenario_file.string(), "--quiet", "--hold", "1",
-                                     "--out", (dir / "run").string()}, "supervise-2");
+  EXPECT_TRUE(WaitUntil(
+      [&] {
+        const auto agents = observer.Agents();
+        for (const auto& [id, seq] : seq_at_kill)
+          if (agents.at(id).seq < seq + 40) return false;
+        return true;
+      },
+      20s))
+      << "the team stopped when its supervisor died";
+  auto second = crew.Start("umbra",
+                           {"supervise", scenario_file.string(), "--quiet", "--hold", "1", "--out",
+                            (dir / "run").string()},
+                           "supervise-2");
   const std::optional<int> status = second->WaitFor(150s);
   ASSERT_TRUE(status.has_value());
   EXPECT_EQ(*status, 0) << ReadText(dir / "supervise-2.log");
@@ -244,9 +266,13 @@ TEST(Supervise, WatchTakesAnEditedScenarioFileAndSkipsABrokenOne) {
   const std::filesystem::path dir = TestDir("watch");
   const auto scenario_file = WriteFile(dir / "team.yaml", kFourRobots);
   Crew crew(178, dir);
-  for (int id = 1; id <= 4; ++id) crew.agents.push_back(crew.Start("umbra-agent", {"--id", std::to_string(id)}, "agent-" + std::to_string(id)));
-  auto supervise = crew.Start("umbra", {"supervise", scenario_file.string(), "--watch", "--quiet", "--hold", "1",
-                                        "--out", (dir / "run").string()}, "supervise");
+  for (int id = 1; id <= 4; ++id)
+    crew.agents.push_back(
+        crew.Start("umbra-agent", {"--id", std::to_string(id)}, "agent-" + std::to_string(id)));
+  auto supervise = crew.Start("umbra",
+                              {"supervise", scenario_file.string(), "--watch", "--quiet", "--hold",
+                               "1", "--out", (dir / "run").string()},
+                              "supervise");
   supervisor::TeamMonitor observer(Observer(178));
   const auto versions = [&] {
     std::set<std::uint32_t> seen;
@@ -258,13 +284,16 @@ TEST(Supervise, WatchTakesAnEditedScenarioFileAndSkipsABrokenOne) {
   std::string broken = kFourRobots;
   broken.replace(broken.find("k2: 1.0"), 7, "k2: -1.0");
   WriteFile(dir / "team.yaml", broken);
-  ASSERT_TRUE(WaitUntil([&] { return ReadText(dir / "supervise.log").find("was not taken") != std::string::npos; }, 30s));
+  ASSERT_TRUE(WaitUntil(
+      [&] { return ReadText(dir / "supervise.log").find("was not taken") != std::string::npos; },
+      30s));
   EXPECT_THAT(ReadText(dir / "supervise.log"), HasSubstr("k2"));
   EXPECT_EQ(versions(), std::set<std::uint32_t>{first}) << "a broken file was published";
   const Scenario original = ParseScenario(kFourRobots, "watch");
   const auto moved_m = [&] {
     double most = 0.0;
-    for (const auto& [id, r] : observer.Agents()) most = std::max(most, (r.position - original.robots[id.value() - 1].start).norm());
+    for (const auto& [id, r] : observer.Agents())
+      most = std::max(most, (r.position - original.robots[id.value() - 1].start).norm());
     return most;
   };
   ASSERT_TRUE(WaitUntil([&] { return moved_m() > 0.2; }, 30s)) << "the team did not start";
@@ -279,20 +308,25 @@ TEST(Supervise, WatchTakesAnEditedScenarioFileAndSkipsABrokenOne) {
   nlohmann::json summary;
   std::ifstream(dir / "run/summary.json") >> summary;
   ASSERT_EQ(summary["missions"].size(), 2u) << summary["missions"].dump();
-  const std::filesystem::path recorded = dir / "run" / summary["missions"][1]["file"].get<std::string>();
+  const std::filesystem::path recorded =
+      dir / "run" / summary["missions"][1]["file"].get<std::string>();
   const Scenario taken = ParseScenario(ReadText(recorded), "recorded");
   EXPECT_NEAR((taken.avoid.components.at(0).mean - Vec2(3.4, 3.3)).norm(), 0.0, 1e-12);
   double restarted_m = 0.0;  // the new mission starts where the robots were
-  for (std::size_t i = 0; i < 4; ++i) restarted_m = std::max(restarted_m, (taken.robots[i].start - original.robots[i].start).norm());
+  for (std::size_t i = 0; i < 4; ++i)
+    restarted_m = std::max(restarted_m, (taken.robots[i].start - original.robots[i].start).norm());
   EXPECT_GT(restarted_m, 0.2);
-  supervisor::ChildProcess simulate({(BinDir() / "umbra").string(), "simulate", recorded.string(), "--out",
-                                     (dir / "sim").string(), "--quiet"}, dir / "simulate.log");
+  supervisor::ChildProcess simulate({(BinDir() / "umbra").string(), "simulate", recorded.string(),
+                                     "--out", (dir / "sim").string(), "--quiet"},
+                                    dir / "simulate.log");
   ASSERT_EQ(simulate.WaitFor(60s), std::optional<int>(0)) << ReadText(dir / "simulate.log");
   nlohmann::json simulated;
   std::ifstream(dir / "sim/summary.json") >> simulated;
   std::vector<Vec2> team, reference;
-  for (const auto& a : summary["agents"]) team.emplace_back(a["final"][0].get<double>(), a["final"][1].get<double>());
-  for (const auto& a : simulated["agents"]) reference.emplace_back(a["final"][0].get<double>(), a["final"][1].get<double>());
+  for (const auto& a : summary["agents"])
+    team.emplace_back(a["final"][0].get<double>(), a["final"][1].get<double>());
+  for (const auto& a : simulated["agents"])
+    reference.emplace_back(a["final"][0].get<double>(), a["final"][1].get<double>());
   const double diameter_m = 6.0 * std::sqrt(2.0);
   EXPECT_LT(MatchedDistance(team, reference), 1e-3 * diameter_m);
 }
@@ -329,14 +363,19 @@ TEST(Faults, MisbehavingPeerSamplesAreIgnoredWithoutCrashOrNaN) {
   auto missions = rogue.CreateWriter<msg::Mission>();
   ASSERT_TRUE(states->WaitForReaders(4, 10000ms));
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  struct Bad { std::int32_t id; double x, y; std::uint64_t seq; std::uint32_t version; };
+  struct Bad {
+    std::int32_t id;
+    double x, y;
+    std::uint64_t seq;
+    std::uint32_t version;
+  };
   const std::vector<Bad> bad{
-      {2, nan, 1.0, 1u << 30, 7},        // NaN position
+      {2, nan, 1.0, 1u << 30, 7},  // NaN position
       {3, 1.0, std::numeric_limits<double>::infinity(), 1u << 30, 7},
-      {2, 5e7, 5e7, 1u << 30, 7},        // huge position
-      {1, 3.0, 3.0, 1u << 30, 7},        // claims agent 1's own id
-      {4, 3.0, 3.0, 1, 3},               // a mission version from the past
-      {3, 3.0, 3.0, 2, 7},               // an out-of-order sequence number
+      {2, 5e7, 5e7, 1u << 30, 7},  // huge position
+      {1, 3.0, 3.0, 1u << 30, 7},  // claims agent 1's own id
+      {4, 3.0, 3.0, 1, 3},         // a mission version from the past
+      {3, 3.0, 3.0, 2, 7},         // an out-of-order sequence number
   };
   // Rounds are paced by the team's own progress (every agent publishes two
   // more states between rounds): its readers keep the last sample per robot,
@@ -348,7 +387,8 @@ TEST(Faults, MisbehavingPeerSamplesAreIgnoredWithoutCrashOrNaN) {
   for (const auto& [id, writer_and_seq] : legit) real_seq[id] = writer_and_seq.second;
   const auto seqs = [&] {
     for (const auto& [id, r] : team.monitor().Agents()) {
-      if (legit.contains(id) && r.writer_guid == legit.at(id).first) real_seq[id] = std::max(real_seq[id], r.seq);
+      if (legit.contains(id) && r.writer_guid == legit.at(id).first)
+        real_seq[id] = std::max(real_seq[id], r.seq);
     }
     return real_seq;
   };
@@ -358,16 +398,21 @@ TEST(Faults, MisbehavingPeerSamplesAreIgnoredWithoutCrashOrNaN) {
     const auto agents = team.monitor().Agents();
     for (std::size_t i = 0; i < ids.size(); ++i) {
       const auto& r = agents.at(ids[i]);
-      if (r.writer_guid == legit.at(ids[i]).first) moved_m = std::max(moved_m, (r.position - before[i]).norm());
+      if (r.writer_guid == legit.at(ids[i]).first)
+        moved_m = std::max(moved_m, (r.position - before[i]).norm());
     }
   };
   for (int round = 0; round < 20; ++round) {
     const std::map<RobotId, std::uint64_t> at_round = seqs();
-    ASSERT_TRUE(WaitUntil([&] {
-      track_moves();
-      const auto now = seqs();
-      return std::all_of(ids.begin(), ids.end(), [&](RobotId id) { return now.at(id) >= at_round.at(id) + 2; });
-    }, 10s)) << "the team stopped publishing in round " << round;
+    ASSERT_TRUE(WaitUntil(
+        [&] {
+          track_moves();
+          const auto now = seqs();
+          return std::all_of(ids.begin(), ids.end(),
+                             [&](RobotId id) { return now.at(id) >= at_round.at(id) + 2; });
+        },
+        10s))
+        << "the team stopped publishing in round " << round;
     for (const Bad& b : bad) {
       msg::AgentState s;
       s.id(b.id);
@@ -383,16 +428,19 @@ TEST(Faults, MisbehavingPeerSamplesAreIgnoredWithoutCrashOrNaN) {
   // Every agent keeps running (its own writer's sequence goes on), keeps its
   // place during the attack and stays converged.
   for (const auto& [id, seq] : seqs()) legit.at(id).second = seq;
-  ASSERT_TRUE(WaitUntil([&] {
-    const auto agents = team.monitor().Agents();
-    bool all_went_on = true;
-    for (std::size_t i = 0; i < ids.size(); ++i) {
-      const auto& r = agents.at(ids[i]);
-      all_went_on = all_went_on && r.writer_guid == legit.at(ids[i]).first && r.seq >= legit.at(ids[i]).second + 40;
-    }
-    track_moves();
-    return all_went_on;
-  }, 20s));
+  ASSERT_TRUE(WaitUntil(
+      [&] {
+        const auto agents = team.monitor().Agents();
+        bool all_went_on = true;
+        for (std::size_t i = 0; i < ids.size(); ++i) {
+          const auto& r = agents.at(ids[i]);
+          all_went_on = all_went_on && r.writer_guid == legit.at(ids[i]).first &&
+                        r.seq >= legit.at(ids[i]).second + 40;
+        }
+        track_moves();
+        return all_went_on;
+      },
+      20s));
   // Plain DDS authenticates nobody: a forged in-region state is taken for a
   // period, until the real robot's next one (DDS Security binds ids).
   EXPECT_LT(moved_m, 5e-2) << "an agent was moved during the attack";
@@ -411,7 +459,8 @@ TEST(Faults, MisbehavingPeerSamplesAreIgnoredWithoutCrashOrNaN) {
   // below); best effort may still lose a few, hence the lower bounds of 1.
   std::map<int, nlohmann::json> rejected;
   for (RobotId id : ids) {
-    ASSERT_EQ(team.agent(id).Terminate(10s), 0) << "agent " << id.value() << " did not shut down cleanly";
+    ASSERT_EQ(team.agent(id).Terminate(10s), 0)
+        << "agent " << id.value() << " did not shut down cleanly";
     nlohmann::json stats;
     std::ifstream(team.StatsFile(id)) >> stats;
     rejected[id.value()] = stats.at("peer_rejections");
@@ -419,7 +468,8 @@ TEST(Faults, MisbehavingPeerSamplesAreIgnoredWithoutCrashOrNaN) {
   }
   for (int id : {1, 3, 4}) {
     EXPECT_GE(rejected[id]["own_id"].get<int>(), 1) << "agent " << id;
-    EXPECT_LE(rejected[id]["own_id"].get<int>(), 20) << "agent " << id << ": its own states counted";
+    EXPECT_LE(rejected[id]["own_id"].get<int>(), 20)
+        << "agent " << id << ": its own states counted";
   }
   EXPECT_EQ(rejected[2]["own_id"].get<int>(), 0) << "nobody forged robot 2 in range";
   for (int id : {1, 2, 3}) EXPECT_GE(rejected[id]["old_mission"].get<int>(), 1) << "agent " << id;
@@ -429,9 +479,11 @@ TEST(Faults, MisbehavingPeerSamplesAreIgnoredWithoutCrashOrNaN) {
   // 1 and 3 (19 each) are out of order, never the real robots' states, which
   // the rogue's seq 2^30 for robot 1 used to block until it timed out.
   for (const auto& [id, most] : std::map<int, int>{{1, 19}, {2, 38}, {3, 19}, {4, 38}}) {
-    EXPECT_LE(rejected[id]["out_of_order"].get<int>(), most) << "agent " << id << " refused real states";
+    EXPECT_LE(rejected[id]["out_of_order"].get<int>(), most)
+        << "agent " << id << " refused real states";
   }
-  for (int id : {1, 2, 3, 4}) EXPECT_LE(rejected[id]["not_finite"].get<int>(), 40) << "agent " << id;
+  for (int id : {1, 2, 3, 4})
+    EXPECT_LE(rejected[id]["not_finite"].get<int>(), 40) << "agent " << id;
 }
 
 }  // namespace

@@ -37,7 +37,7 @@ std::optional<int> ClaimedId(const std::filesystem::path& log) {
 }
 
 std::unique_ptr<supervisor::ChildProcess> StartAgentWithoutId(const std::filesystem::path& log,
-                                                               int domain = kDomain) {
+                                                              int domain = kDomain) {
   std::vector<std::string> args{(BinDir() / "umbra-agent").string()};
   for (const std::string& a : DdsArgs(domain)) args.push_back(a);
   return std::make_unique<supervisor::ChildProcess>(args, log);
@@ -113,7 +113,8 @@ TEST(IdClaim, RunningAgentsKeepTheirClaimsVisible) {
   const std::filesystem::path log_a = dir / "agent-a.log", log_b = dir / "agent-b.log";
   const auto a = StartAgentWithoutId(log_a, kNoSimDomain);
   const auto b = StartAgentWithoutId(log_b, kNoSimDomain);
-  ASSERT_TRUE(WaitUntil([&] { return AppStarted(log_a) && AppStarted(log_b); }, 60s)) << "logs in " << dir;
+  ASSERT_TRUE(WaitUntil([&] { return AppStarted(log_a) && AppStarted(log_b); }, 60s))
+      << "logs in " << dir;
   const std::optional<int> id_a = ClaimedId(log_a), id_b = ClaimedId(log_b);
   ASSERT_TRUE(id_a && id_b);
   EXPECT_NE(*id_a, *id_b);

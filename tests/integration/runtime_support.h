@@ -3,6 +3,7 @@
 #pragma once
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
@@ -11,7 +12,6 @@
 #include <memory>
 #include <string>
 #include <thread>
-#include <unistd.h>
 #include <vector>
 
 #include "umbra/core/scenario.h"
@@ -63,7 +63,9 @@ inline double MatchedDistance(std::vector<Vec2> a, std::vector<Vec2> b) {
 
 inline std::filesystem::path BinDir() { return UMBRA_BIN_DIR; }
 inline std::filesystem::path SourceDir() { return UMBRA_SOURCE_DIR; }
-inline std::string ProfilesFile() { return (SourceDir() / "transport/profiles/umbra_profiles.xml").string(); }
+inline std::string ProfilesFile() {
+  return (SourceDir() / "transport/profiles/umbra_profiles.xml").string();
+}
 
 /// Removes the directories TestDir made for a test once it has passed; a
 /// failed test keeps them, for its logs.
@@ -90,7 +92,8 @@ inline std::filesystem::path TestDir(const std::string& name) {
     return true;
   }();
   (void)cleaner_installed;
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("umbra-it-" + name + "-" + std::to_string(::getpid()));
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("umbra-it-" + name + "-" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   TestDirCleaner::Made().push_back(dir);
@@ -130,10 +133,11 @@ class ManualTeam {
   }
 
   void StartAgent(RobotId id) {
-    std::vector<std::string> args{(BinDir() / "umbra-agent").string(), "--id", id.ToString(), "--stats",
-                                  StatsFile(id).string()};
+    std::vector<std::string> args{(BinDir() / "umbra-agent").string(), "--id", id.ToString(),
+                                  "--stats", StatsFile(id).string()};
     for (const std::string& a : DdsArgs(domain_)) args.push_back(a);
-    agents_[id] = std::make_unique<supervisor::ChildProcess>(args, dir_ / ("agent-" + id.ToString() + ".log"));
+    agents_[id] = std::make_unique<supervisor::ChildProcess>(
+        args, dir_ / ("agent-" + id.ToString() + ".log"));
   }
 
   /// Starts the agents of `ids` and waits until exactly they are live and converged.
@@ -162,7 +166,9 @@ class ManualTeam {
   }
   supervisor::ChildProcess& agent(RobotId id) { return *agents_.at(id); }
   /// Where robot id's agent writes its stats when it stops (SIGTERM, SHUTDOWN).
-  std::filesystem::path StatsFile(RobotId id) const { return dir_ / ("agent-" + id.ToString() + ".stats.json"); }
+  std::filesystem::path StatsFile(RobotId id) const {
+    return dir_ / ("agent-" + id.ToString() + ".stats.json");
+  }
   supervisor::TeamMonitor& monitor() { return *monitor_; }
 
   /// Waits until exactly the agents `live` are live and all converged.
@@ -173,7 +179,8 @@ class ManualTeam {
           const double now_s = monitor_->NowS();
           for (RobotId id : live) {
             const auto it = agents.find(id);
-            if (it == agents.end() || !it->second.alive || now_s - it->second.heard_s > 1.0) return false;
+            if (it == agents.end() || !it->second.alive || now_s - it->second.heard_s > 1.0)
+              return false;
           }
           return supervisor::TeamConverged(agents, now_s, 1.0, version_, live.size());
         },

@@ -17,9 +17,6 @@ using namespace std::chrono_literals;
 // The acceptance bound: launch and simulate agree within 1e-3 of the diameter.
 constexpr double kAgreement = 1e-3;
 
-
-
-
 // Every robot of the configuration at a KKT point, with `slack` times the tolerance.
 bool IsKktPoint(const Scenario& scenario, const std::vector<Vec2>& x, double slack) {
   const CoverageProblem problem = MakeProblem(scenario);
@@ -34,7 +31,8 @@ bool IsKktPoint(const Scenario& scenario, const std::vector<Vec2>& x, double sla
 
 std::vector<Vec2> Simulate(const Scenario& scenario) {
   Simulation sim(scenario);
-  while (sim.time_s() < scenario.controller.max_time_s && sim.Step()) {}
+  while (sim.time_s() < scenario.controller.max_time_s && sim.Step()) {
+  }
   EXPECT_TRUE(sim.converged());
   return sim.positions();
 }
@@ -42,10 +40,10 @@ std::vector<Vec2> Simulate(const Scenario& scenario) {
 TEST(Runtime, LaunchReachesTheConfigurationOfSimulate) {
   const std::filesystem::path dir = TestDir("launch");
   const std::string scenario_file = (SourceDir() / "scenarios/two-robots.yaml").string();
-  supervisor::ChildProcess launch({(BinDir() / "umbra").string(), "launch", scenario_file, "--out",
-                                   (dir / "run").string(), "--domain", "61", "--quiet",
-                                   "--profiles", ProfilesFile()},
-                                  dir / "launch.log");
+  supervisor::ChildProcess launch(
+      {(BinDir() / "umbra").string(), "launch", scenario_file, "--out", (dir / "run").string(),
+       "--domain", "61", "--quiet", "--profiles", ProfilesFile()},
+      dir / "launch.log");
   const std::optional<int> status = launch.WaitFor(180s);
   ASSERT_TRUE(status.has_value()) << "umbra launch did not finish";
   ASSERT_EQ(*status, 0) << "see " << (dir / "launch.log");
@@ -68,7 +66,8 @@ TEST(Runtime, LaunchReachesTheConfigurationOfSimulate) {
   EXPECT_TRUE(IsKktPoint(scenario, launched, 10.0));
   EXPECT_TRUE(IsKktPoint(scenario, simulated, 1.0));
   RecordProperty("case", matched <= kAgreement * diameter
-                             ? (labelled <= kAgreement * diameter ? "same optimum" : "same optimum, relabelled")
+                             ? (labelled <= kAgreement * diameter ? "same optimum"
+                                                                  : "same optimum, relabelled")
                              : "another local optimum");
   EXPECT_LE(matched, kAgreement * diameter) << "launch and simulate picked different optima";
 }
@@ -87,14 +86,15 @@ TEST(Runtime, LaunchStopsAndSaysWhyWhenSomeoneElseShutsTheTeamDown) {
   const std::filesystem::path dir = TestDir("outside-stop");
   const std::string scenario_file = (SourceDir() / "scenarios/two-robots.yaml").string();
   // A hold longer than the budget: this run cannot end by converging.
-  supervisor::ChildProcess launch({(BinDir() / "umbra").string(), "launch", scenario_file, "--out",
-                                   (dir / "run").string(), "--domain", "166", "--quiet", "--hold", "1000",
-                                   "--profiles", ProfilesFile()},
-                                  dir / "launch.log");
+  supervisor::ChildProcess launch(
+      {(BinDir() / "umbra").string(), "launch", scenario_file, "--out", (dir / "run").string(),
+       "--domain", "166", "--quiet", "--hold", "1000", "--profiles", ProfilesFile()},
+      dir / "launch.log");
   ASSERT_TRUE(WaitUntil([&] { return LineCount(dir / "run/states.csv") > 10; }, 90s))
       << "the team never ran; see " << (dir / "launch.log");
-  supervisor::ChildProcess stop({(BinDir() / "umbra").string(), "stop", "--domain", "166", "--profiles", ProfilesFile()},
-                                dir / "stop.log");
+  supervisor::ChildProcess stop(
+      {(BinDir() / "umbra").string(), "stop", "--domain", "166", "--profiles", ProfilesFile()},
+      dir / "stop.log");
   ASSERT_EQ(stop.WaitFor(60s).value_or(-1), 0) << "see " << (dir / "stop.log");
   const std::optional<int> status = launch.WaitFor(60s);
   ASSERT_TRUE(status.has_value()) << "umbra launch ran on after its team was shut down";
@@ -103,7 +103,8 @@ TEST(Runtime, LaunchStopsAndSaysWhyWhenSomeoneElseShutsTheTeamDown) {
   std::ifstream(dir / "run/summary.json") >> summary;
   const std::string why = summary.value("stopped_because", "");
   // The bridge, or every agent, went (whichever heard the command first).
-  EXPECT_THAT(why, ::testing::AnyOf(::testing::HasSubstr("the bridge umbra-sim"), ::testing::HasSubstr("every agent")));
+  EXPECT_THAT(why, ::testing::AnyOf(::testing::HasSubstr("the bridge umbra-sim"),
+                                    ::testing::HasSubstr("every agent")));
   EXPECT_THAT(why, ::testing::HasSubstr("shutdown requested by writer"));
   EXPECT_LT(summary["time_s"].get<double>(), LoadScenario(scenario_file).controller.max_time_s);
   const auto text = [](const std::filesystem::path& file) {
@@ -116,12 +117,16 @@ TEST(Runtime, LaunchStopsAndSaysWhyWhenSomeoneElseShutsTheTeamDown) {
   // another writer.)
   const std::string from = "shutdown requested by writer ";
   ASSERT_NE(why.find(from), std::string::npos);
-  const std::string outsider = why.substr(why.find(from), why.find(' ', why.find(from) + from.size()) - why.find(from));
+  const std::string outsider =
+      why.substr(why.find(from), why.find(' ', why.find(from) + from.size()) - why.find(from));
   int reached = 0;
-  for (const auto& [name, log] : {std::pair{"umbra-sim", "sim.log"}, {"agent-1", "agent-1.log"}, {"agent-2", "agent-2.log"}}) {
+  for (const auto& [name, log] : {std::pair{"umbra-sim", "sim.log"},
+                                  {"agent-1", "agent-1.log"},
+                                  {"agent-2", "agent-2.log"}}) {
     if (text(dir / "run/logs" / log).find(outsider) == std::string::npos) continue;
     ++reached;
-    EXPECT_THAT(events, ::testing::HasSubstr(std::string(",exited,") + name + ",status 0 after a " + outsider));
+    EXPECT_THAT(events, ::testing::HasSubstr(std::string(",exited,") + name + ",status 0 after a " +
+                                             outsider));
   }
   EXPECT_GE(reached, 1);
 }
@@ -162,25 +167,31 @@ TEST(Runtime, ANewMissionVersionRedeploysARunningTeamAndAnOlderOneIsIgnored) {
   moved.avoid.components.front().weight = 1.0;
   moved.Validate();
   team.PublishMission(moved, 8);
-  ASSERT_TRUE(WaitUntil([&] {
-    for (const auto& [id, r] : team.monitor().Agents()) {
-      if (r.mission_version != 8) return false;
-    }
-    return true;
-  }, 20s)) << "not every agent adopted version 8";
+  ASSERT_TRUE(WaitUntil(
+      [&] {
+        for (const auto& [id, r] : team.monitor().Agents()) {
+          if (r.mission_version != 8) return false;
+        }
+        return true;
+      },
+      20s))
+      << "not every agent adopted version 8";
   ASSERT_TRUE(team.WaitConverged(all, 120s)) << "no convergence on version 8; logs in " << dir;
   const std::vector<Vec2> after = team.Positions(all);
   EXPECT_TRUE(IsKktPoint(moved, after, 10.0));
-  EXPECT_FALSE(IsKktPoint(scenario, after, 10.0)) << "the team still sits where the old mission wanted it";
+  EXPECT_FALSE(IsKktPoint(scenario, after, 10.0))
+      << "the team still sits where the old mission wanted it";
   EXPECT_GT(MatchedDistance(before, after), 0.3);
 
   team.PublishMission(scenario, 5);
-  const bool adopted_old = WaitUntil([&] {
-    for (const auto& [id, r] : team.monitor().Agents()) {
-      if (r.mission_version != 8) return true;
-    }
-    return false;
-  }, 3s);
+  const bool adopted_old = WaitUntil(
+      [&] {
+        for (const auto& [id, r] : team.monitor().Agents()) {
+          if (r.mission_version != 8) return true;
+        }
+        return false;
+      },
+      3s);
   EXPECT_FALSE(adopted_old) << "an agent went back to an older mission";
   EXPECT_LT(MatchedDistance(after, team.Positions(all)), 1e-2);
 }
@@ -207,9 +218,10 @@ TEST(Runtime, AgentStoppedWithSigtermLeavesAndNeighboursTakeOver) {
   for (std::size_t i = 0; i < 3; ++i) smaller.robots[i].start = at_leave[i];
   const std::vector<Vec2> simulated = Simulate(smaller);
   EXPECT_TRUE(IsKktPoint(smaller, simulated, 1.0));
-  RecordProperty("case", MatchedDistance(after, simulated) <= kAgreement * scenario.region.Diameter()
-                             ? "same optimum as simulate"
-                             : "another local optimum than simulate");
+  RecordProperty("case",
+                 MatchedDistance(after, simulated) <= kAgreement * scenario.region.Diameter()
+                     ? "same optimum as simulate"
+                     : "another local optimum than simulate");
   EXPECT_GT(MatchedDistance(at_leave, after), 0.05) << "the neighbours did not move into the gap";
 }
 

@@ -150,7 +150,8 @@ TEST_F(ReplayHtml, EachFrameSaysHowHardTheObserverSeesEachRobot) {
 
 TEST_F(ReplayHtml, PathsNoObserverSeesCarryNoShades) {
   ReplayInput input;
-  for (int k = 0; k <= 10; ++k) input.poses.push_back({0.1 * k, RobotId(4), Vec2(3.5, 0.5 + 0.2 * k)});
+  for (int k = 0; k <= 10; ++k)
+    input.poses.push_back({0.1 * k, RobotId(4), Vec2(3.5, 0.5 + 0.2 * k)});
   const nlohmann::json data = EmbeddedData(RenderReplay(scenario_, input, {}));
   EXPECT_TRUE(data["seen"].empty());
   EXPECT_EQ(data["seen_top"], 0.0);

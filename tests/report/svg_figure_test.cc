@@ -55,8 +55,9 @@ TEST_F(SvgFigure, DrawsRegionCellsTracksMarkersAndNumbers) {
 
 // Robot 3 passes over the observer at (1, 1); robot 7 stays far from it.
 TEST_F(SvgFigure, PathsAreShadedRedWhereTheObserverSeesThemWithALegend) {
-  const std::vector<RobotTrack> tracks{{RobotId(3), {Vec2(0.2, 0.2), Vec2(1.0, 1.0), Vec2(1.8, 1.8)}},
-                                       {RobotId(7), {Vec2(3.5, 0.5), Vec2(3.8, 2.5)}}};
+  const std::vector<RobotTrack> tracks{
+      {RobotId(3), {Vec2(0.2, 0.2), Vec2(1.0, 1.0), Vec2(1.8, 1.8)}},
+      {RobotId(7), {Vec2(3.5, 0.5), Vec2(3.8, 2.5)}}};
   const std::string svg = RenderFigure(scenario_, cells_, tracks, FigureOptions{});
   EXPECT_EQ(Count(svg, "class=\"track\""), 2);
   // Both segments of robot 3 touch the peak's neighbourhood, robot 7's none.

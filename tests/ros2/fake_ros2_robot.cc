@@ -51,7 +51,8 @@ class UmbraPoseListener {
  public:
   UmbraPoseListener(int domain, int id) : id_(id) {
     participant_ = dds_create_participant(domain, nullptr, nullptr);
-    const dds_entity_t topic = dds_create_topic(participant_, &umbra_msg_Pose_desc, "umbra_pose", nullptr, nullptr);
+    const dds_entity_t topic =
+        dds_create_topic(participant_, &umbra_msg_Pose_desc, "umbra_pose", nullptr, nullptr);
     dds_qos_t* qos = dds_create_qos();
     const std::string partition = "umbra_pose_" + std::to_string(id);
     dds_qset_partition1(qos, partition.c_str());
@@ -109,8 +110,10 @@ double UnixS() {
 class WireReport {
  public:
   WireReport(dds_entity_t participant, std::string prefix) : prefix_(std::move(prefix)) {
-    publications_ = dds_create_reader(participant, DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr);
-    participants_ = dds_create_reader(participant, DDS_BUILTIN_TOPIC_DCPSPARTICIPANT, nullptr, nullptr);
+    publications_ =
+        dds_create_reader(participant, DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr);
+    participants_ =
+        dds_create_reader(participant, DDS_BUILTIN_TOPIC_DCPSPARTICIPANT, nullptr, nullptr);
   }
   void Poll() {
     void* samples[8] = {};
@@ -119,8 +122,9 @@ class WireReport {
     for (int i = 0; i < n; ++i) {
       const auto* e = static_cast<const dds_builtintopic_endpoint_t*>(samples[i]);
       if (!infos[i].valid_data || std::string(e->topic_name).rfind(prefix_, 0) != 0) continue;
-      const std::string line = std::string("wire publication topic=") + e->topic_name + " type=" + e->type_name +
-                               " reliability=" + ReliabilityOf(e->qos) + " durability=" + DurabilityOf(e->qos);
+      const std::string line = std::string("wire publication topic=") + e->topic_name +
+                               " type=" + e->type_name + " reliability=" + ReliabilityOf(e->qos) +
+                               " durability=" + DurabilityOf(e->qos);
       if (seen_.insert(line).second) std::printf("%s\n", line.c_str());
     }
     if (n > 0) dds_return_loan(publications_, samples, n);
@@ -133,7 +137,8 @@ class WireReport {
         dds_free(data);
         continue;
       }
-      const std::string line = "wire participant user_data=" + std::string(static_cast<const char*>(data), size);
+      const std::string line =
+          "wire participant user_data=" + std::string(static_cast<const char*>(data), size);
       dds_free(data);
       if (seen_.insert(line).second) std::printf("%s\n", line.c_str());
     }
@@ -148,8 +153,8 @@ class WireReport {
 };
 
 struct Motion {
-  double x = 0, y = 0, yaw = 0;       // in the odometry frame
-  double vx = 0, vy = 0, wz = 0;      // the last Twist, body frame
+  double x = 0, y = 0, yaw = 0;   // in the odometry frame
+  double vx = 0, vy = 0, wz = 0;  // the last Twist, body frame
 };
 
 // The newest command, if one came: returns true and fills `m`.
@@ -175,9 +180,11 @@ bool TakeCommand(dds_entity_t reader, bool stamped, Motion* m) {
 void PublishPose(dds_entity_t writer, const Options& o, const Motion& m) {
   const auto since_epoch = std::chrono::system_clock::now().time_since_epoch();
   const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(since_epoch).count();
-  std_msgs_msg_dds__Header_ header{{static_cast<int32_t>(ns / 1000000000), static_cast<uint32_t>(ns % 1000000000)},
-                                   const_cast<char*>("odom")};
-  geometry_msgs_msg_dds__Pose_ pose{{m.x, m.y, 0.0}, {0.0, 0.0, std::sin(m.yaw / 2), std::cos(m.yaw / 2)}};
+  std_msgs_msg_dds__Header_ header{
+      {static_cast<int32_t>(ns / 1000000000), static_cast<uint32_t>(ns % 1000000000)},
+      const_cast<char*>("odom")};
+  geometry_msgs_msg_dds__Pose_ pose{{m.x, m.y, 0.0},
+                                    {0.0, 0.0, std::sin(m.yaw / 2), std::cos(m.yaw / 2)}};
   if (o.pose_stamped) {
     geometry_msgs_msg_dds__PoseStamped_ stamped{header, pose};
     dds_write(writer, &stamped);
@@ -204,12 +211,16 @@ int Run(const Options& o) {
   dds_qset_durability(qos, DDS_DURABILITY_VOLATILE);
   dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 10);
   const std::string base = "rt" + o.ros_namespace + "/";
-  const dds_entity_t cmd_topic = dds_create_topic(
-      participant, o.twist_stamped ? &geometry_msgs_msg_dds__TwistStamped__desc : &geometry_msgs_msg_dds__Twist__desc,
-      (base + "cmd_vel").c_str(), nullptr, nullptr);
-  const dds_entity_t pose_topic = dds_create_topic(
-      participant, o.pose_stamped ? &geometry_msgs_msg_dds__PoseStamped__desc : &nav_msgs_msg_dds__Odometry__desc,
-      (base + (o.pose_stamped ? "pose" : "odom")).c_str(), nullptr, nullptr);
+  const dds_entity_t cmd_topic =
+      dds_create_topic(participant,
+                       o.twist_stamped ? &geometry_msgs_msg_dds__TwistStamped__desc
+                                       : &geometry_msgs_msg_dds__Twist__desc,
+                       (base + "cmd_vel").c_str(), nullptr, nullptr);
+  const dds_entity_t pose_topic =
+      dds_create_topic(participant,
+                       o.pose_stamped ? &geometry_msgs_msg_dds__PoseStamped__desc
+                                      : &nav_msgs_msg_dds__Odometry__desc,
+                       (base + (o.pose_stamped ? "pose" : "odom")).c_str(), nullptr, nullptr);
   const dds_entity_t reader = dds_create_reader(participant, cmd_topic, qos, nullptr);
   const dds_entity_t writer = dds_create_writer(participant, pose_topic, qos, nullptr);
   dds_delete_qos(qos);
@@ -232,7 +243,8 @@ int Run(const Options& o) {
     const double t_s = NowS(epoch);
     if (TakeCommand(reader, o.twist_stamped, &m)) {
       const bool nonzero = m.vx != 0.0 || m.vy != 0.0 || m.wz != 0.0;
-      if (nonzero != moving) std::printf("%s unix_s=%.3f\n", nonzero ? "moving" : "stopped", UnixS());
+      if (nonzero != moving)
+        std::printf("%s unix_s=%.3f\n", nonzero ? "moving" : "stopped", UnixS());
       moving = nonzero;
     }
     const double c = std::cos(m.yaw), s = std::sin(m.yaw);
@@ -250,7 +262,8 @@ int Run(const Options& o) {
     wire.Poll();
     if (umbra) umbra->Poll();
     std::fflush(stdout);
-    next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(dt_s));
+    next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double>(dt_s));
     std::this_thread::sleep_until(next);  // the robot's own control period
   }
   std::printf("final x=%.6f y=%.6f yaw=%.6f\n", m.x, m.y, m.yaw);
@@ -267,9 +280,11 @@ int main(int argc, char** argv) {
   cli.add_option("--domain", o.domain, "ROS 2 domain id")->check(CLI::Range(0, 232));
   cli.add_option("--namespace", o.ros_namespace, "The robot's ROS namespace, e.g. /robot1");
   cli.add_option("--rate-hz", o.rate_hz, "Integration rate")->check(CLI::PositiveNumber);
-  cli.add_option("--odom-rate-hz", o.odom_rate_hz, "Pose publication rate")->check(CLI::PositiveNumber);
+  cli.add_option("--odom-rate-hz", o.odom_rate_hz, "Pose publication rate")
+      ->check(CLI::PositiveNumber);
   cli.add_flag("--holonomic", o.holonomic, "Take linear.y too (a holonomic base)");
-  cli.add_flag("--pose-stamped", o.pose_stamped, "Publish geometry_msgs/PoseStamped on `pose` instead of odom");
+  cli.add_flag("--pose-stamped", o.pose_stamped,
+               "Publish geometry_msgs/PoseStamped on `pose` instead of odom");
   cli.add_flag("--twist-stamped", o.twist_stamped, "Take geometry_msgs/TwistStamped on cmd_vel");
   cli.add_option("--umbra-domain", o.umbra_domain, "Also read Umbra's umbra_pose on this domain")
       ->check(CLI::Range(0, 232));

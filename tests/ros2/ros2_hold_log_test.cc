@@ -2,11 +2,11 @@
 // a driven robot and every new state at once; a hold that flips every
 // period (20 ms) costs a line a second, not fifty, and the line says where
 // the flipping left the robot.
-#include "umbra/ros2/hold_log.h"
-
 #include <gtest/gtest.h>
 
 #include <vector>
+
+#include "umbra/ros2/hold_log.h"
 
 namespace umbra::ros2 {
 namespace {
@@ -77,12 +77,14 @@ TEST(HoldLog, WhereTheFlippingLeftTheRobotIsToldWithinASecond) {
 
 TEST(HoldLog, HoldsBeforeTheFirstCommandAreNotNewsAndTheLineNamesTheReason) {
   HoldLog log;
-  const std::optional<HoldLog::Line> pose = log.OnChange(HoldReason::kNoPose, HoldReason::kNoCommand, 0.0);
+  const std::optional<HoldLog::Line> pose =
+      log.OnChange(HoldReason::kNoPose, HoldReason::kNoCommand, 0.0);
   ASSERT_TRUE(pose.has_value());
   EXPECT_FALSE(pose->news);
   EXPECT_EQ(FormatHoldLine(RobotId(3), *pose), "robot 3: zero Twist: no valid command (watchdog)");
   const HoldLog::Line summary{HoldReason::kStalePose, true, 4, 1.0};
-  EXPECT_EQ(FormatHoldLine(RobotId(3), summary), "robot 3: zero Twist: its pose stopped (4 changes in the last 1.0 s not shown)");
+  EXPECT_EQ(FormatHoldLine(RobotId(3), summary),
+            "robot 3: zero Twist: its pose stopped (4 changes in the last 1.0 s not shown)");
   EXPECT_EQ(FormatHoldLine(RobotId(2), {HoldReason::kNone, false, 0, 0.0}), "robot 2: driven");
 }
 

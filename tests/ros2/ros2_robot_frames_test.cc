@@ -1,12 +1,12 @@
 // Between a ROS 2 robot's own frames and Umbra's, checked against motion
 // integrated here: what the bridge reports and commands must be what a robot
 // that obeys the Twist does.
-#include "umbra/ros2/robot_frames.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
+
+#include "umbra/ros2/robot_frames.h"
 
 namespace umbra::ros2 {
 namespace {
@@ -60,7 +60,8 @@ TEST(RobotFrames, ReportedVelocityIsHowFastTheControlledPointMoves) {
   measured.yaw_rate_rps = twist.angular_z_rps;
   const double dt_s = 1e-6;
   const Vec2 before = ToMission(measured, frame, hw.model, hw.lookahead_m).position_m;
-  const Vec2 after = ToMission(Obey(measured, twist, dt_s), frame, hw.model, hw.lookahead_m).position_m;
+  const Vec2 after =
+      ToMission(Obey(measured, twist, dt_s), frame, hw.model, hw.lookahead_m).position_m;
   const Vec2 reported = *ToMission(measured, frame, hw.model, hw.lookahead_m).velocity_mps;
   EXPECT_NEAR(reported.x(), (after - before).x() / dt_s, 1e-6);
   EXPECT_NEAR(reported.y(), (after - before).y() / dt_s, 1e-6);
@@ -76,7 +77,8 @@ TEST(RobotFrames, AUnicycleObeyingTheTwistMovesItsPointAtTheCommandedVelocity) {
     const MissionPose pose = ToMission(measured, frame, hw.model, hw.lookahead_m);
     const BodyTwist twist = ToBodyTwist(u, pose.heading_rad, hw);
     EXPECT_EQ(twist.linear_y_mps, 0.0);  // a differential drive cannot go sideways
-    const Vec2 moved = ToMission(Obey(measured, twist, dt_s), frame, hw.model, hw.lookahead_m).position_m;
+    const Vec2 moved =
+        ToMission(Obey(measured, twist, dt_s), frame, hw.model, hw.lookahead_m).position_m;
     EXPECT_NEAR((moved - pose.position_m).x() / dt_s, u.x(), 1e-5) << u.transpose();
     EXPECT_NEAR((moved - pose.position_m).y() / dt_s, u.y(), 1e-5) << u.transpose();
   }
@@ -90,7 +92,8 @@ TEST(RobotFrames, WhereTheTurnRateBindsThePointStillMovesAlongTheCommand) {
   MeasuredPose measured;
   const double dt_s = 1e-6;
   const Vec2 start = ToMission(measured, {}, hw.model, hw.lookahead_m).position_m;
-  const Vec2 step = ToMission(Obey(measured, twist, dt_s), {}, hw.model, hw.lookahead_m).position_m - start;
+  const Vec2 step =
+      ToMission(Obey(measured, twist, dt_s), {}, hw.model, hw.lookahead_m).position_m - start;
   EXPECT_NEAR(step.x() / dt_s, 0.0, 1e-5);
   EXPECT_GT(step.y(), 0.0);
 }
@@ -105,7 +108,8 @@ TEST(RobotFrames, AHolonomicRobotTakesTheVelocityInItsBodyFrame) {
   const MissionPose pose = ToMission(measured, frame, hw.model, hw.lookahead_m);
   const BodyTwist twist = ToBodyTwist(u, pose.heading_rad, hw);
   EXPECT_EQ(twist.angular_z_rps, 0.0);
-  const Vec2 moved = ToMission(Obey(measured, twist, dt_s), frame, hw.model, hw.lookahead_m).position_m;
+  const Vec2 moved =
+      ToMission(Obey(measured, twist, dt_s), frame, hw.model, hw.lookahead_m).position_m;
   EXPECT_NEAR((moved - pose.position_m).x() / dt_s, u.x(), 1e-6);
   EXPECT_NEAR((moved - pose.position_m).y() / dt_s, u.y(), 1e-6);
 }

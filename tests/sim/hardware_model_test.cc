@@ -54,7 +54,8 @@ double Advance(HardwareModel* model, double t_s, double duration_s) {
 
 // Commands `velocity_mps` to robot `id` every 0.1 s (inside the watchdog) for
 // duration_s; returns the new clock.
-double Drive(HardwareModel* model, int id, const Vec2& velocity_mps, double t_s, double duration_s) {
+double Drive(HardwareModel* model, int id, const Vec2& velocity_mps, double t_s,
+             double duration_s) {
   const int periods = static_cast<int>(std::lround(duration_s / 0.1));
   for (int k = 0; k < periods; ++k) {
     model->OfferCommand(RobotId(id), velocity_mps, t_s);
@@ -116,7 +117,8 @@ TEST(HardwareModel, AUnicycleNeverTurnsFasterThanItsLimitWhateverItIsCommanded) 
     const double before_rad = Robot(model, 1).heading_rad;
     t_s += kDt_s;
     model.Step(t_s, kDt_s);
-    const double turn_rps = std::abs(std::remainder(Robot(model, 1).heading_rad - before_rad, 2 * M_PI)) / kDt_s;
+    const double turn_rps =
+        std::abs(std::remainder(Robot(model, 1).heading_rad - before_rad, 2 * M_PI)) / kDt_s;
     ASSERT_LE(turn_rps, 2.0 * (1 + 1e-12)) << "at step " << k;
     ASSERT_LE(Robot(model, 1).velocity.norm(), 1.0 + 1e-12) << "at step " << k;
     fastest_turn_rps = std::max(fastest_turn_rps, turn_rps);
@@ -155,7 +157,8 @@ TEST(HardwareModel, AccelerationLimitShapesAFreeStartAndStop) {
   for (int k = 1; k <= 50; ++k) {
     ASSERT_TRUE(model.OfferCommand(RobotId(3), Vec2(0.0, -1.0), t_s));
     t_s = Advance(&model, t_s, kDt_s);
-    EXPECT_NEAR(Robot(model, 3).velocity.norm(), std::min(1.0, 2.0 * k * kDt_s), 1e-12) << "step " << k;
+    EXPECT_NEAR(Robot(model, 3).velocity.norm(), std::min(1.0, 2.0 * k * kDt_s), 1e-12)
+        << "step " << k;
   }
   // 0.5 s to reach 1 m/s at 2 m/s²: travelled a·t²/2 = 0.25 m, give or take one step.
   EXPECT_NEAR(Robot(model, 3).position.y(), 8.0 - 0.25, 2.0 * kDt_s * 1.0);
@@ -171,7 +174,8 @@ TEST(HardwareModel, WatchdogZeroesASilentRobotAndDeceleratesIt) {
   EXPECT_EQ(Robot(model, 1).setpoint, Vec2::Zero());
   EXPECT_EQ(model.counters().watchdog_stops, 1u);
   const double speed_at_stop = Robot(model, 1).velocity.norm();
-  EXPECT_GT(speed_at_stop, 0.9) << "the watchdog stops the robot under the acceleration limit, not at once";
+  EXPECT_GT(speed_at_stop, 0.9)
+      << "the watchdog stops the robot under the acceleration limit, not at once";
   t_s = Advance(&model, t_s, 0.2);
   EXPECT_NEAR(Robot(model, 1).velocity.norm(), std::max(0.0, speed_at_stop - 2.0 * 0.2), 1e-9);
   Advance(&model, t_s, 1.0);
@@ -185,7 +189,8 @@ TEST(HardwareModel, ACommandStopsWhenItsValidityRunsOutBeforeTheWatchdog) {
   double t_s = Advance(&model, 0.0, 0.14);
   EXPECT_EQ(Robot(model, 2).setpoint, Vec2(0.0, 0.5));
   Advance(&model, t_s, 0.02);
-  EXPECT_EQ(Robot(model, 2).setpoint, Vec2::Zero()) << "expired at 0.15 s, well before cmd_timeout_s = 0.5 s";
+  EXPECT_EQ(Robot(model, 2).setpoint, Vec2::Zero())
+      << "expired at 0.15 s, well before cmd_timeout_s = 0.5 s";
 }
 
 TEST(HardwareModel, BodiesNeverLeaveTheRegionAndSlideAlongItsWalls) {
@@ -307,10 +312,11 @@ TEST(HardwareModel, ANewMissionKeepsPositionsAddsAndRemovesRobotsAndBringsBodies
   ASSERT_GT(moved.x(), 2.05);
 
   Scenario next = ThreeRobots();
-  next.region = ConvexPolygon::FromVertices({{0, 0}, {6, 0}, {6, 10}, {0, 10}});  // robot 2 at x = 8 is outside
-  next.robots.erase(next.robots.begin() + 2);                                  // robot 3 leaves
+  next.region = ConvexPolygon::FromVertices(
+      {{0, 0}, {6, 0}, {6, 10}, {0, 10}});     // robot 2 at x = 8 is outside
+  next.robots.erase(next.robots.begin() + 2);  // robot 3 leaves
   next.robots[1].start = Vec2(4, 4);
-  next.robots.push_back({RobotId(4), Vec2(1, 9), {}, 0.3});                       // robot 4 joins
+  next.robots.push_back({RobotId(4), Vec2(1, 9), {}, 0.3});  // robot 4 joins
   next.hardware.max_speed_mps = 0.25;
   next.Validate();
   model.ApplyMission(next);
@@ -334,7 +340,7 @@ TEST(HardwareModel, RestoresOnlyPositionsWhereTheBodyFits) {
   model.OfferCommand(RobotId(1), Vec2(1.0, 0.0), 0.0);
   Advance(&model, 0.0, 0.2);
   model.RestorePositions({{RobotId(1), Vec2(4, 4)},
-                          {RobotId(2), Vec2(9.9, 5)},   // its body would cross x = 10
+                          {RobotId(2), Vec2(9.9, 5)},  // its body would cross x = 10
                           {RobotId(3), Vec2(std::nan(""), 1)},
                           {RobotId(7), Vec2(5, 5)}});
   EXPECT_EQ(Robot(model, 1).position, Vec2(4, 4));

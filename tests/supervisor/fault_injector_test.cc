@@ -14,9 +14,9 @@
 namespace umbra::supervisor {
 namespace {
 
+using test::FakeFleet;
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;
-using test::FakeFleet;
 
 Fault Make(double at_s, FaultKind kind, int robot = 0) {
   Fault fault;
@@ -38,7 +38,9 @@ class FaultInjectorTest : public ::testing::Test {
 
   FakeFleet fleet_;
   std::vector<std::pair<double, double>> losses_sent_;
-  FaultInjector::SendLoss send_loss_ = [this](double cmd, double pose) { losses_sent_.emplace_back(cmd, pose); };
+  FaultInjector::SendLoss send_loss_ = [this](double cmd, double pose) {
+    losses_sent_.emplace_back(cmd, pose);
+  };
   std::filesystem::path events_path_ =
       test::EventsFile(::testing::UnitTest::GetInstance()->current_test_info()->name());
   report::CsvLog events_{events_path_, "t,event,target,detail"};
@@ -51,8 +53,9 @@ TEST_F(FaultInjectorTest, ExecutesEachFaultAtItsTimeOnItsTarget) {
   Fault loss = Make(4.0, FaultKind::kLoss);
   loss.cmd_loss = 0.3;
   loss.pose_loss = 0.1;
-  scenario.faults = {Make(1.0, FaultKind::kKill, 2), pause, Make(3.0, FaultKind::kRestart, 2), loss,
-                     Make(5.0, FaultKind::kKillSim), Make(6.0, FaultKind::kRestartSim)};
+  scenario.faults = {Make(1.0, FaultKind::kKill, 2),    pause,
+                     Make(3.0, FaultKind::kRestart, 2), loss,
+                     Make(5.0, FaultKind::kKillSim),    Make(6.0, FaultKind::kRestartSim)};
   scenario.Validate();
   FaultInjector injector(scenario, fleet_, send_loss_, events_, 1.0);
 
@@ -119,10 +122,13 @@ TEST_F(FaultInjectorTest, AFaultThatNeverBreaksConvergenceRecoversInZeroSecondsA
   FaultInjector injector(scenario, fleet_, send_loss_, events_, 2.0);
   Tick(&injector, 5.0, true);
   nlohmann::json report = injector.Report();
-  EXPECT_NEAR(report[0]["recovery_s"].get<double>(), 0.0, 1e-9) << "the loss never broke the streak";
-  EXPECT_TRUE(report[1]["recovered_at_s"].is_null()) << "a pause is settled only when it ends, at 6 s";
+  EXPECT_NEAR(report[0]["recovery_s"].get<double>(), 0.0, 1e-9)
+      << "the loss never broke the streak";
+  EXPECT_TRUE(report[1]["recovered_at_s"].is_null())
+      << "a pause is settled only when it ends, at 6 s";
   Tick(&injector, 7.9, true);
-  EXPECT_TRUE(injector.Report()[1]["recovered_at_s"].is_null()) << "held 1.9 s of 2 s after the pause";
+  EXPECT_TRUE(injector.Report()[1]["recovered_at_s"].is_null())
+      << "held 1.9 s of 2 s after the pause";
   Tick(&injector, 8.5, true);
   report = injector.Report();
   EXPECT_NEAR(report[1]["recovered_at_s"].get<double>(), 6.0, 1e-6);

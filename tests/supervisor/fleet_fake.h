@@ -16,7 +16,9 @@ namespace umbra::supervisor::test {
 
 class FakeFleet final : public FleetControl {
  public:
-  void SignalAgent(RobotId id, int signal) override { Record("signal " + id.ToString() + " " + std::to_string(signal)); }
+  void SignalAgent(RobotId id, int signal) override {
+    Record("signal " + id.ToString() + " " + std::to_string(signal));
+  }
   void TerminateAgent(RobotId id, std::chrono::milliseconds grace) override {
     Record("terminate " + id.ToString() + " " + std::to_string(grace.count()) + " ms");
   }
@@ -59,7 +61,8 @@ inline std::vector<std::string> DataLines(const std::filesystem::path& file) {
 
 /// A fresh file path for this test's events.csv.
 inline std::filesystem::path EventsFile(const std::string& test_name) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "umbra-supervisor-tests";
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / "umbra-supervisor-tests";
   std::filesystem::create_directories(dir);
   return dir / (test_name + "-" + std::to_string(::getpid()) + ".csv");
 }

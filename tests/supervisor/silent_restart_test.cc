@@ -10,16 +10,17 @@
 namespace umbra::supervisor {
 namespace {
 
+using test::FakeFleet;
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 using ::testing::IsEmpty;
-using test::FakeFleet;
 
 class SilentAgentRestarterTest : public ::testing::Test {
  protected:
   SilentAgentRestarter Make(const Scenario& scenario, double after_s, int max_restarts) {
     return SilentAgentRestarter(
-        scenario, fleet_, [this] { return heard_; }, events_, after_s, max_restarts, [this] { return clock_s_; });
+        scenario, fleet_, [this] { return heard_; }, events_, after_s, max_restarts,
+        [this] { return clock_s_; });
   }
   // Advances the fake clock to `t_s` in 0.5 s ticks and returns the calls made.
   std::vector<std::string> RunUntil(SilentAgentRestarter* restarter, double t_s) {
@@ -38,7 +39,8 @@ class SilentAgentRestarterTest : public ::testing::Test {
   report::CsvLog events_{events_path_, "t,event,target,detail"};
 };
 
-TEST_F(SilentAgentRestarterTest, RestartsOnlyAgentsNeverHeardAfterTheirGraceAndAtMostMaxRestartsTimes) {
+TEST_F(SilentAgentRestarterTest,
+       RestartsOnlyAgentsNeverHeardAfterTheirGraceAndAtMostMaxRestartsTimes) {
   Scenario scenario = test::FourRobots();
   scenario.Validate();
   SilentAgentRestarter restarter = Make(scenario, 10.0, 2);

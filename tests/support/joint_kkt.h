@@ -32,15 +32,15 @@ struct JointKkt {
 /// The finest units a robot is judged in, relative to its cluster's largest s.
 inline constexpr double kLeastScaleInCluster = 1e-5;
 
-inline JointKkt CheckJointKkt(const Scenario& scenario, const std::vector<Vec2>& x, double touching_m,
-                              double tolerance_m) {
+inline JointKkt CheckJointKkt(const Scenario& scenario, const std::vector<Vec2>& x,
+                              double touching_m, double tolerance_m) {
   const CoverageProblem problem = MakeProblem(scenario);
   const Evaluation e = Evaluate(problem, x);
   const std::size_t n = x.size();
   // The active constraints, written as a_k·x <= b: an edge of robot i, or a
   // pair (i, j). Robots joined by pairs form components, checked apart.
   struct Row {
-    int i, j;   // j < 0: an edge of i
+    int i, j;  // j < 0: an edge of i
     Vec2 normal;
   };
   std::vector<Row> rows;
@@ -52,9 +52,11 @@ inline JointKkt CheckJointKkt(const Scenario& scenario, const std::vector<Vec2>&
   };
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t k = 0; k < scenario.region.size(); ++k) {
-      const Vec2 a = scenario.region.vertex(k), b = scenario.region.vertex((k + 1) % scenario.region.size());
+      const Vec2 a = scenario.region.vertex(k),
+                 b = scenario.region.vertex((k + 1) % scenario.region.size());
       const Vec2 out = Vec2((b - a).y(), -(b - a).x()).normalized();
-      if (out.dot(a) - scenario.RadiusOf(i) - out.dot(x[i]) <= touching_m) rows.push_back({static_cast<int>(i), -1, out});
+      if (out.dot(a) - scenario.RadiusOf(i) - out.dot(x[i]) <= touching_m)
+        rows.push_back({static_cast<int>(i), -1, out});
     }
     for (std::size_t j = i + 1; j < n; ++j) {
       const double radii = scenario.RadiusOf(i) + scenario.RadiusOf(j);
@@ -75,7 +77,9 @@ inline JointKkt CheckJointKkt(const Scenario& scenario, const std::vector<Vec2>&
     for (std::size_t r = 0; r < rows.size(); ++r) {
       if (root(rows[r].i) == static_cast<int>(c)) used_rows.push_back(static_cast<int>(r));
     }
-    const auto slot = [&robots](int i) { return static_cast<int>(std::find(robots.begin(), robots.end(), i) - robots.begin()); };
+    const auto slot = [&robots](int i) {
+      return static_cast<int>(std::find(robots.begin(), robots.end(), i) - robots.begin());
+    };
     const int m = static_cast<int>(robots.size()), k = static_cast<int>(used_rows.size());
     Eigen::VectorXd g(2 * m);
     std::vector<double> scale(m);

@@ -1,10 +1,10 @@
 // Umbra's content filter class on real serialized samples (no participant).
 #include "field_filter.h"
 
-#include <fastdds/dds/core/LoanableSequence.hpp>
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <fastdds/dds/core/LoanableSequence.hpp>
 #include <string>
 #include <thread>
 #include <vector>
@@ -40,19 +40,22 @@ SerializedPayload_t State(double x, double y) {
 class FieldFilterTest : public ::testing::Test {
  protected:
   ~FieldFilterTest() override {
-    if (filter_ != nullptr) FieldFilterFactory::Instance().delete_content_filter(kFieldFilterClass, filter_);
+    if (filter_ != nullptr)
+      FieldFilterFactory::Instance().delete_content_filter(kFieldFilterClass, filter_);
   }
-  ReturnCode_t Create(const char* type, const char* expression, std::vector<const char*> parameters) {
+  ReturnCode_t Create(const char* type, const char* expression,
+                      std::vector<const char*> parameters) {
     using Seq = dds::LoanableSequence<const char*>;
     const auto n = static_cast<Seq::size_type>(parameters.size());
     Seq seq(n);
     seq.length(n);
     for (Seq::size_type i = 0; i < n; ++i) seq[i] = parameters[static_cast<std::size_t>(i)];
-    return FieldFilterFactory::Instance().create_content_filter(kFieldFilterClass, type, nullptr, expression, seq,
-                                                                filter_);
+    return FieldFilterFactory::Instance().create_content_filter(kFieldFilterClass, type, nullptr,
+                                                                expression, seq, filter_);
   }
   bool Passes(const SerializedPayload_t& payload) const {
-    return filter_->evaluate(payload, dds::IContentFilter::FilterSampleInfo{}, eprosima::fastrtps::rtps::GUID_t{});
+    return filter_->evaluate(payload, dds::IContentFilter::FilterSampleInfo{},
+                             eprosima::fastrtps::rtps::GUID_t{});
   }
   dds::IContentFilter* filter_ = nullptr;
 };
@@ -65,7 +68,8 @@ TEST_F(FieldFilterTest, BoxKeepsStatesInsideItBoundariesIncluded) {
   EXPECT_FALSE(Passes(State(2.000001, 1.0)));
   EXPECT_FALSE(Passes(State(0.0, -0.1)));
   // New parameters (a null expression: same filter) move the box.
-  ASSERT_EQ(Create("umbra::msg::AgentState", nullptr, {"10", "20", "10", "20"}), ReturnCode_t::RETCODE_OK);
+  ASSERT_EQ(Create("umbra::msg::AgentState", nullptr, {"10", "20", "10", "20"}),
+            ReturnCode_t::RETCODE_OK);
   EXPECT_FALSE(Passes(State(0.0, 1.0)));
   EXPECT_TRUE(Passes(State(15.0, 12.0)));
 }
@@ -84,10 +88,15 @@ TEST_F(FieldFilterTest, RejectsBadParametersAndKeepsTheOldOnes) {
   EXPECT_EQ(Create("umbra::msg::AgentState", kBoxFilterExpression, {"0", "1", "0"}),
             ReturnCode_t::RETCODE_BAD_PARAMETER);
   EXPECT_EQ(filter_, nullptr);
-  ASSERT_EQ(Create("umbra::msg::AgentState", kBoxFilterExpression, {"0", "1", "0", "1"}), ReturnCode_t::RETCODE_OK);
-  for (const std::vector<const char*>& bad : std::vector<std::vector<const char*>>{
-           {"0", "1", "0", "one"}, {"2", "1", "0", "1"}, {"0", "1", "0", "inf"}, {"0", "1", "", "1"}}) {
-    EXPECT_EQ(Create("umbra::msg::AgentState", nullptr, bad), ReturnCode_t::RETCODE_BAD_PARAMETER) << bad[3];
+  ASSERT_EQ(Create("umbra::msg::AgentState", kBoxFilterExpression, {"0", "1", "0", "1"}),
+            ReturnCode_t::RETCODE_OK);
+  for (const std::vector<const char*>& bad :
+       std::vector<std::vector<const char*>>{{"0", "1", "0", "one"},
+                                             {"2", "1", "0", "1"},
+                                             {"0", "1", "0", "inf"},
+                                             {"0", "1", "", "1"}}) {
+    EXPECT_EQ(Create("umbra::msg::AgentState", nullptr, bad), ReturnCode_t::RETCODE_BAD_PARAMETER)
+        << bad[3];
   }
   EXPECT_TRUE(Passes(State(0.5, 0.5)));  // the box is still [0, 1]²
   EXPECT_EQ(Create("umbra::msg::Pose", kBoxFilterExpression, {"0", "1", "0", "1"}),
@@ -98,7 +107,8 @@ TEST_F(FieldFilterTest, RejectsBadParametersAndKeepsTheOldOnes) {
 }
 
 TEST_F(FieldFilterTest, ShortPayloadsPassToTheReadersValidation) {
-  ASSERT_EQ(Create("umbra::msg::AgentState", kBoxFilterExpression, {"0", "1", "0", "1"}), ReturnCode_t::RETCODE_OK);
+  ASSERT_EQ(Create("umbra::msg::AgentState", kBoxFilterExpression, {"0", "1", "0", "1"}),
+            ReturnCode_t::RETCODE_OK);
   SerializedPayload_t tiny(8);
   tiny.length = 8;
   EXPECT_TRUE(Passes(tiny));
@@ -106,7 +116,8 @@ TEST_F(FieldFilterTest, ShortPayloadsPassToTheReadersValidation) {
 
 // Fast DDS re-parameterises a filter while its receive threads evaluate it.
 TEST_F(FieldFilterTest, ReparameterisingWhileEvaluatingIsSafe) {
-  ASSERT_EQ(Create("umbra::msg::AgentState", kBoxFilterExpression, {"0", "1", "0", "1"}), ReturnCode_t::RETCODE_OK);
+  ASSERT_EQ(Create("umbra::msg::AgentState", kBoxFilterExpression, {"0", "1", "0", "1"}),
+            ReturnCode_t::RETCODE_OK);
   const SerializedPayload_t inside_both = State(0.5, 0.5);
   std::atomic<bool> done{false};
   std::atomic<long> wrong{0};

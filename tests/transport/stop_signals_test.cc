@@ -1,5 +1,8 @@
 // StopTarget: stop signals reach what is running, and never what is gone.
+#include "umbra/transport/stop_signals.h"
+
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <chrono>
@@ -8,9 +11,6 @@
 #include <memory>
 #include <mutex>
 #include <thread>
-#include <unistd.h>
-
-#include "umbra/transport/stop_signals.h"
 
 namespace umbra::transport {
 namespace {
@@ -44,7 +44,8 @@ TEST(StopSignals, ASignalReachesALiveTargetWithItsNumber) {
   WatchStopSignals();
   std::atomic<int> got{0};
   Flag called;
-  std::atomic<bool> armed{false};  // calls from the constructor (an earlier test's signal) do not count
+  std::atomic<bool> armed{
+      false};  // calls from the constructor (an earlier test's signal) do not count
   const StopTarget target([&](int signal) {
     if (!armed) return;
     got = signal;

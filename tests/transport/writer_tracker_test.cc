@@ -92,8 +92,10 @@ TEST(GuidString, PrintsEveryGuidAsFastDdsDoes) {
   std::vector<GUID_t> guids{GUID_t::unknown()};
   for (int n = 0; n < 2000; ++n) {
     GUID_t guid;
-    for (auto& byte : guid.guidPrefix.value) byte = static_cast<unsigned char>(rng() % (n % 3 == 0 ? 16 : 256));
-    for (auto& byte : guid.entityId.value) byte = static_cast<unsigned char>(rng() % (n % 2 == 0 ? 16 : 256));
+    for (auto& byte : guid.guidPrefix.value)
+      byte = static_cast<unsigned char>(rng() % (n % 3 == 0 ? 16 : 256));
+    for (auto& byte : guid.entityId.value)
+      byte = static_cast<unsigned char>(rng() % (n % 2 == 0 ? 16 : 256));
     guids.push_back(guid);
   }
   for (const GUID_t& guid : guids) {

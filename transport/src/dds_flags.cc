@@ -1,8 +1,8 @@
 #include "umbra/transport/dds_flags.h"
 
-#include "umbra/security/keystore.h"
-
 #include <cstdlib>
+
+#include "umbra/security/keystore.h"
 
 namespace umbra::transport {
 
@@ -11,8 +11,9 @@ void DdsFlags::AddTo(CLI::App& command) {
   command.add_option("--transport", transport,
                      "local (loopback + shared memory, default) or network, or a profile name");
   command.add_option("--profiles", profiles, "Fast DDS XML profiles file");
-  command.add_option("--secure", secure,
-                     "DDS Security: a keystore or bundle of `umbra keys` (default: env UMBRA_SECURE, else plain)");
+  command.add_option(
+      "--secure", secure,
+      "DDS Security: a keystore or bundle of `umbra keys` (default: env UMBRA_SECURE, else plain)");
 }
 
 std::optional<std::filesystem::path> DdsFlags::SecureDir() const {
@@ -22,7 +23,8 @@ std::optional<std::filesystem::path> DdsFlags::SecureDir() const {
   return std::nullopt;
 }
 
-ParticipantOptions DdsFlags::Resolve(const std::string& participant_name, const security::IdentityName& identity) const {
+ParticipantOptions DdsFlags::Resolve(const std::string& participant_name,
+                                     const security::IdentityName& identity) const {
   ParticipantOptions options;
   options.domain_id = ResolveDomainId(domain);
   options.name = participant_name;
@@ -33,7 +35,8 @@ ParticipantOptions DdsFlags::Resolve(const std::string& participant_name, const 
   if (options.secure_dir) {
     const auto problems = security::CheckIdentity(*options.secure_dir, identity);
     if (!problems.empty()) {
-      std::string what = "identity " + identity.ToString() + " in " + options.secure_dir->string() + " is not usable:";
+      std::string what = "identity " + identity.ToString() + " in " + options.secure_dir->string() +
+                         " is not usable:";
       for (const auto& p : problems) what += "\n  " + p.file.string() + ": " + p.what;
       throw std::runtime_error(what);
     }

@@ -59,7 +59,8 @@ class BoxFilter final : public dds::IContentFilter {
     lo_x_ = *lo_x, hi_x_ = *hi_x, lo_y_ = *lo_y, hi_y_ = *hi_y;
     return true;
   }
-  bool evaluate(const SerializedPayload& payload, const FilterSampleInfo&, const GUID_t&) const override {
+  bool evaluate(const SerializedPayload& payload, const FilterSampleInfo&,
+                const GUID_t&) const override {
     const auto x = Read<double>(payload, kXOffset);
     const auto y = Read<double>(payload, kYOffset);
     if (!x || !y) return true;  // let the reader's validation reject it
@@ -82,7 +83,8 @@ class IdFilter final : public dds::IContentFilter {
     id_ = static_cast<std::int32_t>(id);
     return true;
   }
-  bool evaluate(const SerializedPayload& payload, const FilterSampleInfo&, const GUID_t&) const override {
+  bool evaluate(const SerializedPayload& payload, const FilterSampleInfo&,
+                const GUID_t&) const override {
     const auto id = Read<std::int32_t>(payload, kIdOffset);
     return !id || *id == id_.load();
   }
@@ -102,7 +104,8 @@ void DeleteFilter(dds::IContentFilter* filter) {
 
 // Reuses `instance` if it is a Filter, else makes one; sets its parameters.
 template <class Filter>
-ReturnCode_t Configure(const dds::IContentFilterFactory::ParameterSeq& parameters, dds::IContentFilter*& instance) {
+ReturnCode_t Configure(const dds::IContentFilterFactory::ParameterSeq& parameters,
+                       dds::IContentFilter*& instance) {
   auto* existing = dynamic_cast<Filter*>(instance);
   auto* filter = existing != nullptr ? existing : new Filter;
   if (!filter->Set(parameters)) {
@@ -127,17 +130,21 @@ FieldFilterFactory& FieldFilterFactory::Instance() {
   return factory;
 }
 
-ReturnCode_t FieldFilterFactory::create_content_filter(const char* /*filter_class_name*/, const char* type_name,
+ReturnCode_t FieldFilterFactory::create_content_filter(const char* /*filter_class_name*/,
+                                                       const char* type_name,
                                                        const dds::TopicDataType* /*data_type*/,
                                                        const char* filter_expression,
                                                        const ParameterSeq& filter_parameters,
                                                        dds::IContentFilter*& filter_instance) {
   // A null expression keeps the filter's own (a change of parameters only).
-  const bool box = filter_expression != nullptr ? std::strcmp(filter_expression, kBoxFilterExpression) == 0
-                                                : dynamic_cast<BoxFilter*>(filter_instance) != nullptr;
-  const bool id = !box && (filter_expression != nullptr ? std::strcmp(filter_expression, kIdFilterExpression) == 0
-                                                        : dynamic_cast<IdFilter*>(filter_instance) != nullptr);
-  if (box && std::strcmp(type_name, "umbra::msg::AgentState") != 0) return ReturnCode_t::RETCODE_BAD_PARAMETER;
+  const bool box = filter_expression != nullptr
+                       ? std::strcmp(filter_expression, kBoxFilterExpression) == 0
+                       : dynamic_cast<BoxFilter*>(filter_instance) != nullptr;
+  const bool id = !box && (filter_expression != nullptr
+                               ? std::strcmp(filter_expression, kIdFilterExpression) == 0
+                               : dynamic_cast<IdFilter*>(filter_instance) != nullptr);
+  if (box && std::strcmp(type_name, "umbra::msg::AgentState") != 0)
+    return ReturnCode_t::RETCODE_BAD_PARAMETER;
   if (box) return Configure<BoxFilter>(filter_parameters, filter_instance);
   if (id) return Configure<IdFilter>(filter_parameters, filter_instance);
   return ReturnCode_t::RETCODE_BAD_PARAMETER;

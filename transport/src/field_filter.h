@@ -3,7 +3,6 @@
 #pragma once
 
 #include <fastdds/dds/topic/IContentFilterFactory.hpp>
-
 #include <string>
 
 namespace umbra::transport::internal {
@@ -20,12 +19,14 @@ bool IsFieldFilterExpression(const std::string& expression);
 /// crashed agents that way), so these filters guard their parameters.
 class FieldFilterFactory final : public eprosima::fastdds::dds::IContentFilterFactory {
  public:
-  ReturnCode_t create_content_filter(const char* filter_class_name, const char* type_name,
-                                     const eprosima::fastdds::dds::TopicDataType* data_type,
-                                     const char* filter_expression, const ParameterSeq& filter_parameters,
-                                     eprosima::fastdds::dds::IContentFilter*& filter_instance) override;
-  ReturnCode_t delete_content_filter(const char* filter_class_name,
-                                     eprosima::fastdds::dds::IContentFilter* filter_instance) override;
+  ReturnCode_t create_content_filter(
+      const char* filter_class_name, const char* type_name,
+      const eprosima::fastdds::dds::TopicDataType* data_type, const char* filter_expression,
+      const ParameterSeq& filter_parameters,
+      eprosima::fastdds::dds::IContentFilter*& filter_instance) override;
+  ReturnCode_t delete_content_filter(
+      const char* filter_class_name,
+      eprosima::fastdds::dds::IContentFilter* filter_instance) override;
 
   /// The factory every participant registers (stateless, lives forever).
   static FieldFilterFactory& Instance();

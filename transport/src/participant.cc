@@ -44,7 +44,8 @@ bool Participant::WaitForPeers(std::size_t count, std::chrono::milliseconds time
   return core_->WaitForPeers(count, timeout);
 }
 
-std::optional<Partitions> Participant::RemoteWriterPartitions(const std::string& writer_guid) const {
+std::optional<Partitions> Participant::RemoteWriterPartitions(
+    const std::string& writer_guid) const {
   return core_->RemoteWriterPartitions(writer_guid);
 }
 
@@ -57,14 +58,14 @@ template <class Msg>
 std::unique_ptr<Reader<Msg>> Participant::CreateReader(ReaderCallbacks<Msg> callbacks,
                                                        const ContentFilter* filter,
                                                        const Partitions& partitions) {
-  return std::make_unique<internal::DdsReader<Msg>>(core_, std::move(callbacks), filter, partitions);
+  return std::make_unique<internal::DdsReader<Msg>>(core_, std::move(callbacks), filter,
+                                                    partitions);
 }
 
-#define UMBRA_TRANSPORT_DEFINE_ENDPOINTS(Msg)                                                \
-  template std::unique_ptr<Writer<Msg>> Participant::CreateWriter<Msg>(const Partitions&);   \
-  template std::unique_ptr<Reader<Msg>> Participant::CreateReader<Msg>(ReaderCallbacks<Msg>, \
-                                                                       const ContentFilter*, \
-                                                                       const Partitions&);
+#define UMBRA_TRANSPORT_DEFINE_ENDPOINTS(Msg)                                              \
+  template std::unique_ptr<Writer<Msg>> Participant::CreateWriter<Msg>(const Partitions&); \
+  template std::unique_ptr<Reader<Msg>> Participant::CreateReader<Msg>(                    \
+      ReaderCallbacks<Msg>, const ContentFilter*, const Partitions&);
 UMBRA_TRANSPORT_DEFINE_ENDPOINTS(msg::Mission)
 UMBRA_TRANSPORT_DEFINE_ENDPOINTS(msg::AgentState)
 UMBRA_TRANSPORT_DEFINE_ENDPOINTS(msg::VelocityCommand)

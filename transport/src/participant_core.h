@@ -2,11 +2,12 @@
 // so that they can outlive the Participant object safely.
 #pragma once
 
+#include <fastdds/rtps/writer/WriterDiscoveryInfo.h>
+
 #include <chrono>
 #include <condition_variable>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
-#include <fastdds/rtps/writer/WriterDiscoveryInfo.h>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
@@ -35,7 +36,8 @@ inline constexpr int kMaxInstances = 4096;
 
 /// DataWriter/DataReader QoS for a topic (topics.h) and liveliness lease;
 /// `writer_side_filters`: the writer evaluates its readers' content filters.
-dds::DataWriterQos MakeWriterQos(const TopicQos& topic, double lease_s, bool writer_side_filters = true);
+dds::DataWriterQos MakeWriterQos(const TopicQos& topic, double lease_s,
+                                 bool writer_side_filters = true);
 dds::DataReaderQos MakeReaderQos(const TopicQos& topic, double lease_s);
 
 class ParticipantCore : private dds::DomainParticipantListener {

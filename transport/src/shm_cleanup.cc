@@ -34,7 +34,8 @@ ShmCleanReport CleanZombieShmFiles(const std::filesystem::path& dir) {
   ShmCleanReport report;
   std::error_code error;
   std::vector<std::filesystem::path> files;
-  for (const auto& entry : std::filesystem::directory_iterator(dir, error)) files.push_back(entry.path());
+  for (const auto& entry : std::filesystem::directory_iterator(dir, error))
+    files.push_back(entry.path());
   for (const std::filesystem::path& file : files) {
     const std::string name = file.filename().string();
     const bool segment = std::regex_match(name, kSegmentLock);

@@ -28,7 +28,9 @@ class LoopStats {
   void RecordSampleRejected() { ++samples_rejected_; }
   /// A peer's AgentState the peer table refused, by reason (never kNone);
   /// kOwnId only for states from another participant.
-  void RecordPeerRejection(PeerRejection reason) { ++peer_rejections_[static_cast<std::size_t>(reason)]; }
+  void RecordPeerRejection(PeerRejection reason) {
+    ++peer_rejections_[static_cast<std::size_t>(reason)];
+  }
   /// When the agent had heard every robot of its mission, s since it started.
   void RecordTeamHeard(double since_start_s) { team_heard_s_ = since_start_s; }
   /// The start-up hold ended at now_s (monotonic): the team runs. Later calls

@@ -25,10 +25,10 @@ struct PeerEntry {
   Vec2 position = Vec2::Zero();  ///< m
   std::uint64_t seq = 0;
   std::uint32_t mission_version = 0;
-  double heard_s = 0.0;          ///< local monotonic time of reception
+  double heard_s = 0.0;  ///< local monotonic time of reception
   bool converged = false;
   PeerMotion motion;
-  std::string writer;            ///< the DataWriter it came from
+  std::string writer;  ///< the DataWriter it came from
 };
 
 /// One AgentState as received.

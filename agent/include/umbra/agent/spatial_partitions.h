@@ -44,7 +44,8 @@ class SpatialPartitions {
   /// `top_speed_mps` (> 0) is the fastest robot of the mission. Names carry
   /// the grid (side and origin, mm), not the mission version: a new version
   /// of the same mission keeps every name, so nothing is rediscovered.
-  SpatialPartitions(const TileGrid& grid, double top_speed_mps, const SpatialPartitionsOptions& options = {});
+  SpatialPartitions(const TileGrid& grid, double top_speed_mps,
+                    const SpatialPartitionsOptions& options = {});
 
   /// The partition of a writer now at `position`: a new name when it left its
   /// tile (by more than the hysteresis), nullopt when it stays.

@@ -49,7 +49,7 @@ struct OwnMotion {
 };
 
 struct SafetyOptions {
-  double max_accel_mps2 = 2.0;   ///< the bridge's acceleration limit (> 0)
+  double max_accel_mps2 = 2.0;  ///< the bridge's acceleration limit (> 0)
   /// How long a command acts at most before the bridge stops the robot: its
   /// valid_for_s, s (> 0).
   double command_valid_s = 0.125;
@@ -74,7 +74,8 @@ double ClosingRate_per_s(double delay_s);
 /// The velocity closest to `desired_mps` that obeys every neighbour's bound
 /// (robots with r + r_j = 0 are ignored); zero when the bounds contradict
 /// each other (staying still is always safe). Preconditions: options valid.
-SafeVelocity LimitApproach(const OwnMotion& self, const Vec2& desired_mps, std::span<const NeighbourMotion> neighbours,
+SafeVelocity LimitApproach(const OwnMotion& self, const Vec2& desired_mps,
+                           std::span<const NeighbourMotion> neighbours,
                            const SafetyOptions& options);
 
 /// For a robot alone whose bounds turn `wanted_mps` (its projected gradient)
@@ -84,8 +85,8 @@ SafeVelocity LimitApproach(const OwnMotion& self, const Vec2& desired_mps, std::
 /// leaves as it is, or zero. A share of the projected gradient raises H, and
 /// such a robot slides on at a safe speed instead of freezing short of the
 /// neighbour (docs/paper.md). Preconditions: as LimitApproach.
-Vec2 LargestSafeShare(const OwnMotion& self, const Vec2& wanted_mps, std::span<const NeighbourMotion> neighbours,
-                      const SafetyOptions& options);
+Vec2 LargestSafeShare(const OwnMotion& self, const Vec2& wanted_mps,
+                      std::span<const NeighbourMotion> neighbours, const SafetyOptions& options);
 
 /// How long a command is valid at the bridge: 2.5 control periods (one lost
 /// command is bridged, two stop the robot), at most the watchdog's timeout;

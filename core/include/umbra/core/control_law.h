@@ -16,8 +16,8 @@ namespace umbra {
 
 /// What a robot decides.
 struct AgentControl {
-  Projection projection;          ///< d_i, active edges and their λ, KKT flag
-  double gradient_scale = 0.0;    ///< 2(k1·A1 + k2·A2), gradient units per metre
+  Projection projection;        ///< d_i, active edges and their λ, KKT flag
+  double gradient_scale = 0.0;  ///< 2(k1·A1 + k2·A2), gradient units per metre
   /// |d_i| / gradient_scale, metres: the displacement the direction asks for.
   double normalized_direction_m = 0.0;
   Vec2 velocity_mps = Vec2::Zero();  ///< clamp(gain·d_i/scale, max_speed), or Δ_i/Δt
@@ -80,8 +80,8 @@ inline constexpr int kCalmStepsBeforeRecovery = 10;
 StepDamping NextStepDamping(const StepDamping& damping, const Vec2& previous, const Vec2& current);
 
 /// The team member for robot x with its cell's terms.
-TeamMemberState MakeMemberState(const CoverageProblem& problem, const AgentTerms& terms, const Vec2& x,
-                                double radius_m, double max_speed_mps);
+TeamMemberState MakeMemberState(const CoverageProblem& problem, const AgentTerms& terms,
+                                const Vec2& x, double radius_m, double max_speed_mps);
 
 /// Robots this close count as touching (and a contact as active): the
 /// convergence tolerance's scale, tolerance·diameter(E), m.
@@ -94,7 +94,8 @@ double ContactTolerance(const ConvexPolygon& region, const ControllerOptions& op
 /// then <= 0 by construction). Preconditions: options validated, every body
 /// inside the region and none overlapping.
 /// `keeping` sets how bodies in a cluster keep apart (ClusterOptions).
-std::vector<AgentControl> ComputeTeamControls(const ConvexPolygon& region, std::span<const TeamMemberState> team,
+std::vector<AgentControl> ComputeTeamControls(const ConvexPolygon& region,
+                                              std::span<const TeamMemberState> team,
                                               const ControllerOptions& options,
                                               std::optional<std::size_t> only = std::nullopt,
                                               const ContactKeeping& keeping = {});

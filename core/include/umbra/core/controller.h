@@ -12,10 +12,10 @@ struct ControllerOptions {
   /// Commanded velocity per metre of normalised direction (see
   /// NormalizedDirection), 1/s.
   double gain_per_s = 1.0;
-  double rate_hz = 20.0;       ///< control rate; the step is Δt = 1/rate_hz
+  double rate_hz = 20.0;  ///< control rate; the step is Δt = 1/rate_hz
   /// Convergence: |d̂_i| <= tolerance · diameter(E), with d̂ the normalised direction.
   double tolerance = 1e-4;
-  double max_time_s = 300.0;   ///< simulated time budget
+  double max_time_s = 300.0;  ///< simulated time budget
   /// k3 >= 0, beyond the paper: the robots ascend J = H - k3·Σ_i φ2(x_i), so
   /// that being where the observers look costs while on the way (0: the
   /// paper's H). Units: H's per unit of φ2.
@@ -80,14 +80,15 @@ Vec2 StepInside(const ConvexPolygon& region, const Vec2& x, const Vec2& velocity
 
 /// The active edges among `active_edges` that velocity u slides along (does
 /// not leave): the ones StepInside must ignore for its stop.
-std::vector<int> SlidingEdges(const ConvexPolygon& region, const std::vector<int>& active_edges, const Vec2& velocity_mps);
+std::vector<int> SlidingEdges(const ConvexPolygon& region, const std::vector<int>& active_edges,
+                              const Vec2& velocity_mps);
 
 /// The velocity that takes a robot in dt_s where StepInside(region, x, u,
 /// dt_s, SlidingEdges(...), radius_m) takes it: u, slowed so that the robot
 /// arrives at the first edge in its way at the end of the period instead of
 /// pressing on. A robot whose speed lags its command (acceleration limits)
 /// would otherwise run into the edge at full speed and bounce along it.
-Vec2 VelocityStoppingAtEdges(const ConvexPolygon& region, const Vec2& x, const Vec2& velocity_mps, double dt_s,
-                             const std::vector<int>& active_edges, double radius_m);
+Vec2 VelocityStoppingAtEdges(const ConvexPolygon& region, const Vec2& x, const Vec2& velocity_mps,
+                             double dt_s, const std::vector<int>& active_edges, double radius_m);
 
 }  // namespace umbra

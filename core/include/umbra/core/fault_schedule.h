@@ -25,8 +25,8 @@ const char* ToString(FaultKind kind);
 struct Fault {
   double at_s = 0.0;  ///< seconds after the launch, >= 0
   FaultKind kind = FaultKind::kKill;
-  RobotId robot;       ///< kill, restart, pause
-  double for_s = 0.0;  ///< pause: > 0
+  RobotId robot;           ///< kill, restart, pause
+  double for_s = 0.0;      ///< pause: > 0
   double cmd_loss = 0.0;   ///< loss: in [0, 1)
   double pose_loss = 0.0;  ///< loss: in [0, 1)
 

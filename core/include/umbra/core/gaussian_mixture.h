@@ -10,9 +10,9 @@ namespace umbra {
 
 /// One weighted bivariate normal component w·N(q; mean, covariance).
 struct GaussianComponent {
-  Vec2 mean = Vec2::Zero();                              ///< metres
+  Vec2 mean = Vec2::Zero();                                  ///< metres
   Eigen::Matrix2d covariance = Eigen::Matrix2d::Identity();  ///< m², symmetric positive definite
-  double weight = 1.0;                                    ///< > 0
+  double weight = 1.0;                                       ///< > 0
 
   /// Throws std::invalid_argument naming the field (mean, cov, weight) and value.
   void Validate() const;

@@ -78,9 +78,9 @@ class ConvexPolygon {
 
 /// Moments of the uniform density 1 over a polygon.
 struct UniformMoments {
-  double area_m2 = 0.0;             ///< ∫ dq
+  double area_m2 = 0.0;              ///< ∫ dq
   Vec2 first_moment = Vec2::Zero();  ///< ∫ q dq
-  double second_moment = 0.0;       ///< ∫ |q - p|² dq about the given p
+  double second_moment = 0.0;        ///< ∫ |q - p|² dq about the given p
 };
 
 /// Exact polygon moments (triangle fan about p, so no cancellation for small cells far from 0).

@@ -40,7 +40,7 @@ struct ClusterMember {
   Vec2 gradient = Vec2::Zero();  ///< ∇_iH (Eq. 7), gradient units
   /// s_i = 2(k1·A1 + k2·A2), gradient units per metre (GradientScale).
   double gradient_scale = 0.0;
-  double max_speed_mps = 1.0;    ///< > 0
+  double max_speed_mps = 1.0;  ///< > 0
   /// Damping of its step (StepMetric): the QP's metric for it is (s_i/τ)·W⁻¹.
   Eigen::Matrix2d step_metric = Eigen::Matrix2d::Identity();
 };
@@ -61,8 +61,8 @@ struct MemberStep {
 };
 
 struct ClusterOptions {
-  double period_s = 0.05;       ///< Δt, > 0
-  double gain_per_s = 1.0;      ///< > 0
+  double period_s = 0.05;   ///< Δt, > 0
+  double gain_per_s = 1.0;  ///< > 0
   /// A constraint this close is reported as active (and a pair as touching,
   /// beyond the standoff), m.
   double contact_tolerance_m = 1e-9;
@@ -109,7 +109,9 @@ ClusterStep SolveClusterStep(const ConvexPolygon& region, std::span<const Cluste
 /// whose gap, less `standoff_m`, is within their combined reach (max_step_m),
 /// joined transitively. Every robot is in exactly one group (alone if it
 /// touches nobody); groups and their members are in ascending index order.
-std::vector<std::vector<int>> FindContactClusters(std::span<const Vec2> positions, std::span<const double> radii_m,
-                                                  std::span<const double> max_step_m, double standoff_m = 0.0);
+std::vector<std::vector<int>> FindContactClusters(std::span<const Vec2> positions,
+                                                  std::span<const double> radii_m,
+                                                  std::span<const double> max_step_m,
+                                                  double standoff_m = 0.0);
 
 }  // namespace umbra

@@ -30,9 +30,9 @@ struct CoverageProblem {
 
 /// One robot's terms, all from its own cell.
 struct AgentTerms {
-  ConvexPolygon cell;          ///< V_i ∩ E, counter-clockwise
-  CellIntegrals interest;      ///< of φ1, second moment about x_i
-  CellIntegrals avoid;         ///< of φ2, second moment about x_i
+  ConvexPolygon cell;      ///< V_i ∩ E, counter-clockwise
+  CellIntegrals interest;  ///< of φ1, second moment about x_i
+  CellIntegrals avoid;     ///< of φ2, second moment about x_i
   /// ∇_i J = ∇_i H (Eq. 7) - k3·∇φ2(x_i): what the controller ascends.
   Vec2 gradient = Vec2::Zero();
   double point_exposure = 0.0;  ///< φ2(x_i): the observers' density where the robot is

@@ -9,16 +9,16 @@
 namespace umbra {
 
 struct RandomMissionOptions {
-  int min_robots = 3;          ///< >= 1
-  int max_robots = 12;         ///< >= min_robots
-  double min_radius_m = 0.1;   ///< >= 0; min = max = 0: point robots
-  double max_radius_m = 0.3;   ///< >= min_radius_m
+  int min_robots = 3;         ///< >= 1
+  int max_robots = 12;        ///< >= min_robots
+  double min_radius_m = 0.1;  ///< >= 0; min = max = 0: point robots
+  double max_radius_m = 0.3;  ///< >= min_radius_m
   /// Share of robots given a radius of their own (radius_m), the others the
   /// mission's robot_radius_m; both drawn from [min_radius_m, max_radius_m].
   double own_radius_share = 0.3;
-  double min_k2 = 0.5;         ///< > 0
-  double max_k2 = 5.0;         ///< >= min_k2
-  double max_time_s = 300.0;   ///< the controller's budget, > 0
+  double min_k2 = 0.5;        ///< > 0
+  double max_k2 = 5.0;        ///< >= min_k2
+  double max_time_s = 300.0;  ///< the controller's budget, > 0
   /// hardware.model. Unicycles get random start headings; their footprints
   /// (body + lookahead) are what is kept inside and apart. Single
   /// integrators draw exactly the missions they drew before this option.

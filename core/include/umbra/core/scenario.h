@@ -19,10 +19,10 @@ namespace umbra {
 /// One robot of the mission.
 struct RobotSpec {
   RobotId id;
-  Vec2 start = Vec2::Zero();                 ///< metres, inside the region
-  std::optional<double> max_speed_mps;       ///< overrides hardware.max_speed_mps
-  std::optional<double> radius_m;            ///< body radius, >= 0; overrides robot_radius_m
-  double heading_rad = 0.0;                  ///< start heading of a unicycle, rad (finite)
+  Vec2 start = Vec2::Zero();            ///< metres, inside the region
+  std::optional<double> max_speed_mps;  ///< overrides hardware.max_speed_mps
+  std::optional<double> radius_m;       ///< body radius, >= 0; overrides robot_radius_m
+  double heading_rad = 0.0;             ///< start heading of a unicycle, rad (finite)
 };
 
 /// How the hardware turns a velocity command into motion.
@@ -36,12 +36,12 @@ const char* ToString(DriveModel model);
 
 /// The simulated hardware bridge's parameters (used by umbra-sim).
 struct HardwareOptions {
-  double max_speed_mps = 0.5;    ///< > 0
-  double max_accel_mps2 = 2.0;   ///< > 0
-  double cmd_loss = 0.0;         ///< probability in [0, 1)
-  double pose_loss = 0.0;        ///< probability in [0, 1)
-  double cmd_timeout_s = 0.5;    ///< > 0; watchdog zeroes the velocity after this
-  double rate_hz = 100.0;        ///< > 0; integration rate
+  double max_speed_mps = 0.5;   ///< > 0
+  double max_accel_mps2 = 2.0;  ///< > 0
+  double cmd_loss = 0.0;        ///< probability in [0, 1)
+  double pose_loss = 0.0;       ///< probability in [0, 1)
+  double cmd_timeout_s = 0.5;   ///< > 0; watchdog zeroes the velocity after this
+  double rate_hz = 100.0;       ///< > 0; integration rate
   /// > 0 and <= rate_hz; how often each robot's pose is published. Agents
   /// control at controller.rate_hz, so a pose rate of about twice that keeps
   /// them fed without flooding the bus.
@@ -65,8 +65,8 @@ struct HardwareOptions {
 struct Scenario {
   std::string name = "unnamed";
   ConvexPolygon region;
-  double k1 = 1.0;  ///< > 0, weight of coverage (φ1)
-  double k2 = 1.0;  ///< > 0, weight of exposure (φ2)
+  double k1 = 1.0;           ///< > 0, weight of coverage (φ1)
+  double k2 = 1.0;           ///< > 0, weight of exposure (φ2)
   GaussianMixture interest;  ///< φ1
   GaussianMixture avoid;     ///< φ2
   std::vector<RobotSpec> robots;

@@ -16,8 +16,8 @@ CoverageProblem MakeProblem(const Scenario& scenario);
 /// The closest two bodies came during one straight move of both, m: the
 /// smallest |a(t) - b(t)| - ra - rb for a(t) = a0 + t·(a1 - a0) and b(t)
 /// likewise, t in [0, 1] (negative: they overlapped).
-double SmallestGapAlong(const Vec2& a0, const Vec2& a1, double radius_a_m, const Vec2& b0, const Vec2& b1,
-                        double radius_b_m);
+double SmallestGapAlong(const Vec2& a0, const Vec2& a1, double radius_a_m, const Vec2& b0,
+                        const Vec2& b1, double radius_b_m);
 
 /// Synchronous discrete-time run: every robot applies the control law at once,
 /// with Δt = 1/controller.rate_hz. A robot alone moves x ← x + Δt·u (stopped on
@@ -100,9 +100,9 @@ class Simulation {
   std::vector<double> radii_;
   std::vector<double> max_speeds_mps_;
   std::vector<StepDamping> dampings_;  ///< NextStepDamping per robot
-  ContactKeeping keeping_;  ///< ContactKeepingFor
-  double range_m_ = 0.0;     ///< SafetyRange_m: farther robots cannot bind
-  std::vector<double> speeds_mps_;  ///< each robot's speed over the last step
+  ContactKeeping keeping_;             ///< ContactKeepingFor
+  double range_m_ = 0.0;               ///< SafetyRange_m: farther robots cannot bind
+  std::vector<double> speeds_mps_;     ///< each robot's speed over the last step
   Evaluation evaluation_;
   std::vector<bool> in_transit_;
   std::vector<Vec2> ascent_;  ///< the gradient each robot ascends (bent in transit)

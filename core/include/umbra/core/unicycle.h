@@ -43,7 +43,8 @@ struct UnicycleGroupMotion {
 /// Integrates one group (headings and commands in the same order).
 /// Preconditions: as ToUnicycle; duration_s >= 0; substeps >= 1.
 UnicycleGroupMotion AdvanceUnicycleGroup(std::span<const double> headings_rad,
-                                         std::span<const Vec2> point_velocities_mps, double duration_s,
-                                         int substeps, double lookahead_m, double max_turn_rate_rps);
+                                         std::span<const Vec2> point_velocities_mps,
+                                         double duration_s, int substeps, double lookahead_m,
+                                         double max_turn_rate_rps);
 
 }  // namespace umbra

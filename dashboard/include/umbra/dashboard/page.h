@@ -10,9 +10,9 @@ namespace umbra::dashboard {
 /// (docs/dashboard.md has their fields) and, given ?token= in its URL, sends
 /// control requests with it. For tests it keeps on <body>: data-ready (1 once
 /// a frame is drawn), data-frames (frames received), data-robots (robots
-/// drawn), data-positions ("x y" per robot, mission order), data-h (the last H), data-lost (ids shown lost), data-version
-/// (mission version), data-history (H rows from before the page opened) and
-/// data-errors (script errors).
+/// drawn), data-positions ("x y" per robot, mission order), data-h (the last H), data-lost (ids
+/// shown lost), data-version (mission version), data-history (H rows from before the page opened)
+/// and data-errors (script errors).
 std::string Page();
 
 }  // namespace umbra::dashboard

@@ -18,7 +18,8 @@ nlohmann::json ToJson(const ConvexPolygon& polygon);
 /// Active constraints as [{"kind": "edge", "edge": k, "multiplier": λ,
 /// "gap_m": g} or {"kind": "robot", "robot": id, ...}]; kRobot indices are
 /// positions in `ids`.
-nlohmann::json ConstraintsToJson(const std::vector<ActiveConstraint>& constraints, const std::vector<RobotId>& ids);
+nlohmann::json ConstraintsToJson(const std::vector<ActiveConstraint>& constraints,
+                                 const std::vector<RobotId>& ids);
 /// Team indices as robot ids.
 nlohmann::json ContactIds(const std::vector<int>& contacts, const std::vector<RobotId>& ids);
 

@@ -31,7 +31,9 @@ class CsvLog {
   void Flush();
   /// Runs on Flush for every row written since the previous one (without its
   /// newline), after it reached the file: a live view of the log.
-  void OnRows(std::function<void(const std::string& row)> observer) { observer_ = std::move(observer); }
+  void OnRows(std::function<void(const std::string& row)> observer) {
+    observer_ = std::move(observer);
+  }
 
  private:
   std::ofstream out_;
@@ -53,7 +55,8 @@ class RunDirectory {
   void AppendPose(double t_s, RobotId id, const Vec2& position);
   /// One objective row `t,H,coverage,exposure,exposure_rate,J`: exposure_rate
   /// is Σ_i φ2(x_i) (PathExposure), J = H - k3·exposure_rate.
-  void AppendObjective(double t_s, double h, double coverage, double exposure, double exposure_rate, double j);
+  void AppendObjective(double t_s, double h, double coverage, double exposure, double exposure_rate,
+                       double j);
   /// Opens states.csv: `t,id,x,y,vx,vy,mass1,mass2,direction_m,converged,kkt,seq`.
   CsvLog& states();
   /// Pushes buffered rows to the OS (call once per recorded step).

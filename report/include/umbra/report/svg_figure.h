@@ -31,7 +31,8 @@ struct FigureOptions {
 /// robots' numbers.
 /// The caption's note for a run: "H -3.556, seen 0.3120" (the team's
 /// cumulative exposure Σ_i ∫φ2 dt), with ", J ..." when k3 > 0.
-std::string RunNote(const Scenario& scenario, double h_final, double j_final, double cumulative_exposure);
+std::string RunNote(const Scenario& scenario, double h_final, double j_final,
+                    double cumulative_exposure);
 
 std::string RenderFigure(const Scenario& scenario, const std::vector<ConvexPolygon>& final_cells,
                          const std::vector<RobotTrack>& tracks, const FigureOptions& options);

@@ -24,8 +24,8 @@ struct MeasuredPose {
 
 /// The same robot as Umbra sees it.
 struct MissionPose {
-  Vec2 position_m = Vec2::Zero();  ///< the controlled point, mission frame
-  double heading_rad = 0.0;        ///< mission frame
+  Vec2 position_m = Vec2::Zero();    ///< the controlled point, mission frame
+  double heading_rad = 0.0;          ///< mission frame
   std::optional<Vec2> velocity_mps;  ///< of the controlled point, mission frame
 };
 
@@ -47,6 +47,7 @@ struct BodyTwist {
 /// frame). A unicycle takes the near-identity transform (core/unicycle.h,
 /// slowed where the turn rate binds); a holonomic robot the velocity turned
 /// into its body frame. Preconditions as core's ToUnicycle.
-BodyTwist ToBodyTwist(const Vec2& velocity_mps, double heading_rad, const HardwareOptions& hardware);
+BodyTwist ToBodyTwist(const Vec2& velocity_mps, double heading_rad,
+                      const HardwareOptions& hardware);
 
 }  // namespace umbra::ros2

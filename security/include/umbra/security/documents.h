@@ -16,6 +16,7 @@ std::string GovernanceXml();
 
 /// `name`'s grant, valid over [not_before, not_after] (ISO 8601, UTC): the
 /// topics its role may publish and subscribe, everything else denied.
-std::string PermissionsXml(const IdentityName& name, const std::string& not_before, const std::string& not_after);
+std::string PermissionsXml(const IdentityName& name, const std::string& not_before,
+                           const std::string& not_after);
 
 }  // namespace umbra::security

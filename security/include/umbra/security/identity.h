@@ -45,7 +45,7 @@ struct IdentityFiles {
   /// Signs governance and permissions: public/permissions-ca.cert.pem when
   /// the directory has one (split CAs), else the identity CA.
   std::filesystem::path permissions_ca_certificate;
-  std::filesystem::path governance;   ///< signed (S/MIME)
+  std::filesystem::path governance;  ///< signed (S/MIME)
   std::filesystem::path crl;
   std::filesystem::path certificate;
   std::filesystem::path private_key;

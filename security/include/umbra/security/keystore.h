@@ -7,8 +7,8 @@
 // a grant is valid exactly as long as its certificate.
 #pragma once
 
-#include <filesystem>
 #include <cstdint>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -47,13 +47,15 @@ std::int64_t ParseUtcDate(const std::string& text);
 
 /// Issues (or re-issues) `name`: key, certificate, permissions and signature.
 /// Re-issuing revokes the identity's earlier certificates (CRL re-signed).
-void IssueIdentity(const std::filesystem::path& dir, const IdentityName& name, const IssueOptions& options);
+void IssueIdentity(const std::filesystem::path& dir, const IdentityName& name,
+                   const IssueOptions& options);
 
 /// Adds `name`'s current certificate to the CRL and re-signs it.
 void RevokeIdentity(const std::filesystem::path& dir, const IdentityName& name);
 
 /// Copies `name` and the public part (no CA key) to OUT, the layout --secure reads.
-void ExportIdentity(const std::filesystem::path& dir, const IdentityName& name, const std::filesystem::path& out);
+void ExportIdentity(const std::filesystem::path& dir, const IdentityName& name,
+                    const std::filesystem::path& out);
 
 /// One finding of CheckIdentity: the file it is about and what is wrong.
 struct CheckProblem {

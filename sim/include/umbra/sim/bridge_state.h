@@ -28,6 +28,7 @@ void SaveBridgeState(const std::filesystem::path& file, const BridgeState& state
 
 /// Logs each overlap and appends it to `events_file` (CSV unix_s,a,b,gap_m;
 /// empty path: only logged).
-void ReportOverlaps(const std::vector<OverlapEvent>& overlaps, const std::filesystem::path& events_file);
+void ReportOverlaps(const std::vector<OverlapEvent>& overlaps,
+                    const std::filesystem::path& events_file);
 
 }  // namespace umbra::sim

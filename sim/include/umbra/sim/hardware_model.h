@@ -18,10 +18,10 @@ namespace umbra::sim {
 /// One simulated robot.
 struct SimRobot {
   RobotId id;
-  Vec2 position = Vec2::Zero();      ///< m
-  Vec2 velocity = Vec2::Zero();      ///< applied, m/s (a unicycle's: of its controlled point)
-  double heading_rad = 0.0;          ///< a unicycle's heading (hardware.model), rad
-  Vec2 setpoint = Vec2::Zero();      ///< last accepted command, m/s
+  Vec2 position = Vec2::Zero();  ///< m
+  Vec2 velocity = Vec2::Zero();  ///< applied, m/s (a unicycle's: of its controlled point)
+  double heading_rad = 0.0;      ///< a unicycle's heading (hardware.model), rad
+  Vec2 setpoint = Vec2::Zero();  ///< last accepted command, m/s
   double max_speed_mps = 0.0;
   double radius_m = 0.0;             ///< Scenario::RadiusOf; this disc stays inside the region
   double last_command_s = -1e300;    ///< when the last command was accepted
@@ -31,10 +31,10 @@ struct SimRobot {
 /// Counters of what the bridge did, for logs and tests.
 struct HardwareCounters {
   std::uint64_t commands_accepted = 0;
-  std::uint64_t commands_dropped = 0;   ///< by cmd_loss
-  std::uint64_t commands_unknown = 0;   ///< for an id not in the mission
-  std::uint64_t poses_dropped = 0;      ///< by pose_loss
-  std::uint64_t watchdog_stops = 0;     ///< robots zeroed for lack of commands
+  std::uint64_t commands_dropped = 0;  ///< by cmd_loss
+  std::uint64_t commands_unknown = 0;  ///< for an id not in the mission
+  std::uint64_t poses_dropped = 0;     ///< by pose_loss
+  std::uint64_t watchdog_stops = 0;    ///< robots zeroed for lack of commands
 };
 
 class HardwareModel {

@@ -15,9 +15,9 @@ namespace umbra::sim {
 
 /// Two bodies found overlapping: |x_a - x_b| < r_a + r_b.
 struct OverlapEvent {
-  double t_s = 0.0;      ///< the bridge's clock
-  RobotId a, b;          ///< a < b
-  double gap_m = 0.0;    ///< |x_a - x_b| - r_a - r_b, < 0
+  double t_s = 0.0;    ///< the bridge's clock
+  RobotId a, b;        ///< a < b
+  double gap_m = 0.0;  ///< |x_a - x_b| - r_a - r_b, < 0
 };
 
 /// What the bridge saw of the distances between bodies.

@@ -52,8 +52,8 @@ struct SupervisionOptions {
   double stale_s = 1.5;
   /// Live agents required (0: every robot of the mission).
   std::size_t expected_agents = 0;
-  bool progress = false;          ///< live progress line on stderr
-  std::string label = "launch";   ///< progress line prefix
+  bool progress = false;         ///< live progress line on stderr
+  std::string label = "launch";  ///< progress line prefix
   /// When set, overrides expected_agents at every tick (a fault schedule
   /// changes how many agents should be live).
   std::function<std::size_t()> expected_now;
@@ -77,7 +77,7 @@ struct SupervisionOptions {
 
 /// What the loop passes to its per-tick hook.
 struct Tick {
-  double t_s = 0.0;          ///< since the start of supervision
+  double t_s = 0.0;             ///< since the start of supervision
   bool team_converged = false;  ///< at this instant (before any hold)
 };
 
@@ -95,10 +95,10 @@ struct SupervisionResult {
   /// ∫ φ2(x_i(t)) dt over the poses recorded from t = 0, per robot of the
   /// mission (scenario order), φ2 units·s (PathExposure).
   std::vector<double> cumulative_exposure;
-  std::map<RobotId, AgentRecord> agents;      ///< last state of every agent heard
-  std::map<RobotId, Vec2> final_positions;    ///< last pose of every robot heard
-  std::vector<report::RobotTrack> tracks;     ///< recorded poses per robot
-  std::vector<ConvexPolygon> final_cells;     ///< of the live team at the end
+  std::map<RobotId, AgentRecord> agents;    ///< last state of every agent heard
+  std::map<RobotId, Vec2> final_positions;  ///< last pose of every robot heard
+  std::vector<report::RobotTrack> tracks;   ///< recorded poses per robot
+  std::vector<ConvexPolygon> final_cells;   ///< of the live team at the end
   /// Every mission version the team ran, with the time it took effect.
   std::vector<std::pair<double, std::uint32_t>> missions;
   std::uint32_t final_version = 0;
