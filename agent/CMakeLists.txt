@@ -2,6 +2,7 @@
 add_library(umbra_agent
   src/agent_app.cc
   src/agent_core.cc
+  src/duplicate_id_guard.cc
   src/id_claim.cc
   src/id_claimer.cc
   src/loop_stats.cc

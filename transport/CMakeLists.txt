@@ -8,6 +8,7 @@ add_library(umbra_transport
   src/options.cc
   src/participant.cc
   src/participant_core.cc
+  src/type_objects.cc
   src/shm_cleanup.cc
   src/writer_tracker.cc
 )

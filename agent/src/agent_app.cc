@@ -19,12 +19,13 @@ constexpr double kWarningInterval_s = 2.0;
 constexpr double kWideHold_s = 5.0;
 // How often an agent held at start says whom it still waits for, s.
 constexpr double kWaitingLogInterval_s = 5.0;
-// Steps during which a duplicate id makes this agent yield (2 s at 20 Hz).
-constexpr std::uint64_t kStartupSteps = 40;
+// For this long after its first state, a duplicate id makes this agent yield, s.
+constexpr double kDuplicateYieldWindow_s = 2.0;
 
 template <class Msg>
-transport::ReaderCallbacks<Msg> Callbacks(std::function<void(const Msg&, const transport::SampleMeta&)> on_data,
-                                          std::function<void(const std::string&)> on_rejected) {
+transport::ReaderCallbacks<Msg> Callbacks(
+    std::function<void(const transport::SampleOf<Msg>&, const transport::SampleMeta&)> on_data,
+    std::function<void(const std::string&)> on_rejected) {
   transport::ReaderCallbacks<Msg> callbacks;
   callbacks.on_data = std::move(on_data);
   callbacks.on_rejected = [on_rejected](const std::string& why, const transport::SampleMeta&) {
@@ -47,30 +48,25 @@ bool FromParticipant(const std::string& writer_guid, const std::string& particip
 }  // namespace
 
 void AgentOptions::Validate() const {
-  if (!id.valid()) throw std::invalid_argument("--id must be a positive integer, got " + id.ToString());
+  if (!id.valid())
+    throw std::invalid_argument("--id must be a positive integer, got " + id.ToString());
   if (!(peer_timeout_s > 0.0)) throw std::invalid_argument("peer timeout must be > 0");
   if (!(pose_timeout_s > 0.0)) throw std::invalid_argument("pose timeout must be > 0");
   if (std::isnan(startup_wait_s)) throw std::invalid_argument("--startup-wait must be a number");
-  if (tile_partitions && !neighbour_filter) throw std::invalid_argument("--tile-partitions needs the neighbour filter");
+  if (tile_partitions && !neighbour_filter)
+    throw std::invalid_argument("--tile-partitions needs the neighbour filter");
   participant.Validate();
 }
 
 AgentApp::AgentApp(const AgentOptions& options)
-    : options_(options), participant_(options.participant), core_(options.id, options.neighbour_filter, options.startup_wait_s) {
+    : options_(options),
+      core_(options.id, options.neighbour_filter, options.startup_wait_s),
+      participant_(options.participant),
+      duplicate_guard_(participant_.guid(), kDuplicateYieldWindow_s) {
   options_.Validate();
   CreateEndpoints();
   spdlog::info("umbra-agent {} on domain {} as {}", options_.id.value(), participant_.domain_id(),
                participant_.guid());
-}
-
-AgentApp::~AgentApp() {
-  Stop();
-  // Readers first: their callbacks use the mutex and the core, which are
-  // members destroyed before the readers would be (a shutdown heap corruption).
-  supervisor_reader_.reset();
-  state_reader_.reset();
-  pose_reader_.reset();
-  mission_reader_.reset();
 }
 
 void AgentApp::CreateEndpoints() {
@@ -89,34 +85,42 @@ void AgentApp::CreateEndpoints() {
     WarnRateLimited(why);
   };
   mission_reader_ = participant_.CreateReader<msg::Mission>(Callbacks<msg::Mission>(
-      [this](const msg::Mission& m, const transport::SampleMeta&) { OnMission(m); }, warn));
+      [this](const transport::MissionSample& m, const transport::SampleMeta&) { OnMission(m); },
+      warn));
   // Only this robot's pose: its own partition at the bridge, and a filter
   // that runs on the writer where it can (for bridges without partitions).
   const transport::ContentFilter own_pose{transport::kIdFilterExpression, {options_.id.ToString()}};
   pose_reader_ = participant_.CreateReader<msg::Pose>(
-      Callbacks<msg::Pose>([this](const msg::Pose& p, const transport::SampleMeta& meta) { OnPose(p, meta); },
+      Callbacks<msg::Pose>([this](const transport::PoseSample& p,
+                                  const transport::SampleMeta& meta) { OnPose(p, meta); },
                            warn),
       &own_pose, {"", transport::PosePartition(options_.id)});
   auto state_callbacks = Callbacks<msg::AgentState>(
-      [this](const msg::AgentState& s, const transport::SampleMeta& meta) { OnPeerState(s, meta); }, warn);
+      [this](const transport::AgentStateSample& s, const transport::SampleMeta& meta) {
+        OnPeerState(s, meta);
+      },
+      warn);
   state_callbacks.on_writer_lost = [this](const transport::WriterLoss& loss) {
     std::lock_guard lock(mutex_);
     const bool unmatched = loss.reason == transport::LossReason::kUnmatched;
     // Unmatched by partitions (not deleted): discovery still has the writer,
     // in partitions this reader no longer lists.
-    const auto known = options_.tile_partitions && unmatched ? participant_.RemoteWriterPartitions(loss.writer_guid)
-                                                             : std::nullopt;
+    const auto known = options_.tile_partitions && unmatched
+                           ? participant_.RemoteWriterPartitions(loss.writer_guid)
+                           : std::nullopt;
     const bool by_partitions = known && !SpatialPartitions::Meet(reader_partitions_, *known);
     for (RobotId id : loss.ids) {
       if (by_partitions && core_.OnPeerUnmatched(id, NowS(), kWideHold_s)) {
-        spdlog::warn("peer {} unmatched inside the box (discovery has its writer in [{}]): listening to every tile "
-                     "for {:.0f} s",
-                     id.value(), fmt::join(*known, ", "), kWideHold_s);
+        spdlog::warn(
+            "peer {} unmatched inside the box (discovery has its writer in [{}]): listening to "
+            "every tile "
+            "for {:.0f} s",
+            id.value(), fmt::join(*known, ", "), kWideHold_s);
         stats_.RecordSpuriousUnmatch();
         continue;
       }
       // Another writer claiming this id (a restart, an impostor) keeps the state it sent.
-      if (core_.peers().ForgetWriter(id, loss.writer_guid)) {
+      if (core_.ForgetPeerWriter(id, loss.writer_guid)) {
         spdlog::info("peer {} lost ({})", id.value(), unmatched ? "unmatched" : "liveliness");
       }
     }
@@ -126,21 +130,22 @@ void AgentApp::CreateEndpoints() {
                                                NeighbourFilter::Parameters(UnboundedBox())};
   if (options_.neighbour_filter) {
     if (options_.tile_partitions) reader_partitions_ = {"", SpatialPartitions::kEveryTile};
-    state_reader_ = participant_.CreateReader<msg::AgentState>(std::move(state_callbacks), &neighbourhood,
-                                                              reader_partitions_);
+    state_reader_ = participant_.CreateReader<msg::AgentState>(std::move(state_callbacks),
+                                                               &neighbourhood, reader_partitions_);
   } else {
     state_reader_ = participant_.CreateReader<msg::AgentState>(std::move(state_callbacks));
   }
   if (!options_.claimant.empty()) {  // the won claim, handed over from IdClaimer
-    msg::IdClaim claim;
-    claim.id(options_.id.value());
-    claim.claimant(options_.claimant);
-    claim.stamp_ns(options_.claim_stamp_ns);
     claim_writer_ = participant_.CreateWriter<msg::IdClaim>();
-    claim_writer_->Write(claim);
+    claim_writer_->Write(transport::ToMessage(
+        transport::IdClaimSample{options_.id, options_.claimant, options_.claim_stamp_ns}));
   }
-  supervisor_reader_ = participant_.CreateReader<msg::SupervisorCommand>(Callbacks<msg::SupervisorCommand>(
-      [this](const msg::SupervisorCommand& c, const transport::SampleMeta& meta) { OnSupervisor(c, meta.writer_guid); }, warn));
+  supervisor_reader_ =
+      participant_.CreateReader<msg::SupervisorCommand>(Callbacks<msg::SupervisorCommand>(
+          [this](const transport::SupervisorCommandSample& c, const transport::SampleMeta& meta) {
+            OnSupervisor(c, meta.writer_guid);
+          },
+          warn));
 }
 
 double AgentApp::NowS() const {
@@ -163,93 +168,100 @@ void AgentApp::WarnRateLimited(const std::string& what) {
   spdlog::warn("ignoring sample: {}", what);
 }
 
-void AgentApp::OnMission(const msg::Mission& mission) {
-  const Scenario scenario = transport::FromMessage(mission);
+void AgentApp::OnMission(const transport::MissionSample& mission) {
   std::lock_guard lock(mutex_);
-  if (core_.SetMission(scenario, mission.version(), NowS())) {
-    const double start_in_s = SecondsUntil(mission.start_ns());
+  if (core_.SetMission(mission.scenario, mission.version, NowS())) {
+    const double start_in_s = SecondsUntil(mission.start_ns);
     core_.SetStartTime(NowS() + start_in_s);
-    spdlog::info("mission '{}' version {}{}", scenario.name, mission.version(),
+    spdlog::info("mission '{}' version {}{}", mission.scenario.name, mission.version,
                  start_in_s > 0 ? fmt::format(", starting in {:.1f} s", start_in_s) : "");
-  } else if (core_.has_mission() && mission.version() == core_.mission_version() &&
-             mission.start_ns() != mission_start_ns_) {
+  } else if (core_.has_mission() && mission.version == core_.mission_version() &&
+             mission.start_ns != mission_start_ns_) {
     // The same mission with a new start time (umbra launch starts the team
     // together once every agent is heard): keep the peers and the box.
-    const double start_in_s = SecondsUntil(mission.start_ns());
+    const double start_in_s = SecondsUntil(mission.start_ns);
     core_.SetStartTime(NowS() + start_in_s);
-    spdlog::info("mission version {} now starts in {:.1f} s", mission.version(), start_in_s);
-  } else if (mission.version() > core_.mission_version()) {
-    spdlog::warn("mission version {} does not list robot {}", mission.version(), options_.id.value());
+    spdlog::info("mission version {} now starts in {:.1f} s", mission.version, start_in_s);
+  } else if (mission.version > core_.mission_version()) {
+    spdlog::warn("mission version {} does not list robot {}", mission.version, options_.id.value());
   }
-  mission_start_ns_ = core_.mission_version() == mission.version() ? mission.start_ns() : mission_start_ns_;
+  if (core_.mission_version() == mission.version) mission_start_ns_ = mission.start_ns;
   wake_.notify_all();
 }
 
-void AgentApp::OnPose(const msg::Pose& pose, const transport::SampleMeta& meta) {
-  if (pose.id() != options_.id.value()) return;  // in case the filter is not applied
+void AgentApp::OnPose(const transport::PoseSample& pose, const transport::SampleMeta& meta) {
+  if (pose.id != options_.id) return;  // in case the filter is not applied
   // How old the measurement is on arrival (wall clocks: the bridge's stamp).
-  const double age_s = std::max(0.0, 1e-9 * static_cast<double>(transport::NowNs() - pose.stamp_ns()));
+  const double age_s =
+      std::max(0.0, 1e-9 * static_cast<double>(transport::NowNs() - pose.stamp_ns));
   std::lock_guard lock(mutex_);
-  core_.SetPose(Vec2(pose.x(), pose.y()), NowS(), Vec2(pose.vx(), pose.vy()).norm(), age_s);
-  pose_stamp_ns_ = pose.stamp_ns();
-  pose_velocity_ = Vec2(pose.vx(), pose.vy());
+  core_.SetPose(pose.position_m, NowS(), pose.velocity_mps.norm(), age_s);
+  pose_stamp_ns_ = pose.stamp_ns;
+  pose_velocity_ = pose.velocity_mps;
   fresh_pose_ = true;
   pose_received_ns_ = meta.source_stamp_ns;
   stats_.RecordSamplesReceived(1);
   wake_.notify_all();
 }
 
-void AgentApp::OnPeerState(const msg::AgentState& state, const transport::SampleMeta& meta) {
-  const std::int64_t measured_ns = state.pose_stamp_ns() > 0 ? state.pose_stamp_ns() : state.stamp_ns();
-  const PeerMotion motion{Vec2(state.gradient_x(), state.gradient_y()), state.gradient_scale(),
-                          Vec2(state.pose_vx(), state.pose_vy()).norm(),
-                          std::max(0.0, 1e-9 * static_cast<double>(transport::NowNs() - measured_ns))};
+void AgentApp::OnPeerState(const transport::AgentStateSample& state,
+                           const transport::SampleMeta& meta) {
+  const std::int64_t measured_ns = state.pose_stamp_ns > 0 ? state.pose_stamp_ns : state.stamp_ns;
+  const PeerMotion motion{
+      state.gradient, state.gradient_scale, state.pose_velocity_mps.norm(),
+      std::max(0.0, 1e-9 * static_cast<double>(transport::NowNs() - measured_ns))};
   std::lock_guard lock(mutex_);
   stats_.RecordSamplesReceived(1);
-  if (state.id() != options_.id.value()) stats_.RecordPeerStateReceived();
-  const PeerSample sample{RobotId(state.id()), meta.writer_guid, Vec2(state.x(), state.y()), state.seq(),
-                          state.mission_version(), state.converged(), motion};
-  const PeerRejection rejection = core_.peers().Update(sample, core_.mission_version(), NowS());
+  if (state.id != options_.id) stats_.RecordPeerStateReceived();
+  const PeerSample sample{state.id,  meta.writer_guid,      state.position_m,
+                          state.seq, state.mission_version, state.converged,
+                          motion};
+  const PeerRejection rejection = core_.HearPeer(sample, NowS());
   if (rejection == PeerRejection::kNone && options_.tile_partitions) {
-    peer_writers_[RobotId(state.id())] = meta.writer_guid;
+    peer_writers_[state.id] = meta.writer_guid;
   }
-  const bool foreign_claim = rejection == PeerRejection::kOwnId && !FromParticipant(meta.writer_guid, participant_.guid());
+  const bool foreign_claim =
+      rejection == PeerRejection::kOwnId && !FromParticipant(meta.writer_guid, participant_.guid());
   if (rejection != PeerRejection::kNone && (rejection != PeerRejection::kOwnId || foreign_claim)) {
     stats_.RecordPeerRejection(rejection);
   }
   if (foreign_claim) {
-    // Two agents with one id: during our start-up, the one that has run longer
-    // (larger seq) keeps it. Once we have run a while, a foreign claim is
-    // ignored: it is a misbehaving peer or a newcomer that will yield.
-    const bool starting = seq_ <= kStartupSteps;
-    if (starting && (state.seq() > seq_ || (state.seq() == seq_ && meta.writer_guid < participant_.guid()))) {
+    if (duplicate_guard_.MustYield(state.seq, meta.writer_guid, NowS())) {
       duplicate_writer_ = meta.writer_guid;
       wake_.notify_all();
     } else {
-      WarnRateLimited("another agent claims robot " + std::to_string(state.id()) + "; it should yield");
+      WarnRateLimited("another agent claims robot " + state.id.ToString() + "; it should yield");
     }
   } else if (rejection == PeerRejection::kOutOfOrder) {
-    WarnRateLimited("out-of-order state from robot " + std::to_string(state.id()));
+    WarnRateLimited("out-of-order state from robot " + state.id.ToString());
   } else if (rejection == PeerRejection::kOldMission) {
-    WarnRateLimited("state of robot " + std::to_string(state.id()) + " is for an old mission");
+    WarnRateLimited("state of robot " + state.id.ToString() + " is for an old mission");
   }
 }
 
-void AgentApp::OnSupervisor(const msg::SupervisorCommand& command, const std::string& writer_guid) {
-  if (command.target_id() != 0 && command.target_id() != options_.id.value()) return;
+void AgentApp::OnSupervisor(const transport::SupervisorCommandSample& command,
+                            const std::string& writer_guid) {
+  if (!command.Addresses(options_.id)) return;
   std::lock_guard lock(mutex_);
-  switch (command.kind()) {
-    case msg::COMMAND_START:
-    case msg::COMMAND_RESUME: core_.set_mode(RunMode::kRunning); break;
-    case msg::COMMAND_PAUSE: core_.set_mode(RunMode::kPaused); break;
-    case msg::COMMAND_STOP: core_.set_mode(RunMode::kStopped); break;
-    case msg::COMMAND_SHUTDOWN:
+  switch (command.kind) {
+    case transport::CommandKind::kStart:
+    case transport::CommandKind::kResume:
+      core_.set_mode(RunMode::kRunning);
+      break;
+    case transport::CommandKind::kPause:
+      core_.set_mode(RunMode::kPaused);
+      break;
+    case transport::CommandKind::kStop:
+      core_.set_mode(RunMode::kStopped);
+      break;
+    case transport::CommandKind::kShutdown:
       // umbra launch quotes this line when it reports why the agent exited.
       spdlog::info("shutdown requested by writer {}", writer_guid);
       stop_ = true;
       wake_.notify_all();
       break;
-    case msg::COMMAND_SET_LOSS: break;  // for the bridge
+    case transport::CommandKind::kSetLoss:
+      break;  // for the bridge
   }
 }
 
@@ -257,56 +269,35 @@ void AgentApp::Publish(const StepOutput& out, std::uint32_t mission_version, boo
                        std::int64_t pose_stamp_ns, const Vec2& pose_velocity) {
   const std::int64_t now_ns = transport::NowNs();
   const std::uint64_t seq = ++seq_;
-  msg::VelocityCommand command;
-  command.id(options_.id.value());
-  command.vx(out.velocity_mps.x());
-  command.vy(out.velocity_mps.y());
-  command.seq(seq);
-  command.stamp_ns(now_ns);
-  command.valid_for_s(out.command_valid_s);
-  command_writer_->Write(command);
-
-  msg::AgentState state;
-  state.id(options_.id.value());
-  state.mission_version(mission_version);
-  state.x(out.position.x());
-  state.y(out.position.y());
-  state.vx(out.velocity_mps.x());
-  state.vy(out.velocity_mps.y());
-  // Exact integrals of a vanishing density can round to -1e-18: send them as 0.
-  state.mass1(std::max(0.0, out.terms.interest.mass));
-  state.mass2(std::max(0.0, out.terms.avoid.mass));
-  const Vec2 c1 = out.terms.interest.Centroid().value_or(out.position);
-  const Vec2 c2 = out.terms.avoid.Centroid().value_or(out.position);
-  state.centroid1_x(c1.x());
-  state.centroid1_y(c1.y());
-  state.centroid2_x(c2.x());
-  state.centroid2_y(c2.y());
-  state.h_i(out.h_i);
-  state.direction_norm(out.control.normalized_direction_m);
-  state.active_edges(std::vector<int32_t>(out.control.projection.active_edges.begin(),
-                                          out.control.projection.active_edges.end()));
-  state.converged(out.control.projection.kkt && out.certified && running);
-  state.kkt(out.control.projection.kkt);
-  state.seq(seq);
-  state.stamp_ns(now_ns);
-  state.radius_m(core_radius_m_);
-  state.gradient_x(out.terms.gradient.x());
-  state.gradient_y(out.terms.gradient.y());
-  state.gradient_scale(std::max(0.0, out.control.gradient_scale));
-  state.pose_vx(pose_velocity.x());
-  state.pose_vy(pose_velocity.y());
-  state.pose_stamp_ns(std::max<std::int64_t>(0, pose_stamp_ns));
-  std::vector<std::int32_t> contacts;
-  for (RobotId id : out.contacts) contacts.push_back(id.value());
-  state.contacts(contacts);
-  state_writer_->Write(state);
+  command_writer_->Write(transport::ToMessage(transport::VelocityCommandSample{
+      options_.id, out.velocity_mps, seq, now_ns, out.command_valid_s}));
+  transport::AgentStateSample state;
+  state.id = options_.id;
+  state.mission_version = mission_version;
+  state.position_m = out.position;
+  state.commanded_velocity_mps = out.velocity_mps;
+  state.mass1 = out.terms.interest.mass;
+  state.mass2 = out.terms.avoid.mass;
+  state.direction_m = out.control.normalized_direction_m;
+  state.active_edges = out.control.projection.active_edges;
+  state.converged = out.control.projection.kkt && out.certified && running;
+  state.kkt = out.control.projection.kkt;
+  state.seq = seq;
+  state.stamp_ns = now_ns;
+  state.radius_m = core_radius_m_;
+  state.gradient = out.terms.gradient;
+  state.gradient_scale = out.control.gradient_scale;
+  state.pose_velocity_mps = pose_velocity;
+  state.pose_stamp_ns = pose_stamp_ns;
+  state.contacts = out.contacts;
+  state_writer_->Write(transport::ToMessage(state));
 }
 
 std::map<RobotId, transport::Partitions> AgentApp::DiscoveredPartitions() const {
   std::map<RobotId, transport::Partitions> discovered;
   for (const auto& [id, guid] : peer_writers_) {
-    if (auto names = participant_.RemoteWriterPartitions(guid)) discovered.emplace(id, std::move(*names));
+    if (auto names = participant_.RemoteWriterPartitions(guid))
+      discovered.emplace(id, std::move(*names));
   }
   return discovered;
 }
@@ -324,8 +315,8 @@ bool AgentApp::ApplyFilter(const Box& box, const transport::Partitions& partitio
   }
   const std::vector<std::string> parameters = NeighbourFilter::Parameters(box);
   state_reader_->SetFilterParameters(parameters);
-  spdlog::debug("listening to [{}, {}] x [{}, {}] in {} partitions", parameters[0], parameters[1], parameters[2],
-                parameters[3], reader_partitions_.size());
+  spdlog::debug("listening to [{}, {}] x [{}, {}] in {} partitions", parameters[0], parameters[1],
+                parameters[2], parameters[3], reader_partitions_.size());
   return moved;
 }
 
@@ -341,7 +332,8 @@ void AgentApp::RecordCertification(const StepOutput& out) {
     last_waiting_log_s_ = NowS();
     std::string missing;
     for (const RobotSpec& robot : core_.scenario()->robots) {
-      if (robot.id != options_.id && !core_.peers().Has(robot.id)) missing += " " + robot.id.ToString();
+      if (robot.id != options_.id && !core_.peers().Has(robot.id))
+        missing += " " + robot.id.ToString();
     }
     spdlog::info("waiting for the team: {} peers heard{}{}", core_.peers().size(),
                  missing.empty() ? "" : "; not heard:", missing.substr(0, 200));
@@ -358,9 +350,8 @@ void AgentApp::Run() {
     const double period_s = core_.has_mission() ? core_.scenario()->controller.period_s() : 0.05;
     const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
         std::chrono::duration<double>(period_s));
-    wake_.wait_for(lock, 2 * period, [this] {
-      return stop_.load() || fresh_pose_ || !duplicate_writer_.empty();
-    });
+    wake_.wait_for(lock, 2 * period,
+                   [this] { return stop_.load() || fresh_pose_ || !duplicate_writer_.empty(); });
     if (!duplicate_writer_.empty()) {
       throw std::runtime_error("another agent already runs as robot " + options_.id.ToString() +
                                " (writer " + duplicate_writer_ + "); refusing to start");
@@ -377,8 +368,9 @@ void AgentApp::Run() {
     const bool running = core_.mode() == RunMode::kRunning;
     const std::optional<Box> filter_change = core_.TakeFilterChange();
     const transport::Partitions reader_partitions =
-        filter_change && options_.tile_partitions ? core_.ReaderPartitions(*filter_change, DiscoveredPartitions())
-                                                  : transport::Partitions{};
+        filter_change && options_.tile_partitions
+            ? core_.ReaderPartitions(*filter_change, DiscoveredPartitions())
+            : transport::Partitions{};
     const std::optional<transport::Partitions> writer_partitions = core_.TakeWriterPartitions();
     RecordCertification(*out);
     ReportUnheard(*out);
@@ -392,10 +384,12 @@ void AgentApp::Run() {
     Publish(*out, mission_version, running, pose_measured_ns, pose_velocity);
     const bool reader_moved = filter_change && ApplyFilter(*filter_change, reader_partitions);
     lock.lock();
+    duplicate_guard_.OnPublished(seq_, NowS());
     if (filter_change) stats_.RecordFilterChange();
     if (writer_moved) stats_.RecordPartitionChange();
     if (reader_moved) stats_.RecordPartitionChange();
-    stats_.RecordStep(NowS(), 1e-9 * static_cast<double>(transport::NowNs() - pose_stamp_ns), period_s);
+    stats_.RecordStep(NowS(), 1e-9 * static_cast<double>(transport::NowNs() - pose_stamp_ns),
+                      period_s);
     // After a stall, do not try to catch up with a burst of steps.
     const auto now = std::chrono::steady_clock::now();
     if (next_due < now - period) next_due = now;

@@ -11,13 +11,15 @@ namespace {
 
 double LargestRadius_m(const Scenario& scenario) {
   double largest_m = 0.0;
-  for (std::size_t i = 0; i < scenario.robots.size(); ++i) largest_m = std::max(largest_m, scenario.RadiusOf(i));
+  for (std::size_t i = 0; i < scenario.robots.size(); ++i)
+    largest_m = std::max(largest_m, scenario.RadiusOf(i));
   return largest_m;
 }
 
 double TopSpeed_mps(const Scenario& scenario) {
   double top_speed_mps = 0.0;
-  for (std::size_t i = 0; i < scenario.robots.size(); ++i) top_speed_mps = std::max(top_speed_mps, scenario.MaxSpeedOf(i));
+  for (std::size_t i = 0; i < scenario.robots.size(); ++i)
+    top_speed_mps = std::max(top_speed_mps, scenario.MaxSpeedOf(i));
   return top_speed_mps;
 }
 
@@ -30,8 +32,8 @@ NeighbourFilterOptions FilterOptionsFor(const Scenario& scenario) {
   options.period_s = period_s;
   options.settle_s = 2.0 * period_s + 0.05;
   if (const double radius_m = LargestRadius_m(scenario); radius_m > 0.0) {
-    options.min_half_width_m =
-        SafetyRange_m(2.0 * radius_m, options.top_speed_mps, SafetyOptionsFor(scenario), 2.0 * period_s + 0.05);
+    options.min_half_width_m = SafetyRange_m(2.0 * radius_m, options.top_speed_mps,
+                                             SafetyOptionsFor(scenario), 2.0 * period_s + 0.05);
   }
   return options;
 }
@@ -63,7 +65,8 @@ bool AgentCore::SetMission(const Scenario& scenario, std::uint32_t version, doub
   damping_ = StepDamping{};
   last_direction_ = Vec2::Zero();
   in_transit_ = problem_->k3_transit > 0.0;
-  partitions_.emplace(TileGrid::For(scenario.region, scenario.robots.size()), FilterOptionsFor(scenario).top_speed_mps);
+  partitions_.emplace(TileGrid::For(scenario.region, scenario.robots.size()),
+                      FilterOptionsFor(scenario).top_speed_mps);
   if (use_filter_) {
     const Box subscribed = filter_ ? filter_->box() : UnboundedBox();
     filter_.emplace(FilterOptionsFor(scenario));
@@ -83,12 +86,13 @@ void AgentCore::SetPose(const Vec2& position, double now_s, double speed_mps, do
 }
 
 std::vector<TeamMemberState> AgentCore::TeamView(const StepOutput& out) const {
-  std::vector<TeamMemberState> view{MakeMemberState(*problem_, out.terms, out.position, radius_m_, max_speed_mps_)};
+  std::vector<TeamMemberState> view{
+      MakeMemberState(*problem_, out.terms, out.position, radius_m_, max_speed_mps_)};
   for (const auto& [id, peer] : peers_.entries()) {
     const auto limits = robot_limits_.find(id);
     if (limits == robot_limits_.end()) continue;  // not a robot of this mission
-    view.push_back({peer.position, limits->second.first, limits->second.second, peer.motion.gradient,
-                    peer.motion.gradient_scale});
+    view.push_back({peer.position, limits->second.first, limits->second.second,
+                    peer.motion.gradient, peer.motion.gradient_scale});
   }
   return view;
 }
@@ -102,7 +106,8 @@ std::optional<Box> AgentCore::ClusterBox(const std::vector<TeamMemberState>& vie
     radii.push_back(t.radius_m);
     reach.push_back(t.max_speed_mps * period_s);
   }
-  for (const std::vector<int>& cluster : FindContactClusters(positions, radii, reach, ContactClearance_m(*scenario_))) {
+  for (const std::vector<int>& cluster :
+       FindContactClusters(positions, radii, reach, ContactClearance_m(*scenario_))) {
     if (cluster.front() != 0 || cluster.size() == 1) continue;  // not ours, or alone
     Box box{positions[0], positions[0]};
     for (int i : cluster) {
@@ -110,33 +115,41 @@ std::optional<Box> AgentCore::ClusterBox(const std::vector<TeamMemberState>& vie
       box.hi = box.hi.cwiseMax(positions[i]);
     }
     // Anyone who can join a member within a step must be heard too.
-    return Grown(box, 2.0 * LargestRadius_m(*scenario_) + 2.0 * FilterOptionsFor(*scenario_).top_speed_mps * period_s);
+    return Grown(box, 2.0 * LargestRadius_m(*scenario_) +
+                          2.0 * FilterOptionsFor(*scenario_).top_speed_mps * period_s);
   }
   return std::nullopt;
 }
 
-std::vector<NeighbourMotion> AgentCore::NeighbourMotions(double now_s, const std::vector<TeamMemberState>& view) const {
+std::vector<NeighbourMotion> AgentCore::NeighbourMotions(
+    double now_s, const std::vector<TeamMemberState>& view) const {
   // view[0] is this robot; view[1..] the peers of this mission in entries() order.
   std::vector<NeighbourMotion> neighbours;
   std::size_t k = 1;
   for (const auto& [id, peer] : peers_.entries()) {
     if (!robot_limits_.count(id)) continue;
     const TeamMemberState& member = view[k++];
-    neighbours.push_back({peer.position, member.radius_m, now_s - peer.heard_s + peer.motion.age_when_heard_s,
+    neighbours.push_back({peer.position, member.radius_m,
+                          now_s - peer.heard_s + peer.motion.age_when_heard_s,
                           peer.motion.speed_mps, member.max_speed_mps});
   }
   return neighbours;
 }
 
-double AgentCore::UnheardSince_s() const { return start_s_ > -1e299 ? std::min(mission_s_, start_s_) : mission_s_; }
+double AgentCore::UnheardSince_s() const {
+  return start_s_ > -1e299 ? std::min(mission_s_, start_s_) : mission_s_;
+}
 
-std::vector<NeighbourMotion> AgentCore::UnheardRobots(double now_s, std::vector<RobotId>& ids) const {
+std::vector<NeighbourMotion> AgentCore::UnheardRobots(double now_s,
+                                                      std::vector<RobotId>& ids) const {
   std::vector<NeighbourMotion> unheard;
   for (std::size_t i = 0; i < scenario_->robots.size(); ++i) {
     const RobotSpec& robot = scenario_->robots[i];
-    if (robot.id == self_ || heard_this_mission_.count(robot.id) || silent_.count(robot.id)) continue;
+    if (robot.id == self_ || heard_this_mission_.count(robot.id) || silent_.count(robot.id))
+      continue;
     const auto known = last_known_.find(robot.id);
-    const LastKnown where = known != last_known_.end() ? known->second : LastKnown{robot.start, UnheardSince_s()};
+    const LastKnown where =
+        known != last_known_.end() ? known->second : LastKnown{robot.start, UnheardSince_s()};
     // It may be anywhere it could have driven to since: a disc that grows.
     const double max_speed_mps = scenario_->MaxSpeedOf(i);
     const double reach_m = max_speed_mps * std::max(0.0, now_s - where.at_s);
@@ -156,11 +169,14 @@ std::vector<NeighbourMotion> AgentCore::SilentRobots(std::vector<RobotId>& ids) 
     // measurement on), then it brakes: a still disc that large covers
     // wherever it came to rest.
     const double max_speed_mps = limits->second.second;
-    const double driven_s = std::max(peer.age_s, options.min_neighbour_age_s) + options.command_valid_s;
-    const double end_speed_mps = std::min(max_speed_mps, peer.speed_mps + options.max_accel_mps2 * driven_s);
-    const double coast_m = std::min(max_speed_mps * driven_s, peer.speed_mps * driven_s +
-                                                                  0.5 * options.max_accel_mps2 * driven_s * driven_s) +
-                           end_speed_mps * end_speed_mps / (2.0 * options.max_accel_mps2);
+    const double driven_s =
+        std::max(peer.age_s, options.min_neighbour_age_s) + options.command_valid_s;
+    const double end_speed_mps =
+        std::min(max_speed_mps, peer.speed_mps + options.max_accel_mps2 * driven_s);
+    const double coast_m =
+        std::min(max_speed_mps * driven_s,
+                 peer.speed_mps * driven_s + 0.5 * options.max_accel_mps2 * driven_s * driven_s) +
+        end_speed_mps * end_speed_mps / (2.0 * options.max_accel_mps2);
     silent.push_back({peer.position, limits->second.first + coast_m, 0.0, 0.0, max_speed_mps});
     ids.push_back(id);
   }
@@ -183,15 +199,16 @@ void AgentCore::RecordHeard(double now_s, double peer_timeout_s) {
 }
 
 OwnMotion AgentCore::SelfMotion(double now_s, const TeamMemberState& self) const {
-  OwnMotion motion{self.position, radius_m_, now_s - pose_heard_s_ + pose_age_when_heard_s_, pose_speed_mps_,
-                   max_speed_mps_, {}};
+  OwnMotion motion{self.position,   radius_m_,      now_s - pose_heard_s_ + pose_age_when_heard_s_,
+                   pose_speed_mps_, max_speed_mps_, {}};
   for (std::size_t k = 0; k < problem_->region.size(); ++k) {
     motion.walls.push_back(BodyHalfPlane(problem_->region, k, radius_m_));
   }
   return motion;
 }
 
-void AgentCore::KeepClear(double now_s, const std::vector<TeamMemberState>& view, StepOutput& out) const {
+void AgentCore::KeepClear(double now_s, const std::vector<TeamMemberState>& view,
+                          StepOutput& out) const {
   std::vector<NeighbourMotion> neighbours = NeighbourMotions(now_s, view);
   const std::vector<NeighbourMotion> unheard = UnheardRobots(now_s, out.unheard);
   neighbours.insert(neighbours.end(), unheard.begin(), unheard.end());
@@ -203,8 +220,10 @@ void AgentCore::KeepClear(double now_s, const std::vector<TeamMemberState>& view
   // Alone and turned against its gradient by the bounds: a safe share of what
   // it wanted, as umbra simulate does. (In a cluster a robot may move against
   // its own gradient: the joint step pushes it.)
-  const bool against = out.control.cluster.empty() && out.terms.gradient.dot(safe.velocity_mps) < 0.0;
-  out.velocity_mps = against ? LargestSafeShare(self, out.velocity_mps, neighbours, options) : safe.velocity_mps;
+  const bool against =
+      out.control.cluster.empty() && out.terms.gradient.dot(safe.velocity_mps) < 0.0;
+  out.velocity_mps =
+      against ? LargestSafeShare(self, out.velocity_mps, neighbours, options) : safe.velocity_mps;
   out.safety_limited = safe.limiting;
 }
 
@@ -216,8 +235,9 @@ std::optional<StepOutput> AgentCore::Step(double now_s, double peer_timeout_s) {
   out.position = *pose_;
   // A new mission with the same grid keeps the name: no change to announce.
   AnnounceWriterTile(now_s, out.position);
-  out.terms = EvaluateAgent(*problem_, out.position,
-                            ComputeVoronoiCell(problem_->region, out.position, TrustedPeers(now_s)));
+  out.terms =
+      EvaluateAgent(*problem_, out.position,
+                    ComputeVoronoiCell(problem_->region, out.position, TrustedPeers(now_s)));
   // As in umbra simulate: transit ends on arrival, or where it stalls.
   if (in_transit_ && ArrivedFromTransit(*problem_, out.terms)) in_transit_ = false;
   const AgentTerms terms_of_j = out.terms;
@@ -225,7 +245,8 @@ std::optional<StepOutput> AgentCore::Step(double now_s, double peer_timeout_s) {
   std::vector<TeamMemberState> view = TeamView(out);
   view.front().step_metric = damping_.metric;
   // Bodies keep the clearance of contact_safety.h, as in umbra simulate.
-  std::vector<AgentControl> controls = ComputeTeamControls(problem_->region, view, scenario_->controller, 0, keeping_);
+  std::vector<AgentControl> controls =
+      ComputeTeamControls(problem_->region, view, scenario_->controller, 0, keeping_);
   if (in_transit_ && controls.front().projection.kkt) {
     in_transit_ = false;
     out.terms = terms_of_j;
@@ -235,7 +256,8 @@ std::optional<StepOutput> AgentCore::Step(double now_s, double peer_timeout_s) {
   }
   // As in umbra simulate: a direction that turned back damps the step (and
   // the step is taken with the new damping at once).
-  const StepDamping damping = NextStepDamping(damping_, last_direction_, controls.front().projection.direction);
+  const StepDamping damping =
+      NextStepDamping(damping_, last_direction_, controls.front().projection.direction);
   last_direction_ = controls.front().projection.direction;
   const bool changed = (damping.metric - damping_.metric).norm() > 0.0;
   damping_ = damping;
@@ -250,14 +272,15 @@ std::optional<StepOutput> AgentCore::Step(double now_s, double peer_timeout_s) {
   }
   for (int j : out.control.contacts) out.contacts.push_back(view_ids[j]);
   out.command_valid_s = CommandValidity_s(*scenario_);
-  out.h_i = problem_->k1 * out.terms.coverage() - problem_->k2 * out.terms.exposure();
+
   if (!team_heard_at_s_ && peers_.size() + 1 >= scenario_->robots.size()) team_heard_at_s_ = now_s;
   // The box stays wide open until the whole team has been heard: only a
   // sample proves that a peer's writer sends to this reader (discovery is
   // matched separately on each side), and an agent whose peers had not yet
   // matched it once moved as if alone.
   if (filter_ && team_heard_) {
-    const FilterDecision decision = filter_->Update(now_s, out.position, out.terms.cell, ClusterBox(view));
+    const FilterDecision decision =
+        filter_->Update(now_s, out.position, out.terms.cell, ClusterBox(view));
     out.certified = decision.certified;
     if (decision.new_box) filter_change_ = decision.new_box;
   }
@@ -268,8 +291,8 @@ std::optional<StepOutput> AgentCore::Step(double now_s, double peer_timeout_s) {
   if (!out.control.displacement_m) {
     // Where umbra simulate's step stops at an edge, so does this command.
     out.velocity_mps = VelocityStoppingAtEdges(problem_->region, out.position, out.velocity_mps,
-                                               scenario_->controller.period_s(), out.control.projection.active_edges,
-                                               radius_m_);
+                                               scenario_->controller.period_s(),
+                                               out.control.projection.active_edges, radius_m_);
   }
   if (bodies_ && moving) KeepClear(now_s, view, out);
   return out;
@@ -298,8 +321,10 @@ std::vector<Vec2> AgentCore::TrustedPeers(double now_s) const {
 bool AgentCore::Released(double now_s) {
   if (!team_heard_) {
     const double settle_s = 2.0 * scenario_->controller.period_s();
-    const double wait_s = startup_wait_s_ >= 0.0 ? startup_wait_s_ : 10.0 + 0.3 * scenario_->robots.size();
-    team_heard_ = (team_heard_at_s_ && now_s - *team_heard_at_s_ >= settle_s) || now_s - mission_s_ >= wait_s;
+    const double wait_s =
+        startup_wait_s_ >= 0.0 ? startup_wait_s_ : 10.0 + 0.3 * scenario_->robots.size();
+    team_heard_ =
+        (team_heard_at_s_ && now_s - *team_heard_at_s_ >= settle_s) || now_s - mission_s_ >= wait_s;
   }
   return team_heard_ && now_s >= start_s_;
 }
@@ -313,7 +338,8 @@ std::optional<Box> AgentCore::TakeFilterChange() {
 bool AgentCore::OnPeerUnmatched(RobotId id, double now_s, double hold_wide_s) {
   const auto it = peers_.entries().find(id);
   const bool inside = it != peers_.entries().end() && filter_ && team_heard_ &&
-                      !Contains(filter_->box(), UnboundedBox()) && Contains(filter_->box(), it->second.position);
+                      !Contains(filter_->box(), UnboundedBox()) &&
+                      Contains(filter_->box(), it->second.position);
   if (!inside) {  // it left the box: the box's business, not a silent robot
     peers_.Remove(id);
     silent_.erase(id);
@@ -352,7 +378,8 @@ std::optional<std::vector<std::string>> AgentCore::TakeWriterPartitions() {
 std::vector<std::string> AgentCore::ReaderPartitions(
     const Box& box, const std::map<RobotId, std::vector<std::string>>& discovered) const {
   std::vector<std::string> names = partitions_->ReaderPartitions(box);
-  if (std::find(names.begin(), names.end(), SpatialPartitions::kEveryTile) != names.end()) return names;
+  if (std::find(names.begin(), names.end(), SpatialPartitions::kEveryTile) != names.end())
+    return names;
   const auto listed = [&names](const std::string& name) {
     return std::find(names.begin(), names.end(), name) != names.end();
   };

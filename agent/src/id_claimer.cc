@@ -48,23 +48,22 @@ IdClaimer::IdClaimer(const IdClaimerOptions& options)
       random_(std::hash<std::string>{}(participant_.guid())) {
   claim_writer_ = participant_.CreateWriter<msg::IdClaim>();
   transport::ReaderCallbacks<msg::Mission> mission;
-  mission.on_data = [this](const msg::Mission& m, const transport::SampleMeta&) { OnMission(m); };
+  mission.on_data = [this](const transport::MissionSample& m, const transport::SampleMeta&) {
+    OnMission(m);
+  };
   mission_reader_ = participant_.CreateReader<msg::Mission>(std::move(mission));
   transport::ReaderCallbacks<msg::IdClaim> claims;
-  claims.on_data = [this](const msg::IdClaim& c, const transport::SampleMeta& meta) { OnClaim(c, meta); };
+  claims.on_data = [this](const transport::IdClaimSample& c, const transport::SampleMeta& meta) {
+    OnClaim(c, meta);
+  };
   claims.on_writer_lost = [this](const transport::WriterLoss& loss) { OnWriterLost(loss); };
   claim_reader_ = participant_.CreateReader<msg::IdClaim>(std::move(claims));
   transport::ReaderCallbacks<msg::AgentState> states;
-  states.on_data = [this](const msg::AgentState& s, const transport::SampleMeta& meta) { OnState(s, meta); };
+  states.on_data = [this](const transport::AgentStateSample& s, const transport::SampleMeta& meta) {
+    OnState(s, meta);
+  };
   states.on_writer_lost = [this](const transport::WriterLoss& loss) { OnWriterLost(loss); };
   state_reader_ = participant_.CreateReader<msg::AgentState>(std::move(states));
-}
-
-IdClaimer::~IdClaimer() {
-  // Readers first: their callbacks use the members below.
-  state_reader_.reset();
-  claim_reader_.reset();
-  mission_reader_.reset();
 }
 
 void IdClaimer::Cancel() {
@@ -78,36 +77,29 @@ void IdClaimer::MarkChanged() {
   wake_.notify_all();
 }
 
-void IdClaimer::OnMission(const msg::Mission& mission) {
+void IdClaimer::OnMission(const transport::MissionSample& mission) {
   std::vector<RobotId> robots;
-  std::string name;
-  try {
-    const Scenario scenario = transport::FromMessage(mission);
-    for (const RobotSpec& robot : scenario.robots) robots.push_back(robot.id);
-    name = scenario.name;
-  } catch (const std::invalid_argument& e) {
-    spdlog::warn("ignoring mission: {}", e.what());
-    return;
-  }
+  for (const RobotSpec& robot : mission.scenario.robots) robots.push_back(robot.id);
   std::lock_guard lock(mutex_);
-  if (!robots_.empty() && mission.version() <= mission_version_) return;
+  if (!robots_.empty() && mission.version <= mission_version_) return;
   robots_ = std::move(robots);
-  mission_name_ = std::move(name);
-  mission_version_ = mission.version();
+  mission_name_ = mission.scenario.name;
+  mission_version_ = mission.version;
   MarkChanged();
 }
 
-void IdClaimer::OnClaim(const msg::IdClaim& claim, const transport::SampleMeta& meta) {
+void IdClaimer::OnClaim(const transport::IdClaimSample& claim, const transport::SampleMeta& meta) {
   std::lock_guard lock(mutex_);
-  if (book_.RecordClaim(meta.writer_guid, {RobotId(claim.id()), claim.claimant(), claim.stamp_ns()})) {
-    spdlog::debug("claim of robot {} by {}", claim.id(), claim.claimant());
+  if (book_.RecordClaim(meta.writer_guid, {claim.id, claim.claimant, claim.stamp_ns})) {
+    spdlog::debug("claim of robot {} by {}", claim.id.value(), claim.claimant);
     MarkChanged();
   }
 }
 
-void IdClaimer::OnState(const msg::AgentState& state, const transport::SampleMeta& meta) {
+void IdClaimer::OnState(const transport::AgentStateSample& state,
+                        const transport::SampleMeta& meta) {
   std::lock_guard lock(mutex_);
-  if (book_.RecordState(meta.writer_guid, RobotId(state.id()))) MarkChanged();
+  if (book_.RecordState(meta.writer_guid, state.id)) MarkChanged();
 }
 
 void IdClaimer::OnWriterLost(const transport::WriterLoss& loss) {
@@ -140,9 +132,11 @@ void IdClaimer::WaitSettled(std::unique_lock<std::mutex>& lock, Clock::time_poin
 }
 
 std::string IdClaimer::NoFreeIdMessage() const {
-  return "no free robot id: mission '" + mission_name_ + "' (version " + std::to_string(mission_version_) +
-         ") lists " + std::to_string(robots_.size()) + " robots (" + JoinIds(robots_) +
-         ") and every one is claimed by a live agent; start fewer agents or add robots to the mission";
+  return "no free robot id: mission '" + mission_name_ + "' (version " +
+         std::to_string(mission_version_) + ") lists " + std::to_string(robots_.size()) +
+         " robots (" + JoinIds(robots_) +
+         ") and every one is claimed by a live agent; start fewer agents or add robots to the "
+         "mission";
 }
 
 IdClaimResult IdClaimer::Claim() {
@@ -156,16 +150,14 @@ IdClaimResult IdClaimer::Claim() {
     const std::vector<RobotId> free = book_.FreeIds(robots_);
     if (free.empty()) return {Status::kNoFreeId, RobotId(), "", 0, NoFreeIdMessage()};
     const ClaimRecord own{free[random_() % free.size()], book_.self(), NextStampNs()};
-    msg::IdClaim claim;
-    claim.id(own.id.value());
-    claim.claimant(own.claimant);
-    claim.stamp_ns(own.stamp_ns);
     const Clock::time_point claimed_at = Clock::now();
     // DDS may deliver our own claim to our own reader on this thread: unlock.
     lock.unlock();
-    const bool written = claim_writer_->Write(claim);
+    const bool written = claim_writer_->Write(
+        transport::ToMessage(transport::IdClaimSample{own.id, own.claimant, own.stamp_ns}));
     lock.lock();
-    if (!written) throw std::runtime_error("could not publish the claim of robot " + own.id.ToString());
+    if (!written)
+      throw std::runtime_error("could not publish the claim of robot " + own.id.ToString());
     spdlog::info("claiming robot {} ({} free: {})", own.id.value(), free.size(), JoinIds(free));
     std::optional<std::string> rival;
     WaitSettled(lock, claimed_at, [&] { return (rival = book_.FindRival(own)).has_value(); });
@@ -177,9 +169,11 @@ IdClaimResult IdClaimer::Claim() {
     }
     spdlog::info("{}; trying another id", *rival);
   }
-  if (cancelled_) return {Status::kCancelled, RobotId(), "", 0, "cancelled while claiming a robot id"};
-  return {Status::kNoFreeId, RobotId(), "", 0,
-          "gave up claiming a robot id after " + std::to_string(options_.max_attempts) + " attempts"};
+  if (cancelled_)
+    return {Status::kCancelled, RobotId(), "", 0, "cancelled while claiming a robot id"};
+  return {
+      Status::kNoFreeId, RobotId(), "", 0,
+      "gave up claiming a robot id after " + std::to_string(options_.max_attempts) + " attempts"};
 }
 
 }  // namespace umbra::agent

@@ -20,7 +20,8 @@ struct Ros2BridgeApp::Robot {
   std::optional<MissionPose> pose;
   double pose_received_s = -1e300;
   bool pose_unpublished = false;
-  std::optional<std::pair<Vec2, double>> previous_position;  ///< for PoseStamped's velocity: where, when (s)
+  std::optional<std::pair<Vec2, double>>
+      previous_position;         ///< for PoseStamped's velocity: where, when (s)
   Vec2 setpoint = Vec2::Zero();  ///< the last accepted command, m/s
   Vec2 applied = Vec2::Zero();   ///< after the acceleration and speed limits, m/s
   double last_command_s = -1e300;
@@ -38,20 +39,25 @@ Ros2BridgeApp::Ros2BridgeApp(const Ros2BridgeOptions& options)
   }
   internal::RosSideOptions ros;
   ros.domain_id = options_.links.domain_id.value_or(participant_.domain_id());
-  ros.profile = options_.ros_profile.empty() ? participant_.options().profile : options_.ros_profile;
+  ros.profile =
+      options_.ros_profile.empty() ? participant_.options().profile : options_.ros_profile;
   ros.profiles_file = participant_.options().profiles_file;
   ros_ = std::make_unique<internal::RosParticipant>(ros);
   transport::ReaderCallbacks<msg::Mission> on_mission;
-  on_mission.on_data = [this](const msg::Mission& m, const transport::SampleMeta&) { OnMission(m); };
+  on_mission.on_data = [this](const transport::MissionSample& m, const transport::SampleMeta&) {
+    OnMission(m);
+  };
   on_mission.on_rejected = [](const std::string& why, const transport::SampleMeta&) {
     spdlog::warn("ignoring invalid mission: {}", why);
   };
   mission_reader_ = participant_.CreateReader<msg::Mission>(std::move(on_mission));
   transport::ReaderCallbacks<msg::VelocityCommand> on_command;
-  on_command.on_data = [this](const msg::VelocityCommand& c, const transport::SampleMeta&) { OnCommand(c); };
+  on_command.on_data = [this](const transport::VelocityCommandSample& c,
+                              const transport::SampleMeta&) { OnCommand(c); };
   command_reader_ = participant_.CreateReader<msg::VelocityCommand>(std::move(on_command));
   transport::ReaderCallbacks<msg::SupervisorCommand> on_supervisor;
-  on_supervisor.on_data = [this](const msg::SupervisorCommand& c, const transport::SampleMeta& meta) {
+  on_supervisor.on_data = [this](const transport::SupervisorCommandSample& c,
+                                 const transport::SampleMeta& meta) {
     OnSupervisor(c, meta.writer_guid);
   };
   supervisor_reader_ = participant_.CreateReader<msg::SupervisorCommand>(std::move(on_supervisor));
@@ -77,40 +83,40 @@ double Ros2BridgeApp::NowS() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - epoch_).count();
 }
 
-void Ros2BridgeApp::OnMission(const msg::Mission& mission) {
-  if (mission.version() <= mission_version_) return;
-  Scenario scenario = transport::FromMessage(mission);  // validated by the reader
+void Ros2BridgeApp::OnMission(const transport::MissionSample& mission) {
+  if (mission.version <= mission_version_) return;
   std::lock_guard lock(mutex_);
-  spdlog::info("mission '{}' version {}: {} robots, {} drive", scenario.name, mission.version(),
-               scenario.robots.size(), umbra::ToString(scenario.hardware.model));
-  scenario_ = std::move(scenario);
-  mission_version_ = mission.version();
+  spdlog::info("mission '{}' version {}: {} robots, {} drive", mission.scenario.name,
+               mission.version, mission.scenario.robots.size(),
+               umbra::ToString(mission.scenario.hardware.model));
+  scenario_ = mission.scenario;
+  mission_version_ = mission.version;
   wake_.notify_all();
 }
 
-void Ros2BridgeApp::OnCommand(const msg::VelocityCommand& command) {
+void Ros2BridgeApp::OnCommand(const transport::VelocityCommandSample& command) {
   const double now_s = NowS();
   std::lock_guard lock(mutex_);
-  const auto it = robots_.find(RobotId(command.id()));
-  const Vec2 velocity(command.vx(), command.vy());
-  if (it == robots_.end() || !velocity.allFinite()) {
+  const auto it = robots_.find(command.id);
+  if (it == robots_.end()) {
     ++counters_.commands_unknown;
     return;
   }
   Robot& robot = *it->second;
-  robot.setpoint = velocity;
+  robot.setpoint = command.velocity_mps;
   robot.last_command_s = now_s;
-  robot.command_expires_s = command.valid_for_s() > 0.0 ? now_s + command.valid_for_s() : 1e300;
+  robot.command_expires_s = command.valid_for_s > 0.0 ? now_s + command.valid_for_s : 1e300;
   ++counters_.commands_accepted;
 }
 
-void Ros2BridgeApp::OnSupervisor(const msg::SupervisorCommand& command, const std::string& writer_guid) {
-  if (command.kind() == msg::COMMAND_SHUTDOWN && command.target_id() == 0) {
+void Ros2BridgeApp::OnSupervisor(const transport::SupervisorCommandSample& command,
+                                 const std::string& writer_guid) {
+  if (command.kind == transport::CommandKind::kShutdown && !command.target) {
     spdlog::info("shutdown requested by writer {}", writer_guid);
     Stop();
-  } else if (command.kind() == msg::COMMAND_SET_LOSS) {
-    spdlog::warn("ignoring a loss setting (cmd {} pose {}): real robots get no simulated loss", command.cmd_loss(),
-                 command.pose_loss());
+  } else if (command.kind == transport::CommandKind::kSetLoss) {
+    spdlog::warn("ignoring a loss setting (cmd {} pose {}): real robots get no simulated loss",
+                 command.cmd_loss, command.pose_loss);
   }
 }
 
@@ -123,7 +129,8 @@ void Ros2BridgeApp::OnPose(RobotId id, const MeasuredPose& measured) {
   const HardwareOptions& hw = scenario_->hardware;
   MissionPose pose = ToMission(measured, robot.link.frame, hw.model, hw.lookahead_m);
   if (!pose.velocity_mps && robot.previous_position && now_s > robot.previous_position->second) {
-    pose.velocity_mps = (pose.position_m - robot.previous_position->first) / (now_s - robot.previous_position->second);
+    pose.velocity_mps = (pose.position_m - robot.previous_position->first) /
+                        (now_s - robot.previous_position->second);
   }
   robot.previous_position = std::pair{pose.position_m, now_s};
   robot.pose = pose;
@@ -144,7 +151,8 @@ void Ros2BridgeApp::SyncRobots() {
     version = mission_version_;
     for (auto it = robots_.begin(); it != robots_.end();) {
       const auto& specs = scenario->robots;
-      if (std::none_of(specs.begin(), specs.end(), [&](const RobotSpec& s) { return s.id == it->first; })) {
+      if (std::none_of(specs.begin(), specs.end(),
+                       [&](const RobotSpec& s) { return s.id == it->first; })) {
         it->second->endpoints->Write({});
         removed.push_back(std::move(it->second));
         it = robots_.erase(it);
@@ -171,10 +179,11 @@ void Ros2BridgeApp::SyncRobots() {
     robot->radius_m = scenario->RadiusOf(index);
     robot->pose_writer = participant_.CreateWriter<msg::Pose>({transport::PosePartition(id)});
     robot->endpoints = std::make_unique<internal::RobotEndpoints>(
-        *ros_, robot->link, options_.links.pose_qos, [this, id = id](const MeasuredPose& m) { OnPose(id, m); });
-    spdlog::info("robot {}: pose from {} ({}), commands to {} ({})", id.value(), robot->link.PoseTopicDds(),
-                 umbra::ToString(robot->link.pose_source), robot->link.CommandTopicDds(),
-                 umbra::ToString(robot->link.command_sink));
+        *ros_, robot->link, options_.links.pose_qos,
+        [this, id = id](const MeasuredPose& m) { OnPose(id, m); });
+    spdlog::info("robot {}: pose from {} ({}), commands to {} ({})", id.value(),
+                 robot->link.PoseTopicDds(), umbra::ToString(robot->link.pose_source),
+                 robot->link.CommandTopicDds(), umbra::ToString(robot->link.command_sink));
     made[id] = std::move(robot);
   }
   std::lock_guard lock(mutex_);
@@ -189,9 +198,12 @@ void Ros2BridgeApp::DriveRobots(double now_s) {
   for (auto& [id, robot_ptr] : robots_) {
     Robot& robot = *robot_ptr;
     HoldReason hold = HoldReason::kNone;
-    if (!robot.pose) hold = HoldReason::kNoPose;
-    else if (now_s - robot.pose_received_s > options_.links.pose_timeout_s) hold = HoldReason::kStalePose;
-    else if (!scenario_->region.Contains(robot.pose->position_m, margin_m)) hold = HoldReason::kOutsideRegion;
+    if (!robot.pose)
+      hold = HoldReason::kNoPose;
+    else if (now_s - robot.pose_received_s > options_.links.pose_timeout_s)
+      hold = HoldReason::kStalePose;
+    else if (!scenario_->region.Contains(robot.pose->position_m, margin_m))
+      hold = HoldReason::kOutsideRegion;
     else if (now_s - robot.last_command_s > hw.cmd_timeout_s || now_s > robot.command_expires_s) {
       hold = HoldReason::kNoCommand;
     }
@@ -203,8 +215,10 @@ void Ros2BridgeApp::DriveRobots(double now_s) {
     } else {
       line = robot.hold_log.OnSteady(hold, now_s);
     }
-    if (line && line->news) spdlog::warn("{}", FormatHoldLine(id, *line));
-    else if (line) spdlog::info("{}", FormatHoldLine(id, *line));
+    if (line && line->news)
+      spdlog::warn("{}", FormatHoldLine(id, *line));
+    else if (line)
+      spdlog::info("{}", FormatHoldLine(id, *line));
     if (hold == HoldReason::kNoCommand) robot.setpoint = Vec2::Zero();
     Vec2 target = hold == HoldReason::kNone ? robot.setpoint : Vec2::Zero();
     if (target.norm() > robot.max_speed_mps) target *= robot.max_speed_mps / target.norm();
@@ -226,18 +240,13 @@ void Ros2BridgeApp::PublishPoses(double now_s) {
   const std::int64_t stamp = transport::NowNs();
   for (auto& [id, robot] : robots_) {
     if (!robot->pose || !robot->pose_unpublished || now_s < robot->next_pose_s) continue;
-    msg::Pose pose;
-    pose.id(id.value());
-    pose.x(robot->pose->position_m.x());
-    pose.y(robot->pose->position_m.y());
     const Vec2 velocity = robot->pose->velocity_mps.value_or(Vec2::Zero());
-    pose.vx(velocity.x());
-    pose.vy(velocity.y());
-    pose.seq(++pose_seq_);
-    pose.stamp_ns(stamp);
+    const msg::Pose pose = transport::ToMessage(
+        transport::PoseSample{id, robot->pose->position_m, velocity, ++pose_seq_, stamp});
     robot->pose_writer->Write(pose);
     robot->pose_unpublished = false;
-    robot->next_pose_s = std::max(robot->next_pose_s + 1.0 / scenario_->hardware.pose_rate_hz, now_s);
+    robot->next_pose_s =
+        std::max(robot->next_pose_s + 1.0 / scenario_->hardware.pose_rate_hz, now_s);
   }
 }
 
@@ -281,17 +290,19 @@ void Ros2BridgeApp::Run() {
         next_save_s = now_s + kSavePeriod_s;
       }
     }
-    next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(period_s));
+    next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double>(period_s));
     std::unique_lock lock(mutex_);
     wake_.wait_until(lock, next, [this] { return stop_.load(); });
   }
   StopRobots();
   std::lock_guard lock(mutex_);
   if (scenario_) SaveState();
-  spdlog::info("umbra-ros2-bridge done: {} commands accepted, {} unknown, {} poses received, {} holds; "
-               "min separation {:.6f} m, {} overlaps",
-               counters_.commands_accepted, counters_.commands_unknown, counters_.poses_received, counters_.holds,
-               separations_.record().min_separation_m, separations_.record().overlaps);
+  spdlog::info(
+      "umbra-ros2-bridge done: {} commands accepted, {} unknown, {} poses received, {} holds; "
+      "min separation {:.6f} m, {} overlaps",
+      counters_.commands_accepted, counters_.commands_unknown, counters_.poses_received,
+      counters_.holds, separations_.record().min_separation_m, separations_.record().overlaps);
 }
 
 void Ros2BridgeApp::StopRobots() {
@@ -305,7 +316,8 @@ void Ros2BridgeApp::StopRobots() {
     }
   }
   int acknowledged = 0;
-  for (internal::RobotEndpoints* e : endpoints) acknowledged += e->WaitForAcknowledgments(1.0) ? 1 : 0;
+  for (internal::RobotEndpoints* e : endpoints)
+    acknowledged += e->WaitForAcknowledgments(1.0) ? 1 : 0;
   spdlog::info("zero Twist sent to {} robots, acknowledged by {}", endpoints.size(), acknowledged);
 }
 

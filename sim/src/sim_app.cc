@@ -13,15 +13,16 @@ namespace umbra::sim {
 SimApp::SimApp(const SimOptions& options) : options_(options), participant_(options.participant) {
   if (!options_.state_file.empty()) restored_ = LoadBridgeState(options_.state_file);
   transport::ReaderCallbacks<msg::Mission> on_mission;
-  on_mission.on_data = [this](const msg::Mission& m, const transport::SampleMeta&) { OnMission(m); };
+  on_mission.on_data = [this](const transport::MissionSample& m, const transport::SampleMeta&) {
+    OnMission(m);
+  };
   on_mission.on_rejected = [](const std::string& why, const transport::SampleMeta&) {
     spdlog::warn("ignoring invalid mission: {}", why);
   };
   mission_reader_ = participant_.CreateReader<msg::Mission>(std::move(on_mission));
   transport::ReaderCallbacks<msg::VelocityCommand> on_command;
-  on_command.on_data = [this](const msg::VelocityCommand& c, const transport::SampleMeta&) {
-    OnCommand(c);
-  };
+  on_command.on_data = [this](const transport::VelocityCommandSample& c,
+                              const transport::SampleMeta&) { OnCommand(c); };
   on_command.on_rejected = [this](const std::string& why, const transport::SampleMeta&) {
     std::lock_guard lock(mutex_);
     ++commands_rejected_;
@@ -31,28 +32,21 @@ SimApp::SimApp(const SimOptions& options) : options_(options), participant_(opti
   };
   command_reader_ = participant_.CreateReader<msg::VelocityCommand>(std::move(on_command));
   transport::ReaderCallbacks<msg::SupervisorCommand> on_supervisor;
-  on_supervisor.on_data = [this](const msg::SupervisorCommand& c, const transport::SampleMeta& meta) {
+  on_supervisor.on_data = [this](const transport::SupervisorCommandSample& c,
+                                 const transport::SampleMeta& meta) {
     OnSupervisor(c, meta.writer_guid);
   };
   supervisor_reader_ = participant_.CreateReader<msg::SupervisorCommand>(std::move(on_supervisor));
   spdlog::info("umbra-sim on domain {} as {}", participant_.domain_id(), participant_.guid());
 }
 
-SimApp::~SimApp() {
-  Stop();
-  // Readers first: their callbacks use members destroyed before them.
-  supervisor_reader_.reset();
-  command_reader_.reset();
-  mission_reader_.reset();
-}
-
 double SimApp::NowS() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - epoch_).count();
 }
 
-void SimApp::OnMission(const msg::Mission& mission) {
-  if (mission.version() <= mission_version_) return;
-  Scenario scenario = transport::FromMessage(mission);  // validated by the reader
+void SimApp::OnMission(const transport::MissionSample& mission) {
+  if (mission.version <= mission_version_) return;
+  const Scenario& scenario = mission.scenario;
   std::lock_guard lock(mutex_);
   if (model_) {
     model_->ApplyMission(scenario);
@@ -61,28 +55,27 @@ void SimApp::OnMission(const msg::Mission& mission) {
     model_->RestorePositions(restored_.positions_m);
     if (restored_.separations) model_->RestoreSeparations(*restored_.separations);
   }
-  mission_version_ = mission.version();
+  mission_version_ = mission.version;
   spdlog::info("mission '{}' version {}: {} robots", scenario.name, mission_version_,
                scenario.robots.size());
   wake_.notify_all();
 }
 
-void SimApp::OnCommand(const msg::VelocityCommand& command) {
+void SimApp::OnCommand(const transport::VelocityCommandSample& command) {
   std::lock_guard lock(mutex_);
-  if (model_) {
-    model_->OfferCommand(RobotId(command.id()), Vec2(command.vx(), command.vy()), NowS(), command.valid_for_s());
-  }
+  if (model_) model_->OfferCommand(command.id, command.velocity_mps, NowS(), command.valid_for_s);
 }
 
-void SimApp::OnSupervisor(const msg::SupervisorCommand& command, const std::string& writer_guid) {
-  if (command.kind() == msg::COMMAND_SHUTDOWN && command.target_id() == 0) {
+void SimApp::OnSupervisor(const transport::SupervisorCommandSample& command,
+                          const std::string& writer_guid) {
+  if (command.kind == transport::CommandKind::kShutdown && !command.target) {
     // umbra launch quotes this line when it reports why the bridge exited.
     spdlog::info("shutdown requested by writer {}", writer_guid);
     Stop();
-  } else if (command.kind() == msg::COMMAND_SET_LOSS) {
+  } else if (command.kind == transport::CommandKind::kSetLoss) {
     std::lock_guard lock(mutex_);
-    if (model_) model_->SetLoss(command.cmd_loss(), command.pose_loss());
-    spdlog::info("loss set to cmd {} pose {}", command.cmd_loss(), command.pose_loss());
+    if (model_) model_->SetLoss(command.cmd_loss, command.pose_loss);
+    spdlog::info("loss set to cmd {} pose {}", command.cmd_loss, command.pose_loss);
   }
 }
 
@@ -98,7 +91,8 @@ void SimApp::EnsurePoseWriters() {
     }
   }
   std::map<RobotId, std::unique_ptr<transport::Writer<msg::Pose>>> made;
-  for (RobotId id : missing) made[id] = participant_.CreateWriter<msg::Pose>({transport::PosePartition(id)});
+  for (RobotId id : missing)
+    made[id] = participant_.CreateWriter<msg::Pose>({transport::PosePartition(id)});
   std::lock_guard lock(mutex_);
   pose_writers_.merge(made);
   pose_writers_version_ = version;
@@ -110,14 +104,8 @@ void SimApp::PublishPoses(double now_s) {
   ++pose_seq_;
   for (const SimRobot& robot : model_->robots()) {
     if (model_->DropPose()) continue;
-    msg::Pose pose;
-    pose.id(robot.id.value());
-    pose.x(robot.position.x());
-    pose.y(robot.position.y());
-    pose.vx(robot.velocity.x());
-    pose.vy(robot.velocity.y());
-    pose.seq(pose_seq_);
-    pose.stamp_ns(stamp);
+    const msg::Pose pose = transport::ToMessage(
+        transport::PoseSample{robot.id, robot.position, robot.velocity, pose_seq_, stamp});
     if (auto it = pose_writers_.find(robot.id); it != pose_writers_.end()) it->second->Write(pose);
   }
 }
@@ -167,10 +155,11 @@ void SimApp::Run() {
   if (!model_) return;
   const HardwareCounters& c = model_->counters();
   SaveState();
-  spdlog::info("umbra-sim done: {} commands accepted, {} dropped, {} poses dropped, {} watchdog stops; "
-               "min separation {:.6f} m, {} overlaps",
-               c.commands_accepted, c.commands_dropped, c.poses_dropped, c.watchdog_stops,
-               model_->separations().min_separation_m, model_->separations().overlaps);
+  spdlog::info(
+      "umbra-sim done: {} commands accepted, {} dropped, {} poses dropped, {} watchdog stops; "
+      "min separation {:.6f} m, {} overlaps",
+      c.commands_accepted, c.commands_dropped, c.poses_dropped, c.watchdog_stops,
+      model_->separations().min_separation_m, model_->separations().overlaps);
 }
 
 void SimApp::Stop() {

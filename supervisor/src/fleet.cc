@@ -9,14 +9,17 @@ namespace umbra::supervisor {
 Fleet::Fleet(FleetOptions options)
     : options_(std::move(options)),
       bridge_name_(options_.ros2_scenario.empty() ? "umbra-sim" : "umbra-ros2-bridge"),
-      sim_bin_(FindProgram(bridge_name_, options_.ros2_scenario.empty() ? "UMBRA_SIM_BIN" : "UMBRA_ROS2_BRIDGE_BIN")
+      sim_bin_(FindProgram(bridge_name_, options_.ros2_scenario.empty() ? "UMBRA_SIM_BIN"
+                                                                        : "UMBRA_ROS2_BRIDGE_BIN")
                    .string()),
       agent_bin_(FindProgram("umbra-agent", "UMBRA_AGENT_BIN").string()) {}
 
 std::vector<std::string> Fleet::CommonArgs() const {
   const transport::ParticipantOptions& p = options_.participant;
-  std::vector<std::string> args{"--domain",      std::to_string(p.domain_id), "--transport", p.profile,
-                                "--profiles",    p.profiles_file,             "--log-level", options_.child_log_level};
+  std::vector<std::string> args{"--domain",    std::to_string(p.domain_id),
+                                "--transport", p.profile,
+                                "--profiles",  p.profiles_file,
+                                "--log-level", options_.child_log_level};
   if (p.secure_dir) {
     args.push_back("--secure");
     args.push_back(p.secure_dir->string());
@@ -26,7 +29,8 @@ std::vector<std::string> Fleet::CommonArgs() const {
 
 void Fleet::StartSim() {
   if (sim_) retired_.push_back(std::move(sim_));
-  std::vector<std::string> args{sim_bin_, "--state-file", (options_.logs / "sim-state.json").string(), "--events",
+  std::vector<std::string> args{sim_bin_, "--state-file",
+                                (options_.logs / "sim-state.json").string(), "--events",
                                 (options_.logs / "sim-events.csv").string()};
   if (!options_.ros2_scenario.empty()) {
     args.push_back("--scenario");
@@ -42,23 +46,33 @@ void Fleet::StartAgent(RobotId id) {
   const std::string name = "agent-" + id.ToString();
   const int start = agent_starts_[id]++;
   const std::string suffix = start ? "-" + std::to_string(start + 1) : "";
-  std::vector<std::string> args{agent_bin_, "--id", id.ToString(), "--lease", std::to_string(options_.lease_s),
-                                "--stats", (options_.logs / (name + suffix + ".stats.json")).string()};
-  if (options_.all_states) args.push_back("--all-states");
-  else args.push_back(options_.tile_partitions ? "--tile-partitions" : "--no-tile-partitions");
+  std::vector<std::string> args{agent_bin_,
+                                "--id",
+                                id.ToString(),
+                                "--lease",
+                                std::to_string(options_.lease_s),
+                                "--stats",
+                                (options_.logs / (name + suffix + ".stats.json")).string()};
+  if (options_.all_states)
+    args.push_back("--all-states");
+  else
+    args.push_back(options_.tile_partitions ? "--tile-partitions" : "--no-tile-partitions");
   for (const std::string& a : CommonArgs()) args.push_back(a);
   if (!agent_host_.contains(id) && !options_.agent_hosts.empty()) {
     agent_host_[id] = options_.agent_hosts[agent_host_.size() % options_.agent_hosts.size()];
   }
   const std::string host = agent_host_.contains(id) ? agent_host_[id] : "";
-  agents_[id] = std::make_unique<ChildProcess>(args, options_.logs / (name + suffix + ".log"), host);
+  agents_[id] =
+      std::make_unique<ChildProcess>(args, options_.logs / (name + suffix + ".log"), host);
 }
 
 void Fleet::StartDiscoveryServer(const std::string& address, int port) {
-  const std::filesystem::path server = FindProgram("fast-discovery-server", "UMBRA_DISCOVERY_SERVER_BIN", {"/usr/bin"});
-  discovery_server_ = std::make_unique<ChildProcess>(
-      std::vector<std::string>{server.string(), "-i", "0", "-l", address, "-p", std::to_string(port)},
-      options_.logs / "discovery-server.log");
+  const std::filesystem::path server =
+      FindProgram("fast-discovery-server", "UMBRA_DISCOVERY_SERVER_BIN", {"/usr/bin"});
+  discovery_server_ =
+      std::make_unique<ChildProcess>(std::vector<std::string>{server.string(), "-i", "0", "-l",
+                                                              address, "-p", std::to_string(port)},
+                                     options_.logs / "discovery-server.log");
 }
 
 ChildProcess* Fleet::agent(RobotId id) {
@@ -85,7 +99,7 @@ std::map<RobotId, pid_t> Fleet::AgentPids() const {
 }
 
 void Fleet::StopAll(TeamMonitor& monitor) {
-  monitor.SendCommand(msg::COMMAND_SHUTDOWN, 0, std::chrono::seconds(2));
+  monitor.SendCommand(transport::CommandKind::kShutdown, 0, std::chrono::seconds(2));
   const auto grace = std::chrono::seconds(3);
   for (auto& [id, agent] : agents_) {
     agent->Signal(SIGCONT);  // a paused agent cannot hear the shutdown

@@ -4,9 +4,9 @@
 #include <cstdlib>
 #include <nlohmann/json.hpp>
 
+#include "scenario_watch.h"
 #include "umbra/core/contact_safety.h"
 #include "umbra/dashboard/page.h"
-#include "scenario_watch.h"
 #include "umbra/report/json_encoding.h"
 #include "umbra/transport/convert.h"
 
@@ -19,7 +19,9 @@ json Components(const GaussianMixture& mixture) {
   json out = json::array();
   for (const GaussianComponent& g : mixture.components) {
     const Eigen::Matrix2d& s = g.covariance;
-    out.push_back({{"mean", report::ToJson(g.mean)}, {"cov", {s(0, 0), s(0, 1), s(1, 1)}}, {"weight", g.weight}});
+    out.push_back({{"mean", report::ToJson(g.mean)},
+                   {"cov", {s(0, 0), s(0, 1), s(1, 1)}},
+                   {"weight", g.weight}});
   }
   return out;
 }
@@ -38,14 +40,15 @@ json OrNull(double value, bool known) { return known ? json(value) : json(nullpt
 
 }  // namespace
 
-LiveDashboard::LiveDashboard(const dashboard::ServerOptions& options, TeamMonitor& monitor, std::atomic<bool>& stop,
-                             bool control)
+LiveDashboard::LiveDashboard(const dashboard::ServerOptions& options, TeamMonitor& monitor,
+                             std::atomic<bool>& stop, bool control)
     : monitor_(monitor), stop_(stop), control_(control) {
   server_ = std::make_unique<dashboard::Server>(
       options, dashboard::Page(),
       [this](std::string_view verb, std::string_view body) { return OnControl(verb, body); });
   const std::string url = server_->url();
-  std::fprintf(stderr, "dashboard: %s\n", control ? url.c_str() : url.substr(0, url.find('?')).c_str());
+  std::fprintf(stderr, "dashboard: %s\n",
+               control ? url.c_str() : url.substr(0, url.find('?')).c_str());
 }
 
 LiveDashboard::~LiveDashboard() = default;
@@ -93,7 +96,8 @@ std::vector<GaussianComponent> ComponentsFrom(const json& list, const std::strin
     const std::string where = field + "[" + std::to_string(k) + "]";
     const auto numbers = [&](const char* key, std::size_t n) {
       if (!g.is_object() || !g.contains(key) || !g[key].is_array() || g[key].size() != n) {
-        throw std::invalid_argument(where + "." + key + " must be a list of " + std::to_string(n) + " numbers");
+        throw std::invalid_argument(where + "." + key + " must be a list of " + std::to_string(n) +
+                                    " numbers");
       }
       for (const json& v : g[key]) {
         if (!v.is_number()) throw std::invalid_argument(where + "." + key + " must hold numbers");
@@ -103,8 +107,10 @@ std::vector<GaussianComponent> ComponentsFrom(const json& list, const std::strin
     GaussianComponent c;
     const json mean = numbers("mean", 2), cov = numbers("cov", 3);
     c.mean = Vec2(mean[0].get<double>(), mean[1].get<double>());
-    c.covariance << cov[0].get<double>(), cov[1].get<double>(), cov[1].get<double>(), cov[2].get<double>();
-    if (!g.contains("weight") || !g["weight"].is_number()) throw std::invalid_argument(where + ".weight must be a number");
+    c.covariance << cov[0].get<double>(), cov[1].get<double>(), cov[1].get<double>(),
+        cov[2].get<double>();
+    if (!g.contains("weight") || !g["weight"].is_number())
+      throw std::invalid_argument(where + ".weight must be a number");
     c.weight = g["weight"].get<double>();
     out.push_back(c);
   }
@@ -123,11 +129,14 @@ dashboard::Reply LiveDashboard::OnMissionEdit(const json& request) {
   try {
     for (const char* key : {"k1", "k2"}) {
       if (!request.contains(key)) continue;
-      if (!request[key].is_number()) throw std::invalid_argument(std::string(key) + " must be a number");
+      if (!request[key].is_number())
+        throw std::invalid_argument(std::string(key) + " must be a number");
       (std::string_view(key) == "k1" ? edited.k1 : edited.k2) = request[key].get<double>();
     }
-    if (request.contains("interest")) edited.interest.components = ComponentsFrom(request["interest"], "interest");
-    if (request.contains("avoid")) edited.avoid.components = ComponentsFrom(request["avoid"], "avoid");
+    if (request.contains("interest"))
+      edited.interest.components = ComponentsFrom(request["interest"], "interest");
+    if (request.contains("avoid"))
+      edited.avoid.components = ComponentsFrom(request["avoid"], "avoid");
     pending_mission_ = Redeployed(std::move(edited), *scenario_, seen_at_);
   } catch (const std::exception& e) {
     return {400, json{{"error", e.what()}}.dump()};
@@ -169,21 +178,24 @@ void LiveDashboard::OnFrame(const LiveFrame& frame) {
     const auto a = frame.agents->find(id);
     const AgentRecord* agent = a == frame.agents->end() ? nullptr : &a->second;
     const auto pose = frame.poses->find(id);
-    const Vec2 at = pose != frame.poses->end() ? pose->second : agent ? agent->position : scenario->robots[i].start;
+    const Vec2 at = pose != frame.poses->end() ? pose->second
+                    : agent                    ? agent->position
+                                               : scenario->robots[i].start;
     const auto cell = cells.find(id);
     if (pose != frame.poses->end() || agent) seen_at[id] = at;
-    robots.push_back({{"id", id.value()},
-                      {"x", at.x()},
-                      {"y", at.y()},
-                      {"r", scenario->RadiusOf(i)},
-                      {"state", StateOf(agent, frame)},
-                      {"converged", agent != nullptr && agent->converged},
-                      {"d", OrNull(agent ? agent->direction_m : 0.0, agent != nullptr)},
-                      {"heard_ago", OrNull(agent ? frame.now_s - agent->heard_s : 0.0, agent != nullptr)},
-                      {"version", agent ? json(agent->mission_version) : json(nullptr)},
-                      {"contacts", agent ? json(agent->contacts) : json::array()},
-                      {"restarts", restarts_.contains(id) ? restarts_.at(id) : 0},
-                      {"cell", cell == cells.end() ? json(nullptr) : report::ToJson(*cell->second)}});
+    robots.push_back(
+        {{"id", id.value()},
+         {"x", at.x()},
+         {"y", at.y()},
+         {"r", scenario->RadiusOf(i)},
+         {"state", StateOf(agent, frame)},
+         {"converged", agent != nullptr && agent->converged},
+         {"d", OrNull(agent ? agent->direction_m : 0.0, agent != nullptr)},
+         {"heard_ago", OrNull(agent ? frame.now_s - agent->heard_s : 0.0, agent != nullptr)},
+         {"version", agent ? json(agent->mission_version) : json(nullptr)},
+         {"contacts", agent ? json(agent->contacts) : json::array()},
+         {"restarts", restarts_.contains(id) ? restarts_.at(id) : 0},
+         {"cell", cell == cells.end() ? json(nullptr) : report::ToJson(*cell->second)}});
   }
   const Evaluation* e = frame.evaluation;
   const json out = {{"t", frame.t_s},
@@ -236,7 +248,8 @@ void LiveDashboard::NoteChanges(const LiveFrame& frame) {
     }
     writer = agent.writer_guid;
     if (shown != state) {
-      if (state == "lost" || state == "stale") OnEvent(frame.t_s, "robot " + id.ToString() + " " + state);
+      if (state == "lost" || state == "stale")
+        OnEvent(frame.t_s, "robot " + id.ToString() + " " + state);
       if (state == "live" && !shown.empty()) OnEvent(frame.t_s, "robot " + id.ToString() + " back");
       shown = state;
     }
@@ -250,7 +263,8 @@ void LiveDashboard::NoteChanges(const LiveFrame& frame) {
 dashboard::Reply LiveDashboard::OnControl(std::string_view verb, std::string_view body) {
   if (!control_) return {403, R"({"error":"this dashboard only watches the team"})"};
   const json request = json::parse(body, nullptr, false);
-  if (request.is_discarded() || !request.is_object()) return {400, R"({"error":"the body must be a JSON object"})"};
+  if (request.is_discarded() || !request.is_object())
+    return {400, R"({"error":"the body must be a JSON object"})"};
   if (verb == "command") return OnCommand(request);
   if (verb == "mission") return OnMissionEdit(request);
   return {404, R"({"error":"no such control; use /api/command or /api/mission"})"};
@@ -264,13 +278,16 @@ dashboard::Reply LiveDashboard::OnCommand(const json& request) {
   }
   const std::string action = request["action"].get<std::string>();
   const json robot_field = request.value("robot", json(0));
-  if (!robot_field.is_number_integer()) return {400, R"({"error":"\"robot\" must be an integer id, or 0 for all"})"};
+  if (!robot_field.is_number_integer())
+    return {400, R"({"error":"\"robot\" must be an integer id, or 0 for all"})"};
   const int robot = robot_field.get<int>();
   {
     std::lock_guard lock(mutex_);
     bool known = robot == 0;
-    for (const RobotSpec& r : scenario_ ? scenario_->robots : std::vector<RobotSpec>{}) known |= r.id.value() == robot;
-    if (!known) return {400, json{{"error", "no robot " + std::to_string(robot) + " in the mission"}}.dump()};
+    for (const RobotSpec& r : scenario_ ? scenario_->robots : std::vector<RobotSpec>{})
+      known |= r.id.value() == robot;
+    if (!known)
+      return {400, json{{"error", "no robot " + std::to_string(robot) + " in the mission"}}.dump()};
   }
   if (action == "stop") {
     stop_ = true;
@@ -279,8 +296,9 @@ dashboard::Reply LiveDashboard::OnCommand(const json& request) {
   if (action != "pause" && action != "resume") {
     return {400, json{{"error", "unknown action '" + action + "' (pause, resume, stop)"}}.dump()};
   }
-  monitor_.SendCommand(action == "pause" ? msg::COMMAND_PAUSE : msg::COMMAND_RESUME, robot,
-                       std::chrono::milliseconds(200));
+  monitor_.SendCommand(
+      action == "pause" ? transport::CommandKind::kPause : transport::CommandKind::kResume, robot,
+      std::chrono::milliseconds(200));
   return {200, json{{"done", action}, {"robot", robot}}.dump()};
 }
 

@@ -10,15 +10,15 @@
 #include <thread>
 
 #include "live_dashboard.h"
-#include "scenario_watch.h"
 #include "run_summary.h"
+#include "scenario_watch.h"
 #include "team_start.h"
 #include "teardown_watchdog.h"
 #include "umbra/report/exit_codes.h"
 #include "umbra/supervisor/commands.h"
+#include "umbra/supervisor/supervision.h"
 #include "umbra/transport/dds_flags.h"
 #include "umbra/transport/stop_signals.h"
-#include "umbra/supervisor/supervision.h"
 
 namespace umbra::supervisor {
 namespace {
@@ -26,8 +26,10 @@ namespace {
 using transport::DdsFlags;
 
 template <class Options, class Fn>
-void SetCallback(CLI::App* cmd, const char* verb, std::shared_ptr<Options> o, int* exit_code, Fn run) {
-  cmd->callback([o, exit_code, verb, run] { report::RunVerb(verb, exit_code, [&] { return run(*o); }); });
+void SetCallback(CLI::App* cmd, const char* verb, std::shared_ptr<Options> o, int* exit_code,
+                 Fn run) {
+  cmd->callback(
+      [o, exit_code, verb, run] { report::RunVerb(verb, exit_code, [&] { return run(*o); }); });
 }
 
 struct SuperviseOptions {
@@ -48,7 +50,8 @@ int RunSupervise(const SuperviseOptions& o) {
   std::optional<ScenarioWatch> watch;  // from here: an edit during the start-up is taken too
   if (o.watch) watch.emplace(o.scenario);
   const std::optional<dashboard::ServerOptions> dashboard_options =
-      o.dashboard.empty() ? std::nullopt : std::optional(dashboard::ParseDashboardFlag(o.dashboard));
+      o.dashboard.empty() ? std::nullopt
+                          : std::optional(dashboard::ParseDashboardFlag(o.dashboard));
   std::unique_ptr<report::RunDirectory> run;
   if (!o.out.empty()) run = std::make_unique<report::RunDirectory>(o.out);
   std::atomic<bool> stop{false};
@@ -62,7 +65,8 @@ int RunSupervise(const SuperviseOptions& o) {
   TeamStartOptions start_options;
   start_options.expected = o.expect;
   start_options.delay_s = o.start_delay_s;
-  const std::uint32_t start_version = StartTogether(scenario, monitor, holding, start_options, stop).version;
+  const std::uint32_t start_version =
+      StartTogether(scenario, monitor, holding, start_options, stop).version;
   SupervisionOptions options;
   options.hold_s = o.hold_s;
   options.max_time_s = scenario.controller.max_time_s;
@@ -76,7 +80,8 @@ int RunSupervise(const SuperviseOptions& o) {
   options.on_mission = [&](const Scenario& s, std::uint32_t version, double t_s) {
     current = s;
     if (live) live->OnMission(s, version, t_s);
-    if (version != start_version) std::fprintf(stderr, "\nmission version %u from t = %.1f s\n", version, t_s);
+    if (version != start_version)
+      std::fprintf(stderr, "\nmission version %u from t = %.1f s\n", version, t_s);
   };
   options.next_mission = [&]() -> std::optional<MissionChange> {
     std::optional<Scenario> change = live ? live->TakeMissionChange() : std::nullopt;
@@ -84,13 +89,15 @@ int RunSupervise(const SuperviseOptions& o) {
     if (change) return MissionChange{std::move(*change)};
     return std::nullopt;
   };
-  const SupervisionResult result = Supervise(scenario, start_version, monitor, run.get(), options, stop, {});
+  const SupervisionResult result =
+      Supervise(scenario, start_version, monitor, run.get(), options, stop, {});
   const nlohmann::json summary = RunSummary(scenario, "supervise", result, {});
   if (run) WriteRunOutputs(*run, scenario, result, summary);
   std::printf("%s: %s after %.1f s with %zu agents, H %.10g\n", scenario.name.c_str(),
-              result.converged ? "converged" : "not converged", result.time_s,
-              result.agents.size(), result.h_final);
-  return watchdog.Arm(result.converged ? report::kConverged : report::kNotConverged, std::chrono::seconds(20));
+              result.converged ? "converged" : "not converged", result.time_s, result.agents.size(),
+              result.h_final);
+  return watchdog.Arm(result.converged ? report::kConverged : report::kNotConverged,
+                      std::chrono::seconds(20));
 }
 
 struct StatusOptions {
@@ -115,7 +122,8 @@ int RunStatus(const StatusOptions& o) {
   TeardownWatchdog watchdog;
   std::atomic<bool> stop{false};
   const transport::StopTarget stop_on_signal([&stop](int) { stop = true; });
-  TeamMonitor monitor(o.dds.Resolve("umbra-status", {security::Role::kMonitor, 0}), TeamMonitor::Access::kReadOnly);
+  TeamMonitor monitor(o.dds.Resolve("umbra-status", {security::Role::kMonitor, 0}),
+                      TeamMonitor::Access::kReadOnly);
   const bool live = !o.once && ::isatty(STDOUT_FILENO);
   auto next = std::chrono::steady_clock::now();
   do {
@@ -126,7 +134,8 @@ int RunStatus(const StatusOptions& o) {
     if (live) std::printf("\033[H\033[2J");
     PrintTable(monitor);
   } while (!o.once && !stop);
-  return watchdog.Arm(monitor.Agents().empty() ? report::kNotConverged : report::kConverged, std::chrono::seconds(20));
+  return watchdog.Arm(monitor.Agents().empty() ? report::kNotConverged : report::kConverged,
+                      std::chrono::seconds(20));
 }
 
 struct DashboardOptions {
@@ -141,7 +150,8 @@ int RunDashboard(const DashboardOptions& o) {
   const dashboard::ServerOptions server = dashboard::ParseDashboardFlag(o.listen);
   std::atomic<bool> stop{false};
   const transport::StopTarget stop_on_signal([&stop](int) { stop = true; });
-  const transport::ParticipantOptions participant = o.dds.Resolve("umbra-dashboard", {security::Role::kMonitor, 0});
+  const transport::ParticipantOptions participant =
+      o.dds.Resolve("umbra-dashboard", {security::Role::kMonitor, 0});
   TeamMonitor monitor(participant, TeamMonitor::Access::kReadOnly);
   LiveDashboard live(server, monitor, stop, /*control=*/false);
   std::fprintf(stderr, "watching domain %d; waiting for a mission\n", participant.domain_id);
@@ -185,8 +195,8 @@ int RunStop(const StopOptions& o) {
   }
   // Every agent and bridge matches this writer once its participant has
   // discovered this one, over the next seconds: send for the whole window.
-  const std::size_t readers =
-      monitor.SendCommandFor(msg::COMMAND_SHUTDOWN, o.target, wait, std::chrono::milliseconds(250));
+  const std::size_t readers = monitor.SendCommandFor(transport::CommandKind::kShutdown, o.target,
+                                                     wait, std::chrono::milliseconds(250));
   std::printf("shutdown sent%s to the %zu agents and bridges matched\n",
               o.target ? (" for robot " + std::to_string(o.target)).c_str() : "", readers);
   return watchdog.Arm(report::kConverged, std::chrono::seconds(20));
@@ -196,22 +206,28 @@ int RunStop(const StopOptions& o) {
 
 void AddSuperviseCommand(CLI::App& app, int* exit_code) {
   auto o = std::make_shared<SuperviseOptions>();
-  CLI::App* cmd = app.add_subcommand("supervise", "Publish the mission and watch agents started elsewhere");
+  CLI::App* cmd =
+      app.add_subcommand("supervise", "Publish the mission and watch agents started elsewhere");
   cmd->add_option("scenario", o->scenario, "Scenario YAML")->required();
   cmd->add_option("--out", o->out, "Run directory to record into (optional)");
-  cmd->add_option("--hold", o->hold_s, "Seconds every agent must stay converged")->check(CLI::PositiveNumber);
-  cmd->add_option("--expect", o->expect,
-                  "Live agents required, and waited for before the team starts (default: every robot)");
+  cmd->add_option("--hold", o->hold_s, "Seconds every agent must stay converged")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option(
+      "--expect", o->expect,
+      "Live agents required, and waited for before the team starts (default: every robot)");
   cmd->add_option("--start-delay", o->start_delay_s,
-                  "Once the expected agents and their poses are heard (or after 60 s + 0.5 s per robot), the "
+                  "Once the expected agents and their poses are heard (or after 60 s + 0.5 s per "
+                  "robot), the "
                   "team starts moving together this much later, s (default 1 + 0.02 per robot)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--quiet", o->quiet, "No live progress line");
   cmd->add_option("--dashboard", o->dashboard,
-                  "Serve a live page of the run at [ADDR:]PORT (loopback unless ADDR is given; 0: any free port); "
+                  "Serve a live page of the run at [ADDR:]PORT (loopback unless ADDR is given; 0: "
+                  "any free port); "
                   "the URL with its control token is printed on start");
   cmd->add_flag("--watch", o->watch,
-                "Take the scenario file again whenever it changes on disk: the team re-deploys from where it is "
+                "Take the scenario file again whenever it changes on disk: the team re-deploys "
+                "from where it is "
                 "(same robots; a file that fails validation is reported and skipped)");
   o->dds.AddTo(*cmd);
   SetCallback(cmd, "supervise", o, exit_code, RunSupervise);
@@ -221,14 +237,16 @@ void AddStatusCommand(CLI::App& app, int* exit_code) {
   auto o = std::make_shared<StatusOptions>();
   CLI::App* cmd = app.add_subcommand("status", "Live table of the agents on the domain");
   cmd->add_flag("--once", o->once, "Print one table after --window seconds and exit");
-  cmd->add_option("--window", o->window_s, "Listening time for --once, s")->check(CLI::PositiveNumber);
+  cmd->add_option("--window", o->window_s, "Listening time for --once, s")
+      ->check(CLI::PositiveNumber);
   o->dds.AddTo(*cmd);
   SetCallback(cmd, "status", o, exit_code, RunStatus);
 }
 
 void AddDashboardCommand(CLI::App& app, int* exit_code) {
   auto o = std::make_shared<DashboardOptions>();
-  CLI::App* cmd = app.add_subcommand("dashboard", "Serve a live, read-only page of the team on the domain");
+  CLI::App* cmd =
+      app.add_subcommand("dashboard", "Serve a live, read-only page of the team on the domain");
   cmd->add_option("--listen", o->listen,
                   "[ADDR:]PORT to serve on (loopback unless ADDR is given; 0: any free port)")
       ->capture_default_str();
@@ -240,8 +258,9 @@ void AddStopCommand(CLI::App& app, int* exit_code) {
   auto o = std::make_shared<StopOptions>();
   CLI::App* cmd = app.add_subcommand("stop", "Broadcast shutdown to every agent and the bridge");
   cmd->add_option("--target", o->target, "Only this robot's agent (default: all)");
-  cmd->add_option("--wait", o->wait_s,
-                  "Seconds to keep sending the shutdown (agents and bridges match over the first seconds)")
+  cmd->add_option(
+         "--wait", o->wait_s,
+         "Seconds to keep sending the shutdown (agents and bridges match over the first seconds)")
       ->check(CLI::PositiveNumber);
   o->dds.AddTo(*cmd);
   SetCallback(cmd, "stop", o, exit_code, RunStop);

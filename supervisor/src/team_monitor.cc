@@ -8,36 +8,37 @@
 
 namespace umbra::supervisor {
 
-TeamMonitor::TeamMonitor(const transport::ParticipantOptions& options, Access access) : participant_(options) {
+TeamMonitor::TeamMonitor(const transport::ParticipantOptions& options, Access access)
+    : participant_(options) {
   if (access == Access::kReadWrite) {
     mission_writer_ = participant_.CreateWriter<msg::Mission>();
     command_writer_ = participant_.CreateWriter<msg::SupervisorCommand>();
   }
   transport::ReaderCallbacks<msg::Pose> on_pose;
-  on_pose.on_data = [this](const msg::Pose& p, const transport::SampleMeta&) {
+  on_pose.on_data = [this](const transport::PoseSample& p, const transport::SampleMeta&) {
     std::lock_guard lock(mutex_);
-    const RobotId id(p.id());
-    const Vec2 position(p.x(), p.y());
-    pending_poses_.push_back({NowS(), id, position});
-    latest_poses_[id] = position;
+    pending_poses_.push_back({NowS(), p.id, p.position_m});
+    latest_poses_[p.id] = p.position_m;
   };
   pose_reader_ = participant_.CreateReader<msg::Pose>(std::move(on_pose));
   transport::ReaderCallbacks<msg::AgentState> on_state;
-  on_state.on_data = [this](const msg::AgentState& s, const transport::SampleMeta& meta) {
+  on_state.on_data = [this](const transport::AgentStateSample& s,
+                            const transport::SampleMeta& meta) {
     std::lock_guard lock(mutex_);
-    AgentRecord& r = agents_[RobotId(s.id())];
-    r.id = RobotId(s.id());
-    r.position = Vec2(s.x(), s.y());
-    r.velocity_mps = Vec2(s.vx(), s.vy());
-    r.direction_m = s.direction_norm();
-    r.mass1 = s.mass1();
-    r.mass2 = s.mass2();
-    r.converged = s.converged();
-    r.kkt = s.kkt();
-    r.active_edges.assign(s.active_edges().begin(), s.active_edges().end());
-    r.contacts.assign(s.contacts().begin(), s.contacts().end());
-    r.mission_version = s.mission_version();
-    r.seq = s.seq();
+    AgentRecord& r = agents_[s.id];
+    r.id = s.id;
+    r.position = s.position_m;
+    r.velocity_mps = s.commanded_velocity_mps;
+    r.direction_m = s.direction_m;
+    r.mass1 = s.mass1;
+    r.mass2 = s.mass2;
+    r.converged = s.converged;
+    r.kkt = s.kkt;
+    r.active_edges = s.active_edges;
+    r.contacts.clear();
+    for (RobotId id : s.contacts) r.contacts.push_back(id.value());
+    r.mission_version = s.mission_version;
+    r.seq = s.seq;
     r.heard_s = NowS();
     r.writer_guid = meta.writer_guid;
     r.alive = true;
@@ -47,16 +48,17 @@ TeamMonitor::TeamMonitor(const transport::ParticipantOptions& options, Access ac
     std::lock_guard lock(mutex_);
     for (RobotId id : loss.ids) {
       const auto it = agents_.find(id);
-      if (it != agents_.end() && it->second.writer_guid == loss.writer_guid) it->second.alive = false;
+      if (it != agents_.end() && it->second.writer_guid == loss.writer_guid)
+        it->second.alive = false;
     }
   };
   state_reader_ = participant_.CreateReader<msg::AgentState>(std::move(on_state));
   if (access == Access::kReadOnly) {
     transport::ReaderCallbacks<msg::Mission> on_mission;
-    on_mission.on_data = [this](const msg::Mission& m, const transport::SampleMeta&) {
-      Scenario scenario = transport::FromMessage(m);  // the reader validated it
+    on_mission.on_data = [this](const transport::MissionSample& m, const transport::SampleMeta&) {
       std::lock_guard lock(mutex_);
-      if (!latest_mission_ || m.version() > latest_mission_->second) latest_mission_.emplace(std::move(scenario), m.version());
+      if (!latest_mission_ || m.version > latest_mission_->second)
+        latest_mission_.emplace(m.scenario, m.version);
     };
     mission_reader_ = participant_.CreateReader<msg::Mission>(std::move(on_mission));
   }
@@ -67,33 +69,29 @@ std::optional<std::pair<Scenario, std::uint32_t>> TeamMonitor::LatestMission() c
   return latest_mission_;
 }
 
-TeamMonitor::~TeamMonitor() {
-  // Readers first: their callbacks use the mutex and maps declared after them.
-  mission_reader_.reset();
-  state_reader_.reset();
-  pose_reader_.reset();
-}
-
 namespace {
 void RequireWriter(const void* writer, const char* what) {
   if (writer == nullptr) throw std::logic_error(std::string("a read-only monitor cannot ") + what);
 }
 }  // namespace
 
-void TeamMonitor::PublishMission(const Scenario& scenario, std::uint32_t version, std::int64_t start_ns) {
+void TeamMonitor::PublishMission(const Scenario& scenario, std::uint32_t version,
+                                 std::int64_t start_ns) {
   RequireWriter(mission_writer_.get(), "publish a mission");
   if (!mission_writer_->Write(transport::ToMessage(scenario, version, start_ns))) {
     throw std::runtime_error("could not publish the mission");
   }
 }
 
-bool TeamMonitor::WaitForCommandReaders(std::size_t count, std::chrono::milliseconds timeout) const {
+bool TeamMonitor::WaitForCommandReaders(std::size_t count,
+                                        std::chrono::milliseconds timeout) const {
   RequireWriter(command_writer_.get(), "send commands");
   return command_writer_->WaitForReaders(count, timeout);
 }
 
-std::size_t TeamMonitor::SendCommandFor(msg::CommandKind kind, std::int32_t target_id,
-                                       std::chrono::milliseconds window, std::chrono::milliseconds period) {
+std::size_t TeamMonitor::SendCommandFor(transport::CommandKind kind, std::int32_t target_id,
+                                        std::chrono::milliseconds window,
+                                        std::chrono::milliseconds period) {
   RequireWriter(command_writer_.get(), "send commands");
   const auto deadline = std::chrono::steady_clock::now() + window;
   std::size_t most = 0;
@@ -107,21 +105,21 @@ std::size_t TeamMonitor::SendCommandFor(msg::CommandKind kind, std::int32_t targ
 }
 
 void TeamMonitor::SendLoss(double cmd_loss, double pose_loss, std::chrono::milliseconds timeout) {
-  SendCommand(msg::COMMAND_SET_LOSS, 0, timeout, cmd_loss, pose_loss);
+  SendCommand(transport::CommandKind::kSetLoss, 0, timeout, cmd_loss, pose_loss);
 }
 
-void TeamMonitor::SendCommand(msg::CommandKind kind, std::int32_t target_id,
-                              std::chrono::milliseconds timeout, double cmd_loss, double pose_loss) {
+void TeamMonitor::SendCommand(transport::CommandKind kind, std::int32_t target_id,
+                              std::chrono::milliseconds timeout, double cmd_loss,
+                              double pose_loss) {
   RequireWriter(command_writer_.get(), "send commands");
-  msg::SupervisorCommand command;
-  command.kind(kind);
-  command.target_id(target_id);
-  command.mission_version(0);
-  command.cmd_loss(cmd_loss);
-  command.pose_loss(pose_loss);
-  command.seq(++command_seq_);
-  command.stamp_ns(transport::NowNs());
-  command_writer_->Write(command);
+  transport::SupervisorCommandSample command;
+  command.kind = kind;
+  if (target_id != 0) command.target = RobotId(target_id);
+  command.cmd_loss = cmd_loss;
+  command.pose_loss = pose_loss;
+  command.seq = ++command_seq_;
+  command.stamp_ns = transport::NowNs();
+  command_writer_->Write(transport::ToMessage(command));
   command_writer_->WaitForAcknowledgments(timeout);
 }
 

@@ -24,11 +24,13 @@ constexpr double kPeriod_s = 0.1;
 
 // A width x height rectangle from the origin with one interest and one avoid
 // component, and robots (id, start) of `radius_m`.
-Scenario Rectangle(const std::string& name, double width_m, double height_m, const Vec2& interest, const Vec2& avoid,
-                   const std::vector<std::pair<int, Vec2>>& robots, double radius_m = 0.0) {
+Scenario Rectangle(const std::string& name, double width_m, double height_m, const Vec2& interest,
+                   const Vec2& avoid, const std::vector<std::pair<int, Vec2>>& robots,
+                   double radius_m = 0.0) {
   Scenario scenario;
   scenario.name = name;
-  scenario.region = ConvexPolygon::FromVertices({{0, 0}, {width_m, 0}, {width_m, height_m}, {0, height_m}});
+  scenario.region =
+      ConvexPolygon::FromVertices({{0, 0}, {width_m, 0}, {width_m, height_m}, {0, height_m}});
   scenario.interest.components.push_back({interest, Eigen::Matrix2d::Identity() * 100.0, 1.0});
   scenario.avoid.components.push_back({avoid, Eigen::Matrix2d::Identity(), 0.1});
   for (const auto& [id, start] : robots) scenario.robots.push_back({RobotId(id), start, {}, {}});
@@ -45,7 +47,9 @@ Scenario FourRobots() {
   return scenario;
 }
 
-std::string TileName(int ix, int iy) { return "umbra_tile_50000_0_0_" + std::to_string(ix) + "_" + std::to_string(iy); }
+std::string TileName(int ix, int iy) {
+  return "umbra_tile_50000_0_0_" + std::to_string(ix) + "_" + std::to_string(iy);
+}
 
 // Steps robot 1 at `position` at time `t` and returns what its writer announces.
 std::optional<Names> StepAt(AgentCore& core, const Vec2& position, double t) {
@@ -67,15 +71,16 @@ TEST(AgentCoreTiles, AWriterThatMovesOnKeepsTheTileItLeftForTheHold) {
   EXPECT_EQ(StepAt(core, Vec2(56, 10), moved_s), (Names{TileName(1, 0), TileName(0, 0)}));
   EXPECT_EQ(StepAt(core, Vec2(57, 10), moved_s + 0.5 * hold_s), std::nullopt);
   // And on again before it ends: the newest tile and the one just left.
-  EXPECT_EQ(StepAt(core, Vec2(56, 56), moved_s + 0.6 * hold_s), (Names{TileName(1, 1), TileName(1, 0)}));
+  EXPECT_EQ(StepAt(core, Vec2(56, 56), moved_s + 0.6 * hold_s),
+            (Names{TileName(1, 1), TileName(1, 0)}));
   EXPECT_EQ(StepAt(core, Vec2(56, 56), moved_s + 1.7 * hold_s), (Names{TileName(1, 1)}));
 }
 
 TEST(AgentCoreTiles, AReaderKeepsThePartitionItsDiscoveryKnowsANeighbourBy) {
   AgentCore core(RobotId(1), /*neighbour_filter=*/true, /*startup_wait_s=*/0.0);
   ASSERT_TRUE(core.SetMission(FourRobots(), 1, 0.0));
-  core.peers().Update({RobotId(2), "", Vec2(20, 10), 1, 1, false, {}}, 1, 0.0);  // near, in tile (0, 0)
-  core.peers().Update({RobotId(4), "", Vec2(90, 90), 1, 1, false, {}}, 1, 0.0);  // far
+  core.HearPeer({RobotId(2), "", Vec2(20, 10), 1, 1, false, {}}, 0.0);  // near, in tile (0, 0)
+  core.HearPeer({RobotId(4), "", Vec2(90, 90), 1, 1, false, {}}, 0.0);  // far
   const Box box{Vec2(0, 0), Vec2(30, 30)};
   const Names tiles = core.ReaderPartitions(box);
   ASSERT_THAT(tiles, Contains(TileName(0, 0)));
@@ -86,19 +91,21 @@ TEST(AgentCoreTiles, AReaderKeepsThePartitionItsDiscoveryKnowsANeighbourBy) {
                                       {RobotId(4), {TileName(1, 1)}}};
   Names expected = tiles;
   expected.push_back(SpatialPartitions::kUnplaced);
-  EXPECT_EQ(core.ReaderPartitions(box, discovered), expected) << "robot 4 is outside the box: not its tile";
+  EXPECT_EQ(core.ReaderPartitions(box, discovered), expected)
+      << "robot 4 is outside the box: not its tile";
   // Once discovery knows robot 2's tile (one of the box's), nothing is added.
   discovered[RobotId(2)] = {TileName(0, 0), SpatialPartitions::kUnplaced};
   EXPECT_EQ(core.ReaderPartitions(box, discovered), tiles);
   // A box listening to every tile needs nothing more.
-  EXPECT_THAT(core.ReaderPartitions(UnboundedBox(), discovered), ElementsAre("", SpatialPartitions::kEveryTile));
+  EXPECT_THAT(core.ReaderPartitions(UnboundedBox(), discovered),
+              ElementsAre("", SpatialPartitions::kEveryTile));
 }
 
 // A corridor with four robots of 0.2 m: robot 1 at the west end hears 2 and
 // 3 close by and 4 far east.
 Scenario Corridor() {
-  Scenario scenario =
-      Rectangle("corridor", 100, 10, {50, 5}, {95, 5}, {{1, {10, 5}}, {2, {12, 5}}, {3, {11, 7}}, {4, {60, 5}}}, 0.2);
+  Scenario scenario = Rectangle("corridor", 100, 10, {50, 5}, {95, 5},
+                                {{1, {10, 5}}, {2, {12, 5}}, {3, {11, 7}}, {4, {60, 5}}}, 0.2);
   scenario.Validate();
   return scenario;
 }
@@ -122,7 +129,7 @@ TEST(AgentCoreBodies, KeepsClearOfAPeerSilentInsideItsBoxNotOfOneThatLeftIt) {
     ++seq;
     for (const auto& [id, position] : where) {
       if (silent.count(id)) continue;
-      core.peers().Update({RobotId(id), "w" + std::to_string(id), position, seq, 1, false, {}}, 1, t);
+      core.HearPeer({RobotId(id), "w" + std::to_string(id), position, seq, 1, false, {}}, t);
     }
     core.SetPose(Vec2(10, 5), t);
     out = core.Step(t, 1.0);

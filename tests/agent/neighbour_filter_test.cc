@@ -53,7 +53,8 @@ TEST(NeighbourFilter, StartsWideOpenAndNarrowsToTheCell) {
   NeighbourFilter filter(Options());
   EXPECT_TRUE(Contains(filter.box(), UnboundedBox()));
   const Vec2 site(10.0, 10.0);
-  const ConvexPolygon cell = ComputeVoronoiCell(Square(40.0), site, std::vector<Vec2>{{12, 10}, {10, 12}, {8, 10}, {10, 8}});
+  const ConvexPolygon cell = ComputeVoronoiCell(
+      Square(40.0), site, std::vector<Vec2>{{12, 10}, {10, 12}, {8, 10}, {10, 8}});
   const FilterDecision first = filter.Update(0.0, site, cell);
   EXPECT_TRUE(first.certified);
   ASSERT_TRUE(first.new_box.has_value());
@@ -70,7 +71,8 @@ TEST(NeighbourFilter, StartsWideOpenAndNarrowsToTheCell) {
 TEST(NeighbourFilter, AReopenedBoxStaysWideForTheHoldThenNarrows) {
   NeighbourFilter filter(Options());
   const Vec2 site(10.0, 10.0);
-  const ConvexPolygon cell = ComputeVoronoiCell(Square(40.0), site, std::vector<Vec2>{{12, 10}, {10, 12}, {8, 10}, {10, 8}});
+  const ConvexPolygon cell = ComputeVoronoiCell(
+      Square(40.0), site, std::vector<Vec2>{{12, 10}, {10, 12}, {8, 10}, {10, 8}});
   ASSERT_TRUE(filter.Update(0.0, site, cell).new_box.has_value());
   const Box narrow = filter.box();
   filter.Reopen(1.0, 5.0);
@@ -88,7 +90,8 @@ TEST(NeighbourFilter, AReopenedBoxStaysWideForTheHoldThenNarrows) {
 }
 
 TEST(AgentCoreUnmatch, APeerUnmatchedInsideTheBoxReopensItAndIsKept) {
-  const std::map<int, Vec2> at = {{1, {10, 10}}, {3, {14, 10}}, {4, {12, 12}}, {5, {12, 8}}, {6, {80, 80}}};
+  const std::map<int, Vec2> at = {
+      {1, {10, 10}}, {3, {14, 10}}, {4, {12, 12}}, {5, {12, 8}}, {6, {80, 80}}};
   Scenario scenario;
   scenario.name = "unmatch";
   scenario.region = Square(100.0);
@@ -103,7 +106,7 @@ TEST(AgentCoreUnmatch, APeerUnmatchedInsideTheBoxReopensItAndIsKept) {
   std::optional<Box> box;
   double t = 0.0;
   for (std::uint64_t seq = 1; seq <= 10; ++seq, t += 0.1) {
-    for (const auto& [id, p] : at) core.peers().Update({RobotId(id), "", p, seq, 1, false, {}}, 1, t);
+    for (const auto& [id, p] : at) core.HearPeer({RobotId(id), "", p, seq, 1, false, {}}, t);
     core.SetPose(Vec2(12, 10), t);
     ASSERT_TRUE(core.Step(t, 1.0).has_value());
     if (auto change = core.TakeFilterChange()) box = change;
@@ -165,20 +168,23 @@ TEST(NeighbourFilter, FollowsAMovingRobotWithoutLosingTheCertificate) {
 TEST(NeighbourFilter, DistrustsStalePeersWithinReachOfTheRim) {
   NeighbourFilter filter(Options());
   const Vec2 site(10.0, 10.0);
-  const ConvexPolygon cell = ComputeVoronoiCell(Square(40.0), site, std::vector<Vec2>{{12, 10}, {10, 12}, {8, 10}, {10, 8}});
+  const ConvexPolygon cell = ComputeVoronoiCell(
+      Square(40.0), site, std::vector<Vec2>{{12, 10}, {10, 12}, {8, 10}, {10, 8}});
   const Box box = *filter.Update(0.0, site, cell).new_box;
   const Vec2 near_rim(box.hi.x() - 0.15, 10.0);
-  EXPECT_TRUE(filter.Trusts(1.0, near_rim, 0.0));    // fresh: one period of reach (0.1 m)
-  EXPECT_FALSE(filter.Trusts(1.0, near_rim, 0.1));   // missed one publication: could be out
+  EXPECT_TRUE(filter.Trusts(1.0, near_rim, 0.0));          // fresh: one period of reach (0.1 m)
+  EXPECT_FALSE(filter.Trusts(1.0, near_rim, 0.1));         // missed one publication: could be out
   EXPECT_TRUE(filter.Trusts(1.0, Vec2(12.0, 10.0), 0.5));  // deep inside: a lost sample
   EXPECT_FALSE(filter.Trusts(1.0, Vec2(box.hi.x() + 1.0, 10.0), 0.0));  // outside
 }
 
 TEST(NeighbourFilter, ParametersRoundOutwardsToTheMicrometre) {
   const Box box{Vec2(-1.0000004, 2.0000001), Vec2(3.1234561, 4.0)};
-  EXPECT_THAT(NeighbourFilter::Parameters(box), ElementsAre("-1.000001", "3.123457", "2.000000", "4.000000"));
+  EXPECT_THAT(NeighbourFilter::Parameters(box),
+              ElementsAre("-1.000001", "3.123457", "2.000000", "4.000000"));
   EXPECT_THAT(NeighbourFilter::Parameters(UnboundedBox()),
-              ElementsAre("-1000000000.000000", "1000000000.000000", "-1000000000.000000", "1000000000.000000"));
+              ElementsAre("-1000000000.000000", "1000000000.000000", "-1000000000.000000",
+                          "1000000000.000000"));
 }
 
 TEST(NeighbourFilter, OptionsNameTheBadValue) {
@@ -204,13 +210,18 @@ Scenario TeamScenario(int side) {
   Scenario s;
   s.name = "grid";
   s.region = Square(4.0 * side);
-  s.interest.components.push_back({Vec2(1.0 * side, 1.5 * side), Eigen::Matrix2d::Identity() * side, 1.0});
-  s.interest.components.push_back({Vec2(3.0 * side, 2.5 * side), Eigen::Matrix2d::Identity() * side, 1.0});
+  s.interest.components.push_back(
+      {Vec2(1.0 * side, 1.5 * side), Eigen::Matrix2d::Identity() * side, 1.0});
+  s.interest.components.push_back(
+      {Vec2(3.0 * side, 2.5 * side), Eigen::Matrix2d::Identity() * side, 1.0});
   s.avoid.components.push_back({Vec2(2.0 * side, 2.0 * side), Eigen::Matrix2d::Identity(), 0.2});
   int id = 1;
   for (int j = 0; j < side; ++j) {
     for (int i = 0; i < side; ++i) {
-      s.robots.push_back({RobotId(id++), Vec2(1.0 + 2.0 * i + 0.1 * (j % 3), 1.0 + 1.5 * j + 0.07 * (i % 4)), {}, {}});
+      s.robots.push_back({RobotId(id++),
+                          Vec2(1.0 + 2.0 * i + 0.1 * (j % 3), 1.0 + 1.5 * j + 0.07 * (i % 4)),
+                          {},
+                          {}});
     }
   }
   s.controller.gain_per_s = 4.0;
@@ -242,7 +253,14 @@ TEST(NeighbourFilterTeam, CertifiedCellsEqualFullInformationCellsDuringARun) {
     for (std::size_t i = 0; i < agents.size(); ++i) {
       for (std::size_t j = 0; j < agents.size(); ++j) {
         if (j == i || !Contains(boxes[i], published[j])) continue;
-        agents[i].peers().Update({scenario.robots[j].id, "", published[j], static_cast<std::uint64_t>(step), 1, false, {}}, 1, now_s);
+        agents[i].HearPeer({scenario.robots[j].id,
+                            "",
+                            published[j],
+                            static_cast<std::uint64_t>(step),
+                            1,
+                            false,
+                            {}},
+                           now_s);
         ++heard;
       }
       agents[i].SetPose(published[i], now_s);
@@ -250,7 +268,8 @@ TEST(NeighbourFilterTeam, CertifiedCellsEqualFullInformationCellsDuringARun) {
       ASSERT_TRUE(out.has_value());
       if (out->certified) {
         ++certified;
-        EXPECT_LE(MaxMismatch(out->terms.cell, full[i]), kLengthTolerance) << "robot " << i << " step " << step;
+        EXPECT_LE(MaxMismatch(out->terms.cell, full[i]), kLengthTolerance)
+            << "robot " << i << " step " << step;
       } else {
         EXPECT_EQ(out->velocity_mps, Vec2::Zero());
       }
@@ -325,8 +344,9 @@ TEST(NeighbourFilterTeam, CertifiedCellsMissNoRobotUnderLossDelayAndFullSpeedCro
     for (const auto& [i, j, sent] : arrivals[step]) {
       PeerMotion motion;
       motion.age_when_heard_s = (step - sent) * dt_s;
-      agents[i].peers().Update({scenario.robots[j].id, "", published[sent][j], static_cast<std::uint64_t>(sent + 1),
-                                1, false, motion}, 1, now_s);
+      agents[i].HearPeer({scenario.robots[j].id, "", published[sent][j],
+                          static_cast<std::uint64_t>(sent + 1), 1, false, motion},
+                         now_s);
     }
     arrivals.erase(step);
     const std::vector<Vec2>& now = published[step - 1];
@@ -344,13 +364,14 @@ TEST(NeighbourFilterTeam, CertifiedCellsMissNoRobotUnderLossDelayAndFullSpeedCro
           ++checked_pairs;
           if (j % 6 == 0) ++crossers_in_cells;
           EXPECT_NE(std::find(trusted.begin(), trusted.end(), scenario.robots[j].id), trusted.end())
-              << "robot " << j << " at " << now[j].transpose() << " cuts robot " << i << "'s certified cell at step "
-              << step << " and is not trusted";
+              << "robot " << j << " at " << now[j].transpose() << " cuts robot " << i
+              << "'s certified cell at step " << step << " and is not trusted";
         }
       }
       if (const std::optional<Box> change = agents[i].TakeFilterChange()) next_boxes[i] = *change;
-      const Vec2 velocity = i % 6 == 0 ? Vec2(top_speed_mps * (centre - scenario.robots[i].start).normalized())
-                                       : out->velocity_mps;
+      const Vec2 velocity =
+          i % 6 == 0 ? Vec2(top_speed_mps * (centre - scenario.robots[i].start).normalized())
+                     : out->velocity_mps;
       next[i] = StepInside(scenario.region, now[i], velocity, dt_s, {}, 0.0);
     }
     published.push_back(next);

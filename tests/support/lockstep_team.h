@@ -17,9 +17,9 @@
 namespace umbra::test {
 
 struct LockstepResult {
-  bool converged = false;         ///< every agent KKT, certified, for 20 periods
-  double time_s = 0.0;            ///< when it stopped, s
-  std::vector<Vec2> positions;    ///< where the bridge's robots ended, m
+  bool converged = false;       ///< every agent KKT, certified, for 20 periods
+  double time_s = 0.0;          ///< when it stopped, s
+  std::vector<Vec2> positions;  ///< where the bridge's robots ended, m
   sim::SeparationRecord separations;
 };
 
@@ -31,8 +31,9 @@ struct LockstepResult {
 /// when their last command expires (they do not count for convergence).
 using StepObserver = std::function<void(double, std::size_t, const agent::StepOutput&)>;
 
-inline LockstepResult RunLockstepTeam(const Scenario& scenario, double loss = 0.0, std::uint64_t seed = 1,
-                                      const StepObserver& observe = {}, const std::map<std::size_t, double>& dead_at_s = {}) {
+inline LockstepResult RunLockstepTeam(const Scenario& scenario, double loss = 0.0,
+                                      std::uint64_t seed = 1, const StepObserver& observe = {},
+                                      const std::map<std::size_t, double>& dead_at_s = {}) {
   struct Published {
     Vec2 position;
     agent::PeerMotion motion;
@@ -68,7 +69,9 @@ inline LockstepResult RunLockstepTeam(const Scenario& scenario, double loss = 0.
         if (j == i || is_dead(j, now_s)) continue;
         agent::PeerMotion motion = published[j].motion;
         motion.age_when_heard_s = dt_s;
-        agents[i].peers().Update({scenario.robots[j].id, "", published[j].position, static_cast<std::uint64_t>(step), 1, false, motion}, 1, now_s);
+        agents[i].HearPeer({scenario.robots[j].id, "", published[j].position,
+                            static_cast<std::uint64_t>(step), 1, false, motion},
+                           now_s);
       }
       const sim::SimRobot& robot = bridge.robots()[i];
       if (!bridge.DropPose()) agents[i].SetPose(robot.position, now_s, robot.velocity.norm(), 0.0);
@@ -78,9 +81,11 @@ inline LockstepResult RunLockstepTeam(const Scenario& scenario, double loss = 0.
         continue;
       }
       if (observe) observe(now_s, i, *out);
-      all_converged = all_converged && out->control.projection.kkt && out->certified && out->released;
+      all_converged =
+          all_converged && out->control.projection.kkt && out->certified && out->released;
       bridge.OfferCommand(robot.id, out->velocity_mps, now_s, out->command_valid_s);
-      next[i] = {out->position, {out->terms.gradient, out->control.gradient_scale, robot.velocity.norm(), 0.0}};
+      next[i] = {out->position,
+                 {out->terms.gradient, out->control.gradient_scale, robot.velocity.norm(), 0.0}};
     }
     published = next;
     for (int k = 1; k <= substeps; ++k) bridge.Step(now_s + k * dt_s / substeps, dt_s / substeps);

@@ -120,13 +120,16 @@ TEST(Convert, MissionCarriesTheBodyRadiusNotTheUnicycleFootprint) {
 TEST(Convert, RefusesAnUnknownDriveModelOrAUnicycleWithoutLookahead) {
   msg::Mission mission = ToMessage(MakeScenario(), 1);
   mission.hardware().drive_model(2);
-  EXPECT_THAT([&] { FromMessage(mission); }, ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("drive_model")));
+  EXPECT_THAT([&] { FromMessage(mission); },
+              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("drive_model")));
   mission = ToMessage(MakeScenario(), 1);
   mission.hardware().lookahead_m(0.0);
-  EXPECT_THAT([&] { FromMessage(mission); }, ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("lookahead_m")));
+  EXPECT_THAT([&] { FromMessage(mission); },
+              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("lookahead_m")));
   mission = ToMessage(MakeScenario(), 1);
   mission.robots()[0].heading_rad(kNaN);
-  EXPECT_THAT([&] { FromMessage(mission); }, ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("heading_rad")));
+  EXPECT_THAT([&] { FromMessage(mission); },
+              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("heading_rad")));
 }
 
 TEST(Convert, RobotWithoutOwnSpeedIsSentAsZero) {
@@ -242,13 +245,8 @@ msg::AgentState ValidState() {
   s.vx(0.1);
   s.vy(-0.1);
   s.mass1(3.0);
-  s.centroid1_x(1.5);
-  s.centroid1_y(-1.5);
   s.mass2(0.5);
-  s.centroid2_x(0.5);
-  s.centroid2_y(-2.5);
-  s.h_i(-1.25);
-  s.direction_norm(0.01);
+  s.direction_m(0.01);
   s.active_edges({0, 3});
   s.seq(99);
   s.stamp_ns(NowNs());
@@ -298,11 +296,8 @@ INSTANTIATE_TEST_SUITE_P(
         StateDefect{"NaNVelocity", [](msg::AgentState& s) { s.vy(kNaN); }, "AgentState.vy"},
         StateDefect{"NegativeMass", [](msg::AgentState& s) { s.mass1(-1.0); }, "mass1"},
         StateDefect{"NaNMass", [](msg::AgentState& s) { s.mass2(kNaN); }, "mass2"},
-        StateDefect{"NaNCentroid", [](msg::AgentState& s) { s.centroid1_x(kNaN); }, "centroid1_x"},
-        StateDefect{"HugeCentroid", [](msg::AgentState& s) { s.centroid2_y(1e9); }, "centroid2_y"},
-        StateDefect{"InfiniteObjective", [](msg::AgentState& s) { s.h_i(kInf); }, "h_i"},
-        StateDefect{"NegativeDirection", [](msg::AgentState& s) { s.direction_norm(-1.0); },
-                    "direction_norm"},
+        StateDefect{"NegativeDirection", [](msg::AgentState& s) { s.direction_m(-1.0); },
+                    "direction_m"},
         StateDefect{"NegativeEdge", [](msg::AgentState& s) { s.active_edges({-1}); },
                     "active_edges"},
         StateDefect{"NineEdges",
@@ -310,12 +305,19 @@ INSTANTIATE_TEST_SUITE_P(
                       s.active_edges({0, 1, 2, 3, 4, 5, 6, 7, 8});
                     },
                     "active_edges"},
-        StateDefect{"NegativeRadius", [](msg::AgentState& s) { s.radius_m(-0.1); }, "AgentState.radius_m = -0.1"},
+        StateDefect{"NegativeRadius", [](msg::AgentState& s) { s.radius_m(-0.1); },
+                    "AgentState.radius_m = -0.1"},
         StateDefect{"NaNGradient", [](msg::AgentState& s) { s.gradient_y(kNaN); }, "gradient_y"},
-        StateDefect{"NegativeScale", [](msg::AgentState& s) { s.gradient_scale(-1.0); }, "gradient_scale"},
+        StateDefect{"NegativeScale", [](msg::AgentState& s) { s.gradient_scale(-1.0); },
+                    "gradient_scale"},
         StateDefect{"HugePoseVelocity", [](msg::AgentState& s) { s.pose_vx(2e3); }, "pose_vx"},
-        StateDefect{"NegativePoseStamp", [](msg::AgentState& s) { s.pose_stamp_ns(-1); }, "pose_stamp_ns"},
-        StateDefect{"ZeroContact", [](msg::AgentState& s) { s.contacts({2, 0}); }, "contacts"},
+        StateDefect{"NegativePoseStamp", [](msg::AgentState& s) { s.pose_stamp_ns(-1); },
+                    "pose_stamp_ns"},
+        StateDefect{"ZeroContact",
+                    [](msg::AgentState& s) {
+                      s.contacts({2, 0});
+                    },
+                    "contacts"},
         StateDefect{"NegativeStamp", [](msg::AgentState& s) { s.stamp_ns(-5); }, "stamp_ns"}),
     [](const ::testing::TestParamInfo<StateDefect>& info) { return info.param.name; });
 
@@ -395,6 +397,135 @@ TEST(Convert, NowIsAfter2020AndMonotoneEnough) {
   const std::int64_t b = NowNs();
   EXPECT_GT(a, 1'577'836'800'000'000'000);  // 2020-01-01T00:00:00Z
   EXPECT_GE(b, a);
+}
+
+// The builders and readers are inverses on valid values.
+TEST(Convert, AgentStateRoundTripsThroughTheMessage) {
+  AgentStateSample sent;
+  sent.id = RobotId(7);
+  sent.mission_version = 3;
+  sent.position_m = Vec2(1.5, -2.25);
+  sent.commanded_velocity_mps = Vec2(0.125, -0.5);
+  sent.mass1 = 2.5;
+  sent.mass2 = 0.75;
+  sent.direction_m = 0.02;
+  sent.active_edges = {1, 4};
+  sent.converged = true;
+  sent.kkt = true;
+  sent.seq = 41;
+  sent.stamp_ns = 1'700'000'000'000'000'000;
+  sent.radius_m = 0.2;
+  sent.gradient = Vec2(-3.0, 4.0);
+  sent.gradient_scale = 6.5;
+  sent.pose_velocity_mps = Vec2(0.1, 0.2);
+  sent.pose_stamp_ns = 1'699'999'999'950'000'000;
+  sent.contacts = {RobotId(2), RobotId(9)};
+  std::string why;
+  const std::optional<AgentStateSample> got = Decode(ToMessage(sent), &why);
+  ASSERT_TRUE(got) << why;
+  EXPECT_EQ(got->id, sent.id);
+  EXPECT_EQ(got->mission_version, 3u);
+  EXPECT_EQ(got->position_m, sent.position_m);
+  EXPECT_EQ(got->commanded_velocity_mps, sent.commanded_velocity_mps);
+  EXPECT_EQ(got->mass1, 2.5);
+  EXPECT_EQ(got->mass2, 0.75);
+  EXPECT_EQ(got->direction_m, 0.02);
+  EXPECT_EQ(got->active_edges, sent.active_edges);
+  EXPECT_TRUE(got->converged && got->kkt);
+  EXPECT_EQ(got->seq, 41u);
+  EXPECT_EQ(got->stamp_ns, sent.stamp_ns);
+  EXPECT_EQ(got->radius_m, 0.2);
+  EXPECT_EQ(got->gradient, sent.gradient);
+  EXPECT_EQ(got->gradient_scale, 6.5);
+  EXPECT_EQ(got->pose_velocity_mps, sent.pose_velocity_mps);
+  EXPECT_EQ(got->pose_stamp_ns, sent.pose_stamp_ns);
+  EXPECT_EQ(got->contacts, sent.contacts);
+}
+
+// Exact integrals of a vanishing density can round below zero; the reader
+// refuses negative masses, so the builder sends them as 0.
+TEST(Convert, AgentStateBuilderSendsRoundOffNegativesAsZero) {
+  AgentStateSample sent;
+  sent.id = RobotId(1);
+  sent.mass1 = -1e-18;
+  sent.mass2 = -2e-19;
+  sent.gradient_scale = -1e-18;
+  sent.pose_stamp_ns = -5;
+  const std::optional<AgentStateSample> got = Decode(ToMessage(sent), nullptr);
+  ASSERT_TRUE(got);
+  EXPECT_EQ(got->mass1, 0.0);
+  EXPECT_EQ(got->mass2, 0.0);
+  EXPECT_EQ(got->gradient_scale, 0.0);
+  EXPECT_EQ(got->pose_stamp_ns, 0);
+}
+
+TEST(Convert, PoseCommandAndClaimRoundTrip) {
+  const PoseSample pose{RobotId(3), Vec2(1.25, -2.5), Vec2(0.5, 0.25), 17, 123456789};
+  const auto got_pose = Decode(ToMessage(pose), nullptr);
+  ASSERT_TRUE(got_pose);
+  EXPECT_EQ(got_pose->id, pose.id);
+  EXPECT_EQ(got_pose->position_m, pose.position_m);
+  EXPECT_EQ(got_pose->velocity_mps, pose.velocity_mps);
+  EXPECT_EQ(got_pose->seq, 17u);
+  EXPECT_EQ(got_pose->stamp_ns, 123456789);
+
+  const VelocityCommandSample command{RobotId(5), Vec2(-0.3, 0.4), 8, 99, 0.15};
+  const auto got_command = Decode(ToMessage(command), nullptr);
+  ASSERT_TRUE(got_command);
+  EXPECT_EQ(got_command->id, command.id);
+  EXPECT_EQ(got_command->velocity_mps, command.velocity_mps);
+  EXPECT_EQ(got_command->seq, 8u);
+  EXPECT_EQ(got_command->stamp_ns, 99);
+  EXPECT_EQ(got_command->valid_for_s, 0.15);
+
+  const IdClaimSample claim{RobotId(12), "01.0f.aa|0.0.1.c1", 42};
+  const auto got_claim = Decode(ToMessage(claim), nullptr);
+  ASSERT_TRUE(got_claim);
+  EXPECT_EQ(got_claim->id, claim.id);
+  EXPECT_EQ(got_claim->claimant, claim.claimant);
+  EXPECT_EQ(got_claim->stamp_ns, 42);
+}
+
+// Target 0 on the wire means every agent; a robot id means that robot only.
+TEST(Convert, SupervisorCommandTargetsTheTeamOrOneRobot) {
+  SupervisorCommandSample team;
+  team.kind = CommandKind::kSetLoss;
+  team.cmd_loss = 0.25;
+  team.pose_loss = 0.1;
+  team.seq = 4;
+  EXPECT_EQ(ToMessage(team).target_id(), 0);
+  EXPECT_EQ(ToMessage(team).kind(), msg::COMMAND_SET_LOSS);
+  const auto got_team = Decode(ToMessage(team), nullptr);
+  ASSERT_TRUE(got_team);
+  EXPECT_FALSE(got_team->target);
+  EXPECT_EQ(got_team->kind, CommandKind::kSetLoss);
+  EXPECT_EQ(got_team->cmd_loss, 0.25);
+  EXPECT_EQ(got_team->pose_loss, 0.1);
+  EXPECT_TRUE(got_team->Addresses(RobotId(3)));
+
+  SupervisorCommandSample one;
+  one.kind = CommandKind::kPause;
+  one.target = RobotId(3);
+  const auto got_one = Decode(ToMessage(one), nullptr);
+  ASSERT_TRUE(got_one);
+  EXPECT_EQ(got_one->target, RobotId(3));
+  EXPECT_EQ(got_one->kind, CommandKind::kPause);
+  EXPECT_TRUE(got_one->Addresses(RobotId(3)));
+  EXPECT_FALSE(got_one->Addresses(RobotId(4)));
+}
+
+// The reader hands over the scenario it validated, with version and start.
+TEST(Convert, MissionDecodesToItsScenarioVersionAndStart) {
+  msg::Mission mission = ToMessage(MakeScenario(), 6, 1'000);
+  const auto got = Decode(mission, nullptr);
+  ASSERT_TRUE(got);
+  EXPECT_EQ(got->version, 6u);
+  EXPECT_EQ(got->start_ns, 1'000);
+  EXPECT_EQ(got->scenario.robots.size(), 3u);
+  mission.start_ns(-1);
+  std::string why;
+  EXPECT_FALSE(Decode(mission, &why));
+  EXPECT_THAT(why, HasSubstr("start_ns must be >= 0, got -1"));
 }
 
 }  // namespace

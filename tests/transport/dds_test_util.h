@@ -28,13 +28,13 @@ inline ParticipantOptions LocalOptions(int domain_id, const std::string& name) {
   return options;
 }
 
-/// Records what a Reader reports, and waits for it.
+/// Records what a Reader reports (the decoded values), and waits for it.
 template <class Msg>
 class Collector {
  public:
   ReaderCallbacks<Msg> callbacks() {
     ReaderCallbacks<Msg> c;
-    c.on_data = [this](const Msg& sample, const SampleMeta& meta) {
+    c.on_data = [this](const SampleOf<Msg>& sample, const SampleMeta& meta) {
       Update([&] {
         samples_.push_back(sample);
         metas_.push_back(meta);
@@ -56,13 +56,13 @@ class Collector {
 
   // Accessors for predicates (called with the lock held) and for the test
   // body once a wait has returned.
-  const std::vector<Msg>& samples() const { return samples_; }
+  const std::vector<SampleOf<Msg>>& samples() const { return samples_; }
   const std::vector<SampleMeta>& metas() const { return metas_; }
   const std::vector<std::string>& rejected() const { return rejected_; }
   const std::vector<WriterLoss>& losses() const { return losses_; }
 
   /// Copies taken under the lock, for use while callbacks may still arrive.
-  std::vector<Msg> SamplesCopy() const {
+  std::vector<SampleOf<Msg>> SamplesCopy() const {
     std::lock_guard<std::mutex> lock(mutex_);
     return samples_;
   }
@@ -87,7 +87,7 @@ class Collector {
 
   mutable std::mutex mutex_;
   std::condition_variable changed_;
-  std::vector<Msg> samples_;
+  std::vector<SampleOf<Msg>> samples_;
   std::vector<SampleMeta> metas_;
   std::vector<std::string> rejected_;
   std::vector<WriterLoss> losses_;

@@ -61,7 +61,7 @@ TEST(Liveliness, StoppedPeerIsLostThenBackThenUnmatched) {
   ChildProcess peer({UMBRA_TRANSPORT_PEER, std::to_string(kDomain), std::to_string(kRobot)});
   ASSERT_GT(peer.pid(), 0) << "cannot start " << UMBRA_TRANSPORT_PEER;
   ASSERT_TRUE(states.WaitUntil([](const auto& c) { return !c.samples().empty(); }));
-  EXPECT_EQ(states.SamplesCopy().front().id(), kRobot);
+  EXPECT_EQ(states.SamplesCopy().front().id.value(), kRobot);
 
   // Frozen: the participant stops asserting liveliness; about one lease later
   // the reader reports robot 9 lost.

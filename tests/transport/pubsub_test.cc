@@ -86,11 +86,10 @@ TEST(PubSub, PoseReachesAReaderInAnotherParticipant) {
   ASSERT_TRUE(WriteUntil(
       *writer, poses, [&] { return MakePose(3, 1.25, -2.5, ++seq); },
       [](const auto& c) { return !c.samples().empty(); }));
-  const msg::Pose got = poses.SamplesCopy().front();
-  EXPECT_EQ(got.id(), 3);
-  EXPECT_EQ(got.x(), 1.25);
-  EXPECT_EQ(got.y(), -2.5);
-  EXPECT_GE(got.seq(), 1u);
+  const PoseSample got = poses.SamplesCopy().front();
+  EXPECT_EQ(got.id, RobotId(3));
+  EXPECT_EQ(got.position_m, Vec2(1.25, -2.5));
+  EXPECT_GE(got.seq, 1u);
   EXPECT_FALSE(poses.metas().front().writer_guid.empty());
   EXPECT_GT(poses.metas().front().source_stamp_ns, 0);
 }
@@ -108,7 +107,7 @@ TEST(PubSub, EveryRobotOfOneWriterArrives) {
 
   const auto all_seen = [](const Collector<msg::Pose>& c) {
     std::set<std::int32_t> ids;
-    for (const msg::Pose& p : c.samples()) ids.insert(p.id());
+    for (const PoseSample& p : c.samples()) ids.insert(p.id.value());
     return ids.size() == kRobots;
   };
   const auto deadline = std::chrono::steady_clock::now() + kDeadline;
@@ -170,10 +169,10 @@ TEST(PubSub, LateJoinerGetsTheMissionWrittenBeforeItExisted) {
   Collector<msg::Mission> missions;
   auto reader = agent.CreateReader<msg::Mission>(missions.callbacks());
   ASSERT_TRUE(missions.WaitUntil([](const auto& c) { return !c.samples().empty(); }));
-  const std::vector<msg::Mission> got = missions.SamplesCopy();
+  const std::vector<MissionSample> got = missions.SamplesCopy();
   ASSERT_EQ(got.size(), 1u);
-  EXPECT_EQ(got[0].version(), 2u);
-  const Scenario received = FromMessage(got[0]);
+  EXPECT_EQ(got[0].version, 2u);
+  const Scenario& received = got[0].scenario;
   EXPECT_EQ(received.robots.size(), 2500u);
   EXPECT_EQ(received.region.size(), 400u);
   EXPECT_EQ(received.robots.back().start, scenario.robots.back().start);
@@ -224,9 +223,10 @@ void CheckBoxFilter(int domain, const std::string& expression) {
         return MakeState(1, 5, 5, pair);
       },
       [](const auto& c) { return !c.samples().empty(); }));
-  std::vector<msg::AgentState> got = states.SamplesCopy();
+  std::vector<AgentStateSample> got = states.SamplesCopy();
   ASSERT_FALSE(got.empty());
-  EXPECT_TRUE(std::all_of(got.begin(), got.end(), [](const auto& s) { return s.id() == 1; }));
+  EXPECT_TRUE(
+      std::all_of(got.begin(), got.end(), [](const auto& s) { return s.id == RobotId(1); }));
 
   // Move the box onto robot 2. The writer may filter with the old box until
   // discovery tells it otherwise, so write until the new box lets robot 2 in.
@@ -234,14 +234,16 @@ void CheckBoxFilter(int domain, const std::string& expression) {
   std::uint64_t seq = 1;
   ASSERT_TRUE(WriteUntil(
       *writer, states, [&] { return MakeState(2, 20, 5, ++seq); },
-      [](const auto& c) { return c.samples().back().id() == 2; }));
+      [](const auto& c) { return c.samples().back().id == RobotId(2); }));
 }
 
 TEST(PubSub, SqlContentFilterDeliversOnlyStatesInsideTheBox) {
   CheckBoxFilter(46, "x > %0 AND x < %1 AND y > %2 AND y < %3");
 }
 
-TEST(PubSub, UmbraBoxFilterDeliversOnlyStatesInsideTheBox) { CheckBoxFilter(51, kBoxFilterExpression); }
+TEST(PubSub, UmbraBoxFilterDeliversOnlyStatesInsideTheBox) {
+  CheckBoxFilter(51, kBoxFilterExpression);
+}
 
 // The agents move their box every few steps while states keep arriving; a
 // DDS-SQL filter re-parameterised that way crashed an agent (Fast DDS 2.9
@@ -287,26 +289,30 @@ TEST(PubSub, PartitionsSelectWritersAndMoveAtRunTime) {
   ASSERT_TRUE(monitor->WaitForWriters(1, kDeadline));
   // Robot 1 in tile a: the monitor hears it, the tile-b reader must not.
   std::uint64_t seq = 0;
-  ASSERT_TRUE(WriteUntil(*writer, all, [&] { return MakeState(1, 5, 5, ++seq); },
-                         [](const auto& got) { return got.samples().size() >= 3; }));
+  ASSERT_TRUE(WriteUntil(
+      *writer, all, [&] { return MakeState(1, 5, 5, ++seq); },
+      [](const auto& got) { return got.samples().size() >= 3; }));
   EXPECT_EQ(tile_reader->matched_writers(), 0u);
   EXPECT_TRUE(near.SamplesCopy().empty());
 
   writer->SetPartitions({"tile_b"});
   ASSERT_TRUE(tile_reader->WaitForWriters(1, kDeadline));
-  ASSERT_TRUE(WriteUntil(*writer, near, [&] { return MakeState(1, 5, 5, ++seq); },
-                         [](const auto& got) { return !got.samples().empty(); }));
+  ASSERT_TRUE(WriteUntil(
+      *writer, near, [&] { return MakeState(1, 5, 5, ++seq); },
+      [](const auto& got) { return !got.samples().empty(); }));
   const std::size_t monitor_before = all.SamplesCopy().size();
-  EXPECT_TRUE(WriteUntil(*writer, all, [&] { return MakeState(1, 5, 5, ++seq); },
-                         [&](const auto& got) { return got.samples().size() > monitor_before; }))
+  EXPECT_TRUE(WriteUntil(
+      *writer, all, [&] { return MakeState(1, 5, 5, ++seq); },
+      [&](const auto& got) { return got.samples().size() > monitor_before; }))
       << "the monitor lost the writer when it changed partition";
 
   // The reader leaves tile b for a wildcard of a tiles; the writer goes back.
   tile_reader->SetPartitions({"", "tile_?"});
   writer->SetPartitions({"tile_a"});
   const std::size_t near_before = near.SamplesCopy().size();
-  ASSERT_TRUE(WriteUntil(*writer, near, [&] { return MakeState(1, 5, 5, ++seq); },
-                         [&](const auto& got) { return got.samples().size() > near_before; }));
+  ASSERT_TRUE(WriteUntil(
+      *writer, near, [&] { return MakeState(1, 5, 5, ++seq); },
+      [&](const auto& got) { return got.samples().size() > near_before; }));
   tile_reader->SetPartitions({"", "tile_b"});
   ASSERT_TRUE(near.WaitUntil([](const auto& got) { return !got.losses().empty(); }))
       << "a reader that left the writer's partition still matches it";
@@ -327,12 +333,14 @@ TEST(PubSub, AReaderThatMovesJudgesAMovedWriterByItsCurrentPartition) {
   writer->SetPartitions({"tile_2"});
   ASSERT_TRUE(reader->WaitForWriters(1, kDeadline));
   std::uint64_t seq = 0;
-  ASSERT_TRUE(WriteUntil(*writer, near, [&] { return MakeState(1, 5, 5, ++seq); },
-                         [](const auto& got) { return !got.samples().empty(); }));
+  ASSERT_TRUE(WriteUntil(
+      *writer, near, [&] { return MakeState(1, 5, 5, ++seq); },
+      [](const auto& got) { return !got.samples().empty(); }));
   reader->SetPartitions({"tile_2", "tile_3"});
   const std::size_t before = near.SamplesCopy().size();
-  ASSERT_TRUE(WriteUntil(*writer, near, [&] { return MakeState(1, 5, 5, ++seq); },
-                         [&](const auto& got) { return got.samples().size() > before + 3; }));
+  ASSERT_TRUE(WriteUntil(
+      *writer, near, [&] { return MakeState(1, 5, 5, ++seq); },
+      [&](const auto& got) { return got.samples().size() > before + 3; }));
   EXPECT_TRUE(near.LossesCopy().empty()) << "the reader unmatched a writer still in its partitions";
 }
 
@@ -346,15 +354,19 @@ TEST(PubSub, RemoteWriterPartitionsFollowTheWriter) {
   auto reader = b.CreateReader<msg::AgentState>(all.callbacks());
   auto writer = a.CreateWriter<msg::AgentState>({"tile_1"});
   std::uint64_t seq = 0;
-  ASSERT_TRUE(WriteUntil(*writer, all, [&] { return MakeState(1, 5, 5, ++seq); },
-                         [](const auto& got) { return !got.samples().empty(); }));
+  ASSERT_TRUE(WriteUntil(
+      *writer, all, [&] { return MakeState(1, 5, 5, ++seq); },
+      [](const auto& got) { return !got.samples().empty(); }));
   const std::string guid = all.MetasCopy().front().writer_guid;
   EXPECT_EQ(b.RemoteWriterPartitions(guid), Partitions{"tile_1"});
   EXPECT_EQ(b.RemoteWriterPartitions("01.02.03.04.05.06.07.08.09.0a.0b.0c|0.0.1.2"), std::nullopt);
   writer->SetPartitions({"tile_2", "tile_1"});
-  EXPECT_TRUE(WriteUntil(*writer, all, [&] { return MakeState(1, 5, 5, ++seq); }, [&](const auto&) {
-    return b.RemoteWriterPartitions(guid) == Partitions{"tile_2", "tile_1"};
-  })) << "discovery did not follow the writer's move";
+  EXPECT_TRUE(WriteUntil(
+      *writer, all, [&] { return MakeState(1, 5, 5, ++seq); },
+      [&](const auto&) {
+        return b.RemoteWriterPartitions(guid) == Partitions{"tile_2", "tile_1"};
+      }))
+      << "discovery did not follow the writer's move";
   writer.reset();
   EXPECT_TRUE(Eventually([&] { return !b.RemoteWriterPartitions(guid).has_value(); }))
       << "a deleted writer is still known";
@@ -405,10 +417,10 @@ TEST(PubSub, SupervisorCommandsArriveInOrder) {
     ASSERT_TRUE(writer->Write(command));
   }
   ASSERT_TRUE(commands.WaitUntil([](const auto& c) { return c.samples().size() == 5; }));
-  const std::vector<msg::SupervisorCommand> got = commands.SamplesCopy();
+  const std::vector<SupervisorCommandSample> got = commands.SamplesCopy();
   for (std::size_t i = 0; i < got.size(); ++i) {
-    EXPECT_EQ(got[i].kind(), kinds[i]);
-    EXPECT_EQ(got[i].seq(), i + 1);
+    EXPECT_EQ(static_cast<int>(got[i].kind), static_cast<int>(kinds[i]));
+    EXPECT_EQ(got[i].seq, i + 1);
   }
 }
 

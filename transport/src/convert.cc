@@ -1,5 +1,6 @@
 #include "umbra/transport/convert.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -10,6 +11,14 @@
 
 namespace umbra::transport {
 namespace {
+
+// Decode and ToMessage convert the kinds by value.
+static_assert(static_cast<int>(CommandKind::kStart) == msg::COMMAND_START &&
+              static_cast<int>(CommandKind::kPause) == msg::COMMAND_PAUSE &&
+              static_cast<int>(CommandKind::kResume) == msg::COMMAND_RESUME &&
+              static_cast<int>(CommandKind::kStop) == msg::COMMAND_STOP &&
+              static_cast<int>(CommandKind::kShutdown) == msg::COMMAND_SHUTDOWN &&
+              static_cast<int>(CommandKind::kSetLoss) == msg::COMMAND_SET_LOSS);
 
 // Generous caps on a mission's lists, so an absurd sample is refused before
 // any quadratic check runs on it.
@@ -24,6 +33,41 @@ constexpr std::size_t kMaxActiveEdges = 8;
 constexpr std::size_t kMaxContacts = 64;
 // The largest body radius accepted from the wire, m.
 constexpr double kMaxRadius_m = 1e3;
+
+// One number of ControllerOptions or HardwareOptions and its field in the
+// message: the copies both ways run over these tables.
+template <class Options, class Params>
+struct ParamField {
+  double Options::*option;
+  double (*get)(const Params&);
+  void (*set)(Params&, double);
+};
+#define UMBRA_PARAM(Options, Params, name)                    \
+  ParamField<Options, Params> {                               \
+    &Options::name, [](const Params& p) { return p.name(); }, \
+        [](Params& p, double value) { p.name(value); }        \
+  }
+constexpr ParamField<ControllerOptions, msg::ControllerParams> kControllerFields[] = {
+    UMBRA_PARAM(ControllerOptions, msg::ControllerParams, gain_per_s),
+    UMBRA_PARAM(ControllerOptions, msg::ControllerParams, rate_hz),
+    UMBRA_PARAM(ControllerOptions, msg::ControllerParams, tolerance),
+    UMBRA_PARAM(ControllerOptions, msg::ControllerParams, max_time_s),
+    UMBRA_PARAM(ControllerOptions, msg::ControllerParams, path_exposure_weight),
+    UMBRA_PARAM(ControllerOptions, msg::ControllerParams, transit_exposure_weight),
+};
+// The drive model is not a number: ToMessage and FromMessage copy it.
+constexpr ParamField<HardwareOptions, msg::HardwareParams> kHardwareFields[] = {
+    UMBRA_PARAM(HardwareOptions, msg::HardwareParams, max_speed_mps),
+    UMBRA_PARAM(HardwareOptions, msg::HardwareParams, max_accel_mps2),
+    UMBRA_PARAM(HardwareOptions, msg::HardwareParams, cmd_loss),
+    UMBRA_PARAM(HardwareOptions, msg::HardwareParams, pose_loss),
+    UMBRA_PARAM(HardwareOptions, msg::HardwareParams, cmd_timeout_s),
+    UMBRA_PARAM(HardwareOptions, msg::HardwareParams, rate_hz),
+    UMBRA_PARAM(HardwareOptions, msg::HardwareParams, pose_rate_hz),
+    UMBRA_PARAM(HardwareOptions, msg::HardwareParams, max_turn_rate_rps),
+    UMBRA_PARAM(HardwareOptions, msg::HardwareParams, lookahead_m),
+};
+#undef UMBRA_PARAM
 
 std::string Format(double value) {
   std::ostringstream out;
@@ -139,22 +183,9 @@ msg::Mission ToMessage(const Scenario& scenario, std::uint32_t version, std::int
   out.k2(scenario.k2);
   out.interest(ToMessage(scenario.interest));
   out.avoid(ToMessage(scenario.avoid));
-  out.controller().gain_per_s(scenario.controller.gain_per_s);
-  out.controller().rate_hz(scenario.controller.rate_hz);
-  out.controller().tolerance(scenario.controller.tolerance);
-  out.controller().max_time_s(scenario.controller.max_time_s);
-  out.controller().path_exposure_weight(scenario.controller.path_exposure_weight);
-  out.controller().transit_exposure_weight(scenario.controller.transit_exposure_weight);
-  out.hardware().max_speed_mps(scenario.hardware.max_speed_mps);
-  out.hardware().max_accel_mps2(scenario.hardware.max_accel_mps2);
-  out.hardware().cmd_loss(scenario.hardware.cmd_loss);
-  out.hardware().pose_loss(scenario.hardware.pose_loss);
-  out.hardware().cmd_timeout_s(scenario.hardware.cmd_timeout_s);
-  out.hardware().rate_hz(scenario.hardware.rate_hz);
-  out.hardware().pose_rate_hz(scenario.hardware.pose_rate_hz);
+  for (const auto& f : kControllerFields) f.set(out.controller(), scenario.controller.*f.option);
+  for (const auto& f : kHardwareFields) f.set(out.hardware(), scenario.hardware.*f.option);
   out.hardware().drive_model(scenario.hardware.model == DriveModel::kUnicycle ? 1 : 0);
-  out.hardware().max_turn_rate_rps(scenario.hardware.max_turn_rate_rps);
-  out.hardware().lookahead_m(scenario.hardware.lookahead_m);
   for (const RobotSpec& robot : scenario.robots) {
     msg::RobotEntry r;
     r.id(robot.id.value());
@@ -193,28 +224,16 @@ Scenario FromMessage(const msg::Mission& mission) {
   s.avoid = FromMessage(mission.avoid(), "avoid");
 
   const msg::ControllerParams& c = mission.controller();
-  s.controller.gain_per_s = c.gain_per_s();
-  s.controller.rate_hz = c.rate_hz();
-  s.controller.tolerance = c.tolerance();
-  s.controller.max_time_s = c.max_time_s();
-  s.controller.path_exposure_weight = c.path_exposure_weight();
-  s.controller.transit_exposure_weight = c.transit_exposure_weight();
+  for (const auto& f : kControllerFields) s.controller.*f.option = f.get(c);
   Prefixed([&] { s.controller.Validate(); });
   const msg::HardwareParams& h = mission.hardware();
-  s.hardware.max_speed_mps = h.max_speed_mps();
-  s.hardware.max_accel_mps2 = h.max_accel_mps2();
-  s.hardware.cmd_loss = h.cmd_loss();
-  s.hardware.pose_loss = h.pose_loss();
-  s.hardware.cmd_timeout_s = h.cmd_timeout_s();
-  s.hardware.rate_hz = h.rate_hz();
-  s.hardware.pose_rate_hz = h.pose_rate_hz();
+  for (const auto& f : kHardwareFields) s.hardware.*f.option = f.get(h);
   if (h.drive_model() > 1) {
-    throw std::invalid_argument("mission: hardware.drive_model must be 0 (single integrator) or 1 (unicycle), got " +
-                                std::to_string(h.drive_model()));
+    throw std::invalid_argument(
+        "mission: hardware.drive_model must be 0 (single integrator) or 1 (unicycle), got " +
+        std::to_string(h.drive_model()));
   }
   s.hardware.model = h.drive_model() == 1 ? DriveModel::kUnicycle : DriveModel::kSingleIntegrator;
-  s.hardware.max_turn_rate_rps = h.max_turn_rate_rps();
-  s.hardware.lookahead_m = h.lookahead_m();
   Prefixed([&] { s.hardware.Validate(); });
 
   if (mission.robots().size() > kMaxRobots) {
@@ -236,8 +255,9 @@ Scenario FromMessage(const msg::Mission& mission) {
       robot.max_speed_mps = speed;
     }
     if (!std::isfinite(r.radius_m()) || r.radius_m() < 0.0) {
-      throw std::invalid_argument("mission: robots[" + std::to_string(i) + "].radius_m (id " + robot.id.ToString() +
-                                  ") must be finite and >= 0, got " + Format(r.radius_m()));
+      throw std::invalid_argument("mission: robots[" + std::to_string(i) + "].radius_m (id " +
+                                  robot.id.ToString() + ") must be finite and >= 0, got " +
+                                  Format(r.radius_m()));
     }
     if (r.radius_m() > 0.0) robot.radius_m = r.radius_m();
     robot.heading_rad = r.heading_rad();
@@ -247,7 +267,7 @@ Scenario FromMessage(const msg::Mission& mission) {
   return s;
 }
 
-bool IsValid(const msg::AgentState& state, std::string* why) {
+std::optional<AgentStateSample> Decode(const msg::AgentState& state, std::string* why) {
   Check check("AgentState", why);
   check.PositiveId(state.id());
   check.Bounded("x", state.x(), kMaxAbsCoordinate_m);
@@ -255,44 +275,64 @@ bool IsValid(const msg::AgentState& state, std::string* why) {
   check.Bounded("vx", state.vx(), kMaxAbsVelocity_mps);
   check.Bounded("vy", state.vy(), kMaxAbsVelocity_mps);
   check.NonNegative("mass1", state.mass1());
-  check.Bounded("centroid1_x", state.centroid1_x(), kMaxAbsCoordinate_m);
-  check.Bounded("centroid1_y", state.centroid1_y(), kMaxAbsCoordinate_m);
   check.NonNegative("mass2", state.mass2());
-  check.Bounded("centroid2_x", state.centroid2_x(), kMaxAbsCoordinate_m);
-  check.Bounded("centroid2_y", state.centroid2_y(), kMaxAbsCoordinate_m);
-  check.Finite("h_i", state.h_i());
-  check.NonNegative("direction_norm", state.direction_norm());
+  check.NonNegative("direction_m", state.direction_m());
   check.Require(
       state.active_edges().size() <= kMaxActiveEdges, "active_edges",
       [&] { return "[" + std::to_string(state.active_edges().size()) + " edges]"; },
       [] { return "has more than " + std::to_string(kMaxActiveEdges) + " edges"; });
   for (const std::int32_t edge : state.active_edges()) {
-    check.Require(edge >= 0, "active_edges", [&] { return std::to_string(edge); },
-                  [] { return "is a negative edge index"; });
+    check.Require(
+        edge >= 0, "active_edges", [&] { return std::to_string(edge); },
+        [] { return "is a negative edge index"; });
   }
   check.Stamp(state.stamp_ns());
   check.NonNegative("radius_m", state.radius_m());
-  check.Require(state.radius_m() <= kMaxRadius_m, "radius_m", [&] { return Format(state.radius_m()); },
-                [] { return "exceeds " + Format(kMaxRadius_m) + " m"; });
+  check.Require(
+      state.radius_m() <= kMaxRadius_m, "radius_m", [&] { return Format(state.radius_m()); },
+      [] { return "exceeds " + Format(kMaxRadius_m) + " m"; });
   check.Finite("gradient_x", state.gradient_x());
   check.Finite("gradient_y", state.gradient_y());
   check.NonNegative("gradient_scale", state.gradient_scale());
   check.Bounded("pose_vx", state.pose_vx(), kMaxAbsVelocity_mps);
   check.Bounded("pose_vy", state.pose_vy(), kMaxAbsVelocity_mps);
-  check.Require(state.pose_stamp_ns() >= 0, "pose_stamp_ns",
-                [&] { return std::to_string(state.pose_stamp_ns()); }, [] { return "is negative"; });
+  check.Require(
+      state.pose_stamp_ns() >= 0, "pose_stamp_ns",
+      [&] { return std::to_string(state.pose_stamp_ns()); }, [] { return "is negative"; });
   check.Require(
       state.contacts().size() <= kMaxContacts, "contacts",
       [&] { return "[" + std::to_string(state.contacts().size()) + " ids]"; },
       [] { return "has more than " + std::to_string(kMaxContacts) + " ids"; });
   for (const std::int32_t id : state.contacts()) {
-    check.Require(id > 0, "contacts", [&] { return std::to_string(id); },
-                  [] { return "is not a positive robot id"; });
+    check.Require(
+        id > 0, "contacts", [&] { return std::to_string(id); },
+        [] { return "is not a positive robot id"; });
   }
-  return check.ok();
+  if (!check.ok()) return std::nullopt;
+  AgentStateSample out;
+  out.id = RobotId(state.id());
+  out.mission_version = state.mission_version();
+  out.position_m = Vec2(state.x(), state.y());
+  out.commanded_velocity_mps = Vec2(state.vx(), state.vy());
+  out.mass1 = state.mass1();
+  out.mass2 = state.mass2();
+  out.direction_m = state.direction_m();
+  out.active_edges.assign(state.active_edges().begin(), state.active_edges().end());
+  out.converged = state.converged();
+  out.kkt = state.kkt();
+  out.seq = state.seq();
+  out.stamp_ns = state.stamp_ns();
+  out.radius_m = state.radius_m();
+  out.gradient = Vec2(state.gradient_x(), state.gradient_y());
+  out.gradient_scale = state.gradient_scale();
+  out.pose_velocity_mps = Vec2(state.pose_vx(), state.pose_vy());
+  out.pose_stamp_ns = state.pose_stamp_ns();
+  out.contacts.reserve(state.contacts().size());
+  for (const std::int32_t id : state.contacts()) out.contacts.emplace_back(id);
+  return out;
 }
 
-bool IsValid(const msg::Pose& pose, std::string* why) {
+std::optional<PoseSample> Decode(const msg::Pose& pose, std::string* why) {
   Check check("Pose", why);
   check.PositiveId(pose.id());
   check.Bounded("x", pose.x(), kMaxAbsCoordinate_m);
@@ -300,60 +340,150 @@ bool IsValid(const msg::Pose& pose, std::string* why) {
   check.Bounded("vx", pose.vx(), kMaxAbsVelocity_mps);
   check.Bounded("vy", pose.vy(), kMaxAbsVelocity_mps);
   check.Stamp(pose.stamp_ns());
-  return check.ok();
+  if (!check.ok()) return std::nullopt;
+  return PoseSample{RobotId(pose.id()), Vec2(pose.x(), pose.y()), Vec2(pose.vx(), pose.vy()),
+                    pose.seq(), pose.stamp_ns()};
 }
 
-bool IsValid(const msg::VelocityCommand& command, std::string* why) {
+std::optional<VelocityCommandSample> Decode(const msg::VelocityCommand& command, std::string* why) {
   Check check("VelocityCommand", why);
   check.PositiveId(command.id());
   check.Bounded("vx", command.vx(), kMaxAbsVelocity_mps);
   check.Bounded("vy", command.vy(), kMaxAbsVelocity_mps);
   check.NonNegative("valid_for_s", command.valid_for_s());
   check.Stamp(command.stamp_ns());
-  return check.ok();
+  if (!check.ok()) return std::nullopt;
+  return VelocityCommandSample{RobotId(command.id()), Vec2(command.vx(), command.vy()),
+                               command.seq(), command.stamp_ns(), command.valid_for_s()};
 }
 
-bool IsValid(const msg::SupervisorCommand& command, std::string* why) {
+std::optional<SupervisorCommandSample> Decode(const msg::SupervisorCommand& command,
+                                              std::string* why) {
   Check check("SupervisorCommand", why);
   const auto kind = static_cast<std::uint32_t>(command.kind());
-  check.Require(kind <= static_cast<std::uint32_t>(msg::COMMAND_SET_LOSS), "kind",
-                [&] { return std::to_string(kind); }, [] { return "is not a CommandKind"; });
-  for (const auto& [name, p] : {std::pair{"cmd_loss", command.cmd_loss()}, {"pose_loss", command.pose_loss()}}) {
+  check.Require(
+      kind <= static_cast<std::uint32_t>(msg::COMMAND_SET_LOSS), "kind",
+      [&] { return std::to_string(kind); }, [] { return "is not a CommandKind"; });
+  for (const auto& [name, p] :
+       {std::pair{"cmd_loss", command.cmd_loss()}, {"pose_loss", command.pose_loss()}}) {
     const double probability = p;  // clang 14 cannot capture a structured binding
-    check.Require(probability >= 0.0 && probability < 1.0, name,
-                  [&] { return FormatValue(probability); },
-                  [] { return "is not a probability in [0, 1)"; });
+    check.Require(
+        probability >= 0.0 && probability < 1.0, name, [&] { return FormatValue(probability); },
+        [] { return "is not a probability in [0, 1)"; });
   }
-  check.Require(command.target_id() >= 0, "target_id", [&] { return std::to_string(command.target_id()); },
-                [] { return "is negative (0 means every agent)"; });
+  check.Require(
+      command.target_id() >= 0, "target_id", [&] { return std::to_string(command.target_id()); },
+      [] { return "is negative (0 means every agent)"; });
   check.Stamp(command.stamp_ns());
-  return check.ok();
+  if (!check.ok()) return std::nullopt;
+  SupervisorCommandSample out;
+  out.kind = static_cast<CommandKind>(kind);  // the two enums list the kinds in one order
+  if (command.target_id() != 0) out.target = RobotId(command.target_id());
+  out.cmd_loss = command.cmd_loss();
+  out.pose_loss = command.pose_loss();
+  out.seq = command.seq();
+  out.stamp_ns = command.stamp_ns();
+  return out;
 }
 
-bool IsValid(const msg::IdClaim& claim, std::string* why) {
+std::optional<IdClaimSample> Decode(const msg::IdClaim& claim, std::string* why) {
   Check check("IdClaim", why);
   check.PositiveId(claim.id());
-  check.Require(!claim.claimant().empty(), "claimant", [] { return "''"; }, [] { return "is empty"; });
+  check.Require(
+      !claim.claimant().empty(), "claimant", [] { return "''"; }, [] { return "is empty"; });
   check.Require(
       claim.claimant().size() <= kMaxClaimantLength, "claimant",
       [&] { return "[" + std::to_string(claim.claimant().size()) + " characters]"; },
       [] { return "is longer than " + std::to_string(kMaxClaimantLength); });
   check.Stamp(claim.stamp_ns());
-  return check.ok();
+  if (!check.ok()) return std::nullopt;
+  return IdClaimSample{RobotId(claim.id()), claim.claimant(), claim.stamp_ns()};
 }
 
-bool IsValid(const msg::Mission& mission, std::string* why) {
+std::optional<MissionSample> Decode(const msg::Mission& mission, std::string* why) {
   if (mission.start_ns() < 0) {
-    if (why != nullptr) *why = "mission start_ns must be >= 0, got " + std::to_string(mission.start_ns());
-    return false;
+    if (why != nullptr)
+      *why = "mission start_ns must be >= 0, got " + std::to_string(mission.start_ns());
+    return std::nullopt;
   }
   try {
-    (void)FromMessage(mission);
-    return true;
+    return MissionSample{FromMessage(mission), mission.version(), mission.start_ns()};
   } catch (const std::invalid_argument& e) {
     if (why != nullptr) *why = e.what();
-    return false;
+    return std::nullopt;
   }
+}
+
+msg::AgentState ToMessage(const AgentStateSample& state) {
+  msg::AgentState out;
+  out.id(state.id.value());
+  out.mission_version(state.mission_version);
+  out.x(state.position_m.x());
+  out.y(state.position_m.y());
+  out.vx(state.commanded_velocity_mps.x());
+  out.vy(state.commanded_velocity_mps.y());
+  out.mass1(std::max(0.0, state.mass1));
+  out.mass2(std::max(0.0, state.mass2));
+  out.direction_m(state.direction_m);
+  out.active_edges(std::vector<std::int32_t>(state.active_edges.begin(), state.active_edges.end()));
+  out.converged(state.converged);
+  out.kkt(state.kkt);
+  out.seq(state.seq);
+  out.stamp_ns(state.stamp_ns);
+  out.radius_m(state.radius_m);
+  out.gradient_x(state.gradient.x());
+  out.gradient_y(state.gradient.y());
+  out.gradient_scale(std::max(0.0, state.gradient_scale));
+  out.pose_vx(state.pose_velocity_mps.x());
+  out.pose_vy(state.pose_velocity_mps.y());
+  out.pose_stamp_ns(std::max<std::int64_t>(0, state.pose_stamp_ns));
+  std::vector<std::int32_t> contacts;
+  contacts.reserve(state.contacts.size());
+  for (RobotId id : state.contacts) contacts.push_back(id.value());
+  out.contacts(std::move(contacts));
+  return out;
+}
+
+msg::Pose ToMessage(const PoseSample& pose) {
+  msg::Pose out;
+  out.id(pose.id.value());
+  out.x(pose.position_m.x());
+  out.y(pose.position_m.y());
+  out.vx(pose.velocity_mps.x());
+  out.vy(pose.velocity_mps.y());
+  out.seq(pose.seq);
+  out.stamp_ns(pose.stamp_ns);
+  return out;
+}
+
+msg::VelocityCommand ToMessage(const VelocityCommandSample& command) {
+  msg::VelocityCommand out;
+  out.id(command.id.value());
+  out.vx(command.velocity_mps.x());
+  out.vy(command.velocity_mps.y());
+  out.seq(command.seq);
+  out.stamp_ns(command.stamp_ns);
+  out.valid_for_s(command.valid_for_s);
+  return out;
+}
+
+msg::SupervisorCommand ToMessage(const SupervisorCommandSample& command) {
+  msg::SupervisorCommand out;
+  out.kind(static_cast<msg::CommandKind>(command.kind));
+  out.target_id(command.target ? command.target->value() : 0);
+  out.cmd_loss(command.cmd_loss);
+  out.pose_loss(command.pose_loss);
+  out.seq(command.seq);
+  out.stamp_ns(command.stamp_ns);
+  return out;
+}
+
+msg::IdClaim ToMessage(const IdClaimSample& claim) {
+  msg::IdClaim out;
+  out.id(claim.id.value());
+  out.claimant(claim.claimant);
+  out.stamp_ns(claim.stamp_ns);
+  return out;
 }
 
 std::int64_t NowNs() {

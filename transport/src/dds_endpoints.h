@@ -114,14 +114,17 @@ class MatchCounter {
 template <class Msg>
 class DdsWriter final : public Writer<Msg>, private dds::DataWriterListener {
  public:
-  DdsWriter(std::shared_ptr<ParticipantCore> core, const Partitions& partitions) : core_(std::move(core)) {
+  DdsWriter(std::shared_ptr<ParticipantCore> core, const Partitions& partitions)
+      : core_(std::move(core)) {
     dds::Topic* topic = TopicOf<Msg>(*core_);
     created_with_partitions_ = !partitions.empty();
     const Partitions own = WithIdentity(partitions);
     if (!own.empty()) own_publisher_ = core_->CreatePublisher(own);
     writer_ = publisher()->create_datawriter(
-        topic, MakeWriterQos(TopicTraits<Msg>::kQos, core_->options().liveliness_lease_s, partitions.empty()), this,
-        dds::StatusMask::publication_matched());
+        topic,
+        MakeWriterQos(TopicTraits<Msg>::kQos, core_->options().liveliness_lease_s,
+                      partitions.empty()),
+        this, dds::StatusMask::publication_matched());
     if (writer_ == nullptr) {
       if (own_publisher_ != nullptr) core_->DeletePublisher(own_publisher_);
       Require(writer_, "data writer on " + std::string(TopicTraits<Msg>::kName));
@@ -159,12 +162,15 @@ class DdsWriter final : public Writer<Msg>, private dds::DataWriterListener {
     matched_.Set(info.current_count);
   }
 
-  dds::Publisher* publisher() const { return own_publisher_ != nullptr ? own_publisher_ : core_->publisher(); }
+  dds::Publisher* publisher() const {
+    return own_publisher_ != nullptr ? own_publisher_ : core_->publisher();
+  }
 
   // A secure robot's writers are all in its identity partition as well, so
   // that readers can tell whose samples they are (ParticipantCore::ForeignWriter).
   Partitions WithIdentity(Partitions names) const {
-    if (const std::optional<std::string> identity = core_->OwnIdentityPartition()) names.push_back(*identity);
+    if (const std::optional<std::string> identity = core_->OwnIdentityPartition())
+      names.push_back(*identity);
     return names;
   }
 
@@ -243,18 +249,20 @@ class DdsReader final : public Reader<Msg>, private dds::DataReaderListener {
       meta.source_stamp_ns = info.source_timestamp.to_ns();
       meta.reception_stamp_ns = info.reception_timestamp.to_ns();
       std::string why;
-      if (!IsValid(sample_, &why)) {
+      const auto decoded = Decode(sample_, &why);
+      if (!decoded) {
         if (callbacks_.on_rejected) callbacks_.on_rejected(why, meta);
         continue;
       }
       if constexpr (TopicTraits<Msg>::kWrittenByItsRobot) {
-        if (std::optional<std::string> foreign = core_->ForeignWriter(meta.writer_guid, RobotId(sample_.id()))) {
+        if (std::optional<std::string> foreign =
+                core_->ForeignWriter(meta.writer_guid, RobotId(sample_.id()))) {
           if (callbacks_.on_rejected) callbacks_.on_rejected(*foreign, meta);
           continue;
         }
       }
       tracker_.OnSample(meta.writer_guid, KeyOf(sample_));
-      if (callbacks_.on_data) callbacks_.on_data(sample_, meta);
+      if (callbacks_.on_data) callbacks_.on_data(*decoded, meta);
     }
   }
 

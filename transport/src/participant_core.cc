@@ -9,10 +9,7 @@
 #include <sstream>
 
 #include "field_filter.h"
-
-// Last: its global `using namespace eprosima::fastrtps::types;` breaks
-// fastcdr/Cdr.h in C++20 if Cdr.h comes after it (idl/CMakeLists.txt).
-#include "umbra/idl/messagesTypeObject.h"
+#include "type_objects.h"
 
 namespace umbra::transport::internal {
 namespace {
@@ -43,13 +40,6 @@ void LoadProfilesOnce(const std::string& file) {
     throw std::runtime_error("cannot load the Fast DDS profiles file " + file);
   }
   loaded.insert(key);
-}
-
-// The TypeObjects must be registered before a ContentFilteredTopic is created
-// (the SQL filter resolves field names through them).
-void RegisterTypeObjectsOnce() {
-  static std::once_flag once;
-  std::call_once(once, [] { registermessagesTypes(); });
 }
 
 template <class Qos>
@@ -106,7 +96,6 @@ void SetPartitions(dds::Subscriber* subscriber, const Partitions& partitions) {
   SetEntityPartitions(subscriber, partitions);
 }
 
-
 // Readers a writer filters for; more are filtered by themselves only.
 constexpr std::size_t kMaxWriterSideFilters = 1024;
 
@@ -122,7 +111,8 @@ dds::DataWriterQos MakeWriterQos(const TopicQos& topic, double lease_s, bool wri
   // in partitions of its own lets the partitions do the cutting and its
   // readers filter; others filter for up to 1024 readers (default 32).
   qos.writer_resource_limits().reader_filters_allocation.initial = 0;
-  qos.writer_resource_limits().reader_filters_allocation.maximum = writer_side_filters ? kMaxWriterSideFilters : 0;
+  qos.writer_resource_limits().reader_filters_allocation.maximum =
+      writer_side_filters ? kMaxWriterSideFilters : 0;
   if (topic.reliability == Reliability::kReliable) {
     // A lost reliable sample (the mission, a command) is repaired one
     // heartbeat later; the default 3 s made a late joiner wait 3 s per loss
@@ -143,16 +133,21 @@ namespace {
 
 // The builtin plugins of DDS Security 1.1: PKI-DH, Access-Permissions, AES-GCM-GMAC.
 void AddSecurityProperties(const security::IdentityFiles& files, dds::DomainParticipantQos& qos) {
-  const auto file = [](const std::filesystem::path& p) { return "file://" + std::filesystem::absolute(p).string(); };
+  const auto file = [](const std::filesystem::path& p) {
+    return "file://" + std::filesystem::absolute(p).string();
+  };
   auto& properties = qos.properties().properties();
-  const auto add = [&](const std::string& name, const std::string& value) { properties.emplace_back(name, value); };
+  const auto add = [&](const std::string& name, const std::string& value) {
+    properties.emplace_back(name, value);
+  };
   add("dds.sec.auth.plugin", "builtin.PKI-DH");
   add("dds.sec.auth.builtin.PKI-DH.identity_ca", file(files.ca_certificate));
   add("dds.sec.auth.builtin.PKI-DH.identity_certificate", file(files.certificate));
   add("dds.sec.auth.builtin.PKI-DH.identity_crl", file(files.crl));
   add("dds.sec.auth.builtin.PKI-DH.private_key", file(files.private_key));
   add("dds.sec.access.plugin", "builtin.Access-Permissions");
-  add("dds.sec.access.builtin.Access-Permissions.permissions_ca", file(files.permissions_ca_certificate));
+  add("dds.sec.access.builtin.Access-Permissions.permissions_ca",
+      file(files.permissions_ca_certificate));
   add("dds.sec.access.builtin.Access-Permissions.governance", file(files.governance));
   add("dds.sec.access.builtin.Access-Permissions.permissions", file(files.permissions));
   add("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
@@ -172,7 +167,9 @@ ParticipantCore::ParticipantCore(const ParticipantOptions& options) : options_(o
                              options_.profiles_file);
   }
   qos.name(options_.name);
-  if (options_.secure_dir) AddSecurityProperties(security::IdentityFiles::In(*options_.secure_dir, options_.identity), qos);
+  if (options_.secure_dir)
+    AddSecurityProperties(security::IdentityFiles::In(*options_.secure_dir, options_.identity),
+                          qos);
   participant_ =
       Require(factory->create_participant(static_cast<dds::DomainId_t>(options_.domain_id), qos,
                                           this, dds::StatusMask::none()),
@@ -180,15 +177,17 @@ ParticipantCore::ParticipantCore(const ParticipantOptions& options) : options_(o
                   std::to_string(options_.domain_id) + " with profile '" + options_.profile + "'");
   try {
     // Before any endpoint exists, so every writer can filter for Umbra readers.
-    if (participant_->register_content_filter_factory(kFieldFilterClass, &FieldFilterFactory::Instance()) !=
-        ReturnCode_t::RETCODE_OK) {
-      throw std::runtime_error(std::string("cannot register the content filter class ") + kFieldFilterClass);
+    if (participant_->register_content_filter_factory(
+            kFieldFilterClass, &FieldFilterFactory::Instance()) != ReturnCode_t::RETCODE_OK) {
+      throw std::runtime_error(std::string("cannot register the content filter class ") +
+                               kFieldFilterClass);
     }
     publisher_ = Require(participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT), "publisher");
     // Readers without partitions of their own hear every writer: those of the
     // default partition ("") and those in any other ("*").
-    subscriber_ = Require(participant_->create_subscriber(WithPartitions(dds::SUBSCRIBER_QOS_DEFAULT, {"", "*"})),
-                          "subscriber");
+    subscriber_ = Require(
+        participant_->create_subscriber(WithPartitions(dds::SUBSCRIBER_QOS_DEFAULT, {"", "*"})),
+        "subscriber");
   } catch (...) {
     DeleteEntities();
     throw;
@@ -214,24 +213,28 @@ void ParticipantCore::DeleteEntities() {
 }
 
 dds::Publisher* ParticipantCore::CreatePublisher(const Partitions& partitions) {
-  return Require(participant_->create_publisher(WithPartitions(dds::PUBLISHER_QOS_DEFAULT, partitions)),
-                 "publisher in partitions " + Joined(partitions));
+  return Require(
+      participant_->create_publisher(WithPartitions(dds::PUBLISHER_QOS_DEFAULT, partitions)),
+      "publisher in partitions " + Joined(partitions));
 }
 
 dds::Subscriber* ParticipantCore::CreateSubscriber(const Partitions& partitions) {
-  return Require(participant_->create_subscriber(WithPartitions(dds::SUBSCRIBER_QOS_DEFAULT, partitions)),
-                 "subscriber in partitions " + Joined(partitions));
+  return Require(
+      participant_->create_subscriber(WithPartitions(dds::SUBSCRIBER_QOS_DEFAULT, partitions)),
+      "subscriber in partitions " + Joined(partitions));
 }
 
 void ParticipantCore::DeletePublisher(dds::Publisher* publisher) {
   if (participant_->delete_publisher(publisher) != ReturnCode_t::RETCODE_OK) {
-    std::cerr << "umbra::transport: cannot delete a publisher of participant " << options_.name << "\n";
+    std::cerr << "umbra::transport: cannot delete a publisher of participant " << options_.name
+              << "\n";
   }
 }
 
 void ParticipantCore::DeleteSubscriber(dds::Subscriber* subscriber) {
   if (participant_->delete_subscriber(subscriber) != ReturnCode_t::RETCODE_OK) {
-    std::cerr << "umbra::transport: cannot delete a subscriber of participant " << options_.name << "\n";
+    std::cerr << "umbra::transport: cannot delete a subscriber of participant " << options_.name
+              << "\n";
   }
 }
 
@@ -258,12 +261,13 @@ dds::ContentFilteredTopic* ParticipantCore::CreateFilteredTopic(dds::Topic* topi
   std::lock_guard<std::mutex> lock(entities_mutex_);
   const std::string name =
       topic->get_name() + "_filtered_" + std::to_string(++filtered_topic_count_);
-  const char* filter_class = IsFieldFilterExpression(filter.expression) ? kFieldFilterClass
-                                                                         : eprosima::fastdds::dds::sqlfilter_name;
-  return Require(
-      participant_->create_contentfilteredtopic(name, topic, filter.expression, filter.parameters, filter_class),
-      "content filtered topic " + name + " with filter \"" + filter.expression + "\" and " +
-          std::to_string(filter.parameters.size()) + " parameters");
+  const char* filter_class = IsFieldFilterExpression(filter.expression)
+                                 ? kFieldFilterClass
+                                 : eprosima::fastdds::dds::sqlfilter_name;
+  return Require(participant_->create_contentfilteredtopic(name, topic, filter.expression,
+                                                           filter.parameters, filter_class),
+                 "content filtered topic " + name + " with filter \"" + filter.expression +
+                     "\" and " + std::to_string(filter.parameters.size()) + " parameters");
 }
 
 void ParticipantCore::DeleteFilteredTopic(dds::ContentFilteredTopic* topic) {
@@ -339,21 +343,25 @@ std::optional<std::string> ParticipantCore::OwnIdentityPartition() const {
   return security::IdentityPartition(options_.identity.robot_id);
 }
 
-std::optional<std::string> ParticipantCore::ForeignWriter(const std::string& writer_guid, RobotId id) const {
+std::optional<std::string> ParticipantCore::ForeignWriter(const std::string& writer_guid,
+                                                          RobotId id) const {
   if (!options_.secure_dir) return std::nullopt;
   std::optional<int> robot;
   {
     std::lock_guard<std::mutex> lock(writers_mutex_);
-    if (const auto it = writer_robot_.find(writer_guid); it != writer_robot_.end()) robot = it->second;
+    if (const auto it = writer_robot_.find(writer_guid); it != writer_robot_.end())
+      robot = it->second;
   }
   if (robot == id.value()) return std::nullopt;
-  const std::string sample = "a sample of robot " + std::to_string(id.value()) + " from writer " + writer_guid;
+  const std::string sample =
+      "a sample of robot " + std::to_string(id.value()) + " from writer " + writer_guid;
   if (!robot) return sample + ", not (yet) discovered";
   if (*robot == 0) return sample + ", which is no robot's";
   return sample + " of robot-" + std::to_string(*robot);
 }
 
-std::optional<Partitions> ParticipantCore::RemoteWriterPartitions(const std::string& writer_guid) const {
+std::optional<Partitions> ParticipantCore::RemoteWriterPartitions(
+    const std::string& writer_guid) const {
   std::lock_guard<std::mutex> lock(writers_mutex_);
   const auto it = writer_partitions_.find(writer_guid);
   if (it == writer_partitions_.end()) return std::nullopt;

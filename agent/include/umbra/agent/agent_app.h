@@ -10,6 +10,7 @@
 #include <string>
 
 #include "umbra/agent/agent_core.h"
+#include "umbra/agent/duplicate_id_guard.h"
 #include "umbra/agent/loop_stats.h"
 #include "umbra/transport/participant.h"
 
@@ -47,7 +48,6 @@ struct AgentOptions {
 class AgentApp {
  public:
   explicit AgentApp(const AgentOptions& options);
-  ~AgentApp();
 
   void Run();
   void Stop();
@@ -57,13 +57,14 @@ class AgentApp {
 
  private:
   void CreateEndpoints();
-  void OnMission(const msg::Mission& mission);
-  void OnPose(const msg::Pose& pose, const transport::SampleMeta& meta);
-  void OnPeerState(const msg::AgentState& state, const transport::SampleMeta& meta);
-  void OnSupervisor(const msg::SupervisorCommand& command, const std::string& writer_guid);
+  void OnMission(const transport::MissionSample& mission);
+  void OnPose(const transport::PoseSample& pose, const transport::SampleMeta& meta);
+  void OnPeerState(const transport::AgentStateSample& state, const transport::SampleMeta& meta);
+  void OnSupervisor(const transport::SupervisorCommandSample& command,
+                    const std::string& writer_guid);
   /// Writes the command and the state. Called without the lock held.
-  void Publish(const StepOutput& out, std::uint32_t mission_version, bool running, std::int64_t pose_stamp_ns,
-               const Vec2& pose_velocity);
+  void Publish(const StepOutput& out, std::uint32_t mission_version, bool running,
+               std::int64_t pose_stamp_ns, const Vec2& pose_velocity);
   /// Statistics of certification and discovery. Called with the lock held.
   void RecordCertification(const StepOutput& out);
   /// Moves the AgentState filter and its partitions; returns whether the
@@ -78,18 +79,6 @@ class AgentApp {
   void ReportUnheard(const StepOutput& out);
 
   AgentOptions options_;
-  transport::Participant participant_;
-  std::unique_ptr<transport::Writer<msg::VelocityCommand>> command_writer_;
-  std::unique_ptr<transport::Writer<msg::AgentState>> state_writer_;
-  std::unique_ptr<transport::Reader<msg::Mission>> mission_reader_;
-  std::unique_ptr<transport::Reader<msg::Pose>> pose_reader_;
-  std::unique_ptr<transport::Reader<msg::AgentState>> state_reader_;
-  /// state_reader_'s partitions: written by Run() under the lock, read by
-  /// Run() and by the unmatch callback (locked).
-  transport::Partitions reader_partitions_;
-  std::unique_ptr<transport::Reader<msg::SupervisorCommand>> supervisor_reader_;
-  std::unique_ptr<transport::Writer<msg::IdClaim>> claim_writer_;
-
   mutable std::mutex mutex_;
   std::condition_variable wake_;
   AgentCore core_;
@@ -109,6 +98,20 @@ class AgentApp {
   double last_unheard_report_s_ = -1e9;
   double last_waiting_log_s_ = -1e9;
   const std::chrono::steady_clock::time_point epoch_ = std::chrono::steady_clock::now();
+  /// state_reader_'s partitions: written by Run() under the lock, read by
+  /// Run() and by the unmatch callback (locked).
+  transport::Partitions reader_partitions_;
+
+  // DDS last: destroyed first, so no callback outlives what it uses.
+  transport::Participant participant_;
+  DuplicateIdGuard duplicate_guard_;  ///< used under mutex_
+  std::unique_ptr<transport::Writer<msg::VelocityCommand>> command_writer_;
+  std::unique_ptr<transport::Writer<msg::AgentState>> state_writer_;
+  std::unique_ptr<transport::Writer<msg::IdClaim>> claim_writer_;
+  std::unique_ptr<transport::Reader<msg::Mission>> mission_reader_;
+  std::unique_ptr<transport::Reader<msg::Pose>> pose_reader_;
+  std::unique_ptr<transport::Reader<msg::AgentState>> state_reader_;
+  std::unique_ptr<transport::Reader<msg::SupervisorCommand>> supervisor_reader_;
 };
 
 }  // namespace umbra::agent

@@ -22,7 +22,6 @@ struct StepOutput {
   Vec2 velocity_mps = Vec2::Zero();  ///< the command to send
   AgentTerms terms;                  ///< cell, integrals, gradient
   AgentControl control;              ///< projection, KKT, scaled direction
-  double h_i = 0.0;                  ///< this cell's share of H
   /// Every robot able to cut the cell has been heard (always true without a
   /// neighbour filter). An uncertified agent holds: it commands zero.
   bool certified = true;
@@ -73,7 +72,16 @@ class AgentCore {
   double radius_m() const { return radius_m_; }
   double pose_heard_s() const { return pose_heard_s_; }
 
-  PeerTable& peers() { return peers_; }
+  /// A peer's state, judged against the current mission (PeerTable::Update).
+  PeerRejection HearPeer(const PeerSample& sample, double now_s) {
+    return peers_.Update(sample, mission_version_, now_s);
+  }
+  /// The writer of robot `id`'s states is gone: forgets what it said
+  /// (PeerTable::ForgetWriter). Returns whether it did.
+  bool ForgetPeerWriter(RobotId id, const std::string& writer) {
+    return peers_.ForgetWriter(id, writer);
+  }
+  const PeerTable& peers() const { return peers_; }
   void set_mode(RunMode mode) { mode_ = mode; }
   RunMode mode() const { return mode_; }
 
@@ -127,7 +135,8 @@ class AgentCore {
   /// the closest velocity that obeys them all (contact_safety.h).
   void KeepClear(double now_s, const std::vector<TeamMemberState>& view, StepOutput& out) const;
   /// The peers in `view` as this robot's neighbours (ages now).
-  std::vector<NeighbourMotion> NeighbourMotions(double now_s, const std::vector<TeamMemberState>& view) const;
+  std::vector<NeighbourMotion> NeighbourMotions(double now_s,
+                                                const std::vector<TeamMemberState>& view) const;
   /// The robots of the mission not heard since it arrived, where they were
   /// last known: the position last heard in an earlier mission, else their
   /// start, with an age that keeps growing and any speed up to their limit.
@@ -164,33 +173,33 @@ class AgentCore {
   std::uint32_t mission_version_ = 0;
   double max_speed_mps_ = 0.0;
   double radius_m_ = 0.0;
-  bool bodies_ = false;                ///< some robot of the mission has a radius
-  ContactKeeping keeping_;             ///< ContactKeepingFor the mission
+  bool bodies_ = false;     ///< some robot of the mission has a radius
+  ContactKeeping keeping_;  ///< ContactKeepingFor the mission
   std::map<RobotId, std::pair<double, double>> robot_limits_;  ///< id -> radius, speed limit
   struct LastKnown {
     Vec2 position;
     double at_s;  ///< when it was there (monotonic), s
   };
-  std::map<RobotId, LastKnown> last_known_;    ///< every robot ever heard, over missions
+  std::map<RobotId, LastKnown> last_known_;  ///< every robot ever heard, over missions
   std::set<RobotId> heard_this_mission_;
   struct SilentPeer {
-    Vec2 position;       ///< where it was last measured, m
-    double speed_mps;    ///< its speed then
-    double age_s;        ///< how old that measurement was when heard, s
+    Vec2 position;     ///< where it was last measured, m
+    double speed_mps;  ///< its speed then
+    double age_s;      ///< how old that measurement was when heard, s
   };
   std::map<RobotId, SilentPeer> silent_;  ///< heard, then timed out (SilentRobots)
   std::optional<Vec2> pose_;
   double pose_heard_s_ = 0.0;
   double pose_speed_mps_ = 0.0;
-  StepDamping damping_;  ///< NextStepDamping
+  StepDamping damping_;                 ///< NextStepDamping
   Vec2 last_direction_ = Vec2::Zero();  ///< the last step's d_i
   bool in_transit_ = false;  ///< transit_exposure_weight applies (Simulation::in_transit)
   double pose_age_when_heard_s_ = 0.0;
   RunMode mode_ = RunMode::kRunning;
   bool use_filter_ = false;
   double startup_wait_s_ = 0.0;
-  double mission_s_ = 0.0;      ///< when the mission arrived
-  bool team_heard_ = false;     ///< every listed robot heard, or waited long enough
+  double mission_s_ = 0.0;   ///< when the mission arrived
+  bool team_heard_ = false;  ///< every listed robot heard, or waited long enough
   std::optional<double> team_heard_at_s_;
   double start_s_ = -1e300;
   std::optional<NeighbourFilter> filter_;
@@ -207,6 +216,5 @@ class AgentCore {
 /// discovery to carry it to the writers; with bodies, at least the safety
 /// range (contact_safety.h) around the robot.
 NeighbourFilterOptions FilterOptionsFor(const Scenario& scenario);
-
 
 }  // namespace umbra::agent

@@ -42,8 +42,8 @@ namespace umbra::agent {
 /// One claim as heard on the wire.
 struct ClaimRecord {
   RobotId id;
-  std::string claimant;      ///< the claiming participant's GUID
-  std::int64_t stamp_ns = 0; ///< the claimant's wall clock at the claim, ns
+  std::string claimant;       ///< the claiming participant's GUID
+  std::int64_t stamp_ns = 0;  ///< the claimant's wall clock at the claim, ns
 };
 
 /// True when claim `a` beats claim `b` on the same id: `a` was made more than
@@ -89,8 +89,8 @@ class IdClaimBook {
   };
   std::string self_;
   std::int64_t settle_ns_;
-  std::map<std::string, HeldClaim> claims_;             ///< by claimant
-  std::map<std::string, std::set<RobotId>> states_;     ///< by state writer
+  std::map<std::string, HeldClaim> claims_;          ///< by claimant
+  std::map<std::string, std::set<RobotId>> states_;  ///< by state writer
 };
 
 /// Options of IdClaimer.
@@ -126,7 +126,6 @@ class IdClaimer {
   /// and AgentState. Throws std::invalid_argument for bad options and
   /// std::runtime_error when DDS fails.
   explicit IdClaimer(const IdClaimerOptions& options);
-  ~IdClaimer();
   IdClaimer(const IdClaimer&) = delete;
   IdClaimer& operator=(const IdClaimer&) = delete;
 
@@ -137,9 +136,9 @@ class IdClaimer {
   std::string guid() const { return participant_.guid(); }
 
  private:
-  void OnMission(const msg::Mission& mission);
-  void OnClaim(const msg::IdClaim& claim, const transport::SampleMeta& meta);
-  void OnState(const msg::AgentState& state, const transport::SampleMeta& meta);
+  void OnMission(const transport::MissionSample& mission);
+  void OnClaim(const transport::IdClaimSample& claim, const transport::SampleMeta& meta);
+  void OnState(const transport::AgentStateSample& state, const transport::SampleMeta& meta);
   void OnWriterLost(const transport::WriterLoss& loss);
   void MarkChanged();
   /// Waits, with the lock held, until cancelled, `beaten()` holds, or the
@@ -151,10 +150,6 @@ class IdClaimer {
 
   IdClaimerOptions options_;
   transport::Participant participant_;
-  std::unique_ptr<transport::Writer<msg::IdClaim>> claim_writer_;
-  std::unique_ptr<transport::Reader<msg::Mission>> mission_reader_;
-  std::unique_ptr<transport::Reader<msg::IdClaim>> claim_reader_;
-  std::unique_ptr<transport::Reader<msg::AgentState>> state_reader_;
 
   mutable std::mutex mutex_;
   std::condition_variable wake_;
@@ -166,6 +161,12 @@ class IdClaimer {
   bool cancelled_ = false;
   std::int64_t last_stamp_ns_ = 0;
   std::mt19937_64 random_;
+
+  // Endpoints last: destroyed first, so no callback outlives what it uses.
+  std::unique_ptr<transport::Writer<msg::IdClaim>> claim_writer_;
+  std::unique_ptr<transport::Reader<msg::Mission>> mission_reader_;
+  std::unique_ptr<transport::Reader<msg::IdClaim>> claim_reader_;
+  std::unique_ptr<transport::Reader<msg::AgentState>> state_reader_;
 };
 
 }  // namespace umbra::agent

@@ -60,9 +60,10 @@ class Ros2BridgeApp {
 
  private:
   struct Robot;
-  void OnMission(const msg::Mission& mission);
-  void OnCommand(const msg::VelocityCommand& command);
-  void OnSupervisor(const msg::SupervisorCommand& command, const std::string& writer_guid);
+  void OnMission(const transport::MissionSample& mission);
+  void OnCommand(const transport::VelocityCommandSample& command);
+  void OnSupervisor(const transport::SupervisorCommandSample& command,
+                    const std::string& writer_guid);
   void OnPose(RobotId id, const MeasuredPose& measured);
   /// Makes the DDS endpoints of robots new to the mission and drops those of
   /// robots it no longer lists (outside the lock: DDS callbacks take it).

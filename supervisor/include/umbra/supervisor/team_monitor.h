@@ -22,18 +22,18 @@ struct AgentRecord {
   RobotId id;
   Vec2 position = Vec2::Zero();
   Vec2 velocity_mps = Vec2::Zero();
-  double direction_m = 0.0;      ///< |d_i| / scale, metres
+  double direction_m = 0.0;  ///< |d_i| / scale, metres
   double mass1 = 0.0;
   double mass2 = 0.0;
   bool converged = false;
   bool kkt = false;
   std::vector<int> active_edges;
-  std::vector<int> contacts;     ///< ids of the robots it touches
+  std::vector<int> contacts;  ///< ids of the robots it touches
   std::uint32_t mission_version = 0;
   std::uint64_t seq = 0;
-  double heard_s = 0.0;          ///< monitor clock (s since the monitor started)
+  double heard_s = 0.0;  ///< monitor clock (s since the monitor started)
   std::string writer_guid;
-  bool alive = true;             ///< false once its writer was lost
+  bool alive = true;  ///< false once its writer was lost
 };
 
 /// One pose as received.
@@ -52,17 +52,18 @@ class TeamMonitor {
   /// write); PublishMission and SendCommand then throw std::logic_error.
   enum class Access { kReadWrite, kReadOnly };
   /// Throws std::runtime_error when a DDS entity cannot be created.
-  explicit TeamMonitor(const transport::ParticipantOptions& options, Access access = Access::kReadWrite);
-  ~TeamMonitor();
+  explicit TeamMonitor(const transport::ParticipantOptions& options,
+                       Access access = Access::kReadWrite);
 
   /// Publishes (and keeps, for late joiners) the mission.
   /// start_ns: wall clock at which agents start moving together (0: at once).
   void PublishMission(const Scenario& scenario, std::uint32_t version, std::int64_t start_ns = 0);
   /// Sends a lifecycle command to one robot (id 0: all) and waits up to
   /// `timeout` for the readers matched at that time to acknowledge it.
-  void SendCommand(msg::CommandKind kind, std::int32_t target_id, std::chrono::milliseconds timeout,
-                   double cmd_loss = 0.0, double pose_loss = 0.0);
-  /// Sets the bridge's loss rates (COMMAND_SET_LOSS), waiting up to `timeout`
+  void SendCommand(transport::CommandKind kind, std::int32_t target_id,
+                   std::chrono::milliseconds timeout, double cmd_loss = 0.0,
+                   double pose_loss = 0.0);
+  /// Sets the bridge's loss rates (CommandKind::kSetLoss), waiting up to `timeout`
   /// for acknowledgment.
   void SendLoss(double cmd_loss, double pose_loss, std::chrono::milliseconds timeout);
   /// Blocks until `count` command readers match or the timeout passes.
@@ -73,8 +74,8 @@ class TeamMonitor {
   /// the matches to settle first sent a stop to 1 of 5 readers of a loaded
   /// team). For idempotent commands (SHUTDOWN). Returns the most readers
   /// matched at once.
-  std::size_t SendCommandFor(msg::CommandKind kind, std::int32_t target_id, std::chrono::milliseconds window,
-                             std::chrono::milliseconds period);
+  std::size_t SendCommandFor(transport::CommandKind kind, std::int32_t target_id,
+                             std::chrono::milliseconds window, std::chrono::milliseconds period);
 
   /// Poses received since the last call, in arrival order.
   std::vector<PoseSample> DrainPoses();
@@ -92,13 +93,6 @@ class TeamMonitor {
   std::string guid() const { return participant_.guid(); }
 
  private:
-  transport::Participant participant_;
-  std::unique_ptr<transport::Writer<msg::Mission>> mission_writer_;
-  std::unique_ptr<transport::Writer<msg::SupervisorCommand>> command_writer_;
-  std::unique_ptr<transport::Reader<msg::Pose>> pose_reader_;
-  std::unique_ptr<transport::Reader<msg::AgentState>> state_reader_;
-  std::unique_ptr<transport::Reader<msg::Mission>> mission_reader_;
-
   mutable std::mutex mutex_;
   std::vector<PoseSample> pending_poses_;
   std::vector<AgentRecord> pending_states_;
@@ -107,6 +101,14 @@ class TeamMonitor {
   std::optional<std::pair<Scenario, std::uint32_t>> latest_mission_;
   std::atomic<std::uint64_t> command_seq_{0};  // the dashboard sends from its own thread
   const std::chrono::steady_clock::time_point epoch_ = std::chrono::steady_clock::now();
+
+  // DDS last: destroyed first, so no callback outlives what it uses.
+  transport::Participant participant_;
+  std::unique_ptr<transport::Writer<msg::Mission>> mission_writer_;
+  std::unique_ptr<transport::Writer<msg::SupervisorCommand>> command_writer_;
+  std::unique_ptr<transport::Reader<msg::Pose>> pose_reader_;
+  std::unique_ptr<transport::Reader<msg::AgentState>> state_reader_;
+  std::unique_ptr<transport::Reader<msg::Mission>> mission_reader_;
 };
 
 }  // namespace umbra::supervisor

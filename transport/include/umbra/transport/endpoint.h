@@ -34,6 +34,13 @@ struct WriterLoss {
   LossReason reason = LossReason::kUnmatched;
 };
 
+/// The value a Reader of `Msg` delivers: SampleType<msg::Pose>::type is
+/// PoseSample (specialised in samples.h).
+template <class Msg>
+struct SampleType;
+template <class Msg>
+using SampleOf = typename SampleType<Msg>::type;
+
 /// What a Reader reports. Every callback is optional.
 ///
 /// Threading: callbacks run on Fast DDS threads, never on the caller's. The
@@ -42,9 +49,9 @@ struct WriterLoss {
 /// long and must not destroy their own Reader.
 template <class Msg>
 struct ReaderCallbacks {
-  /// A sample that passed IsValid (convert.h).
-  std::function<void(const Msg&, const SampleMeta&)> on_data;
-  /// A sample that failed IsValid, with the reason. It is not delivered.
+  /// A sample that Decode (convert.h) accepted, as its value.
+  std::function<void(const SampleOf<Msg>&, const SampleMeta&)> on_data;
+  /// A sample that Decode refused, with the reason. It is not delivered.
   std::function<void(const std::string& why, const SampleMeta&)> on_rejected;
   /// A writer lost liveliness or was unmatched. Reported once per writer until
   /// it sends again.

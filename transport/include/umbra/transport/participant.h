@@ -11,6 +11,7 @@
 #include "umbra/idl/messages.h"
 #include "umbra/transport/endpoint.h"
 #include "umbra/transport/options.h"
+#include "umbra/transport/samples.h"
 
 namespace umbra::transport {
 
@@ -83,9 +84,9 @@ class Participant {
 };
 
 // Defined in participant.cc for every type of messages.idl.
-#define UMBRA_TRANSPORT_DECLARE_ENDPOINTS(Msg)                                   \
+#define UMBRA_TRANSPORT_DECLARE_ENDPOINTS(Msg)                                                    \
   extern template std::unique_ptr<Writer<Msg>> Participant::CreateWriter<Msg>(const Partitions&); \
-  extern template std::unique_ptr<Reader<Msg>> Participant::CreateReader<Msg>(                   \
+  extern template std::unique_ptr<Reader<Msg>> Participant::CreateReader<Msg>(                    \
       ReaderCallbacks<Msg>, const ContentFilter*, const Partitions&);
 UMBRA_TRANSPORT_DECLARE_ENDPOINTS(msg::Mission)
 UMBRA_TRANSPORT_DECLARE_ENDPOINTS(msg::AgentState)
