@@ -61,6 +61,7 @@ if(UMBRA_BUILD_TESTS)
 endif()
 
 # Dependencies point one way: core <- report <- dashboard; core <- idl <- transport <- agent, sim, supervisor;
+# app (the programs' shared flags, the only library with CLI11) <- the programs;
 # cli (the `umbra` executable) and python (the `umbra` package) join them.
 add_subdirectory(core)
 add_subdirectory(report)
@@ -68,11 +69,13 @@ add_subdirectory(dashboard)
 if(UMBRA_BUILD_DDS)
   find_package(fastcdr REQUIRED)
   find_package(fastrtps 2.9 REQUIRED)
-  foreach(dir security idl transport agent sim ros2 supervisor)
+  foreach(dir security idl transport app agent sim ros2 supervisor)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
       add_subdirectory(${dir})
     endif()
   endforeach()
+else()
+  add_subdirectory(app)
 endif()
 add_subdirectory(cli)
 if(UMBRA_BUILD_PYTHON)

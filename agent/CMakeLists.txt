@@ -17,4 +17,4 @@ target_link_libraries(umbra_agent
   PRIVATE spdlog::spdlog)
 
 add_executable(umbra-agent src/main.cc)
-target_link_libraries(umbra-agent PRIVATE umbra::agent umbra::transport CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(umbra-agent PRIVATE umbra::agent umbra::transport umbra::app spdlog::spdlog)

@@ -6,9 +6,10 @@ add_executable(umbra
   simulate_command.cc
   random_mission_command.cc
 )
-target_link_libraries(umbra PRIVATE umbra::core umbra::report CLI11::CLI11 spdlog::spdlog
+target_link_libraries(umbra PRIVATE umbra::core umbra::report umbra::app spdlog::spdlog
   nlohmann_json::nlohmann_json)
 if(TARGET umbra::supervisor)
+  target_sources(umbra PRIVATE supervisor_commands.cc)
   target_link_libraries(umbra PRIVATE umbra::supervisor)
   target_compile_definitions(umbra PRIVATE UMBRA_WITH_DDS)
 endif()

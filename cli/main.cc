@@ -6,31 +6,28 @@
 #include <iostream>
 
 #include "commands.h"
-#ifdef UMBRA_WITH_DDS
-#include "umbra/supervisor/commands.h"
-#endif
+#include "umbra/app/flags.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"Umbra: multi-robot coverage while not being covered"};
   app.require_subcommand(1);
   std::string log_level = "info";
-  app.add_option("--log-level", log_level, "trace, debug, info, warn, error, off")
-      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+  umbra::app::AddLogLevelFlag(app, log_level);
   int exit_code = umbra::cli::kBadInput;
   umbra::cli::AddEvalCommand(app, &exit_code);
   umbra::cli::AddSimulateCommand(app, &exit_code);
   umbra::cli::AddRandomMissionCommand(app, &exit_code);
 #ifdef UMBRA_WITH_DDS
-  umbra::supervisor::AddLaunchCommand(app, &exit_code);
-  umbra::supervisor::AddSuperviseCommand(app, &exit_code);
-  umbra::supervisor::AddStatusCommand(app, &exit_code);
-  umbra::supervisor::AddStopCommand(app, &exit_code);
-  umbra::supervisor::AddDashboardCommand(app, &exit_code);
+  umbra::cli::AddLaunchCommand(app, &exit_code);
+  umbra::cli::AddSuperviseCommand(app, &exit_code);
+  umbra::cli::AddStatusCommand(app, &exit_code);
+  umbra::cli::AddStopCommand(app, &exit_code);
+  umbra::cli::AddDashboardCommand(app, &exit_code);
 #endif
 #ifdef UMBRA_WITH_SECURITY
   umbra::cli::AddKeysCommand(app, &exit_code);
 #endif
-  app.parse_complete_callback([&] { spdlog::set_level(spdlog::level::from_str(log_level)); });
+  app.parse_complete_callback([&] { umbra::app::ApplyLogLevel(log_level); });
   std::string verbs;
   bool known = false;
   for (const CLI::App* sub : app.get_subcommands({})) {

@@ -31,4 +31,4 @@ target_link_libraries(umbra_ros2
   PRIVATE fastcdr fastrtps spdlog::spdlog)
 
 add_executable(umbra-ros2-bridge src/main.cc)
-target_link_libraries(umbra-ros2-bridge PRIVATE umbra::ros2 umbra::transport CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(umbra-ros2-bridge PRIVATE umbra::ros2 umbra::transport umbra::app spdlog::spdlog)

@@ -12,4 +12,4 @@ target_link_libraries(umbra_sim
   PRIVATE spdlog::spdlog nlohmann_json::nlohmann_json)
 
 add_executable(umbra-sim src/main.cc)
-target_link_libraries(umbra-sim PRIVATE umbra::sim umbra::transport CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(umbra-sim PRIVATE umbra::sim umbra::transport umbra::app spdlog::spdlog)

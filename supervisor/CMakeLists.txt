@@ -5,9 +5,9 @@ add_library(umbra_supervisor
   src/fault_injector.cc
   src/silent_restart.cc
   src/fleet.cc
-  src/launch_command.cc
+  src/launch.cc
   src/live_dashboard.cc
-  src/monitor_commands.cc
+  src/monitor_verbs.cc
   src/run_summary.cc
   src/scenario_watch.cc
   src/supervision.cc
@@ -18,5 +18,5 @@ add_library(umbra_supervisor
 add_library(umbra::supervisor ALIAS umbra_supervisor)
 target_include_directories(umbra_supervisor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(umbra_supervisor
-  PUBLIC umbra::core umbra::report umbra::transport CLI11::CLI11
+  PUBLIC umbra::core umbra::report umbra::transport
   PRIVATE umbra::dashboard spdlog::spdlog nlohmann_json::nlohmann_json)

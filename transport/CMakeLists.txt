@@ -16,7 +16,7 @@ add_library(umbra::transport ALIAS umbra_transport)
 target_include_directories(umbra_transport
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(umbra_transport PUBLIC umbra::idl umbra::core umbra::security fastrtps CLI11::CLI11)
+target_link_libraries(umbra_transport PUBLIC umbra::idl umbra::core umbra::security fastrtps)
 set_target_properties(umbra_transport PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The shipped profiles: found at run time next to the executable, in

@@ -10,8 +10,8 @@
 
 #include "umbra/agent/agent_app.h"
 #include "umbra/agent/id_claim.h"
+#include "umbra/app/flags.h"
 #include "umbra/security/keystore.h"
-#include "umbra/transport/dds_flags.h"
 #include "umbra/transport/stop_signals.h"
 
 namespace {
@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
   cli.add_option("--id", id, "Robot id from the mission's robot list (default: claim a free one)");
   cli.add_option("--claim-window", claim_window_s,
                  "Settle window of the id claim, s (about 2x discovery time)");
-  dds.AddTo(cli);
+  umbra::app::AddDdsFlags(cli, dds);
   cli.add_option("--lease", lease_s, "Liveliness lease of this agent's state, s");
   cli.add_flag(
       "--all-states", all_states,
@@ -50,8 +50,7 @@ int main(int argc, char** argv) {
                  "After a mission, hold until every listed robot is discovered, or this long, s "
                  "(default: 10 + 0.3 per robot)");
   cli.add_option("--stats", stats_file, "Write loop statistics (JSON) here on exit");
-  cli.add_option("--log-level", log_level)
-      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+  umbra::app::AddLogLevelFlag(cli, log_level);
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -62,7 +61,7 @@ int main(int argc, char** argv) {
                  "turns off\n";
     return 2;
   }
-  spdlog::set_level(spdlog::level::from_str(log_level));
+  umbra::app::ApplyLogLevel(log_level);
   spdlog::set_pattern("[%H:%M:%S.%e] [agent " + (id ? std::to_string(*id) : "?") + "] [%l] %v");
   umbra::transport::WatchStopSignals();
   try {

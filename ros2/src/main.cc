@@ -4,15 +4,15 @@
 
 #include <CLI/CLI.hpp>
 
+#include "umbra/app/flags.h"
 #include "umbra/core/scenario.h"
 #include "umbra/ros2/ros2_bridge_app.h"
-#include "umbra/transport/dds_flags.h"
 #include "umbra/transport/stop_signals.h"
 
 int main(int argc, char** argv) {
   CLI::App cli{"umbra-ros2-bridge: umbra-sim's place on a ROS 2 fleet (docs/ros2.md)"};
   umbra::transport::DdsFlags dds;
-  dds.AddTo(cli);
+  umbra::app::AddDdsFlags(cli, dds);
   std::string scenario_file;
   cli.add_option("--scenario", scenario_file,
                  "The mission's scenario file, for its hardware.ros2 section (without: every robot "
@@ -28,14 +28,13 @@ int main(int argc, char** argv) {
   std::string events_file;
   cli.add_option("--events", events_file, "Append overlaps of bodies here (CSV unix_s,a,b,gap_m)");
   std::string log_level = "info";
-  cli.add_option("--log-level", log_level)
-      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+  umbra::app::AddLogLevelFlag(cli, log_level);
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return cli.exit(e) == 0 ? 0 : 2;
   }
-  spdlog::set_level(spdlog::level::from_str(log_level));
+  umbra::app::ApplyLogLevel(log_level);
   spdlog::set_pattern("[%H:%M:%S.%e] [ros2-bridge] [%l] %v");
   umbra::transport::WatchStopSignals();
   try {

@@ -4,8 +4,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "umbra/app/flags.h"
 #include "umbra/sim/sim_app.h"
-#include "umbra/transport/dds_flags.h"
 #include "umbra/transport/stop_signals.h"
 
 int main(int argc, char** argv) {
@@ -13,21 +13,20 @@ int main(int argc, char** argv) {
   umbra::transport::DdsFlags dds;
   std::uint64_t seed = 1;
   std::string log_level = "info";
-  dds.AddTo(cli);
+  umbra::app::AddDdsFlags(cli, dds);
   cli.add_option("--seed", seed, "Seed of the loss draws");
   std::string state_file;
   cli.add_option("--state-file", state_file,
                  "Keep robot positions (and the separations seen) here across restarts");
   std::string events_file;
   cli.add_option("--events", events_file, "Append overlaps of bodies here (CSV unix_s,a,b,gap_m)");
-  cli.add_option("--log-level", log_level)
-      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+  umbra::app::AddLogLevelFlag(cli, log_level);
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return cli.exit(e) == 0 ? 0 : 2;
   }
-  spdlog::set_level(spdlog::level::from_str(log_level));
+  umbra::app::ApplyLogLevel(log_level);
   spdlog::set_pattern("[%H:%M:%S.%e] [sim] [%l] %v");
   umbra::transport::WatchStopSignals();
   try {

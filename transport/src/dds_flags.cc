@@ -6,16 +6,6 @@
 
 namespace umbra::transport {
 
-void DdsFlags::AddTo(CLI::App& command) {
-  command.add_option("--domain", domain, "DDS domain id (default: env UMBRA_DOMAIN, else 0)");
-  command.add_option("--transport", transport,
-                     "local (loopback + shared memory, default) or network, or a profile name");
-  command.add_option("--profiles", profiles, "Fast DDS XML profiles file");
-  command.add_option(
-      "--secure", secure,
-      "DDS Security: a keystore or bundle of `umbra keys` (default: env UMBRA_SECURE, else plain)");
-}
-
 std::optional<std::filesystem::path> DdsFlags::SecureDir() const {
   if (secure) return std::filesystem::path(*secure);
   const char* env = std::getenv("UMBRA_SECURE");

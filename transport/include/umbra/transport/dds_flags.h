@@ -1,7 +1,8 @@
-// Flags every DDS verb and program shares: domain, transport, profiles file.
+// The DDS settings every verb and program takes (their flags: umbra/app/flags.h):
+// domain, transport, profiles file, keystore.
 #pragma once
 
-#include <CLI/CLI.hpp>
+#include <filesystem>
 #include <optional>
 #include <string>
 
@@ -15,8 +16,6 @@ struct DdsFlags {
   std::optional<std::string> profiles;
   std::optional<std::string> secure;
 
-  /// Registers --domain, --transport, --profiles and --secure on `command`.
-  void AddTo(CLI::App& command);
   /// The keystore or bundle of --secure, else env UMBRA_SECURE, else none.
   std::optional<std::filesystem::path> SecureDir() const;
   /// Resolves them (env UMBRA_DOMAIN, UMBRA_TRANSPORT, UMBRA_PROFILES,

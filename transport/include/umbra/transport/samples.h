@@ -18,7 +18,7 @@ namespace umbra::transport {
 
 /// msg::Mission: one version of the mission.
 struct MissionSample {
-  Scenario scenario;         ///< fully validated (FromMessage)
+  Scenario scenario;  ///< fully validated (FromMessage)
   std::uint32_t version = 0;
   /// Wall clock at which the team starts moving together, ns since the Unix
   /// epoch; 0: as soon as every robot is heard.
@@ -39,13 +39,13 @@ struct AgentStateSample {
   bool converged = false;
   bool kkt = false;
   std::uint64_t seq = 0;
-  std::int64_t stamp_ns = 0;  ///< when it was written, ns since the Unix epoch
-  double radius_m = 0.0;      ///< body radius
-  Vec2 gradient = Vec2::Zero();  ///< ∇_iH (Eq. 7) of the cell, gradient units
-  double gradient_scale = 0.0;   ///< 2(k1·A1 + k2·A2), gradient units per metre
+  std::int64_t stamp_ns = 0;              ///< when it was written, ns since the Unix epoch
+  double radius_m = 0.0;                  ///< body radius
+  Vec2 gradient = Vec2::Zero();           ///< ∇_iH (Eq. 7) of the cell, gradient units
+  double gradient_scale = 0.0;            ///< 2(k1·A1 + k2·A2), gradient units per metre
   Vec2 pose_velocity_mps = Vec2::Zero();  ///< measured with the pose used
-  std::int64_t pose_stamp_ns = 0;  ///< when the bridge measured that pose; 0: unknown
-  std::vector<RobotId> contacts;   ///< robots whose bodies it touches
+  std::int64_t pose_stamp_ns = 0;         ///< when the bridge measured that pose; 0: unknown
+  std::vector<RobotId> contacts;          ///< robots whose bodies it touches
 };
 
 /// msg::Pose: a robot's measured position.

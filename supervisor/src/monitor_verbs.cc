@@ -15,34 +15,14 @@
 #include "team_start.h"
 #include "teardown_watchdog.h"
 #include "umbra/report/exit_codes.h"
-#include "umbra/supervisor/commands.h"
+#include "umbra/supervisor/verbs.h"
 #include "umbra/supervisor/supervision.h"
 #include "umbra/transport/dds_flags.h"
 #include "umbra/transport/stop_signals.h"
 
 namespace umbra::supervisor {
-namespace {
 
-using transport::DdsFlags;
 
-template <class Options, class Fn>
-void SetCallback(CLI::App* cmd, const char* verb, std::shared_ptr<Options> o, int* exit_code,
-                 Fn run) {
-  cmd->callback(
-      [o, exit_code, verb, run] { report::RunVerb(verb, exit_code, [&] { return run(*o); }); });
-}
-
-struct SuperviseOptions {
-  std::string scenario;
-  std::string out;
-  DdsFlags dds;
-  double hold_s = 2.0;
-  std::size_t expect = 0;
-  std::optional<double> start_delay_s;  ///< default: 1 s + 0.02 s per robot
-  bool quiet = false;
-  std::string dashboard;  ///< [ADDR:]PORT, empty: none
-  bool watch = false;     ///< take the scenario file again when it changes
-};
 
 int RunSupervise(const SuperviseOptions& o) {
   TeardownWatchdog watchdog;  // destroyed last: after every DDS entity
@@ -100,11 +80,8 @@ int RunSupervise(const SuperviseOptions& o) {
                       std::chrono::seconds(20));
 }
 
-struct StatusOptions {
-  DdsFlags dds;
-  bool once = false;
-  double window_s = 2.0;
-};
+
+namespace {
 
 void PrintTable(const TeamMonitor& monitor) {
   const double now_s = monitor.NowS();
@@ -117,6 +94,8 @@ void PrintTable(const TeamMonitor& monitor) {
   }
   std::fflush(stdout);
 }
+
+}  // namespace
 
 int RunStatus(const StatusOptions& o) {
   TeardownWatchdog watchdog;
@@ -138,10 +117,6 @@ int RunStatus(const StatusOptions& o) {
                       std::chrono::seconds(20));
 }
 
-struct DashboardOptions {
-  DdsFlags dds;
-  std::string listen = "8080";
-};
 
 // `umbra dashboard`: the live page of whatever team runs on the domain, for
 // as long as this runs (Ctrl-C ends it). It follows new mission versions.
@@ -179,11 +154,6 @@ int RunDashboard(const DashboardOptions& o) {
   return watchdog.Arm(report::kConverged, std::chrono::seconds(20));
 }
 
-struct StopOptions {
-  DdsFlags dds;
-  int target = 0;
-  double wait_s = 3.0;
-};
 
 int RunStop(const StopOptions& o) {
   TeardownWatchdog watchdog;
@@ -200,70 +170,6 @@ int RunStop(const StopOptions& o) {
   std::printf("shutdown sent%s to the %zu agents and bridges matched\n",
               o.target ? (" for robot " + std::to_string(o.target)).c_str() : "", readers);
   return watchdog.Arm(report::kConverged, std::chrono::seconds(20));
-}
-
-}  // namespace
-
-void AddSuperviseCommand(CLI::App& app, int* exit_code) {
-  auto o = std::make_shared<SuperviseOptions>();
-  CLI::App* cmd =
-      app.add_subcommand("supervise", "Publish the mission and watch agents started elsewhere");
-  cmd->add_option("scenario", o->scenario, "Scenario YAML")->required();
-  cmd->add_option("--out", o->out, "Run directory to record into (optional)");
-  cmd->add_option("--hold", o->hold_s, "Seconds every agent must stay converged")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option(
-      "--expect", o->expect,
-      "Live agents required, and waited for before the team starts (default: every robot)");
-  cmd->add_option("--start-delay", o->start_delay_s,
-                  "Once the expected agents and their poses are heard (or after 60 s + 0.5 s per "
-                  "robot), the "
-                  "team starts moving together this much later, s (default 1 + 0.02 per robot)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_flag("--quiet", o->quiet, "No live progress line");
-  cmd->add_option("--dashboard", o->dashboard,
-                  "Serve a live page of the run at [ADDR:]PORT (loopback unless ADDR is given; 0: "
-                  "any free port); "
-                  "the URL with its control token is printed on start");
-  cmd->add_flag("--watch", o->watch,
-                "Take the scenario file again whenever it changes on disk: the team re-deploys "
-                "from where it is "
-                "(same robots; a file that fails validation is reported and skipped)");
-  o->dds.AddTo(*cmd);
-  SetCallback(cmd, "supervise", o, exit_code, RunSupervise);
-}
-
-void AddStatusCommand(CLI::App& app, int* exit_code) {
-  auto o = std::make_shared<StatusOptions>();
-  CLI::App* cmd = app.add_subcommand("status", "Live table of the agents on the domain");
-  cmd->add_flag("--once", o->once, "Print one table after --window seconds and exit");
-  cmd->add_option("--window", o->window_s, "Listening time for --once, s")
-      ->check(CLI::PositiveNumber);
-  o->dds.AddTo(*cmd);
-  SetCallback(cmd, "status", o, exit_code, RunStatus);
-}
-
-void AddDashboardCommand(CLI::App& app, int* exit_code) {
-  auto o = std::make_shared<DashboardOptions>();
-  CLI::App* cmd =
-      app.add_subcommand("dashboard", "Serve a live, read-only page of the team on the domain");
-  cmd->add_option("--listen", o->listen,
-                  "[ADDR:]PORT to serve on (loopback unless ADDR is given; 0: any free port)")
-      ->capture_default_str();
-  o->dds.AddTo(*cmd);
-  SetCallback(cmd, "dashboard", o, exit_code, RunDashboard);
-}
-
-void AddStopCommand(CLI::App& app, int* exit_code) {
-  auto o = std::make_shared<StopOptions>();
-  CLI::App* cmd = app.add_subcommand("stop", "Broadcast shutdown to every agent and the bridge");
-  cmd->add_option("--target", o->target, "Only this robot's agent (default: all)");
-  cmd->add_option(
-         "--wait", o->wait_s,
-         "Seconds to keep sending the shutdown (agents and bridges match over the first seconds)")
-      ->check(CLI::PositiveNumber);
-  o->dds.AddTo(*cmd);
-  SetCallback(cmd, "stop", o, exit_code, RunStop);
 }
 
 }  // namespace umbra::supervisor

@@ -1,4 +1,4 @@
-// `umbra launch SCENARIO.yaml --out DIR`: the whole distributed run on this host.
+// `umbra launch`: the whole distributed run on this host (verbs.h).
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
@@ -20,7 +20,7 @@
 #include "umbra/report/exit_codes.h"
 #include "umbra/security/keystore.h"
 #include "umbra/supervisor/child_process.h"
-#include "umbra/supervisor/commands.h"
+#include "umbra/supervisor/verbs.h"
 #include "umbra/supervisor/supervision.h"
 #include "umbra/transport/convert.h"
 #include "umbra/transport/dds_flags.h"
@@ -30,26 +30,6 @@
 namespace umbra::supervisor {
 namespace {
 
-using transport::DdsFlags;
-
-struct LaunchOptions {
-  std::string scenario;
-  std::string out;
-  DdsFlags dds;
-  double hold_s = 2.0;
-  double lease_s = 1.0;
-  std::string child_log_level = "info";
-  bool quiet = false;
-  std::vector<std::string> hosts;
-  std::string discovery_server;  ///< IP:PORT, empty: none
-  bool start_discovery_server = false;
-  bool all_states = false;
-  bool tile_partitions = true;
-  std::string bridge = "sim";           ///< "sim" (umbra-sim) or "ros2" (umbra-ros2-bridge)
-  std::optional<double> start_delay_s;  ///< default: 1 s + 0.02 s per robot
-  std::optional<double> restart_silent_after_s;  ///< default: 20 s + 0.2 s per robot
-  std::string dashboard;                         ///< [ADDR:]PORT, empty: none
-};
 
 // "IP:PORT" of a Discovery Server, split; throws std::invalid_argument.
 std::pair<std::string, int> SplitServer(const std::string& text) {
@@ -141,6 +121,8 @@ void CheckSecureTeam(const LaunchOptions& o, const Scenario& scenario,
                                 " ...):" + problems);
   }
 }
+
+}  // namespace
 
 int RunLaunch(const LaunchOptions& o) {
   TeardownWatchdog watchdog;  // destroyed last: after every DDS entity
@@ -266,63 +248,5 @@ int RunLaunch(const LaunchOptions& o) {
                       std::chrono::seconds(20));
 }
 
-}  // namespace
-
-void AddLaunchCommand(CLI::App& app, int* exit_code) {
-  auto o = std::make_shared<LaunchOptions>();
-  CLI::App* cmd =
-      app.add_subcommand("launch", "Run the mission: umbra-sim plus one umbra-agent per robot");
-  cmd->add_option("scenario", o->scenario, "Scenario YAML")->required();
-  cmd->add_option("--out", o->out, "Run directory (default runs/<scenario name>)");
-  cmd->add_option("--hold", o->hold_s, "Seconds every agent must stay converged")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--lease", o->lease_s, "Agents' liveliness lease, s")->check(CLI::PositiveNumber);
-  cmd->add_option("--child-log-level", o->child_log_level, "Log level of the children")
-      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
-  cmd->add_flag("--quiet", o->quiet, "No live progress line");
-  cmd->add_option(
-         "--hosts", o->hosts,
-         "Network namespaces (ip netns) to spread the agents over, round robin: one per host")
-      ->delimiter(',');
-  cmd->add_option(
-      "--discovery-server", o->discovery_server,
-      "Discover through the Fast DDS Discovery Server at IPV4:PORT (sets ROS_DISCOVERY_SERVER)");
-  cmd->add_flag("--start-discovery-server", o->start_discovery_server,
-                "Run fast-discovery-server on the --discovery-server address, beside the launcher")
-      ->needs(cmd->get_option("--discovery-server"));
-  cmd->add_option("--bridge", o->bridge,
-                  "The hardware: sim (umbra-sim, simulated robots) or ros2 (umbra-ros2-bridge, the "
-                  "ROS 2 robots "
-                  "of the scenario's hardware.ros2; docs/ros2.md)")
-      ->check(CLI::IsMember({"sim", "ros2"}));
-  cmd->add_option("--dashboard", o->dashboard,
-                  "Serve a live page of the run at [ADDR:]PORT (loopback unless ADDR is given; 0: "
-                  "any free port); "
-                  "the URL with its control token is printed on start");
-  cmd->add_flag("--all-states", o->all_states,
-                "Agents hear every state, not only their neighbours'");
-  auto* tiles = cmd->add_flag(
-      "--tile-partitions,!--no-tile-partitions", o->tile_partitions,
-      "Agents sort states into DDS partitions by tile (default; --no-tile-partitions: "
-      "the content filter alone; docs/multihost.md)");
-  cmd->add_option("--start-delay", o->start_delay_s,
-                  "Once every agent is heard, the team starts moving together this much later, s "
-                  "(default 1 + 0.02 per robot)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--restart-silent-after", o->restart_silent_after_s,
-                  "Restart an agent not heard this long after its start, s (default 20 + 0.2 per "
-                  "robot; twice at most)")
-      ->check(CLI::PositiveNumber);
-  o->dds.AddTo(*cmd);
-  cmd->callback([o, exit_code, tiles] {
-    if (o->all_states && tiles->count() > 0 && o->tile_partitions) {
-      std::cerr << "umbra launch: error: --tile-partitions needs the neighbour filter, which "
-                   "--all-states turns off\n";
-      *exit_code = report::kBadInput;
-      return;
-    }
-    report::RunVerb("launch", exit_code, [&] { return RunLaunch(*o); });
-  });
-}
 
 }  // namespace umbra::supervisor
