@@ -7,8 +7,10 @@ add_library(umbra_agent
   src/id_claimer.cc
   src/loop_stats.cc
   src/neighbour_filter.cc
+  src/partition_planner.cc
   src/peer_table.cc
   src/spatial_partitions.cc
+  src/startup_hold.cc
 )
 add_library(umbra::agent ALIAS umbra_agent)
 target_include_directories(umbra_agent PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -81,7 +81,6 @@ void AddLaunchCommand(CLI::App& app, int* exit_code) {
   });
 }
 
-
 void AddSuperviseCommand(CLI::App& app, int* exit_code) {
   auto o = std::make_shared<SuperviseOptions>();
   CLI::App* cmd =
@@ -143,6 +142,5 @@ void AddStopCommand(CLI::App& app, int* exit_code) {
   app::AddDdsFlags(*cmd, o->dds);
   SetCallback(cmd, "stop", o, exit_code, supervisor::RunStop);
 }
-
 
 }  // namespace umbra::cli

@@ -1,8 +1,10 @@
 # umbra::report — run directories: CSV logs, atomic summary.json, figure.svg, replay.html.
 add_library(umbra_report
   src/json_encoding.cc
+  src/markup.cc
   src/replay_html.cc
   src/run_directory.cc
+  src/run_summary.cc
   src/simulation_record.cc
   src/svg_figure.cc
 )
@@ -11,3 +13,23 @@ target_include_directories(umbra_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inclu
 target_link_libraries(umbra_report
   PUBLIC umbra::core nlohmann_json::nlohmann_json)
 set_target_properties(umbra_report PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# The pages' scripts and style live in assets/ as plain .js and .css files (so
+# that editors and linters see them); the build embeds them in a header.
+set(umbra_report_assets
+  ${CMAKE_CURRENT_SOURCE_DIR}/assets/error_catcher.js
+  ${CMAKE_CURRENT_SOURCE_DIR}/assets/umbra_map.js
+  ${CMAKE_CURRENT_SOURCE_DIR}/assets/replay.js
+  ${CMAKE_CURRENT_SOURCE_DIR}/assets/replay.css)
+set(umbra_report_asset_names kErrorCatcher kMapScript kReplayScript kReplayStyle)
+set(umbra_report_assets_header ${CMAKE_CURRENT_BINARY_DIR}/generated/umbra/report/assets.h)
+add_custom_command(
+  OUTPUT ${umbra_report_assets_header}
+  COMMAND ${CMAKE_COMMAND} "-DINPUTS=${umbra_report_assets}" "-DNAMES=${umbra_report_asset_names}"
+          -DOUTPUT=${umbra_report_assets_header} -DNAMESPACE=umbra::report::assets
+          -P ${PROJECT_SOURCE_DIR}/cmake/EmbedAssets.cmake
+  DEPENDS ${umbra_report_assets} ${PROJECT_SOURCE_DIR}/cmake/EmbedAssets.cmake
+  COMMENT "Embedding report/assets"
+  VERBATIM)
+target_sources(umbra_report PRIVATE ${umbra_report_assets_header})
+target_include_directories(umbra_report PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)

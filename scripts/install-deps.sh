@@ -16,7 +16,7 @@ PACKAGES=(
 # Extra packages for the optional suites: sanitizers/fuzzing, browser, netns,
 # the Python package's tests and example, the ROS 2 bridge's fake robots (Cyclone DDS).
 if [[ "${UMBRA_EXTRA_DEPS:-0}" == 1 ]]; then
-  PACKAGES+=(clang clang-format libclang-rt-14-dev chromium iproute2 nftables iputils-ping procps python3 python3-yaml
+  PACKAGES+=(clang clang-format nodejs libclang-rt-14-dev chromium iproute2 nftables iputils-ping procps python3 python3-yaml
              python3-pytest python3-matplotlib cyclonedds-dev cyclonedds-tools)
 fi
 # Container tools for the opt-in container test (scripts/container-test.sh,

@@ -14,6 +14,12 @@ endforeach()
 # Every C++ file follows .clang-format (fix: scripts/check-format.sh --fix).
 add_test(NAME format_check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
 set_tests_properties(format_check PROPERTIES LABELS lint)
+# The pages' scripts (report/assets) parse as JavaScript.
+find_program(UMBRA_NODE node)
+add_test(NAME assets_syntax
+  COMMAND ${CMAKE_COMMAND} -DNODE=${UMBRA_NODE} -DDIR=${PROJECT_SOURCE_DIR}/report/assets
+          -P ${PROJECT_SOURCE_DIR}/cmake/CheckScripts.cmake)
+set_tests_properties(assets_syntax PROPERTIES LABELS lint)
 
 get_property(umbra_unit_tests GLOBAL PROPERTY UMBRA_UNIT_TESTS)
 add_custom_target(unit_tests DEPENDS ${umbra_unit_tests})

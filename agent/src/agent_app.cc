@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "umbra/core/check.h"
 #include "umbra/transport/convert.h"
 #include "umbra/transport/topics.h"
 
@@ -50,9 +51,9 @@ bool FromParticipant(const std::string& writer_guid, const std::string& particip
 void AgentOptions::Validate() const {
   if (!id.valid())
     throw std::invalid_argument("--id must be a positive integer, got " + id.ToString());
-  if (!(peer_timeout_s > 0.0)) throw std::invalid_argument("peer timeout must be > 0");
-  if (!(pose_timeout_s > 0.0)) throw std::invalid_argument("pose timeout must be > 0");
-  if (std::isnan(startup_wait_s)) throw std::invalid_argument("--startup-wait must be a number");
+  RequireFinitePositive("AgentOptions.peer_timeout_s", peer_timeout_s);
+  RequireFinitePositive("AgentOptions.pose_timeout_s", pose_timeout_s);
+  ThrowUnless(!std::isnan(startup_wait_s), "--startup-wait", "a number", startup_wait_s);
   if (tile_partitions && !neighbour_filter)
     throw std::invalid_argument("--tile-partitions needs the neighbour filter");
   participant.Validate();

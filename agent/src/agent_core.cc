@@ -39,14 +39,13 @@ NeighbourFilterOptions FilterOptionsFor(const Scenario& scenario) {
 }
 
 bool AgentCore::SetMission(const Scenario& scenario, std::uint32_t version, double now_s) {
-  if (scenario_ && version <= mission_version_) return false;
+  if (mission_ && version <= mission_version_) return false;
   std::optional<std::size_t> index;
   for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
     if (scenario.robots[i].id == self_) index = i;
   }
   if (!index) return false;
-  scenario_ = scenario;
-  problem_ = MakeProblem(scenario);
+  mission_.emplace(Mission{scenario, MakeProblem(scenario)});
   mission_version_ = version;
   max_speed_mps_ = scenario.MaxSpeedOf(*index);
   radius_m_ = scenario.RadiusOf(*index);
@@ -58,15 +57,12 @@ bool AgentCore::SetMission(const Scenario& scenario, std::uint32_t version, doub
   }
   peers_ = PeerTable(self_);
   heard_this_mission_.clear();
-  mission_s_ = now_s;
-  start_s_ = -1e300;
-  team_heard_ = false;
-  team_heard_at_s_.reset();
+  hold_.Restart(now_s, scenario.robots.size(), scenario.controller.period_s());
   damping_ = StepDamping{};
   last_direction_ = Vec2::Zero();
-  in_transit_ = problem_->k3_transit > 0.0;
-  partitions_.emplace(TileGrid::For(scenario.region, scenario.robots.size()),
-                      FilterOptionsFor(scenario).top_speed_mps);
+  in_transit_ = mission_->problem.k3_transit > 0.0;
+  partitions_.SetGrid(SpatialPartitions(TileGrid::For(scenario.region, scenario.robots.size()),
+                                        FilterOptionsFor(scenario).top_speed_mps));
   if (use_filter_) {
     const Box subscribed = filter_ ? filter_->box() : UnboundedBox();
     filter_.emplace(FilterOptionsFor(scenario));
@@ -87,7 +83,7 @@ void AgentCore::SetPose(const Vec2& position, double now_s, double speed_mps, do
 
 std::vector<TeamMemberState> AgentCore::TeamView(const StepOutput& out) const {
   std::vector<TeamMemberState> view{
-      MakeMemberState(*problem_, out.terms, out.position, radius_m_, max_speed_mps_)};
+      MakeMemberState(mission_->problem, out.terms, out.position, radius_m_, max_speed_mps_)};
   for (const auto& [id, peer] : peers_.entries()) {
     const auto limits = robot_limits_.find(id);
     if (limits == robot_limits_.end()) continue;  // not a robot of this mission
@@ -100,14 +96,14 @@ std::vector<TeamMemberState> AgentCore::TeamView(const StepOutput& out) const {
 std::optional<Box> AgentCore::ClusterBox(const std::vector<TeamMemberState>& view) const {
   std::vector<Vec2> positions;
   std::vector<double> radii, reach;
-  const double period_s = scenario_->controller.period_s();
+  const double period_s = mission_->scenario.controller.period_s();
   for (const TeamMemberState& t : view) {
     positions.push_back(t.position);
     radii.push_back(t.radius_m);
     reach.push_back(t.max_speed_mps * period_s);
   }
   for (const std::vector<int>& cluster :
-       FindContactClusters(positions, radii, reach, ContactClearance_m(*scenario_))) {
+       FindContactClusters(positions, radii, reach, ContactClearance_m(mission_->scenario))) {
     if (cluster.front() != 0 || cluster.size() == 1) continue;  // not ours, or alone
     Box box{positions[0], positions[0]};
     for (int i : cluster) {
@@ -115,8 +111,8 @@ std::optional<Box> AgentCore::ClusterBox(const std::vector<TeamMemberState>& vie
       box.hi = box.hi.cwiseMax(positions[i]);
     }
     // Anyone who can join a member within a step must be heard too.
-    return Grown(box, 2.0 * LargestRadius_m(*scenario_) +
-                          2.0 * FilterOptionsFor(*scenario_).top_speed_mps * period_s);
+    return Grown(box, 2.0 * LargestRadius_m(mission_->scenario) +
+                          2.0 * FilterOptionsFor(mission_->scenario).top_speed_mps * period_s);
   }
   return std::nullopt;
 }
@@ -136,31 +132,28 @@ std::vector<NeighbourMotion> AgentCore::NeighbourMotions(
   return neighbours;
 }
 
-double AgentCore::UnheardSince_s() const {
-  return start_s_ > -1e299 ? std::min(mission_s_, start_s_) : mission_s_;
-}
-
 std::vector<NeighbourMotion> AgentCore::UnheardRobots(double now_s,
                                                       std::vector<RobotId>& ids) const {
   std::vector<NeighbourMotion> unheard;
-  for (std::size_t i = 0; i < scenario_->robots.size(); ++i) {
-    const RobotSpec& robot = scenario_->robots[i];
+  for (std::size_t i = 0; i < mission_->scenario.robots.size(); ++i) {
+    const RobotSpec& robot = mission_->scenario.robots[i];
     if (robot.id == self_ || heard_this_mission_.count(robot.id) || silent_.count(robot.id))
       continue;
     const auto known = last_known_.find(robot.id);
     const LastKnown where =
-        known != last_known_.end() ? known->second : LastKnown{robot.start, UnheardSince_s()};
+        known != last_known_.end() ? known->second : LastKnown{robot.start, hold_.UnheardSince_s()};
     // It may be anywhere it could have driven to since: a disc that grows.
-    const double max_speed_mps = scenario_->MaxSpeedOf(i);
+    const double max_speed_mps = mission_->scenario.MaxSpeedOf(i);
     const double reach_m = max_speed_mps * std::max(0.0, now_s - where.at_s);
-    unheard.push_back({where.position, scenario_->RadiusOf(i) + reach_m, 0.0, 0.0, max_speed_mps});
+    unheard.push_back(
+        {where.position, mission_->scenario.RadiusOf(i) + reach_m, 0.0, 0.0, max_speed_mps});
     ids.push_back(robot.id);
   }
   return unheard;
 }
 
 std::vector<NeighbourMotion> AgentCore::SilentRobots(std::vector<RobotId>& ids) const {
-  const SafetyOptions options = SafetyOptionsFor(*scenario_);
+  const SafetyOptions options = SafetyOptionsFor(mission_->scenario);
   std::vector<NeighbourMotion> silent;
   for (const auto& [id, peer] : silent_) {
     const auto limits = robot_limits_.find(id);
@@ -201,8 +194,8 @@ void AgentCore::RecordHeard(double now_s, double peer_timeout_s) {
 OwnMotion AgentCore::SelfMotion(double now_s, const TeamMemberState& self) const {
   OwnMotion motion{self.position,   radius_m_,      now_s - pose_heard_s_ + pose_age_when_heard_s_,
                    pose_speed_mps_, max_speed_mps_, {}};
-  for (std::size_t k = 0; k < problem_->region.size(); ++k) {
-    motion.walls.push_back(BodyHalfPlane(problem_->region, k, radius_m_));
+  for (std::size_t k = 0; k < mission_->problem.region.size(); ++k) {
+    motion.walls.push_back(BodyHalfPlane(mission_->problem.region, k, radius_m_));
   }
   return motion;
 }
@@ -215,7 +208,7 @@ void AgentCore::KeepClear(double now_s, const std::vector<TeamMemberState>& view
   const std::vector<NeighbourMotion> silent = SilentRobots(out.unheard);
   neighbours.insert(neighbours.end(), silent.begin(), silent.end());
   const OwnMotion self = SelfMotion(now_s, view[0]);
-  const SafetyOptions options = SafetyOptionsFor(*scenario_);
+  const SafetyOptions options = SafetyOptionsFor(mission_->scenario);
   const SafeVelocity safe = LimitApproach(self, out.velocity_mps, neighbours, options);
   // Alone and turned against its gradient by the bounds: a safe share of what
   // it wanted, as umbra simulate does. (In a cluster a robot may move against
@@ -228,31 +221,32 @@ void AgentCore::KeepClear(double now_s, const std::vector<TeamMemberState>& view
 }
 
 std::optional<StepOutput> AgentCore::Step(double now_s, double peer_timeout_s) {
-  if (!problem_ || !pose_) return std::nullopt;
+  if (!mission_ || !pose_) return std::nullopt;
   RecordHeard(now_s, peer_timeout_s);
   peers_.ExpireOlderThan(now_s, peer_timeout_s);
   StepOutput out;
   out.position = *pose_;
   // A new mission with the same grid keeps the name: no change to announce.
-  AnnounceWriterTile(now_s, out.position);
-  out.terms =
-      EvaluateAgent(*problem_, out.position,
-                    ComputeVoronoiCell(problem_->region, out.position, TrustedPeers(now_s)));
+  partitions_.MoveWriter(now_s, out.position);
+  out.terms = EvaluateAgent(
+      mission_->problem, out.position,
+      ComputeVoronoiCell(mission_->problem.region, out.position, TrustedPeers(now_s)));
   // As in umbra simulate: transit ends on arrival, or where it stalls.
-  if (in_transit_ && ArrivedFromTransit(*problem_, out.terms)) in_transit_ = false;
+  if (in_transit_ && ArrivedFromTransit(mission_->problem, out.terms)) in_transit_ = false;
   const AgentTerms terms_of_j = out.terms;
-  if (in_transit_) ApplyTransit(*problem_, out.terms);
+  if (in_transit_) ApplyTransit(mission_->problem, out.terms);
   std::vector<TeamMemberState> view = TeamView(out);
   view.front().step_metric = damping_.metric;
   // Bodies keep the clearance of contact_safety.h, as in umbra simulate.
-  std::vector<AgentControl> controls =
-      ComputeTeamControls(problem_->region, view, scenario_->controller, 0, keeping_);
+  std::vector<AgentControl> controls = ComputeTeamControls(
+      mission_->problem.region, view, mission_->scenario.controller, 0, keeping_);
   if (in_transit_ && controls.front().projection.kkt) {
     in_transit_ = false;
     out.terms = terms_of_j;
     view = TeamView(out);
     view.front().step_metric = damping_.metric;
-    controls = ComputeTeamControls(problem_->region, view, scenario_->controller, 0, keeping_);
+    controls = ComputeTeamControls(mission_->problem.region, view, mission_->scenario.controller, 0,
+                                   keeping_);
   }
   // As in umbra simulate: a direction that turned back damps the step (and
   // the step is taken with the new damping at once).
@@ -263,7 +257,8 @@ std::optional<StepOutput> AgentCore::Step(double now_s, double peer_timeout_s) {
   damping_ = damping;
   if (changed) {
     view.front().step_metric = damping.metric;
-    controls = ComputeTeamControls(problem_->region, view, scenario_->controller, 0, keeping_);
+    controls = ComputeTeamControls(mission_->problem.region, view, mission_->scenario.controller, 0,
+                                   keeping_);
   }
   out.control = controls.front();
   std::vector<RobotId> view_ids{self_};
@@ -271,28 +266,28 @@ std::optional<StepOutput> AgentCore::Step(double now_s, double peer_timeout_s) {
     if (robot_limits_.count(id)) view_ids.push_back(id);
   }
   for (int j : out.control.contacts) out.contacts.push_back(view_ids[j]);
-  out.command_valid_s = CommandValidity_s(*scenario_);
+  out.command_valid_s = CommandValidity_s(mission_->scenario);
 
-  if (!team_heard_at_s_ && peers_.size() + 1 >= scenario_->robots.size()) team_heard_at_s_ = now_s;
+  hold_.NoteHeard(peers_.size() + 1, now_s);
   // The box stays wide open until the whole team has been heard: only a
   // sample proves that a peer's writer sends to this reader (discovery is
   // matched separately on each side), and an agent whose peers had not yet
   // matched it once moved as if alone.
-  if (filter_ && team_heard_) {
+  if (filter_ && hold_.team_heard()) {
     const FilterDecision decision =
         filter_->Update(now_s, out.position, out.terms.cell, ClusterBox(view));
     out.certified = decision.certified;
     if (decision.new_box) filter_change_ = decision.new_box;
   }
-  out.released = Released(now_s);
+  out.released = hold_.Released(now_s);
   out.certified = out.certified && out.released;
   const bool moving = mode_ == RunMode::kRunning && out.certified;
   out.velocity_mps = moving ? out.control.velocity_mps : Vec2::Zero();
   if (!out.control.displacement_m) {
     // Where umbra simulate's step stops at an edge, so does this command.
-    out.velocity_mps = VelocityStoppingAtEdges(problem_->region, out.position, out.velocity_mps,
-                                               scenario_->controller.period_s(),
-                                               out.control.projection.active_edges, radius_m_);
+    out.velocity_mps = VelocityStoppingAtEdges(
+        mission_->problem.region, out.position, out.velocity_mps,
+        mission_->scenario.controller.period_s(), out.control.projection.active_edges, radius_m_);
   }
   if (bodies_ && moving) KeepClear(now_s, view, out);
   return out;
@@ -318,17 +313,6 @@ std::vector<Vec2> AgentCore::TrustedPeers(double now_s) const {
   return others;
 }
 
-bool AgentCore::Released(double now_s) {
-  if (!team_heard_) {
-    const double settle_s = 2.0 * scenario_->controller.period_s();
-    const double wait_s =
-        startup_wait_s_ >= 0.0 ? startup_wait_s_ : 10.0 + 0.3 * scenario_->robots.size();
-    team_heard_ =
-        (team_heard_at_s_ && now_s - *team_heard_at_s_ >= settle_s) || now_s - mission_s_ >= wait_s;
-  }
-  return team_heard_ && now_s >= start_s_;
-}
-
 std::optional<Box> AgentCore::TakeFilterChange() {
   std::optional<Box> change;
   change.swap(filter_change_);
@@ -337,7 +321,7 @@ std::optional<Box> AgentCore::TakeFilterChange() {
 
 bool AgentCore::OnPeerUnmatched(RobotId id, double now_s, double hold_wide_s) {
   const auto it = peers_.entries().find(id);
-  const bool inside = it != peers_.entries().end() && filter_ && team_heard_ &&
+  const bool inside = it != peers_.entries().end() && filter_ && hold_.team_heard() &&
                       !Contains(filter_->box(), UnboundedBox()) &&
                       Contains(filter_->box(), it->second.position);
   if (!inside) {  // it left the box: the box's business, not a silent robot
@@ -350,47 +334,13 @@ bool AgentCore::OnPeerUnmatched(RobotId id, double now_s, double hold_wide_s) {
   return true;
 }
 
-void AgentCore::AnnounceWriterTile(double now_s, const Vec2& position) {
-  const double hold_s = partitions_->options().writer_hold_s;
-  if (auto tile = partitions_->MoveWriter(position); tile && *tile != writer_tile_) {
-    // Leaving "unplaced" needs no hold: every reader starts on every tile, and
-    // a hold would end, with a burst of unmatches team-wide, near the start.
-    const bool hold = hold_s > 0.0 && writer_tile_ != SpatialPartitions::kUnplaced;
-    writer_left_ = hold ? writer_tile_ : std::string();
-    writer_tile_ = *tile;
-    left_until_s_ = now_s + hold_s;
-  } else if (!writer_left_.empty() && now_s >= left_until_s_) {
-    writer_left_.clear();
-  } else {
-    return;  // nothing new to announce
-  }
-  std::vector<std::string> names{writer_tile_};
-  if (!writer_left_.empty()) names.push_back(writer_left_);
-  writer_partitions_change_ = std::move(names);
-}
-
-std::optional<std::vector<std::string>> AgentCore::TakeWriterPartitions() {
-  std::optional<std::vector<std::string>> change;
-  change.swap(writer_partitions_change_);
-  return change;
-}
-
 std::vector<std::string> AgentCore::ReaderPartitions(
     const Box& box, const std::map<RobotId, std::vector<std::string>>& discovered) const {
-  std::vector<std::string> names = partitions_->ReaderPartitions(box);
-  if (std::find(names.begin(), names.end(), SpatialPartitions::kEveryTile) != names.end())
-    return names;
-  const auto listed = [&names](const std::string& name) {
-    return std::find(names.begin(), names.end(), name) != names.end();
-  };
-  for (const auto& [id, known] : discovered) {
+  return partitions_.ReaderPartitions(box, discovered, [this](RobotId id) -> std::optional<Vec2> {
     const auto peer = peers_.entries().find(id);
-    if (peer == peers_.entries().end() || !Contains(box, peer->second.position)) continue;
-    // The first is the writer's newest tile (the one it left comes second).
-    if (known.empty() || std::any_of(known.begin(), known.end(), listed)) continue;
-    names.push_back(known.front());
-  }
-  return names;
+    if (peer == peers_.entries().end()) return std::nullopt;
+    return peer->second.position;
+  });
 }
 
 }  // namespace umbra::agent

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "umbra/agent/id_claim.h"
+#include "umbra/core/check.h"
 #include "umbra/transport/convert.h"
 
 namespace umbra::agent {
@@ -31,12 +32,8 @@ std::string JoinIds(const std::vector<RobotId>& ids) {
 }  // namespace
 
 void IdClaimerOptions::Validate() const {
-  if (!(settle_s > 0.0) || !std::isfinite(settle_s)) {
-    throw std::invalid_argument("--claim-window must be > 0 s, got " + std::to_string(settle_s));
-  }
-  if (max_attempts < 1) {
-    throw std::invalid_argument("max_attempts must be >= 1, got " + std::to_string(max_attempts));
-  }
+  RequireFinitePositive("--claim-window", settle_s);
+  ThrowUnless(max_attempts >= 1, "IdClaimerOptions.max_attempts", ">= 1", max_attempts);
   participant.Validate();
 }
 

@@ -4,22 +4,15 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "umbra/core/check.h"
+
 namespace umbra::agent {
 
 void SpatialPartitionsOptions::Validate() const {
-  if (!(match_latency_s >= 0.0) || !std::isfinite(match_latency_s)) {
-    throw std::invalid_argument("SpatialPartitionsOptions: match_latency_s must be >= 0, got " +
-                                std::to_string(match_latency_s));
-  }
-  if (!(hysteresis_fraction >= 0.0 && hysteresis_fraction <= 0.5)) {
-    throw std::invalid_argument(
-        "SpatialPartitionsOptions: hysteresis_fraction must be in [0, 0.5], got " +
-        std::to_string(hysteresis_fraction));
-  }
-  if (!(writer_hold_s >= 0.0) || !std::isfinite(writer_hold_s)) {
-    throw std::invalid_argument("SpatialPartitionsOptions: writer_hold_s must be >= 0, got " +
-                                std::to_string(writer_hold_s));
-  }
+  RequireFiniteNonNegative("SpatialPartitionsOptions.match_latency_s", match_latency_s);
+  ThrowUnless(hysteresis_fraction >= 0.0 && hysteresis_fraction <= 0.5,
+              "SpatialPartitionsOptions.hysteresis_fraction", "in [0, 0.5]", hysteresis_fraction);
+  RequireFiniteNonNegative("SpatialPartitionsOptions.writer_hold_s", writer_hold_s);
   if (max_tiles == 0)
     throw std::invalid_argument("SpatialPartitionsOptions: max_tiles must be >= 1, got 0");
 }

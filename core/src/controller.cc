@@ -6,8 +6,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "umbra/core/check.h"
-
 namespace umbra {
 namespace {
 
@@ -30,16 +28,6 @@ void ProjectOnto(const ConvexPolygon& region, const std::vector<int>& edges, con
 }
 
 }  // namespace
-
-void ControllerOptions::Validate() const {
-  RequireFinitePositive("controller.gain", gain_per_s);
-  RequireFinitePositive("controller.rate_hz", rate_hz);
-  RequireFinitePositive("controller.tolerance", tolerance);
-  RequireFinitePositive("controller.max_time_s", max_time_s);
-  RequireFiniteNonNegative("controller.path_exposure_weight", path_exposure_weight);
-  RequireFiniteNonNegative("controller.transit_exposure_weight", transit_exposure_weight);
-  ThrowUnless(tolerance < 1.0, "controller.tolerance", "< 1", tolerance);
-}
 
 double ActiveTolerance(const ConvexPolygon& region) { return 1e-9 * region.Diameter(); }
 

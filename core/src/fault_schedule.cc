@@ -5,20 +5,24 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "umbra/core/check.h"
 #include "umbra/core/scenario.h"
 
 namespace umbra {
 namespace {
 
+// Thrown inside FindFaultProblem only, which returns it.
 [[noreturn]] void Reject(std::size_t i, const std::string& problem) {
-  throw std::invalid_argument("faults[" + std::to_string(i) + "]: " + problem);
+  throw FaultProblem{i, problem};
 }
 
 void CheckProbability(std::size_t i, const char* field, double p) {
   if (!(p >= 0.0 && p < 1.0)) {
-    Reject(i, std::string(field) + " must be a probability in [0, 1), got " + std::to_string(p));
+    Reject(i, std::string(field) + " must be a probability in [0, 1), got " + FormatValue(p));
   }
 }
+
+void CheckSchedule(const std::vector<Fault>& faults, const std::vector<RobotSpec>& robots);
 
 }  // namespace
 
@@ -60,7 +64,28 @@ std::string Fault::Describe() const {
   return out.str();
 }
 
+std::string FaultProblem::Describe() const {
+  return "faults[" + std::to_string(index) + "]: " + message;
+}
+
+std::optional<FaultProblem> FindFaultProblem(const std::vector<Fault>& faults,
+                                             const std::vector<RobotSpec>& robots) {
+  try {
+    CheckSchedule(faults, robots);
+    return std::nullopt;
+  } catch (const FaultProblem& problem) {
+    return problem;
+  }
+}
+
 void ValidateFaults(const std::vector<Fault>& faults, const std::vector<RobotSpec>& robots) {
+  if (auto problem = FindFaultProblem(faults, robots))
+    throw std::invalid_argument(problem->Describe());
+}
+
+namespace {
+
+void CheckSchedule(const std::vector<Fault>& faults, const std::vector<RobotSpec>& robots) {
   std::map<RobotId, bool> running;
   for (const RobotSpec& r : robots) running[r.id] = true;
   bool sim_up = true;
@@ -68,10 +93,10 @@ void ValidateFaults(const std::vector<Fault>& faults, const std::vector<RobotSpe
   for (std::size_t i = 0; i < faults.size(); ++i) {
     const Fault& f = faults[i];
     if (!std::isfinite(f.at_s) || f.at_s < 0.0)
-      Reject(i, "at_s must be >= 0, got " + std::to_string(f.at_s));
+      Reject(i, "at_s must be >= 0, got " + FormatValue(f.at_s));
     if (f.at_s < previous_s) {
-      Reject(i, "at_s " + std::to_string(f.at_s) + " comes before the previous fault's " +
-                    std::to_string(previous_s) + " (list faults in time order)");
+      Reject(i, "at_s " + FormatValue(f.at_s) + " comes before the previous fault's " +
+                    FormatValue(previous_s) + " (list faults in time order)");
     }
     previous_s = f.at_s;
     const bool about_robot =
@@ -86,7 +111,7 @@ void ValidateFaults(const std::vector<Fault>& faults, const std::vector<RobotSpe
         if (!running[f.robot]) Reject(i, "robot " + f.robot.ToString() + " is not running then");
         if (f.kind == FaultKind::kKill) running[f.robot] = false;
         if (f.kind == FaultKind::kPause && !(std::isfinite(f.for_s) && f.for_s > 0.0)) {
-          Reject(i, "pause needs for_s > 0, got " + std::to_string(f.for_s));
+          Reject(i, "pause needs for_s > 0, got " + FormatValue(f.for_s));
         }
         break;
       case FaultKind::kRestart:
@@ -108,5 +133,7 @@ void ValidateFaults(const std::vector<Fault>& faults, const std::vector<RobotSpe
     }
   }
 }
+
+}  // namespace
 
 }  // namespace umbra

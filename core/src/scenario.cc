@@ -22,7 +22,8 @@ using internal::Format;
 using internal::NumberField;
 using internal::Reader;
 
-// The YAML `controller:` keys. `gain` is ControllerOptions::gain_per_s.
+// The YAML `controller:` keys (`gain` is ControllerOptions::gain_per_s);
+// ControllerOptions::Validate checks the same table.
 constexpr NumberField<ControllerOptions> kControllerFields[] = {
     {"gain", Bound::kPositive, &ControllerOptions::gain_per_s},
     {"rate_hz", Bound::kPositive, &ControllerOptions::rate_hz},
@@ -105,7 +106,7 @@ std::optional<std::string> StartsClash(const Scenario& s, std::size_t i, double 
 // radii and speed limits valid, bodies inside the region, starts apart).
 std::optional<RobotProblem> FindRobotProblem(const Scenario& s) {
   // Round-off slack: a start on the boundary counts as inside.
-  const double tolerance_m = 1e-9 * s.region.Diameter();
+  const double tolerance_m = ActiveTolerance(s.region);
   std::set<RobotId> ids;
   for (std::size_t i = 0; i < s.robots.size(); ++i) {
     const RobotSpec& robot = s.robots[i];
@@ -271,13 +272,9 @@ std::vector<Fault> ReadFaults(const Reader& r, const YAML::Node& root,
   for (std::size_t i = 0; i < list.size(); ++i) {
     faults.push_back(ReadFault(r, list[i], "faults[" + std::to_string(i) + "]"));
   }
-  try {
-    ValidateFaults(faults, robots);
-  } catch (const std::invalid_argument& e) {
-    const std::string what = e.what();
-    const std::string field = what.substr(0, what.find(':'));
-    const std::size_t index = std::stoul(field.substr(7));
-    r.Fail(list[index], field, what.substr(what.find(':') + 2));
+  if (const auto problem = FindFaultProblem(faults, robots)) {
+    r.Fail(list[problem->index], "faults[" + std::to_string(problem->index) + "]",
+           problem->message);
   }
   return faults;
 }
@@ -344,6 +341,14 @@ ScenarioError::ScenarioError(const std::string& file, const std::string& field, 
                          problem),
       field_(field),
       line_(line) {}
+
+void ControllerOptions::Validate() const {
+  for (const auto& f : kControllerFields) {
+    if (auto why = CheckBound(this->*f.member, f.bound)) {
+      throw std::invalid_argument(std::string("controller.") + f.key + " " + *why);
+    }
+  }
+}
 
 void HardwareOptions::Validate() const {
   for (const auto& f : kHardwareFields) {

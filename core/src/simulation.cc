@@ -196,7 +196,7 @@ std::vector<Vec2> Simulation::Candidate(double fraction, std::vector<double>& he
 }
 
 void Simulation::RecordSeparations(const std::vector<Vec2>& before) {
-  const double coincide_m = 1e-9 * problem_.region.Diameter();
+  const double coincide_m = ActiveTolerance(problem_.region);
   for (std::size_t i = 0; i < positions_.size(); ++i) {
     for (std::size_t j = i + 1; j < positions_.size(); ++j) {
       const double gap = SmallestGapAlong(before[i], positions_[i], radii_[i], before[j],

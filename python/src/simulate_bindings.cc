@@ -22,7 +22,7 @@ struct SimulationResult {
 
   Scenario scenario;
   report::SimulationRecord record;
-  nlohmann::json summary;
+  report::RunSummary summary;
   std::string figure_svg;
 };
 
@@ -102,8 +102,8 @@ void BindSimulate(py::module_& module) {
           [](py::object self) { return Column(self, &SimulationRecord::exposure_rate); })
       .def_property_readonly("J",
                              [](py::object self) { return Column(self, &SimulationRecord::j); })
-      .def_property_readonly("summary",
-                             [](const SimulationResult& r) { return JsonToPython(r.summary); })
+      .def_property_readonly(
+          "summary", [](const SimulationResult& r) { return JsonToPython(r.summary.ToJson()); })
       .def_property_readonly("figure_svg", [](const SimulationResult& r) { return r.figure_svg; })
       .def(
           "write",

@@ -8,8 +8,10 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "markup.h"
 #include "replay_page.h"
 #include "seen_scale.h"
+#include "umbra/core/check.h"
 #include "umbra/core/contact_safety.h"
 #include "umbra/report/map_script.h"
 
@@ -38,41 +40,8 @@ std::vector<double> SortedUnique(std::vector<double> times) {
   return out;
 }
 
-// Indices 0..n-1 thinned to at most m, evenly, first and last kept.
-std::vector<std::size_t> EvenIndices(std::size_t n, std::size_t m) {
-  std::vector<std::size_t> out;
-  if (n <= m) {
-    for (std::size_t k = 0; k < n; ++k) out.push_back(k);
-    return out;
-  }
-  const double stride = static_cast<double>(n - 1) / static_cast<double>(m - 1);
-  for (std::size_t k = 0; k < m; ++k)
-    out.push_back(static_cast<std::size_t>(std::llround(k * stride)));
-  return out;
-}
-
-std::string EscapeHtml(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '&':
-        out += "&amp;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
+using internal::EscapeMarkup;
+using internal::EvenIndices;
 
 // JSON that can sit inside <script>: '<' only occurs in strings, where \u003c is the same.
 std::string ScriptSafe(const std::string& json) {
@@ -191,10 +160,7 @@ bool ParseCells(const std::string& line, std::size_t count, std::vector<double>*
 }  // namespace
 
 void ReplayOptions::Validate() const {
-  if (max_frames < 2) {
-    throw std::invalid_argument("ReplayOptions.max_frames must be >= 2, got " +
-                                std::to_string(max_frames));
-  }
+  ThrowUnless(max_frames >= 2, "ReplayOptions.max_frames", ">= 2", static_cast<double>(max_frames));
 }
 
 ReplayFrames ResampleFrames(const ReplayInput& input, std::size_t max_frames) {
@@ -244,10 +210,12 @@ std::string RenderReplay(const Scenario& scenario, const ReplayInput& input,
                          const ReplayOptions& options) {
   options.Validate();
   const ReplayFrames frames = ResampleFrames(input, options.max_frames);
-  const std::string title = EscapeHtml(options.title.empty() ? scenario.name : options.title);
+  const std::string title = EscapeMarkup(options.title.empty() ? scenario.name : options.title);
   std::ostringstream out;
   out << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << title
-      << " - Umbra replay</title>" << detail::kReplayHead << kErrorCatcher << detail::kReplayHeadEnd
+      << " - Umbra replay</title>" << detail::kReplayMeta << "<style>\n"
+      << assets::kReplayStyle << "</style>\n<script>\n"
+      << kErrorCatcher << "</script>\n"
       << "</head>\n"
       << "<body data-robots=\"" << frames.ids.size() << "\" data-frames=\"" << frames.t_s.size()
       << "\" data-errors=\"\">\n<h1>" << title << "</h1>\n"
@@ -264,7 +232,8 @@ std::string RenderReplay(const Scenario& scenario, const ReplayInput& input,
       << "<canvas id=\"map\"></canvas>\n<canvas id=\"plot\"></canvas>\n"
       << "<script type=\"application/json\" id=\"replay-data\">"
       << ScriptSafe(ReplayData(scenario, frames).dump()) << "</script>\n"
-      << "<script>" << kMapScript << detail::kReplayScript << "</script>\n</body>\n</html>\n";
+      << "<script>\n"
+      << kMapScript << assets::kReplayScript << "</script>\n</body>\n</html>\n";
   return out.str();
 }
 

@@ -54,12 +54,15 @@ RunDirectory::RunDirectory(std::filesystem::path dir)
       trajectory_(dir_ / "trajectory.csv", "t,id,x,y"),
       objective_(dir_ / "objective.csv", "t,H,coverage,exposure,exposure_rate,J") {}
 
-CsvLog& RunDirectory::states() {
+void RunDirectory::AppendState(double t_s, const AgentStateRow& s) {
   if (!states_) {
     states_ = std::make_unique<CsvLog>(dir_ / "states.csv",
                                        "t,id,x,y,vx,vy,mass1,mass2,direction_m,converged,kkt,seq");
   }
-  return *states_;
+  states_->row() << t_s << ',' << s.id.value() << ',' << s.position.x() << ',' << s.position.y()
+                 << ',' << s.velocity_mps.x() << ',' << s.velocity_mps.y() << ',' << s.mass1 << ','
+                 << s.mass2 << ',' << s.direction_m << ',' << s.converged << ',' << s.kkt << ','
+                 << s.seq << '\n';
 }
 
 void RunDirectory::AppendPose(double t_s, RobotId id, const Vec2& position) {
@@ -104,8 +107,8 @@ void RunDirectory::RecordMission(std::uint32_t version, double t_s, const std::s
   missions_->Flush();
 }
 
-void RunDirectory::WriteSummary(const nlohmann::json& summary) const {
-  WriteFileAtomically("summary.json", summary.dump(2) + "\n");
+void RunDirectory::WriteSummary(const RunSummary& summary) const {
+  WriteFileAtomically("summary.json", summary.ToJson().dump(2) + "\n");
 }
 
 }  // namespace umbra::report

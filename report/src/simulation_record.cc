@@ -7,11 +7,11 @@
 namespace umbra::report {
 namespace {
 
-// Robot id pairs, [[i, j], ...].
-nlohmann::json IdPairs(const Scenario& scenario, const std::vector<std::pair<int, int>>& pairs) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const auto& [a, b] : pairs)
-    out.push_back({scenario.robots[a].id.value(), scenario.robots[b].id.value()});
+// Robot id pairs of index pairs.
+std::vector<std::pair<RobotId, RobotId>> IdPairs(const Scenario& scenario,
+                                                 const std::vector<std::pair<int, int>>& pairs) {
+  std::vector<std::pair<RobotId, RobotId>> out;
+  for (const auto& [a, b] : pairs) out.emplace_back(scenario.robots[a].id, scenario.robots[b].id);
   return out;
 }
 
@@ -26,24 +26,26 @@ std::vector<std::pair<int, int>> FinalContacts(const Simulation& sim) {
   return contacts;
 }
 
-nlohmann::json AgentSummaries(const Scenario& scenario, const Simulation& sim,
-                              const PathExposure& exposure) {
+std::vector<AgentRunSummary> AgentSummaries(const Scenario& scenario, const Simulation& sim,
+                                            const PathExposure& exposure) {
   std::vector<RobotId> ids;
   for (const RobotSpec& robot : scenario.robots) ids.push_back(robot.id);
-  nlohmann::json agents = nlohmann::json::array();
+  std::vector<AgentRunSummary> agents;
   for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
     const AgentControl& c = sim.controls()[i];
-    agents.push_back({{"id", scenario.robots[i].id.value()},
-                      {"radius_m", sim.radii()[i]},
-                      {"start", ToJson(scenario.robots[i].start)},
-                      {"final", ToJson(sim.positions()[i])},
-                      {"kkt", c.projection.kkt},
-                      {"active_edges", c.projection.active_edges},
-                      {"multipliers", c.projection.multipliers},
-                      {"contacts", ContactIds(c.contacts, ids)},
-                      {"constraints", ConstraintsToJson(c.constraints, ids)},
-                      {"normalized_direction_m", c.normalized_direction_m},
-                      {"cumulative_exposure", exposure.cumulative(i)}});
+    AgentRunSummary a;
+    a.id = scenario.robots[i].id;
+    a.radius_m = sim.radii()[i];
+    a.start = scenario.robots[i].start;
+    a.final_position = sim.positions()[i];
+    a.kkt = c.projection.kkt;
+    a.active_edges = c.projection.active_edges;
+    a.multipliers = c.projection.multipliers;
+    for (int j : c.contacts) a.contacts.push_back(ids[j]);
+    a.constraints = ConstraintsToJson(c.constraints, ids);
+    a.normalized_direction_m = c.normalized_direction_m;
+    a.cumulative_exposure = exposure.cumulative(i);
+    agents.push_back(std::move(a));
   }
   return agents;
 }
@@ -85,29 +87,30 @@ std::string SimulationOutcome(const Simulation& sim) {
   return sim.converged() ? "converged" : "not_converged";
 }
 
-nlohmann::json SimulationSummary(const Scenario& scenario, const Simulation& sim,
-                                 const SimulationRecord& record, double wall_s, bool interrupted) {
-  nlohmann::json summary = {{"scenario", scenario.name},
-                            {"mode", "simulate"},
-                            {"outcome", SimulationOutcome(sim)},
-                            {"converged", sim.converged()},
-                            {"interrupted", interrupted},
-                            {"time_s", sim.time_s()},
-                            {"steps", sim.steps()},
-                            {"wall_time_s", wall_s},
-                            {"H_initial", record.h().front()},
-                            {"H_final", sim.evaluation().H},
-                            {"path_exposure_weight", scenario.controller.path_exposure_weight},
-                            {"J_initial", record.j().front()},
-                            {"J_final", sim.evaluation().J},
-                            {"cumulative_exposure", record.path_exposure().team_cumulative()},
-                            {"min_separation_m", sim.min_separation_m()},
-                            {"overlaps", sim.overlaps()},
-                            {"contacts", IdPairs(scenario, FinalContacts(sim))},
-                            {"agents", AgentSummaries(scenario, sim, record.path_exposure())}};
+RunSummary SimulationSummary(const Scenario& scenario, const Simulation& sim,
+                             const SimulationRecord& record, double wall_s, bool interrupted) {
+  RunSummary summary;
+  summary.scenario = scenario.name;
+  summary.mode = "simulate";
+  summary.outcome = SimulationOutcome(sim);
+  summary.converged = sim.converged();
+  summary.interrupted = interrupted;
+  summary.time_s = sim.time_s();
+  summary.steps = sim.steps();
+  summary.wall_time_s = wall_s;
+  summary.h_initial = record.h().front();
+  summary.h_final = sim.evaluation().H;
+  summary.path_exposure_weight = scenario.controller.path_exposure_weight;
+  summary.j_initial = record.j().front();
+  summary.j_final = sim.evaluation().J;
+  summary.cumulative_exposure = record.path_exposure().team_cumulative();
+  summary.min_separation_m = sim.min_separation_m();
+  summary.overlaps = sim.overlaps();
+  summary.contacts = IdPairs(scenario, FinalContacts(sim));
+  summary.agents = AgentSummaries(scenario, sim, record.path_exposure());
   if (sim.singular()) {
-    summary["coincident"] = IdPairs(scenario, sim.coincident_pairs());
-    summary["singular_time_s"] = sim.singular_time_s();
+    summary.coincident = IdPairs(scenario, sim.coincident_pairs());
+    summary.singular_time_s = sim.singular_time_s();
   }
   return summary;
 }
@@ -135,7 +138,7 @@ std::string SimulationFigure(const Scenario& scenario, const Simulation& sim,
 
 void WriteSimulationRun(const std::filesystem::path& dir, const Scenario& scenario,
                         const SimulationRecord& record, const std::string& figure_svg,
-                        const nlohmann::json& summary) {
+                        const RunSummary& summary) {
   RunDirectory run(dir);
   record.WriteRows(run, 0);
   run.Flush();

@@ -6,6 +6,7 @@
 #include <map>
 #include <sstream>
 
+#include "markup.h"
 #include "seen_scale.h"
 #include "umbra/core/contact_safety.h"
 #include "umbra/core/joint_projection.h"
@@ -124,36 +125,11 @@ void DrawMarker(const Canvas& canvas, const Vec2& q, bool pointing_down, std::os
       << (pointing_down ? "interest" : "avoid") << "\"/>\n";
 }
 
-std::string EscapeXml(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '&':
-        out += "&amp;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
+using internal::EscapeMarkup;
 
 std::vector<Vec2> Decimate(const std::vector<Vec2>& path) {
-  if (path.size() <= kMaxPathPoints) return path;
   std::vector<Vec2> out;
-  const double stride = static_cast<double>(path.size() - 1) / (kMaxPathPoints - 1);
-  for (std::size_t k = 0; k < kMaxPathPoints; ++k) {
-    out.push_back(path[static_cast<std::size_t>(std::llround(k * stride))]);
-  }
+  for (std::size_t k : internal::EvenIndices(path.size(), kMaxPathPoints)) out.push_back(path[k]);
   return out;
 }
 
@@ -277,7 +253,7 @@ std::string RenderFigure(const Scenario& scenario, const std::vector<ConvexPolyg
          ".caption{font-size:12px;fill:#444}</style>\n"
       << "<rect width=\"100%\" height=\"100%\" fill=\"#fff\"/>\n";
   if (!options.title.empty()) {
-    out << "<title>" << EscapeXml(options.title) << "</title>\n";
+    out << "<title>" << EscapeMarkup(options.title) << "</title>\n";
   }
   if (options.shading_cells > 0) DrawShading(scenario, canvas, box, options.shading_cells, out);
   for (const ConvexPolygon& cell : final_cells) {
@@ -319,9 +295,9 @@ std::string RenderFigure(const Scenario& scenario, const std::vector<ConvexPolyg
   }
   if (!options.title.empty()) {
     out << "<text class=\"caption\" x=\"" << canvas.width() / 2 << "\" y=\""
-        << canvas.plot_height() + 12 << "\" text-anchor=\"middle\">" << EscapeXml(options.title)
+        << canvas.plot_height() + 12 << "\" text-anchor=\"middle\">" << EscapeMarkup(options.title)
         << "  (k1 = " << scenario.k1 << ", k2 = " << scenario.k2 << ", " << tracks.size()
-        << " robots)" << (options.note.empty() ? "" : "  " + EscapeXml(options.note))
+        << " robots)" << (options.note.empty() ? "" : "  " + EscapeMarkup(options.note))
         << "</text>\n";
   }
   out << "</svg>\n";

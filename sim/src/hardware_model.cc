@@ -127,7 +127,7 @@ void HardwareModel::CheckSeparations(double now_s) {
   std::vector<BodyAt> bodies;
   bodies.reserve(robots_.size());
   for (const SimRobot& r : robots_) bodies.push_back({r.id, r.position, r.radius_m});
-  separations_.Check(now_s, bodies, 1e-9 * scenario_.region.Diameter());
+  separations_.Check(now_s, bodies, ActiveTolerance(scenario_.region));
 }
 
 bool HardwareModel::DropPose() {

@@ -17,11 +17,12 @@
 #include "silent_restart.h"
 #include "team_start.h"
 #include "teardown_watchdog.h"
+#include "umbra/core/team_timing.h"
 #include "umbra/report/exit_codes.h"
 #include "umbra/security/keystore.h"
 #include "umbra/supervisor/child_process.h"
-#include "umbra/supervisor/verbs.h"
 #include "umbra/supervisor/supervision.h"
+#include "umbra/supervisor/verbs.h"
 #include "umbra/transport/convert.h"
 #include "umbra/transport/dds_flags.h"
 #include "umbra/transport/shm_cleanup.h"
@@ -29,7 +30,6 @@
 
 namespace umbra::supervisor {
 namespace {
-
 
 // "IP:PORT" of a Discovery Server, split; throws std::invalid_argument.
 std::pair<std::string, int> SplitServer(const std::string& text) {
@@ -171,11 +171,11 @@ int RunLaunch(const LaunchOptions& o) {
         monitor.SendLoss(cmd_loss, pose_loss, std::chrono::seconds(1));
       },
       events, o.hold_s);
-  const double robots = static_cast<double>(scenario.robots.size());
   // Secure discovery does a handshake per pair: restarting an agent that is
   // still handshaking adds a participant to the storm.
   const double silent_default_s =
-      participant.secure_dir ? 60.0 + 1.0 * robots : 20.0 + 0.2 * robots;
+      (participant.secure_dir ? TeamTiming::kSilentRestartSecure : TeamTiming::kSilentRestart)
+          .For(scenario.robots.size());
   const auto heard = [&monitor] {
     std::set<RobotId> ids;
     for (const auto& [id, record] : monitor.Agents()) ids.insert(id);
@@ -223,19 +223,19 @@ int RunLaunch(const LaunchOptions& o) {
   if (!stopped_because.empty())
     exits.Settle(fleet, faults, result.time_s, events, std::chrono::seconds(5));
   fleet.StopAll(monitor);
-  nlohmann::json summary = RunSummary(scenario, "launch", result, fleet.AgentPids());
+  report::RunSummary summary = RunSummary(scenario, "launch", result, fleet.AgentPids());
   // Wall-clock bounds of the run proper, to cut traffic counters to it.
-  summary["started_unix_s"] = 1e-9 * static_cast<double>(start.start_ns);
-  summary["finished_unix_s"] = 1e-9 * static_cast<double>(finished_ns);
-  summary["domain"] = participant.domain_id;
-  summary["hosts"] = o.hosts;
-  summary["discovery_server"] = o.discovery_server;
-  summary["neighbour_filter"] = !o.all_states;
-  summary["tile_partitions"] = tile_partitions;
-  summary["sim_pid"] = fleet.sim()->pid();
-  summary["faults"] = faults.Report();
-  summary["runtime"] = AggregateAgentStats(logs, scenario);
-  if (!stopped_because.empty()) summary["stopped_because"] = stopped_because;
+  summary.launch = {{"started_unix_s", 1e-9 * static_cast<double>(start.start_ns)},
+                    {"finished_unix_s", 1e-9 * static_cast<double>(finished_ns)},
+                    {"domain", participant.domain_id},
+                    {"hosts", o.hosts},
+                    {"discovery_server", o.discovery_server},
+                    {"neighbour_filter", !o.all_states},
+                    {"tile_partitions", tile_partitions},
+                    {"sim_pid", fleet.sim()->pid()},
+                    {"faults", faults.Report()},
+                    {"runtime", AggregateAgentStats(logs, scenario)}};
+  if (!stopped_because.empty()) summary.launch["stopped_because"] = stopped_because;
   AddBridgeSeparations(logs, supervised_since_unix_s, events, summary);
   WriteRunOutputs(run, scenario, result, summary);
   const std::string outcome = result.converged           ? "converged"
@@ -247,6 +247,5 @@ int RunLaunch(const LaunchOptions& o) {
   return watchdog.Arm(result.converged ? report::kConverged : report::kNotConverged,
                       std::chrono::seconds(20));
 }
-
 
 }  // namespace umbra::supervisor

@@ -15,14 +15,12 @@
 #include "team_start.h"
 #include "teardown_watchdog.h"
 #include "umbra/report/exit_codes.h"
-#include "umbra/supervisor/verbs.h"
 #include "umbra/supervisor/supervision.h"
+#include "umbra/supervisor/verbs.h"
 #include "umbra/transport/dds_flags.h"
 #include "umbra/transport/stop_signals.h"
 
 namespace umbra::supervisor {
-
-
 
 int RunSupervise(const SuperviseOptions& o) {
   TeardownWatchdog watchdog;  // destroyed last: after every DDS entity
@@ -71,7 +69,7 @@ int RunSupervise(const SuperviseOptions& o) {
   };
   const SupervisionResult result =
       Supervise(scenario, start_version, monitor, run.get(), options, stop, {});
-  const nlohmann::json summary = RunSummary(scenario, "supervise", result, {});
+  const report::RunSummary summary = RunSummary(scenario, "supervise", result, {});
   if (run) WriteRunOutputs(*run, scenario, result, summary);
   std::printf("%s: %s after %.1f s with %zu agents, H %.10g\n", scenario.name.c_str(),
               result.converged ? "converged" : "not converged", result.time_s, result.agents.size(),
@@ -79,7 +77,6 @@ int RunSupervise(const SuperviseOptions& o) {
   return watchdog.Arm(result.converged ? report::kConverged : report::kNotConverged,
                       std::chrono::seconds(20));
 }
-
 
 namespace {
 
@@ -117,7 +114,6 @@ int RunStatus(const StatusOptions& o) {
                       std::chrono::seconds(20));
 }
 
-
 // `umbra dashboard`: the live page of whatever team runs on the domain, for
 // as long as this runs (Ctrl-C ends it). It follows new mission versions.
 int RunDashboard(const DashboardOptions& o) {
@@ -153,7 +149,6 @@ int RunDashboard(const DashboardOptions& o) {
   Supervise(mission->first, mission->second, monitor, nullptr, options, stop, {});
   return watchdog.Arm(report::kConverged, std::chrono::seconds(20));
 }
-
 
 int RunStop(const StopOptions& o) {
   TeardownWatchdog watchdog;

@@ -39,13 +39,13 @@ double TeamCumulativeExposure(const SupervisionResult& result) {
 }  // namespace
 
 void AddBridgeSeparations(const std::filesystem::path& logs, double supervised_since_unix_s,
-                          report::CsvLog& events, nlohmann::json& summary) {
+                          report::CsvLog& events, report::RunSummary& summary) {
   std::ifstream state_file(logs / "sim-state.json");
   const nlohmann::json state = nlohmann::json::parse(state_file, nullptr, false);
   if (state.is_object() && state.contains("min_separation_m") &&
       state["min_separation_m"].is_number()) {
-    summary["min_separation_m"] = state["min_separation_m"];
-    summary["overlaps"] = state.value("overlaps", 0);
+    summary.min_separation_m = state["min_separation_m"].get<double>();
+    summary.overlaps = state.value("overlaps", 0);
   }
   std::ifstream overlaps(logs / "sim-events.csv");
   double unix_s = 0.0, gap_m = 0.0;
@@ -58,73 +58,63 @@ void AddBridgeSeparations(const std::filesystem::path& logs, double supervised_s
   events.Flush();
 }
 
-nlohmann::json RunSummary(const Scenario& scenario, const std::string& mode,
-                          const SupervisionResult& result, const std::map<RobotId, pid_t>& pids) {
-  nlohmann::json agents = nlohmann::json::array();
+report::RunSummary RunSummary(const Scenario& scenario, const std::string& mode,
+                              const SupervisionResult& result,
+                              const std::map<RobotId, pid_t>& pids) {
+  report::RunSummary summary;
   std::uint64_t steps = 0;
-  for (const RobotSpec& robot : scenario.robots) {
-    nlohmann::json entry = {{"id", robot.id.value()},
-                            {"radius_m", scenario.RadiusOf(agents.size())},
-                            {"start", report::ToJson(robot.start)}};
-    const std::size_t index = agents.size();
+  for (std::size_t index = 0; index < scenario.robots.size(); ++index) {
+    const RobotSpec& robot = scenario.robots[index];
+    report::AgentRunSummary entry;
+    entry.id = robot.id;
+    entry.radius_m = scenario.RadiusOf(index);
+    entry.start = robot.start;
     if (index < result.cumulative_exposure.size())
-      entry["cumulative_exposure"] = result.cumulative_exposure[index];
-    const auto pose = result.final_positions.find(robot.id);
-    entry["final"] = pose != result.final_positions.end() ? report::ToJson(pose->second) : nullptr;
-    const auto state = result.agents.find(robot.id);
-    if (state != result.agents.end()) {
+      entry.cumulative_exposure = result.cumulative_exposure[index];
+    if (const auto pose = result.final_positions.find(robot.id);
+        pose != result.final_positions.end())
+      entry.final_position = pose->second;
+    entry.alive = false;
+    if (const auto state = result.agents.find(robot.id); state != result.agents.end()) {
       const AgentRecord& r = state->second;
-      entry["kkt"] = r.kkt;
-      entry["converged"] = r.converged;
-      entry["active_edges"] = r.active_edges;
-      entry["guid"] = r.writer_guid;
-      entry["alive"] = r.alive;
-      entry["normalized_direction_m"] = r.direction_m;
+      entry.kkt = r.kkt;
+      entry.converged = r.converged;
+      entry.active_edges = r.active_edges;
+      entry.guid = r.writer_guid;
+      entry.alive = r.alive;
+      entry.normalized_direction_m = r.direction_m;
       steps = std::max(steps, r.seq);
-    } else {
-      entry["kkt"] = false;
-      entry["alive"] = false;
     }
-    if (const auto pid = pids.find(robot.id); pid != pids.end()) entry["pid"] = pid->second;
-    agents.push_back(entry);
+    if (const auto pid = pids.find(robot.id); pid != pids.end()) entry.pid = pid->second;
+    summary.agents.push_back(std::move(entry));
   }
-  nlohmann::json contacts = nlohmann::json::array();
   for (const auto& [i, j] : FinalContacts(scenario, result)) {
-    const std::int32_t a = scenario.robots[i].id.value(), b = scenario.robots[j].id.value();
-    contacts.push_back({a, b});
-    agents[i]["contacts"].push_back(b);
-    agents[j]["contacts"].push_back(a);
+    const RobotId a = scenario.robots[i].id, b = scenario.robots[j].id;
+    summary.contacts.emplace_back(a, b);
+    summary.agents[i].contacts.push_back(b);
+    summary.agents[j].contacts.push_back(a);
   }
-  for (nlohmann::json& entry : agents) {
-    if (!entry.contains("contacts")) entry["contacts"] = nlohmann::json::array();
-  }
-  nlohmann::json missions = nlohmann::json::array();
-  for (const auto& [t_s, version] : result.missions) {
-    missions.push_back({{"t", t_s},
-                        {"version", version},
-                        {"file", "missions/v" + std::to_string(version) + ".yaml"}});
-  }
-  return {{"scenario", scenario.name},
-          {"mode", mode},
-          {"missions", missions},
-          {"outcome", result.converged ? "converged" : "not_converged"},
-          {"converged", result.converged},
-          {"interrupted", result.interrupted},
-          {"time_s", result.time_s},
-          {"startup_s", result.startup_s},
-          {"steps", steps},
-          {"H_initial", result.h_initial},
-          {"H_final", result.h_final},
-          {"path_exposure_weight", scenario.controller.path_exposure_weight},
-          {"J_initial", result.j_initial},
-          {"J_final", result.j_final},
-          {"cumulative_exposure", TeamCumulativeExposure(result)},
-          {"contacts", contacts},
-          {"agents", agents}};
+  summary.missions.emplace();
+  for (const auto& [t_s, version] : result.missions) summary.missions->push_back({t_s, version});
+  summary.scenario = scenario.name;
+  summary.mode = mode;
+  summary.outcome = result.converged ? "converged" : "not_converged";
+  summary.converged = result.converged;
+  summary.interrupted = result.interrupted;
+  summary.time_s = result.time_s;
+  summary.startup_s = result.startup_s;
+  summary.steps = steps;
+  summary.h_initial = result.h_initial;
+  summary.h_final = result.h_final;
+  summary.path_exposure_weight = scenario.controller.path_exposure_weight;
+  summary.j_initial = result.j_initial;
+  summary.j_final = result.j_final;
+  summary.cumulative_exposure = TeamCumulativeExposure(result);
+  return summary;
 }
 
 void WriteRunOutputs(report::RunDirectory& run, const Scenario& scenario,
-                     const SupervisionResult& result, const nlohmann::json& summary) {
+                     const SupervisionResult& result, const report::RunSummary& summary) {
   run.WriteSummary(summary);
   report::FigureOptions figure;
   figure.title = scenario.name;

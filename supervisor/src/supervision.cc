@@ -52,11 +52,8 @@ void Record(TeamMonitor& monitor, double start_s, report::RunDirectory* run,
   const std::vector<AgentRecord> states = monitor.DrainStates();
   if (!run) return;
   for (const AgentRecord& s : states) {
-    run->states().row() << s.heard_s - start_s << ',' << s.id.value() << ',' << s.position.x()
-                        << ',' << s.position.y() << ',' << s.velocity_mps.x() << ','
-                        << s.velocity_mps.y() << ',' << s.mass1 << ',' << s.mass2 << ','
-                        << s.direction_m << ',' << s.converged << ',' << s.kkt << ',' << s.seq
-                        << '\n';
+    run->AppendState(s.heard_s - start_s, {s.id, s.position, s.velocity_mps, s.mass1, s.mass2,
+                                           s.direction_m, s.converged, s.kkt, s.seq});
   }
 }
 

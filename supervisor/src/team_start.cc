@@ -5,6 +5,7 @@
 #include <chrono>
 #include <thread>
 
+#include "umbra/core/team_timing.h"
 #include "umbra/transport/convert.h"
 
 namespace umbra::supervisor {
@@ -22,9 +23,9 @@ TeamStart StartTogether(const Scenario& scenario, TeamMonitor& monitor, std::uin
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   };
   const std::size_t expected = options.expected ? options.expected : scenario.robots.size();
-  const double robots = static_cast<double>(scenario.robots.size());
-  const double deadline_s = options.deadline_s.value_or(60.0 + 0.5 * robots);
-  const double delay_s = options.delay_s.value_or(1.0 + 0.02 * robots);
+  const std::size_t robots = scenario.robots.size();
+  const double deadline_s = options.deadline_s.value_or(TeamTiming::kTeamStartDeadline.For(robots));
+  const double delay_s = options.delay_s.value_or(TeamTiming::kStartDelay.For(robots));
   std::size_t heard = 0;
   std::size_t posed = 0;
   while (!stop && elapsed_s() < deadline_s) {

@@ -5,6 +5,8 @@ umbra_add_test(agent_spatial_partitions SOURCES spatial_partitions_test.cc LIBS 
 umbra_add_test(agent_core SOURCES agent_core_test.cc LIBS umbra::agent)
 umbra_add_test(agent_peer_table SOURCES peer_table_test.cc LIBS umbra::agent)
 umbra_add_test(agent_duplicate_id_guard SOURCES duplicate_id_guard_test.cc LIBS umbra::agent)
+umbra_add_test(agent_startup_hold SOURCES startup_hold_test.cc LIBS umbra::agent)
+umbra_add_test(agent_partition_planner SOURCES partition_planner_test.cc LIBS umbra::agent)
 # Closed loops of AgentCores and the bridge model (lockstep_team.h), minutes
 # of mission time each: not unit tests, and kept out of the sanitizer stage.
 umbra_add_test(agent_bodies SOURCES agent_bodies_test.cc LIBS umbra::agent umbra::sim LABELS loop)

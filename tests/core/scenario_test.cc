@@ -718,5 +718,34 @@ TEST(ScenarioUnicycle, AStartCloserToAnEdgeThanBodyPlusLookaheadIsRejected) {
   EXPECT_THAT(e.what(), HasSubstr("closer than the robot's radius 0.35 m"));
 }
 
+// The schedule's checker says which entry is wrong as a value, so the YAML
+// reader can point at that entry's line without parsing a message.
+TEST(FaultSchedule, FindFaultProblemNamesTheFirstFaultyEntry) {
+  const std::vector<RobotSpec> robots = {
+      RobotSpec{RobotId(1), Vec2(1, 1), std::nullopt, std::nullopt},
+      RobotSpec{RobotId(2), Vec2(2, 2), std::nullopt, std::nullopt}};
+  Fault kill;
+  kill.kind = FaultKind::kKill;
+  kill.at_s = 1.0;
+  kill.robot = RobotId(2);
+  Fault restart_other = kill;
+  restart_other.kind = FaultKind::kRestart;
+  restart_other.at_s = 2.0;
+  restart_other.robot = RobotId(1);  // never killed
+  EXPECT_FALSE(FindFaultProblem({kill}, robots));
+  const auto problem = FindFaultProblem({kill, restart_other}, robots);
+  ASSERT_TRUE(problem);
+  EXPECT_EQ(problem->index, 1u);
+  EXPECT_EQ(problem->message, "robot 1 was not killed before");
+  EXPECT_EQ(problem->Describe(), "faults[1]: robot 1 was not killed before");
+  Fault early = kill;
+  early.at_s = 0.5;
+  const auto order = FindFaultProblem({kill, early}, robots);
+  ASSERT_TRUE(order);
+  EXPECT_EQ(order->message,
+            "at_s 0.5 comes before the previous fault's 1 (list faults in time order)");
+  EXPECT_THROW(ValidateFaults({kill, restart_other}, robots), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace umbra

@@ -211,7 +211,7 @@ INSTANTIATE_TEST_SUITE_P(
                       "controller.gain"},
         MissionDefect{"NegativePathExposureWeight",
                       [](msg::Mission& m) { m.controller().path_exposure_weight(-1.0); },
-                      "controller.path_exposure_weight must be finite and >= 0, got -1"},
+                      "controller.path_exposure_weight must be >= 0, got -1"},
         MissionDefect{"CertainCommandLoss", [](msg::Mission& m) { m.hardware().cmd_loss(1.0); },
                       "hardware.cmd_loss"},
         MissionDefect{"NegativeHardwareSpeed",

@@ -7,8 +7,10 @@
 #include <set>
 
 #include "umbra/agent/neighbour_filter.h"
+#include "umbra/agent/partition_planner.h"
 #include "umbra/agent/peer_table.h"
 #include "umbra/agent/spatial_partitions.h"
+#include "umbra/agent/startup_hold.h"
 #include "umbra/core/contact_safety.h"
 #include "umbra/core/control_law.h"
 #include "umbra/core/scenario.h"
@@ -51,7 +53,7 @@ class AgentCore {
   /// (a dead robot must not keep the team waiting; negative: 10 s plus 0.3 s
   /// per robot), so that no agent moves on a partial view.
   explicit AgentCore(RobotId self, bool neighbour_filter = false, double startup_wait_s = 0.0)
-      : self_(self), peers_(self), use_filter_(neighbour_filter), startup_wait_s_(startup_wait_s) {}
+      : self_(self), peers_(self), use_filter_(neighbour_filter), hold_(startup_wait_s) {}
 
   RobotId id() const { return self_; }
 
@@ -60,9 +62,9 @@ class AgentCore {
   /// restarts the controller from the current pose, clears the peers and
   /// opens the neighbour filter wide (now_s: monotonic time, s).
   bool SetMission(const Scenario& scenario, std::uint32_t version, double now_s);
-  bool has_mission() const { return scenario_.has_value(); }
+  bool has_mission() const { return mission_.has_value(); }
   std::uint32_t mission_version() const { return mission_version_; }
-  const Scenario* scenario() const { return scenario_ ? &*scenario_ : nullptr; }
+  const Scenario* scenario() const { return mission_ ? &mission_->scenario : nullptr; }
 
   /// The robot's measured position, its measured speed and how old the
   /// measurement was on arrival (s).
@@ -101,25 +103,21 @@ class AgentCore {
   /// The box the AgentState filter should use, once after each change
   /// (nullopt when unchanged or without a neighbour filter).
   std::optional<Box> TakeFilterChange();
-  /// The AgentState writer's partitions, once after each change: its tile and,
-  /// for SpatialPartitionsOptions::writer_hold_s after a move from one tile to
-  /// another, the tile it left (make before break: a reader whose partitions
-  /// the writer's participant knows only from before still matches).
-  std::optional<std::vector<std::string>> TakeWriterPartitions();
-  /// The partitions a reader of the AgentStates in `box` subscribes to: the
-  /// tiles around it, plus the partitions this participant's discovery last
-  /// heard for each peer inside the box (`discovered`, by robot), when none
-  /// of them is among the tiles: discovery data can lag seconds behind a
-  /// writer, and a reader that drops the partition it still knows a
-  /// neighbour by is unmatched from it. Precondition: has_mission().
+  /// The AgentState writer's partitions, once after each change (PartitionPlanner).
+  std::optional<std::vector<std::string>> TakeWriterPartitions() {
+    return partitions_.TakeWriterPartitions();
+  }
+  /// The partitions a reader of the AgentStates in `box` subscribes to
+  /// (PartitionPlanner::ReaderPartitions, with the peers' last positions).
+  /// Precondition: has_mission().
   std::vector<std::string> ReaderPartitions(
       const Box& box, const std::map<RobotId, std::vector<std::string>>& discovered = {}) const;
   /// The team starts moving at monotonic time start_s (from Mission.start_ns);
   /// until then the agent holds. Call after SetMission.
-  void SetStartTime(double start_s) { start_s_ = start_s; }
+  void SetStartTime(double start_s) { hold_.SetStartTime(start_s); }
   /// When, since the mission arrived, a state of every robot it lists had
   /// been heard (not just waited for); monotonic time, s.
-  std::optional<double> team_heard_at_s() const { return team_heard_at_s_; }
+  std::optional<double> team_heard_at_s() const { return hold_.team_heard_at_s(); }
   /// The peers a step at now_s builds its cell from: heard, not timed out,
   /// and trusted by the neighbour filter.
   std::vector<RobotId> TrustedPeerIds(double now_s) const;
@@ -142,9 +140,6 @@ class AgentCore {
   /// start, with an age that keeps growing and any speed up to their limit.
   /// A robot whose agent is dead or unmatched still has a body.
   std::vector<NeighbourMotion> UnheardRobots(double now_s, std::vector<RobotId>& ids) const;
-  /// Since when a robot never heard may have moved from its start: the run's
-  /// start, or the mission's arrival if that came later (a restarted agent).
-  double UnheardSince_s() const;
   /// The robots heard in this or an earlier mission and then lost (timed
   /// out) where the neighbour filter still trusts them, that is, not near the
   /// rim of its box, which they could have left: their agent died or no
@@ -160,16 +155,15 @@ class AgentCore {
   /// The box the robots that share this robot's contact cluster (and any
   /// that can join it within a step) are in, or nullopt when it is alone.
   std::optional<Box> ClusterBox(const std::vector<TeamMemberState>& view) const;
-  /// Whether the start-up hold is over: the team heard (or waited for) and
-  /// the mission's start time passed.
-  bool Released(double now_s);
-  /// Moves the writer's tile with the robot; keeps the one left for the hold.
-  void AnnounceWriterTile(double now_s, const Vec2& position);
 
   RobotId self_;
   PeerTable peers_;
-  std::optional<Scenario> scenario_;
-  std::optional<CoverageProblem> problem_;
+  /// The mission and its prepared integrals: one value, so they change together.
+  struct Mission {
+    Scenario scenario;
+    CoverageProblem problem;
+  };
+  std::optional<Mission> mission_;
   std::uint32_t mission_version_ = 0;
   double max_speed_mps_ = 0.0;
   double radius_m_ = 0.0;
@@ -197,18 +191,10 @@ class AgentCore {
   double pose_age_when_heard_s_ = 0.0;
   RunMode mode_ = RunMode::kRunning;
   bool use_filter_ = false;
-  double startup_wait_s_ = 0.0;
-  double mission_s_ = 0.0;   ///< when the mission arrived
-  bool team_heard_ = false;  ///< every listed robot heard, or waited long enough
-  std::optional<double> team_heard_at_s_;
-  double start_s_ = -1e300;
+  StartupHold hold_;
   std::optional<NeighbourFilter> filter_;
   std::optional<Box> filter_change_;
-  std::optional<SpatialPartitions> partitions_;
-  std::string writer_tile_ = SpatialPartitions::kUnplaced;  ///< the last one announced
-  std::string writer_left_;  ///< the tile left, announced until left_until_s_
-  double left_until_s_ = 0.0;
-  std::optional<std::vector<std::string>> writer_partitions_change_;
+  PartitionPlanner partitions_;
 };
 
 /// The neighbour filter's options for a mission: its fastest robot and

@@ -14,9 +14,9 @@ namespace umbra::app {
 
 /// Registers `name` (default --log-level) on `command`, storing into `level`
 /// and accepting spdlog's level names: trace, debug, info, warn, error, off.
-CLI::Option* AddLogLevelFlag(CLI::App& command, std::string& level,
-                             const std::string& name = "--log-level",
-                             const std::string& description = "trace, debug, info, warn, error, off");
+CLI::Option* AddLogLevelFlag(
+    CLI::App& command, std::string& level, const std::string& name = "--log-level",
+    const std::string& description = "trace, debug, info, warn, error, off");
 
 /// Sets spdlog's level. Precondition: `level` passed AddLogLevelFlag's check.
 void ApplyLogLevel(const std::string& level);

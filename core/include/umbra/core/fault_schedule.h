@@ -1,6 +1,7 @@
 // A scenario's `faults:` list, executed by `umbra launch` (docs/scenario.md).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,11 +35,22 @@ struct Fault {
   std::string Describe() const;
 };
 
+/// What is wrong with a schedule: the first faulty entry and why.
+struct FaultProblem {
+  std::size_t index = 0;  ///< into the schedule
+  std::string message;    ///< e.g. "robot 3 is not running then"
+  /// "faults[<index>]: <message>".
+  std::string Describe() const;
+};
+
 /// Checks a schedule against the mission's robots: times finite, >= 0 and in
 /// order; ids known; a robot killed only while it runs and restarted only
 /// after a kill; pauses of running robots with for_s > 0; losses in [0, 1);
-/// the bridge killed only while up and restarted only when down. Throws
-/// std::invalid_argument naming "faults[i]" and the problem.
+/// the bridge killed only while up and restarted only when down. Returns the
+/// first problem, or nullopt.
+std::optional<FaultProblem> FindFaultProblem(const std::vector<Fault>& faults,
+                                             const std::vector<RobotSpec>& robots);
+/// Throws std::invalid_argument(FindFaultProblem(...)->Describe()) if there is one.
 void ValidateFaults(const std::vector<Fault>& faults, const std::vector<RobotSpec>& robots);
 
 }  // namespace umbra

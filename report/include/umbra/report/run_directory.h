@@ -13,6 +13,7 @@
 
 #include "umbra/core/geometry.h"
 #include "umbra/core/robot_id.h"
+#include "umbra/report/run_summary.h"
 
 namespace umbra::report {
 
@@ -41,6 +42,19 @@ class CsvLog {
   std::function<void(const std::string&)> observer_;
 };
 
+/// One agent's published state, as states.csv records it.
+struct AgentStateRow {
+  RobotId id;
+  Vec2 position = Vec2::Zero();      ///< m
+  Vec2 velocity_mps = Vec2::Zero();  ///< commanded
+  double mass1 = 0.0;
+  double mass2 = 0.0;
+  double direction_m = 0.0;  ///< |d_i|, m
+  bool converged = false;
+  bool kkt = false;
+  std::uint64_t seq = 0;
+};
+
 /// The files of one run: trajectory.csv, objective.csv, summary.json, figure.svg
 /// (and, for distributed runs, states.csv).
 class RunDirectory {
@@ -57,15 +71,16 @@ class RunDirectory {
   /// is Σ_i φ2(x_i) (PathExposure), J = H - k3·exposure_rate.
   void AppendObjective(double t_s, double h, double coverage, double exposure, double exposure_rate,
                        double j);
-  /// Opens states.csv: `t,id,x,y,vx,vy,mass1,mass2,direction_m,converged,kkt,seq`.
-  CsvLog& states();
+  /// Appends a row to states.csv (opened on the first one):
+  /// `t,id,x,y,vx,vy,mass1,mass2,direction_m,converged,kkt,seq`.
+  void AppendState(double t_s, const AgentStateRow& state);
   /// Pushes buffered rows to the OS (call once per recorded step).
   void Flush();
 
   /// Writes `name` in the directory atomically (temporary file, then rename).
   void WriteFileAtomically(const std::string& name, const std::string& content) const;
   /// summary.json, pretty-printed, atomically.
-  void WriteSummary(const nlohmann::json& summary) const;
+  void WriteSummary(const RunSummary& summary) const;
   /// A mission version the team ran from t_s on: missions/v<version>.yaml
   /// (the YAML, atomically) and a row `t,version,file` of missions/missions.csv.
   void RecordMission(std::uint32_t version, double t_s, const std::string& yaml);

@@ -11,6 +11,7 @@
 #include "umbra/core/scenario.h"
 #include "umbra/core/simulation.h"
 #include "umbra/report/run_directory.h"
+#include "umbra/report/run_summary.h"
 
 namespace umbra::report {
 
@@ -50,8 +51,8 @@ class SimulationRecord {
 std::string SimulationOutcome(const Simulation& sim);
 
 /// summary.json of `umbra simulate`. Precondition: record has a frame.
-nlohmann::json SimulationSummary(const Scenario& scenario, const Simulation& sim,
-                                 const SimulationRecord& record, double wall_s, bool interrupted);
+RunSummary SimulationSummary(const Scenario& scenario, const Simulation& sim,
+                             const SimulationRecord& record, double wall_s, bool interrupted);
 
 /// figure.svg of the run so far: final cells, paths, `shading_cells` (0: off).
 std::string SimulationFigure(const Scenario& scenario, const Simulation& sim,
@@ -62,6 +63,6 @@ std::string SimulationFigure(const Scenario& scenario, const Simulation& sim,
 /// std::runtime_error naming a path that cannot be written.
 void WriteSimulationRun(const std::filesystem::path& dir, const Scenario& scenario,
                         const SimulationRecord& record, const std::string& figure_svg,
-                        const nlohmann::json& summary);
+                        const RunSummary& summary);
 
 }  // namespace umbra::report

@@ -1,0 +1,39 @@
+// The runtime's waits that grow with the team. Each was sized on this
+// project's 2-core machine (docs/benchmarks.md): discovery, matching and the
+// first samples take longer the more participants there are.
+#pragma once
+
+#include <cstddef>
+
+namespace umbra {
+
+/// base_s + per_robot_s × (robots in the mission), s.
+struct TeamScaledDuration {
+  double base_s = 0.0;
+  double per_robot_s = 0.0;
+  constexpr double For(std::size_t robots) const {
+    return base_s + per_robot_s * static_cast<double>(robots);
+  }
+};
+
+/// The defaults of the runtime's team-sized waits. Each one can be set on
+/// its program's command line instead.
+struct TeamTiming {
+  /// An agent holds after a new mission until it has heard every robot, or
+  /// this long (umbra-agent --startup-wait): a dead robot must not keep the
+  /// team waiting.
+  static constexpr TeamScaledDuration kAgentStartupWait{10.0, 0.3};
+  /// The supervisor starts the team once the expected agents and poses are
+  /// heard, or after this long with what it has.
+  static constexpr TeamScaledDuration kTeamStartDeadline{60.0, 0.5};
+  /// Once the team is heard, it starts moving together this much later, so
+  /// that the start time reaches every agent (--start-delay).
+  static constexpr TeamScaledDuration kStartDelay{1.0, 0.02};
+  /// `umbra launch` restarts an agent not heard this long after its start
+  /// (--restart-silent-after) ...
+  static constexpr TeamScaledDuration kSilentRestart{20.0, 0.2};
+  /// ... and longer with DDS Security, whose handshakes are N² at start.
+  static constexpr TeamScaledDuration kSilentRestartSecure{60.0, 1.0};
+};
+
+}  // namespace umbra
