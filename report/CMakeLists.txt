@@ -2,7 +2,9 @@
 add_library(umbra_report
   src/json_encoding.cc
   src/markup.cc
+  src/replay_frames.cc
   src/replay_html.cc
+  src/replay_reader.cc
   src/run_directory.cc
   src/run_summary.cc
   src/simulation_record.cc

@@ -7,6 +7,8 @@
 #include <random>
 #include <stdexcept>
 
+#include "umbra/core/check.h"
+
 namespace umbra {
 namespace {
 
@@ -105,23 +107,19 @@ void PlaceRobots(Draw& draw, const RandomMissionOptions& o, Scenario& s) {
 }  // namespace
 
 void RandomMissionOptions::Validate() const {
-  const auto fail = [](const std::string& what, double value) {
-    throw std::invalid_argument("RandomMissionOptions: " + what + ", got " + std::to_string(value));
-  };
-  if (min_robots < 1) fail("min_robots must be >= 1", min_robots);
-  if (max_robots < min_robots) fail("max_robots must be >= min_robots", max_robots);
-  if (!(min_radius_m >= 0.0) || !std::isfinite(min_radius_m))
-    fail("min_radius_m must be >= 0", min_radius_m);
-  if (!(max_radius_m >= min_radius_m) || !std::isfinite(max_radius_m)) {
-    fail("max_radius_m must be >= min_radius_m", max_radius_m);
-  }
-  if (max_radius_m > 1.0)
-    fail("max_radius_m must be <= 1 (regions are 6-12 m across)", max_radius_m);
-  if (!(own_radius_share >= 0.0 && own_radius_share <= 1.0))
-    fail("own_radius_share must be in [0, 1]", own_radius_share);
-  if (!(min_k2 > 0.0) || !std::isfinite(min_k2)) fail("min_k2 must be > 0", min_k2);
-  if (!(max_k2 >= min_k2) || !std::isfinite(max_k2)) fail("max_k2 must be >= min_k2", max_k2);
-  if (!(max_time_s > 0.0) || !std::isfinite(max_time_s)) fail("max_time_s must be > 0", max_time_s);
+  const auto field = [](const char* name) { return std::string("RandomMissionOptions.") + name; };
+  ThrowUnless(min_robots >= 1, field("min_robots"), ">= 1", min_robots);
+  ThrowUnless(max_robots >= min_robots, field("max_robots"), ">= min_robots", max_robots);
+  RequireFiniteNonNegative(field("min_radius_m"), min_radius_m);
+  ThrowUnless(std::isfinite(max_radius_m) && max_radius_m >= min_radius_m, field("max_radius_m"),
+              ">= min_radius_m", max_radius_m);
+  ThrowUnless(max_radius_m <= 1.0, field("max_radius_m"), "<= 1 (regions are 6-12 m across)",
+              max_radius_m);
+  ThrowUnless(own_radius_share >= 0.0 && own_radius_share <= 1.0, field("own_radius_share"),
+              "in [0, 1]", own_radius_share);
+  RequireFinitePositive(field("min_k2"), min_k2);
+  ThrowUnless(std::isfinite(max_k2) && max_k2 >= min_k2, field("max_k2"), ">= min_k2", max_k2);
+  RequireFinitePositive(field("max_time_s"), max_time_s);
 }
 
 Scenario RandomMission(std::uint64_t seed, const RandomMissionOptions& options) {

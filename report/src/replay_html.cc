@@ -1,9 +1,8 @@
+// replay.html's renderer: the page around the frames (replay_frames.cc).
 #include "umbra/report/replay_html.h"
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
@@ -11,15 +10,11 @@
 #include "markup.h"
 #include "replay_page.h"
 #include "seen_scale.h"
-#include "umbra/core/check.h"
 #include "umbra/core/contact_safety.h"
 #include "umbra/report/map_script.h"
 
 namespace umbra::report {
 namespace {
-
-// Two frame times closer than this are the same sample, s.
-constexpr double kSameTime_s = 1e-9;
 
 // Rounds to `digits` significant digits, so the embedded JSON stays small.
 double RoundSignificant(double v, int digits) {
@@ -31,17 +26,7 @@ double RoundSignificant(double v, int digits) {
 // Rounds to a fixed quantum (metres for positions).
 double RoundTo(double v, double quantum) { return std::round(v / quantum) * quantum; }
 
-std::vector<double> SortedUnique(std::vector<double> times) {
-  std::sort(times.begin(), times.end());
-  std::vector<double> out;
-  for (double t : times) {
-    if (out.empty() || t - out.back() > kSameTime_s) out.push_back(t);
-  }
-  return out;
-}
-
 using internal::EscapeMarkup;
-using internal::EvenIndices;
 
 // JSON that can sit inside <script>: '<' only occurs in strings, where \u003c is the same.
 std::string ScriptSafe(const std::string& json) {
@@ -127,84 +112,7 @@ nlohmann::json ReplayData(const Scenario& scenario, const ReplayFrames& frames) 
           {"seen_top", seen_top}};
 }
 
-// Opens a CSV whose header starts with `first_columns`; returns its column count.
-std::size_t OpenCsv(const std::filesystem::path& file, const std::string& first_columns,
-                    std::ifstream* in) {
-  in->open(file);
-  std::string header;
-  if (!*in || !std::getline(*in, header)) throw std::runtime_error("cannot read " + file.string());
-  if (header.rfind(first_columns, 0) != 0) {
-    throw std::runtime_error(file.string() + ": unexpected header '" + header + "'");
-  }
-  return static_cast<std::size_t>(std::count(header.begin(), header.end(), ',')) + 1;
-}
-
-// Splits a row into exactly `count` finite numbers; false otherwise (a row cut
-// short by a killed run, say).
-bool ParseCells(const std::string& line, std::size_t count, std::vector<double>* cells) {
-  cells->clear();
-  std::istringstream in(line);
-  std::string cell;
-  while (std::getline(in, cell, ',')) {
-    std::size_t used = 0;
-    try {
-      cells->push_back(std::stod(cell, &used));
-    } catch (const std::exception&) {
-      return false;
-    }
-    if (used != cell.size() || !std::isfinite(cells->back())) return false;
-  }
-  return cells->size() == count;
-}
-
 }  // namespace
-
-void ReplayOptions::Validate() const {
-  ThrowUnless(max_frames >= 2, "ReplayOptions.max_frames", ">= 2", static_cast<double>(max_frames));
-}
-
-ReplayFrames ResampleFrames(const ReplayInput& input, std::size_t max_frames) {
-  ReplayFrames frames;
-  std::map<RobotId, std::vector<PoseRow>> tracks;
-  for (const PoseRow& p : input.poses) tracks[p.id].push_back(p);
-  std::vector<double> grid;
-  for (const ObjectiveRow& o : input.objective) grid.push_back(o.t_s);
-  double last_pose_s = -INFINITY;
-  for (auto& [id, rows] : tracks) {
-    frames.ids.push_back(id);
-    std::stable_sort(rows.begin(), rows.end(),
-                     [](const PoseRow& a, const PoseRow& b) { return a.t_s < b.t_s; });
-    last_pose_s = std::max(last_pose_s, rows.back().t_s);
-    if (input.objective.empty()) {
-      for (const PoseRow& p : rows) grid.push_back(p.t_s);
-    }
-  }
-  grid = SortedUnique(std::move(grid));
-  if (!tracks.empty() && (grid.empty() || last_pose_s > grid.back() + kSameTime_s))
-    grid.push_back(last_pose_s);
-  std::vector<ObjectiveRow> objective = input.objective;
-  std::stable_sort(objective.begin(), objective.end(),
-                   [](const ObjectiveRow& a, const ObjectiveRow& b) { return a.t_s < b.t_s; });
-  std::vector<std::size_t> next(frames.ids.size(), 0);  // per robot: first row after the frame
-  std::size_t next_objective = 0;
-  for (std::size_t k : EvenIndices(grid.size(), max_frames)) {
-    const double t = grid[k];
-    frames.t_s.push_back(t);
-    std::vector<std::optional<Vec2>> row;
-    std::size_t r = 0;
-    for (const auto& [id, rows] : tracks) {
-      while (next[r] < rows.size() && rows[next[r]].t_s <= t + kSameTime_s) ++next[r];
-      row.push_back(next[r] > 0 ? std::optional<Vec2>(rows[next[r] - 1].position) : std::nullopt);
-      ++r;
-    }
-    frames.positions.push_back(std::move(row));
-    while (next_objective < objective.size() && objective[next_objective].t_s <= t + kSameTime_s)
-      ++next_objective;
-    frames.h.push_back(next_objective > 0 ? std::optional<double>(objective[next_objective - 1].h)
-                                          : std::nullopt);
-  }
-  return frames;
-}
 
 std::string RenderReplay(const Scenario& scenario, const ReplayInput& input,
                          const ReplayOptions& options) {
@@ -235,27 +143,6 @@ std::string RenderReplay(const Scenario& scenario, const ReplayInput& input,
       << "<script>\n"
       << kMapScript << assets::kReplayScript << "</script>\n</body>\n</html>\n";
   return out.str();
-}
-
-ReplayInput ReadReplayInput(const std::filesystem::path& run_dir) {
-  ReplayInput input;
-  std::vector<double> cells;
-  std::string line;
-  std::ifstream trajectory, objective;
-  const std::size_t pose_columns = OpenCsv(run_dir / "trajectory.csv", "t,id,x,y", &trajectory);
-  while (std::getline(trajectory, line)) {
-    if (!ParseCells(line, pose_columns, &cells)) continue;
-    if (!(cells[1] >= 1.0 && cells[1] <= 2147483647.0 && cells[1] == std::floor(cells[1])))
-      continue;
-    input.poses.push_back(
-        {cells[0], RobotId(static_cast<std::int32_t>(cells[1])), Vec2(cells[2], cells[3])});
-  }
-  const std::size_t objective_columns = OpenCsv(run_dir / "objective.csv", "t,H", &objective);
-  while (std::getline(objective, line)) {
-    if (ParseCells(line, objective_columns, &cells))
-      input.objective.push_back({cells[0], cells[1]});
-  }
-  return input;
 }
 
 void WriteReplay(const RunDirectory& run, const Scenario& scenario, const ReplayOptions& options) {

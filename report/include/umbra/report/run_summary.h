@@ -57,7 +57,7 @@ struct RunSummary {
   double path_exposure_weight = 0.0;
   double j_initial = 0.0;
   double j_final = 0.0;
-  double cumulative_exposure = 0.0;  ///< Σ_i of the agents'
+  double cumulative_exposure = 0.0;        ///< Σ_i of the agents'
   std::optional<double> min_separation_m;  ///< the smallest r-adjusted gap seen
   std::optional<int> overlaps;
   std::vector<std::pair<RobotId, RobotId>> contacts;  ///< bodies touching at the end
