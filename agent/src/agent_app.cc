@@ -395,7 +395,8 @@ void AgentApp::Run() {
     const auto now = std::chrono::steady_clock::now();
     if (next_due < now - period) next_due = now;
   }
-  spdlog::info("umbra-agent {} done: {}", options_.id.value(), stats_.ToJson().dump());
+  // stats(): the listeners still count samples until the endpoints are gone.
+  spdlog::info("umbra-agent {} done: {}", options_.id.value(), stats().ToJson().dump());
 }
 
 LoopStats AgentApp::stats() const {
