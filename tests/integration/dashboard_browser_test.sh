@@ -79,10 +79,18 @@ open_page "$base/" lost
 
 # 4. Agent 3 restarted: back; the robots moved and H rose since step 1.
 wait_for 60 state_is 3 live || fail "robot 3 never shown back"
-open_page "$base/" back
+# The fault events reach the server through the launcher's events.csv, which
+# can lag the frames on a loaded host: reopen the page until they are there.
+fault_events=("kill robot 3" "restart robot 3" "robot 3 lost" "robot 3 back")
+page_shows_the_events() {
+  open_page "$base/" back
+  local event
+  for event in "${fault_events[@]}"; do grep -q "$event</div>" "$work/back.dom" || return 1; done
+}
+wait_for 30 page_shows_the_events || true
 [[ -z "$(attr back data-lost)" ]] || fail "robots still shown lost: '$(attr back data-lost)'"
 (( $(attr back data-history) > 10 )) || fail "a page opened late got $(attr back data-history) rows of H from before it opened"
-for event in "kill robot 3" "restart robot 3" "robot 3 lost" "robot 3 back"; do
+for event in "${fault_events[@]}"; do
   grep -q "$event</div>" "$work/back.dom" || fail "the page's events lack '$event'"
 done
 python3 - "$(attr early data-h)" "$(attr back data-h)" "$(attr early data-positions)" "$(attr back data-positions)" <<'PY' || fail "H or the positions did not change as they should"
