@@ -24,9 +24,8 @@ class PartitionPlanner {
  public:
   /// The grid of a new mission. The writer keeps its tile until it moves.
   void SetGrid(SpatialPartitions partitions) { partitions_.emplace(std::move(partitions)); }
-  bool has_grid() const { return partitions_.has_value(); }
 
-  /// The robot is at `position` at now_s. Precondition: has_grid().
+  /// The robot is at `position` at now_s. Precondition: SetGrid was called.
   void MoveWriter(double now_s, const Vec2& position);
   /// The writer's partitions, once after each change (nullopt otherwise).
   std::optional<std::vector<std::string>> TakeWriterPartitions();
@@ -36,7 +35,7 @@ class PartitionPlanner {
   /// last heard them; `position_of`: where a peer was last heard (nullopt:
   /// not heard). Discovery data can lag seconds behind a writer, and a reader
   /// that drops the partition it still knows a neighbour by is unmatched
-  /// from it. Precondition: has_grid().
+  /// from it. Precondition: SetGrid was called.
   std::vector<std::string> ReaderPartitions(
       const Box& box, const std::map<RobotId, std::vector<std::string>>& discovered,
       const std::function<std::optional<Vec2>(RobotId)>& position_of) const;
