@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "umbra/core/check.h"
+#include "umbra/core/team_timing.h"
 #include "umbra/transport/convert.h"
 #include "umbra/transport/topics.h"
 
@@ -20,6 +21,9 @@ constexpr double kWarningInterval_s = 2.0;
 constexpr double kWideHold_s = 5.0;
 // How often an agent held at start says whom it still waits for, s.
 constexpr double kWaitingLogInterval_s = 5.0;
+// With a mission and no pose for this long, the agent says so (and again as
+// often), s.
+constexpr double kPoseSilenceLog_s = 5.0;
 // For this long after its first state, a duplicate id makes this agent yield, s.
 constexpr double kDuplicateYieldWindow_s = 2.0;
 
@@ -54,6 +58,8 @@ void AgentOptions::Validate() const {
   RequireFinitePositive("AgentOptions.peer_timeout_s", peer_timeout_s);
   RequireFinitePositive("AgentOptions.pose_timeout_s", pose_timeout_s);
   ThrowUnless(!std::isnan(startup_wait_s), "--startup-wait", "a number", startup_wait_s);
+  ThrowUnless(!std::isnan(rejoin_after_s), "--rejoin-after", "a number", rejoin_after_s);
+  ThrowUnless(rejoins >= 0, "AgentOptions.rejoins", ">= 0", rejoins);
   if (tile_partitions && !neighbour_filter)
     throw std::invalid_argument("--tile-partitions needs the neighbour filter");
   participant.Validate();
@@ -162,6 +168,33 @@ void AgentApp::ReportUnheard(const StepOutput& out) {
   spdlog::warn("keeping clear of robots not heard (never, or silent since):{}", ids.substr(0, 200));
 }
 
+void AgentApp::ReportPoseSilence() {
+  if (!core_.has_mission()) return;
+  const double now_s = NowS();
+  const double silent_s = now_s - std::max(core_.pose_heard_s(), mission_heard_s_);
+  const double rejoin_s = RejoinAfterS();
+  const bool rejoin = rejoin_s > 0.0 && silent_s >= rejoin_s;
+  if (!rejoin &&
+      (silent_s < kPoseSilenceLog_s || now_s - last_pose_silence_log_s_ < kPoseSilenceLog_s)) {
+    return;
+  }
+  last_pose_silence_log_s_ = now_s;
+  spdlog::warn("no pose of robot {} from the bridge for {:.0f} s ({} pose writers matched): {}",
+               options_.id.value(), silent_s, pose_reader_->matched_writers(),
+               rejoin ? "leaving the domain to join again as a new participant" : "holding");
+  if (rejoin) {
+    rejoin_ = true;
+    stop_ = true;
+  }
+}
+
+double AgentApp::RejoinAfterS() const {
+  const double base_s = options_.rejoin_after_s >= 0.0
+                            ? options_.rejoin_after_s
+                            : TeamTiming::kPoseSilenceRejoin.For(core_.scenario()->robots.size());
+  return base_s * static_cast<double>(1 << std::min(options_.rejoins, 3));
+}
+
 void AgentApp::WarnRateLimited(const std::string& what) {
   const double now_s = NowS();
   if (now_s - last_warning_s_ < kWarningInterval_s) return;
@@ -172,6 +205,7 @@ void AgentApp::WarnRateLimited(const std::string& what) {
 void AgentApp::OnMission(const transport::MissionSample& mission) {
   std::lock_guard lock(mutex_);
   if (core_.SetMission(mission.scenario, mission.version, NowS())) {
+    mission_heard_s_ = NowS();
     const double start_in_s = SecondsUntil(mission.start_ns);
     core_.SetStartTime(NowS() + start_in_s);
     spdlog::info("mission '{}' version {}{}", mission.scenario.name, mission.version,
@@ -358,7 +392,11 @@ void AgentApp::Run() {
                                " (writer " + duplicate_writer_ + "); refusing to start");
     }
     next_due += period;
-    if (stop_ || !fresh_pose_) continue;  // no new pose: hold, command nothing
+    if (stop_) continue;
+    if (!fresh_pose_) {  // no new pose: hold, command nothing
+      ReportPoseSilence();
+      continue;
+    }
     const std::optional<StepOutput> out = core_.Step(NowS(), options_.peer_timeout_s);
     if (!out) continue;
     const std::int64_t pose_stamp_ns = pose_received_ns_;

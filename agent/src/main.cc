@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   bool all_states = false;
   bool tile_partitions = true;
   double startup_wait_s = -1.0;
+  double rejoin_after_s = -1.0;
   cli.add_option("--id", id, "Robot id from the mission's robot list (default: claim a free one)");
   cli.add_option("--claim-window", claim_window_s,
                  "Settle window of the id claim, s (about 2x discovery time)");
@@ -49,6 +50,9 @@ int main(int argc, char** argv) {
   cli.add_option("--startup-wait", startup_wait_s,
                  "After a mission, hold until every listed robot is discovered, or this long, s "
                  "(default: 10 + 0.3 per robot)");
+  cli.add_option("--rejoin-after", rejoin_after_s,
+                 "With a mission and no pose for this long, join again as a new participant, s "
+                 "(default: 15 + 0.5 per robot, doubling per rejoin; 0: never)");
   cli.add_option("--stats", stats_file, "Write loop statistics (JSON) here on exit");
   umbra::app::AddLogLevelFlag(cli, log_level);
   try {
@@ -88,6 +92,7 @@ int main(int argc, char** argv) {
     options.neighbour_filter = !all_states;
     options.tile_partitions = tile_partitions && !all_states;
     options.startup_wait_s = startup_wait_s;
+    options.rejoin_after_s = rejoin_after_s;
     // Without --id, claim one. The claimer's participant goes before the
     // agent's is made (one participant per process); the agent keeps the claim.
     if (!id) {
@@ -115,11 +120,17 @@ int main(int argc, char** argv) {
     options.id = umbra::RobotId(*id);
     options.participant.name = "umbra-agent-" + std::to_string(*id);
     options.Validate();
-    umbra::agent::AgentApp app(options);
-    const umbra::transport::StopTarget stop_on_signal([&app](int) { app.Stop(); });
-    app.Run();
+    nlohmann::json stats;
+    for (;;) {  // a new participant per rejoin (AgentApp::rejoin_requested)
+      umbra::agent::AgentApp app(options);
+      const umbra::transport::StopTarget stop_on_signal([&app](int) { app.Stop(); });
+      app.Run();
+      stats = app.stats().ToJson();
+      if (!app.rejoin_requested()) break;
+      ++options.rejoins;
+    }
+    stats["rejoins"] = options.rejoins;
     if (!stats_file.empty()) {
-      nlohmann::json stats = app.stats().ToJson();
       rusage usage{};
       getrusage(RUSAGE_SELF, &usage);
       stats["cpu_s"] = usage.ru_utime.tv_sec + usage.ru_stime.tv_sec +

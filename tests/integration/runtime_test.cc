@@ -5,6 +5,7 @@
 
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "runtime_support.h"
 #include "umbra/core/simulation.h"
@@ -223,6 +224,76 @@ TEST(Runtime, AgentStoppedWithSigtermLeavesAndNeighboursTakeOver) {
                      ? "same optimum as simulate"
                      : "another local optimum than simulate");
   EXPECT_GT(MatchedDistance(at_leave, after), 0.05) << "the neighbours did not move into the gap";
+}
+
+// The participant GUIDs an agent's log names, in order ("... on domain D as GUID").
+std::vector<std::string> ParticipantGuids(const std::string& log) {
+  std::vector<std::string> guids;
+  const std::string marker = " as ";
+  for (std::size_t at = log.find("] umbra-agent "); at != std::string::npos;
+       at = log.find("] umbra-agent ", at + 1)) {
+    const std::size_t line_end = log.find('\n', at);
+    const std::string line = log.substr(at, line_end - at);
+    if (const std::size_t as = line.rfind(marker);
+        as != std::string::npos && line.find(" on domain ") != std::string::npos)
+      guids.push_back(line.substr(as + marker.size()));
+  }
+  return guids;
+}
+
+std::string Prefix(const std::string& guid) { return guid.substr(0, guid.find('|')); }
+
+// Fast DDS 2.9.1 can leave two secure participants discovered but deaf to
+// each other (the container test saw an agent that never heard its bridge):
+// an agent that holds a mission and hears no pose joins again as a new
+// participant, waiting twice as long each time, and runs once poses come.
+TEST(Runtime, AnAgentThatHearsNoPoseJoinsAgainAsANewParticipant) {
+  const Scenario scenario = ParseScenario(kFourRobots, "four-robots");
+  const std::filesystem::path dir = TestDir("rejoin");
+  constexpr int kDomain = 189;
+  transport::ParticipantOptions options;
+  options.domain_id = kDomain;
+  options.name = "test-monitor";
+  options.profile = "umbra_local";
+  options.profiles_file = ProfilesFile();
+  supervisor::TeamMonitor monitor(options);
+  monitor.PublishMission(scenario, 3);
+  std::vector<std::string> agent_args{
+      (BinDir() / "umbra-agent").string(), "--id", "1", "--rejoin-after", "1", "--stats",
+      (dir / "agent.stats.json").string()};
+  for (const std::string& a : DdsArgs(kDomain)) agent_args.push_back(a);
+  supervisor::ChildProcess agent(agent_args, dir / "agent.log");
+  // No bridge yet: the agent leaves after 1 s without a pose, then after 2 s.
+  const auto rejoins = [&] {
+    const std::string log = Slurp(dir / "agent.log");
+    std::size_t count = 0;
+    for (std::size_t at = log.find("join again as a new participant"); at != std::string::npos;
+         at = log.find("join again as a new participant", at + 1))
+      ++count;
+    return count;
+  };
+  ASSERT_TRUE(WaitUntil([&] { return rejoins() >= 2; }, 30s)) << "logs in " << dir;
+  std::vector<std::string> sim_args{(BinDir() / "umbra-sim").string()};
+  for (const std::string& a : DdsArgs(kDomain)) sim_args.push_back(a);
+  supervisor::ChildProcess sim(sim_args, dir / "sim.log");
+  ASSERT_TRUE(WaitUntil(
+      [&] {
+        const auto agents = monitor.Agents();
+        return agents.count(RobotId(1)) > 0 && agents.at(RobotId(1)).alive;
+      },
+      30s))
+      << "the rejoined agent was never heard; logs in " << dir;
+  const std::string heard_writer = monitor.Agents().at(RobotId(1)).writer_guid;
+  const std::vector<std::string> guids = ParticipantGuids(Slurp(dir / "agent.log"));
+  ASSERT_GE(guids.size(), 3u) << "one participant per join";
+  EXPECT_EQ(std::set<std::string>(guids.begin(), guids.end()).size(), guids.size())
+      << "a rejoin reused a participant GUID";
+  EXPECT_EQ(Prefix(heard_writer), Prefix(guids.back())) << "heard from an old participant";
+  agent.Signal(SIGTERM);
+  ASSERT_EQ(agent.WaitFor(10s).value_or(-1), 0);
+  nlohmann::json stats;
+  std::ifstream(dir / "agent.stats.json") >> stats;
+  EXPECT_EQ(stats.value("rejoins", -1), static_cast<int>(guids.size()) - 1);
 }
 
 }  // namespace

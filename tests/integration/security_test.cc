@@ -29,13 +29,6 @@ struct Ran {
   std::string log;
 };
 
-std::string Slurp(const fs::path& file) {
-  std::ifstream in(file);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 // Runs argv to its end (at most `deadline`), its output in DIR/LOG.
 Ran RunToEnd(const std::vector<std::string>& argv, const fs::path& log,
              std::chrono::seconds deadline = 60s) {

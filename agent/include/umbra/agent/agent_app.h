@@ -33,6 +33,13 @@ struct AgentOptions {
   /// After a new mission, hold until every listed robot is discovered, or
   /// this long, s (negative: 10 s plus 0.3 s per robot).
   double startup_wait_s = -1.0;
+  /// With a mission and no pose of this robot for this long, Run() returns
+  /// and rejoin_requested() says so, s (negative:
+  /// TeamTiming::kPoseSilenceRejoin for the mission's team; 0: never).
+  double rejoin_after_s = -1.0;
+  /// Rejoins made before this app: each one doubles the wait (up to 8x), so
+  /// that a bridge that is really gone does not make the agent churn.
+  int rejoins = 0;
   /// An id claim won by IdClaimer (id_claim.h), kept published while the
   /// agent runs; an empty claimant means none (the id came from --id).
   std::string claimant;
@@ -51,6 +58,10 @@ class AgentApp {
 
   void Run();
   void Stop();
+  /// Run() returned because the mission held without a pose for too long
+  /// (AgentOptions::rejoin_after_s): the caller should make a new AgentApp,
+  /// that is, a new participant.
+  bool rejoin_requested() const { return rejoin_; }
   /// A copy taken under the app's lock: the DDS listeners still count
   /// samples after Run() returns, until the app is destroyed.
   LoopStats stats() const;
@@ -77,6 +88,12 @@ class AgentApp {
   void WarnRateLimited(const std::string& what);
   /// Says (rate-limited) which robots the command keeps clear of unheard.
   void ReportUnheard(const StepOutput& out);
+  /// Says (rate-limited) that a mission holds for want of a pose. Called with
+  /// the lock held.
+  void ReportPoseSilence();
+  /// AgentOptions::rejoin_after_s for this mission and attempt, s (0: never).
+  /// Precondition: a mission.
+  double RejoinAfterS() const;
 
   AgentOptions options_;
   mutable std::mutex mutex_;
@@ -93,10 +110,13 @@ class AgentApp {
   bool team_heard_logged_ = false;
   std::atomic<std::uint64_t> seq_{0};
   std::atomic<bool> stop_{false};
+  bool rejoin_ = false;  ///< set by Run() before it returns
   LoopStats stats_;
   double last_warning_s_ = -1e9;
   double last_unheard_report_s_ = -1e9;
   double last_waiting_log_s_ = -1e9;
+  double last_pose_silence_log_s_ = -1e9;
+  double mission_heard_s_ = 0.0;  ///< when the current mission arrived (NowS)
   const std::chrono::steady_clock::time_point epoch_ = std::chrono::steady_clock::now();
   /// state_reader_'s partitions: written by Run() under the lock, read by
   /// Run() and by the unmatch callback (locked).

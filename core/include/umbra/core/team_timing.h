@@ -29,6 +29,12 @@ struct TeamTiming {
   /// Once the team is heard, it starts moving together this much later, so
   /// that the start time reaches every agent (--start-delay).
   static constexpr TeamScaledDuration kStartDelay{1.0, 0.02};
+  /// An agent that holds a mission but hears no pose of its robot for this
+  /// long leaves the domain and joins again as a new participant
+  /// (umbra-agent --rejoin-after): Fast DDS 2.9.1 can leave one pair of
+  /// secure participants discovered but deaf to each other, and a new
+  /// participant shakes hands afresh. Well inside kTeamStartDeadline.
+  static constexpr TeamScaledDuration kPoseSilenceRejoin{15.0, 0.5};
   /// `umbra launch` restarts an agent not heard this long after its start
   /// (--restart-silent-after) ...
   static constexpr TeamScaledDuration kSilentRestart{20.0, 0.2};
