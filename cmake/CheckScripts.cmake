@@ -1,14 +1,18 @@
 # Run as a script (cmake -P) by the ctest assets_syntax: `node --check` on
-# every .js file in DIR. Fails without node (UMBRA_EXTRA_DEPS=1
+# every .js file in each folder of DIRS (';'-separated). Fails without node (UMBRA_EXTRA_DEPS=1
 # scripts/install-deps.sh installs it): a check that did not run is no pass.
 if(NOT NODE OR NOT EXISTS "${NODE}")
   message(FATAL_ERROR "assets_syntax: node not found (UMBRA_EXTRA_DEPS=1 scripts/install-deps.sh installs nodejs)")
 endif()
-file(GLOB scripts "${DIR}/*.js")
+set(scripts "")
+foreach(dir ${DIRS})
+  file(GLOB found "${dir}/*.js")
+  if(NOT found)
+    message(FATAL_ERROR "assets_syntax: no .js files in ${dir}")
+  endif()
+  list(APPEND scripts ${found})
+endforeach()
 list(LENGTH scripts count)
-if(count EQUAL 0)
-  message(FATAL_ERROR "assets_syntax: no .js files in ${DIR}")
-endif()
 foreach(script ${scripts})
   execute_process(COMMAND "${NODE}" --check "${script}" RESULT_VARIABLE status ERROR_VARIABLE error)
   if(NOT status EQUAL 0)

@@ -61,3 +61,25 @@ function(umbra_add_test name)
     "endif()\n")
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${env_file})
 endfunction()
+
+# umbra_embed_assets(TARGET NAMESPACE HEADER FILES ... NAMES ...)
+# Embeds each file (a page's .js or .css, kept as a real file so that editors
+# and linters see it) in the generated header HEADER (a path under
+# generated/, relative to the target's binary folder) as an
+# `inline constexpr std::string_view` of NAMESPACE, the names given by NAMES
+# in the same order. The header is a PRIVATE source of TARGET and its folder
+# a PUBLIC include directory.
+function(umbra_embed_assets target)
+  cmake_parse_arguments(ARG "" "NAMESPACE;HEADER" "FILES;NAMES" ${ARGN})
+  set(header ${CMAKE_CURRENT_BINARY_DIR}/generated/${ARG_HEADER})
+  add_custom_command(
+    OUTPUT ${header}
+    COMMAND ${CMAKE_COMMAND} "-DINPUTS=${ARG_FILES}" "-DNAMES=${ARG_NAMES}"
+            -DOUTPUT=${header} -DNAMESPACE=${ARG_NAMESPACE}
+            -P ${PROJECT_SOURCE_DIR}/cmake/EmbedAssets.cmake
+    DEPENDS ${ARG_FILES} ${PROJECT_SOURCE_DIR}/cmake/EmbedAssets.cmake
+    COMMENT "Embedding ${ARG_HEADER}"
+    VERBATIM)
+  target_sources(${target} PRIVATE ${header})
+  target_include_directories(${target} PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
+endfunction()

@@ -10,3 +10,10 @@ target_include_directories(umbra_dashboard PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/in
 target_link_libraries(umbra_dashboard
   PUBLIC umbra::report
   PRIVATE Boost::headers Threads::Threads)
+# The page's script and style, as report's (assets/, embedded at build time).
+umbra_embed_assets(umbra_dashboard
+  NAMESPACE umbra::dashboard::assets
+  HEADER umbra/dashboard/assets.h
+  FILES ${CMAKE_CURRENT_SOURCE_DIR}/assets/dashboard.js
+        ${CMAKE_CURRENT_SOURCE_DIR}/assets/dashboard.css
+  NAMES kDashboardScript kDashboardStyle)

@@ -18,20 +18,11 @@ set_target_properties(umbra_report PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The pages' scripts and style live in assets/ as plain .js and .css files (so
 # that editors and linters see them); the build embeds them in a header.
-set(umbra_report_assets
-  ${CMAKE_CURRENT_SOURCE_DIR}/assets/error_catcher.js
-  ${CMAKE_CURRENT_SOURCE_DIR}/assets/umbra_map.js
-  ${CMAKE_CURRENT_SOURCE_DIR}/assets/replay.js
-  ${CMAKE_CURRENT_SOURCE_DIR}/assets/replay.css)
-set(umbra_report_asset_names kErrorCatcher kMapScript kReplayScript kReplayStyle)
-set(umbra_report_assets_header ${CMAKE_CURRENT_BINARY_DIR}/generated/umbra/report/assets.h)
-add_custom_command(
-  OUTPUT ${umbra_report_assets_header}
-  COMMAND ${CMAKE_COMMAND} "-DINPUTS=${umbra_report_assets}" "-DNAMES=${umbra_report_asset_names}"
-          -DOUTPUT=${umbra_report_assets_header} -DNAMESPACE=umbra::report::assets
-          -P ${PROJECT_SOURCE_DIR}/cmake/EmbedAssets.cmake
-  DEPENDS ${umbra_report_assets} ${PROJECT_SOURCE_DIR}/cmake/EmbedAssets.cmake
-  COMMENT "Embedding report/assets"
-  VERBATIM)
-target_sources(umbra_report PRIVATE ${umbra_report_assets_header})
-target_include_directories(umbra_report PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
+umbra_embed_assets(umbra_report
+  NAMESPACE umbra::report::assets
+  HEADER umbra/report/assets.h
+  FILES ${CMAKE_CURRENT_SOURCE_DIR}/assets/error_catcher.js
+        ${CMAKE_CURRENT_SOURCE_DIR}/assets/umbra_map.js
+        ${CMAKE_CURRENT_SOURCE_DIR}/assets/replay.js
+        ${CMAKE_CURRENT_SOURCE_DIR}/assets/replay.css
+  NAMES kErrorCatcher kMapScript kReplayScript kReplayStyle)

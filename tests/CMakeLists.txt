@@ -14,10 +14,10 @@ endforeach()
 # Every C++ file follows .clang-format (fix: scripts/check-format.sh --fix).
 add_test(NAME format_check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
 set_tests_properties(format_check PROPERTIES LABELS lint)
-# The pages' scripts (report/assets) parse as JavaScript.
+# The pages' scripts (report/assets, dashboard/assets) parse as JavaScript.
 find_program(UMBRA_NODE node)
 add_test(NAME assets_syntax
-  COMMAND ${CMAKE_COMMAND} -DNODE=${UMBRA_NODE} -DDIR=${PROJECT_SOURCE_DIR}/report/assets
+  COMMAND ${CMAKE_COMMAND} -DNODE=${UMBRA_NODE} "-DDIRS=${PROJECT_SOURCE_DIR}/report/assets;${PROJECT_SOURCE_DIR}/dashboard/assets"
           -P ${PROJECT_SOURCE_DIR}/cmake/CheckScripts.cmake)
 set_tests_properties(assets_syntax PROPERTIES LABELS lint)
 
