@@ -10,4 +10,4 @@ add_library(umbra_security
 )
 add_library(umbra::security ALIAS umbra_security)
 target_include_directories(umbra_security PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(umbra_security PRIVATE OpenSSL::Crypto)
+target_link_libraries(umbra_security PRIVATE umbra::core OpenSSL::Crypto)

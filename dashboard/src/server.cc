@@ -21,6 +21,8 @@
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 
+#include "umbra/core/check.h"
+
 namespace umbra::dashboard {
 namespace {
 
@@ -70,22 +72,12 @@ void ServerOptions::Validate() const {
   boost::system::error_code ec;
   net::ip::make_address(address, ec);
   if (ec) throw std::invalid_argument("dashboard address '" + address + "' is not an IP address");
-  if (max_connections < 2) {
-    throw std::invalid_argument("dashboard max_connections must be >= 2, got " +
-                                std::to_string(max_connections));
-  }
-  if (max_request_bytes < 1024) {
-    throw std::invalid_argument("dashboard max_request_bytes must be >= 1024, got " +
-                                std::to_string(max_request_bytes));
-  }
-  if (thread_nice < 0 || thread_nice > 19) {
-    throw std::invalid_argument("dashboard thread_nice must be in [0, 19], got " +
-                                std::to_string(thread_nice));
-  }
-  if (!(io_timeout_s > 0.0) || !std::isfinite(io_timeout_s)) {
-    throw std::invalid_argument("dashboard io_timeout_s must be finite and > 0, got " +
-                                std::to_string(io_timeout_s));
-  }
+  ThrowUnless(max_connections >= 2, "dashboard max_connections", ">= 2", max_connections);
+  ThrowUnless(max_request_bytes >= 1024, "dashboard max_request_bytes", ">= 1024",
+              static_cast<double>(max_request_bytes));
+  ThrowUnless(thread_nice >= 0 && thread_nice <= 19, "dashboard thread_nice", "in [0, 19]",
+              thread_nice);
+  RequireFinitePositive("dashboard io_timeout_s", io_timeout_s);
 }
 
 ServerOptions ParseDashboardFlag(const std::string& text) {

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "openssl_util.h"
+#include "umbra/core/check.h"
 #include "umbra/security/documents.h"
 
 namespace umbra::security {
@@ -132,12 +133,8 @@ IdentityFiles IdentityFiles::In(const fs::path& dir, const IdentityName& name) {
           own / "cert.pem", own / "key.pem", own / "permissions.p7s"};
 }
 
-void InitOptions::Validate() const {
-  if (days < 1) throw std::invalid_argument("days = " + std::to_string(days) + ": must be >= 1");
-}
-void IssueOptions::Validate() const {
-  if (days < 1) throw std::invalid_argument("days = " + std::to_string(days) + ": must be >= 1");
-}
+void InitOptions::Validate() const { ThrowUnless(days >= 1, "days", ">= 1", days); }
+void IssueOptions::Validate() const { ThrowUnless(days >= 1, "days", ">= 1", days); }
 
 std::int64_t ParseUtcDate(const std::string& text) {
   int y = 0;

@@ -42,6 +42,22 @@ TEST(IdentityPartition, NamesItsRobotAndNothingElse) {
   }
 }
 
+TEST(KeystoreOptions, ALifetimeUnderADayIsRefusedWithItsValue) {
+  InitOptions init;
+  init.days = 0;
+  try {
+    init.Validate();
+    ADD_FAILURE() << "days = 0 accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "days must be >= 1, got 0");
+  }
+  IssueOptions issue;
+  issue.days = -3;
+  EXPECT_THROW(issue.Validate(), std::invalid_argument);
+  issue.days = 1;
+  EXPECT_NO_THROW(issue.Validate());
+}
+
 TEST(Documents, GrantsFollowTheRole) {
   const std::string robot = PermissionsXml(kRobot3, "2026-01-01T00:00:00Z", "2027-01-01T00:00:00Z");
   const std::string publish =

@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "umbra/core/check.h"
+
 namespace umbra::transport {
 namespace {
 
@@ -90,7 +92,8 @@ TEST(ParticipantOptions, DefaultsAreValid) { EXPECT_NO_THROW(ParticipantOptions(
 TEST(ParticipantOptions, ValidateNamesTheField) {
   ParticipantOptions options;
   options.domain_id = 300;
-  EXPECT_THAT(InvalidArgumentMessage([&] { options.Validate(); }), HasSubstr("domain_id: 300"));
+  EXPECT_THAT(InvalidArgumentMessage([&] { options.Validate(); }),
+              HasSubstr("ParticipantOptions.domain_id must be in [0, 232], got 300"));
   options = ParticipantOptions();
   options.name = "";
   EXPECT_THAT(InvalidArgumentMessage([&] { options.Validate(); }), HasSubstr("name"));
@@ -98,7 +101,8 @@ TEST(ParticipantOptions, ValidateNamesTheField) {
     options = ParticipantOptions();
     options.liveliness_lease_s = lease;
     EXPECT_THAT(InvalidArgumentMessage([&] { options.Validate(); }),
-                HasSubstr("liveliness_lease_s"))
+                HasSubstr("ParticipantOptions.liveliness_lease_s must be in (0, 3600], got " +
+                          FormatValue(lease)))
         << lease;
   }
 }

@@ -10,6 +10,8 @@
 #include <system_error>
 #include <vector>
 
+#include "umbra/core/check.h"
+
 #ifndef UMBRA_SOURCE_PROFILES_FILE
 #error "UMBRA_SOURCE_PROFILES_FILE must name transport/profiles/umbra_profiles.xml"
 #endif
@@ -29,19 +31,12 @@ std::filesystem::path ExecutableDir() {
 }  // namespace
 
 void ParticipantOptions::Validate() const {
-  if (domain_id < 0 || domain_id > kMaxDomainId) {
-    throw std::invalid_argument("domain_id: " + std::to_string(domain_id) + " is not in [0, " +
-                                std::to_string(kMaxDomainId) + "]");
-  }
-  if (name.empty()) {
-    throw std::invalid_argument("name: must not be empty");
-  }
-  if (!std::isfinite(liveliness_lease_s) || liveliness_lease_s <= 0.0 ||
-      liveliness_lease_s > 3600.0) {
-    std::ostringstream message;
-    message << "liveliness_lease_s: " << liveliness_lease_s << " is not in (0, 3600]";
-    throw std::invalid_argument(message.str());
-  }
+  ThrowUnless(domain_id >= 0 && domain_id <= kMaxDomainId, "ParticipantOptions.domain_id",
+              "in [0, " + std::to_string(kMaxDomainId) + "]", domain_id);
+  if (name.empty()) throw std::invalid_argument("ParticipantOptions.name must not be empty");
+  ThrowUnless(
+      std::isfinite(liveliness_lease_s) && liveliness_lease_s > 0.0 && liveliness_lease_s <= 3600.0,
+      "ParticipantOptions.liveliness_lease_s", "in (0, 3600]", liveliness_lease_s);
 }
 
 int ResolveDomainId(std::optional<int> flag) {
