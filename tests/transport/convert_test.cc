@@ -340,7 +340,7 @@ TEST(Convert, PoseValidation) {
   EXPECT_FALSE(IsValid(MakePose(2, 0.0, kInf), &why));
   EXPECT_THAT(why, HasSubstr("Pose.y = inf"));
   EXPECT_FALSE(IsValid(MakePose(2, -1.5e6, 0.0), &why));
-  EXPECT_THAT(why, HasSubstr("Pose.x = -1.5e+06 exceeds 1e+06"));
+  EXPECT_THAT(why, HasSubstr("Pose.x = -1500000 exceeds 1e+06"));
 }
 
 msg::VelocityCommand MakeCommand(std::int32_t id, double vx, double vy) {

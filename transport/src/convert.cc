@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 #include <vector>
 
@@ -69,12 +68,6 @@ constexpr ParamField<HardwareOptions, msg::HardwareParams> kHardwareFields[] = {
 };
 #undef UMBRA_PARAM
 
-std::string Format(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
-
 // Collects the first problem of a sample; `ok()` is false once one is found.
 class Check {
  public:
@@ -84,17 +77,17 @@ class Check {
     if (ok_ && id <= 0) Fail("id", std::to_string(id), "must be positive");
   }
   void Finite(const char* field, double value) {
-    if (ok_ && !std::isfinite(value)) Fail(field, Format(value), "is not finite");
+    if (ok_ && !std::isfinite(value)) Fail(field, FormatValue(value), "is not finite");
   }
   void Bounded(const char* field, double value, double limit) {
     Finite(field, value);
     if (ok_ && std::abs(value) > limit) {
-      Fail(field, Format(value), "exceeds " + Format(limit) + " in magnitude");
+      Fail(field, FormatValue(value), "exceeds " + FormatValue(limit) + " in magnitude");
     }
   }
   void NonNegative(const char* field, double value) {
     Finite(field, value);
-    if (ok_ && value < 0.0) Fail(field, Format(value), "is negative");
+    if (ok_ && value < 0.0) Fail(field, FormatValue(value), "is negative");
   }
   void Stamp(std::int64_t stamp_ns) {
     if (ok_ && stamp_ns < 0) Fail("stamp_ns", std::to_string(stamp_ns), "is negative");
@@ -250,14 +243,14 @@ Scenario FromMessage(const msg::Mission& mission) {
       if (!std::isfinite(speed) || speed < 0.0) {
         throw std::invalid_argument(
             "mission: robots[" + std::to_string(i) + "].max_speed_mps (id " + robot.id.ToString() +
-            ") must be finite and > 0 (or 0 for " + "the hardware's), got " + Format(speed));
+            ") must be finite and > 0 (or 0 for " + "the hardware's), got " + FormatValue(speed));
       }
       robot.max_speed_mps = speed;
     }
     if (!std::isfinite(r.radius_m()) || r.radius_m() < 0.0) {
       throw std::invalid_argument("mission: robots[" + std::to_string(i) + "].radius_m (id " +
                                   robot.id.ToString() + ") must be finite and >= 0, got " +
-                                  Format(r.radius_m()));
+                                  FormatValue(r.radius_m()));
     }
     if (r.radius_m() > 0.0) robot.radius_m = r.radius_m();
     robot.heading_rad = r.heading_rad();
@@ -289,8 +282,8 @@ std::optional<AgentStateSample> Decode(const msg::AgentState& state, std::string
   check.Stamp(state.stamp_ns());
   check.NonNegative("radius_m", state.radius_m());
   check.Require(
-      state.radius_m() <= kMaxRadius_m, "radius_m", [&] { return Format(state.radius_m()); },
-      [] { return "exceeds " + Format(kMaxRadius_m) + " m"; });
+      state.radius_m() <= kMaxRadius_m, "radius_m", [&] { return FormatValue(state.radius_m()); },
+      [] { return "exceeds " + FormatValue(kMaxRadius_m) + " m"; });
   check.Finite("gradient_x", state.gradient_x());
   check.Finite("gradient_y", state.gradient_y());
   check.NonNegative("gradient_scale", state.gradient_scale());
