@@ -102,22 +102,15 @@ constexpr std::size_t kMaxWriterSideFilters = 1024;
 dds::DataWriterQos MakeWriterQos(const TopicQos& topic, double lease_s, bool writer_side_filters) {
   dds::DataWriterQos qos = dds::DATAWRITER_QOS_DEFAULT;
   ApplyTopicQos(topic, lease_s, qos);
-  // Writer-side filtering sends a filtered-out sample to nobody, but Fast DDS
-  // 2.9 writes into every sample the 16-byte signature of every filtering
-  // reader the writer ever matched (a best-effort writer never forgets one:
-  // 1.6 kB a sample in a team of 100), and adds a new reader's filter to the
-  // list without a lock while write() walks it (an agent crashed in
-  // ContentFilterInfo::cdr_serialize when readers matched mid-run). A writer
-  // in partitions of its own lets the partitions do the cutting and its
-  // readers filter; others filter for up to 1024 readers (default 32).
+  // A writer in partitions of its own filters for no reader (Fast DDS 2.9's
+  // writer-side filters grow every sample and race with matching); others
+  // for up to 1024 readers. Why: transport/README.md, "Topics and QoS".
   qos.writer_resource_limits().reader_filters_allocation.initial = 0;
   qos.writer_resource_limits().reader_filters_allocation.maximum =
       writer_side_filters ? kMaxWriterSideFilters : 0;
   if (topic.reliability == Reliability::kReliable) {
     // A lost reliable sample (the mission, a command) is repaired one
-    // heartbeat later; the default 3 s made a late joiner wait 3 s per loss
-    // under packet loss (measured in the netns loss rig: 50 % loss, 4 robots,
-    // 34-134 s to converge with 3 s, 26-43 s with 0.25 s).
+    // heartbeat later: 0.25 s, not the default 3 s (transport/README.md).
     qos.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 250000000);
   }
   return qos;
