@@ -37,8 +37,9 @@ std::optional<int> ClaimedId(const std::filesystem::path& log) {
 }
 
 std::unique_ptr<supervisor::ChildProcess> StartAgentWithoutId(const std::filesystem::path& log,
-                                                              int domain = kDomain) {
-  std::vector<std::string> args{(BinDir() / "umbra-agent").string()};
+                                                              int domain = kDomain,
+                                                              std::vector<std::string> args = {}) {
+  args.insert(args.begin(), (BinDir() / "umbra-agent").string());
   for (const std::string& a : DdsArgs(domain)) args.push_back(a);
   return std::make_unique<supervisor::ChildProcess>(args, log);
 }
@@ -98,21 +99,19 @@ TEST(IdClaim, TenAgentsStartedTogetherClaimTenDistinctIdsAndAnEleventhExits) {
 }
 
 // Without a simulator nobody gets a pose, so no agent publishes a state: only
-// the claims, republished by the running agents, keep the ids taken.
+// the claims, republished by the running agents, keep the ids taken. The
+// agents hold without rejoining (a rejoin would hand the claim over to a new
+// participant, a case of its own).
 TEST(IdClaim, RunningAgentsKeepTheirClaimsVisible) {
   const Scenario scenario = LoadScenario(SourceDir() / "scenarios/two-robots.yaml");
   ASSERT_EQ(scenario.robots.size(), 2u);
   const std::filesystem::path dir = TestDir("id-claim-kept");
-  transport::ParticipantOptions options;
-  options.domain_id = kNoSimDomain;
-  options.name = "test-monitor";
-  options.profile = "umbra_local";
-  options.profiles_file = ProfilesFile();
-  supervisor::TeamMonitor monitor(options);
+  supervisor::TeamMonitor monitor(MonitorOptions(kNoSimDomain));
   monitor.PublishMission(scenario, 3);
   const std::filesystem::path log_a = dir / "agent-a.log", log_b = dir / "agent-b.log";
-  const auto a = StartAgentWithoutId(log_a, kNoSimDomain);
-  const auto b = StartAgentWithoutId(log_b, kNoSimDomain);
+  const std::vector<std::string> hold{"--rejoin-after", "0"};
+  const auto a = StartAgentWithoutId(log_a, kNoSimDomain, hold);
+  const auto b = StartAgentWithoutId(log_b, kNoSimDomain, hold);
   ASSERT_TRUE(WaitUntil([&] { return AppStarted(log_a) && AppStarted(log_b); }, 60s))
       << "logs in " << dir;
   const std::optional<int> id_a = ClaimedId(log_a), id_b = ClaimedId(log_b);

@@ -124,17 +124,22 @@ inline std::vector<std::string> DdsArgs(int domain) {
   return {"--domain", std::to_string(domain), "--transport", "local", "--profiles", ProfilesFile()};
 }
 
+/// A test monitor's participant on `domain`, loopback and shared memory only.
+inline transport::ParticipantOptions MonitorOptions(int domain) {
+  transport::ParticipantOptions options;
+  options.domain_id = domain;
+  options.name = "test-monitor";
+  options.profile = "umbra_local";
+  options.profiles_file = ProfilesFile();
+  return options;
+}
+
 /// A team started by hand (no launcher): bridge, agents and a monitor.
 class ManualTeam {
  public:
   ManualTeam(const Scenario& scenario, int domain, const std::filesystem::path& dir)
       : scenario_(scenario), domain_(domain), dir_(dir) {
-    transport::ParticipantOptions options;
-    options.domain_id = domain;
-    options.name = "test-monitor";
-    options.profile = "umbra_local";
-    options.profiles_file = ProfilesFile();
-    monitor_ = std::make_unique<supervisor::TeamMonitor>(options);
+    monitor_ = std::make_unique<supervisor::TeamMonitor>(MonitorOptions(domain));
     version_ = 7;
     monitor_->PublishMission(scenario, version_);
     std::vector<std::string> sim{(BinDir() / "umbra-sim").string()};

@@ -251,12 +251,7 @@ TEST(Runtime, AnAgentThatHearsNoPoseJoinsAgainAsANewParticipant) {
   const Scenario scenario = ParseScenario(kFourRobots, "four-robots");
   const std::filesystem::path dir = TestDir("rejoin");
   constexpr int kDomain = 189;
-  transport::ParticipantOptions options;
-  options.domain_id = kDomain;
-  options.name = "test-monitor";
-  options.profile = "umbra_local";
-  options.profiles_file = ProfilesFile();
-  supervisor::TeamMonitor monitor(options);
+  supervisor::TeamMonitor monitor(MonitorOptions(kDomain));
   monitor.PublishMission(scenario, 3);
   std::vector<std::string> agent_args{
       (BinDir() / "umbra-agent").string(), "--id", "1", "--rejoin-after", "1", "--stats",
