@@ -260,7 +260,8 @@ void Ros2BridgeApp::CheckSeparations(double now_s) {
 }
 
 void Ros2BridgeApp::SaveState() const {
-  sim::BridgeState state{{}, separations_.record()};
+  sim::BridgeState state;
+  state.separations = separations_.record();
   for (const auto& [id, robot] : robots_) {
     if (robot->pose) state.positions_m[id] = robot->pose->position_m;
   }

@@ -29,6 +29,12 @@ BridgeState LoadBridgeState(const std::filesystem::path& file) {
           Vec2(xy[0].get<double>(), xy[1].get<double>());
     }
   }
+  if (state.contains("headings") && state["headings"].is_object()) {
+    for (const auto& [id, heading] : state["headings"].items()) {
+      if (heading.is_number())
+        loaded.headings_rad[RobotId(std::atoi(id.c_str()))] = heading.get<double>();
+    }
+  }
   spdlog::info("resuming {} robots from {}", loaded.positions_m.size(), file.string());
   return loaded;
 }
@@ -37,8 +43,11 @@ void SaveBridgeState(const std::filesystem::path& file, const BridgeState& state
   if (file.empty()) return;
   nlohmann::json positions = nlohmann::json::object();
   for (const auto& [id, p] : state.positions_m) positions[id.ToString()] = {p.x(), p.y()};
+  nlohmann::json headings = nlohmann::json::object();
+  for (const auto& [id, h] : state.headings_rad) headings[id.ToString()] = h;
   const SeparationRecord record = state.separations.value_or(SeparationRecord{});
   const nlohmann::json json = {{"positions", positions},
+                               {"headings", headings},
                                {"min_separation_m", record.min_separation_m},
                                {"overlaps", record.overlaps}};
   const std::filesystem::path temporary = file.string() + ".tmp";

@@ -136,17 +136,21 @@ bool HardwareModel::DropPose() {
   return drop;
 }
 
-void HardwareModel::RestorePositions(const std::map<RobotId, Vec2>& positions) {
-  for (const auto& [id, position] : positions) {
+void HardwareModel::RestorePoses(const std::map<RobotId, Vec2>& positions_m,
+                                 const std::map<RobotId, double>& headings_rad) {
+  for (const auto& [id, position] : positions_m) {
     SimRobot* robot = Find(id);
     const double tolerance_m = ActiveTolerance(scenario_.region);
     bool inside = robot && position.allFinite();
     for (std::size_t k = 0; inside && k < scenario_.region.size(); ++k) {
       inside = BodyHalfPlane(scenario_.region, k, robot->radius_m).Slack(position) >= -tolerance_m;
     }
-    if (inside) {
-      robot->position = position;
-      robot->velocity = robot->setpoint = Vec2::Zero();
+    if (!inside) continue;
+    robot->position = position;
+    robot->velocity = robot->setpoint = Vec2::Zero();
+    if (const auto heading = headings_rad.find(id);
+        heading != headings_rad.end() && std::isfinite(heading->second)) {
+      robot->heading_rad = std::remainder(heading->second, 2.0 * std::numbers::pi);
     }
   }
 }

@@ -52,7 +52,7 @@ void SimApp::OnMission(const transport::MissionSample& mission) {
     model_->ApplyMission(scenario);
   } else {
     model_.emplace(scenario, options_.seed);
-    model_->RestorePositions(restored_.positions_m);
+    model_->RestorePoses(restored_.positions_m, restored_.headings_rad);
     if (restored_.separations) model_->RestoreSeparations(*restored_.separations);
   }
   mission_version_ = mission.version;
@@ -111,8 +111,13 @@ void SimApp::PublishPoses(double now_s) {
 }
 
 void SimApp::SaveState() const {
-  BridgeState state{{}, model_->separations()};
-  for (const SimRobot& r : model_->robots()) state.positions_m[r.id] = r.position;
+  BridgeState state;
+  state.separations = model_->separations();
+  for (const SimRobot& r : model_->robots()) {
+    state.positions_m[r.id] = r.position;
+    if (model_->scenario().hardware.model == DriveModel::kUnicycle)
+      state.headings_rad[r.id] = r.heading_rad;
+  }
   SaveBridgeState(options_.state_file, state);
 }
 

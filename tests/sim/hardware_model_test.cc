@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <random>
 #include <stdexcept>
 
@@ -339,16 +340,29 @@ TEST(HardwareModel, RestoresOnlyPositionsWhereTheBodyFits) {
   HardwareModel model(ThreeRobots(), 1);
   model.OfferCommand(RobotId(1), Vec2(1.0, 0.0), 0.0);
   Advance(&model, 0.0, 0.2);
-  model.RestorePositions({{RobotId(1), Vec2(4, 4)},
-                          {RobotId(2), Vec2(9.9, 5)},  // its body would cross x = 10
-                          {RobotId(3), Vec2(std::nan(""), 1)},
-                          {RobotId(7), Vec2(5, 5)}});
+  const double heading_2 = Robot(model, 2).heading_rad;
+  model.RestorePoses({{RobotId(1), Vec2(4, 4)},
+                      {RobotId(2), Vec2(9.9, 5)},  // its body would cross x = 10
+                      {RobotId(3), Vec2(std::nan(""), 1)},
+                      {RobotId(7), Vec2(5, 5)}},
+                     {{RobotId(1), 7.0}, {RobotId(2), 1.0}});
   EXPECT_EQ(Robot(model, 1).position, Vec2(4, 4));
   EXPECT_EQ(Robot(model, 1).velocity, Vec2::Zero()) << "a restored robot stands still";
   EXPECT_EQ(Robot(model, 1).setpoint, Vec2::Zero());
   EXPECT_EQ(Robot(model, 2).position, Vec2(8, 2));
   EXPECT_EQ(Robot(model, 3).position, Vec2(5, 8));
   EXPECT_EQ(model.robots().size(), 3u);
+  EXPECT_NEAR(Robot(model, 1).heading_rad, 7.0 - 2.0 * std::numbers::pi, 1e-15) << "in (-pi, pi]";
+  EXPECT_EQ(Robot(model, 2).heading_rad, heading_2) << "a heading without its position";
+}
+
+TEST(HardwareModel, ARobotWithoutARestoredHeadingOrWithANonFiniteOneKeepsItsOwn) {
+  HardwareModel model(ThreeRobots(), 1);
+  const double heading_1 = Robot(model, 1).heading_rad;
+  model.RestorePoses({{RobotId(1), Vec2(4, 4)}, {RobotId(3), Vec2(5, 5)}},
+                     {{RobotId(1), std::nan("")}, {RobotId(3), -0.5}});
+  EXPECT_EQ(Robot(model, 1).heading_rad, heading_1);
+  EXPECT_EQ(Robot(model, 3).heading_rad, -0.5);
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// What a hardware bridge keeps on disk: the robots' positions and the
+// What a hardware bridge keeps on disk: the robots' positions and headings and the
 // separations seen (its --state-file, read back after a restart and by
 // `umbra launch`), and the overlaps as they happen (its --events file).
 #pragma once
@@ -16,6 +16,8 @@ namespace umbra::sim {
 
 struct BridgeState {
   std::map<RobotId, Vec2> positions_m;
+  /// Unicycles' headings, rad (a holonomic bridge leaves it empty).
+  std::map<RobotId, double> headings_rad;
   std::optional<SeparationRecord> separations;
 };
 

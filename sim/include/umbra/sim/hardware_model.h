@@ -69,9 +69,12 @@ class HardwareModel {
   /// Draws whether the next pose is lost (pose_loss).
   bool DropPose();
 
-  /// Moves robots to known positions (a restarted bridge resuming where the
-  /// robots stand). Positions outside the region are ignored.
-  void RestorePositions(const std::map<RobotId, Vec2>& positions);
+  /// Moves robots to known positions and, for those, headings (a restarted
+  /// bridge resuming where the robots stand and how they face, rad).
+  /// Positions where the body does not fit in the region are ignored, and so
+  /// are non-finite headings; a robot without a heading keeps its own.
+  void RestorePoses(const std::map<RobotId, Vec2>& positions_m,
+                    const std::map<RobotId, double>& headings_rad = {});
 
   /// Overrides the loss probabilities (fault injection). Each in [0, 1).
   void SetLoss(double cmd_loss, double pose_loss);
