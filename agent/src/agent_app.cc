@@ -22,8 +22,8 @@ constexpr double kWideHold_s = 5.0;
 // How often an agent held at start says whom it still waits for, s.
 constexpr double kWaitingLogInterval_s = 5.0;
 // With a mission and no pose for this long, the agent says so (and again as
-// often), s.
-constexpr double kPoseSilenceLog_s = 5.0;
+// often), s. A secure start can keep a first pose 5-15 s away.
+constexpr double kPoseSilenceLog_s = 10.0;
 // For this long after its first state, a duplicate id makes this agent yield, s.
 constexpr double kDuplicateYieldWindow_s = 2.0;
 
@@ -189,9 +189,12 @@ void AgentApp::ReportPoseSilence() {
 }
 
 double AgentApp::RejoinAfterS() const {
+  const TeamScaledDuration default_wait = options_.participant.secure_dir
+                                              ? TeamTiming::kPoseSilenceRejoinSecure
+                                              : TeamTiming::kPoseSilenceRejoin;
   const double base_s = options_.rejoin_after_s >= 0.0
                             ? options_.rejoin_after_s
-                            : TeamTiming::kPoseSilenceRejoin.For(core_.scenario()->robots.size());
+                            : default_wait.For(core_.scenario()->robots.size());
   return base_s * static_cast<double>(1 << std::min(options_.rejoins, 3));
 }
 

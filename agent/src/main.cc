@@ -52,7 +52,8 @@ int main(int argc, char** argv) {
                  "(default: 10 + 0.3 per robot)");
   cli.add_option("--rejoin-after", rejoin_after_s,
                  "With a mission and no pose for this long, join again as a new participant, s "
-                 "(default: 15 + 0.5 per robot, doubling per rejoin; 0: never)");
+                 "(default: 15 + 0.5 per robot, secure 30 + 1 per robot; doubling per rejoin; 0: "
+                 "never)");
   cli.add_option("--stats", stats_file, "Write loop statistics (JSON) here on exit");
   umbra::app::AddLogLevelFlag(cli, log_level);
   try {

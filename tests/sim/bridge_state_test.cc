@@ -34,7 +34,8 @@ TEST(BridgeState, PositionsHeadingsAndSeparationsReadBackAsWritten) {
 
 TEST(BridgeState, AFileWithoutHeadingsStillGivesThePositions) {
   const std::filesystem::path file = TempFile("no-headings");
-  std::ofstream(file) << R"({"positions": {"2": [4.0, 5.0]}, "min_separation_m": 1, "overlaps": 0})";
+  std::ofstream(file)
+      << R"({"positions": {"2": [4.0, 5.0]}, "min_separation_m": 1, "overlaps": 0})";
   const BridgeState loaded = LoadBridgeState(file);
   std::filesystem::remove(file);
   ASSERT_EQ(loaded.positions_m.count(RobotId(2)), 1u);

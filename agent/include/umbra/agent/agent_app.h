@@ -35,7 +35,8 @@ struct AgentOptions {
   double startup_wait_s = -1.0;
   /// With a mission and no pose of this robot for this long, Run() returns
   /// and rejoin_requested() says so, s (negative:
-  /// TeamTiming::kPoseSilenceRejoin for the mission's team; 0: never).
+  /// TeamTiming::kPoseSilenceRejoin, or kPoseSilenceRejoinSecure, for the
+  /// mission's team; 0: never).
   double rejoin_after_s = -1.0;
   /// Rejoins made before this app: each one doubles the wait (up to 8x), so
   /// that a bridge that is really gone does not make the agent churn.

@@ -35,6 +35,10 @@ struct TeamTiming {
   /// secure participants discovered but deaf to each other, and a new
   /// participant shakes hands afresh. Well inside kTeamStartDeadline.
   static constexpr TeamScaledDuration kPoseSilenceRejoin{15.0, 0.5};
+  /// ... and longer with DDS Security: a 25-agent secure start kept 7 of its
+  /// agents 5-15 s without a first pose, and a needless rejoin adds a
+  /// participant to the handshakes.
+  static constexpr TeamScaledDuration kPoseSilenceRejoinSecure{30.0, 1.0};
   /// `umbra launch` restarts an agent not heard this long after its start
   /// (--restart-silent-after) ...
   static constexpr TeamScaledDuration kSilentRestart{20.0, 0.2};
