@@ -33,16 +33,6 @@ void Record(const Simulation& sim, report::SimulationRecord& record, report::Run
   run.Flush();
 }
 
-// "robots 2 and 7, 3 and 4"
-std::string DescribePairs(const Scenario& scenario, const std::vector<std::pair<int, int>>& pairs) {
-  std::string text;
-  for (const auto& [a, b] : pairs) {
-    text += (text.empty() ? "" : ", ") + scenario.robots[a].id.ToString() + " and " +
-            scenario.robots[b].id.ToString();
-  }
-  return "robots " + text;
-}
-
 void ShowProgress(const Simulation& sim, bool final_line) {
   std::fprintf(stderr, "\r[simulate] step %6d  t %8.2f s  H %.10g  max|d| %.3e m%s", sim.steps(),
                sim.time_s(), sim.evaluation().H, sim.max_normalized_direction_m(),
@@ -78,13 +68,11 @@ int RunSimulate(const SimulateOptions& options) {
   report::WriteReplay(run, scenario);
   run.WriteSummary(report::SimulationSummary(scenario, sim, record, wall_s(), g_interrupted != 0));
   if (sim.singular()) {
-    std::fprintf(
-        stderr,
-        "umbra simulate: singular: %s met on one point at t = %.2f s (point robots, radius 0: the "
-        "paper's flow may bring robots together, Sec. VII); give the robots a body with "
-        "robot_radius_m "
-        "or radius_m to prevent it\n",
-        DescribePairs(scenario, sim.coincident_pairs()).c_str(), sim.singular_time_s());
+    std::vector<std::pair<RobotId, RobotId>> met;
+    for (const auto& [a, b] : sim.coincident_pairs())
+      met.emplace_back(scenario.robots[a].id, scenario.robots[b].id);
+    std::fprintf(stderr, "umbra simulate: singular: %s\n",
+                 report::SingularMessage(met, sim.singular_time_s()).c_str());
   }
   const std::string outcome = report::SimulationOutcome(sim);
   std::printf(

@@ -1,5 +1,7 @@
 #include "umbra/report/run_summary.h"
 
+#include <cstdio>
+
 #include "umbra/report/json_encoding.h"
 
 namespace umbra::report {
@@ -76,6 +78,17 @@ nlohmann::json RunSummary::ToJson() const {
   }
   for (const auto& [key, value] : launch.items()) out[key] = value;
   return out;
+}
+
+std::string SingularMessage(const std::vector<std::pair<RobotId, RobotId>>& pairs, double t_s) {
+  std::string robots;
+  for (const auto& [a, b] : pairs)
+    robots += (robots.empty() ? "" : ", ") + a.ToString() + " and " + b.ToString();
+  char when[64];
+  std::snprintf(when, sizeof(when), "%.2f", t_s);
+  return "robots " + robots + " met on one point at t = " + when +
+         " s (point robots, radius 0: the paper's flow may bring robots together, Sec. VII); give "
+         "the robots a body with robot_radius_m or radius_m to prevent it";
 }
 
 }  // namespace umbra::report

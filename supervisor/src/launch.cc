@@ -238,14 +238,19 @@ int RunLaunch(const LaunchOptions& o) {
   if (!stopped_because.empty()) summary.launch["stopped_because"] = stopped_because;
   AddBridgeSeparations(logs, supervised_since_unix_s, events, summary);
   WriteRunOutputs(run, scenario, result, summary);
+  const bool singular = !result.coincident.empty();
+  if (singular) {
+    std::fprintf(stderr, "umbra launch: singular: %s\n",
+                 report::SingularMessage(result.coincident, *result.singular_time_s).c_str());
+  }
   const std::string outcome = result.converged           ? "converged"
+                              : singular                 ? "singular"
                               : !stopped_because.empty() ? "stopped: " + stopped_because + ";"
                               : result.interrupted       ? "interrupted"
                                                          : "not converged";
   std::printf("%s: %s after %.1f s, H %.10g -> %.10g; wrote %s\n", scenario.name.c_str(),
               outcome.c_str(), result.time_s, result.h_initial, result.h_final, out.c_str());
-  return watchdog.Arm(result.converged ? report::kConverged : report::kNotConverged,
-                      std::chrono::seconds(20));
+  return watchdog.Arm(RunExitCode(result), std::chrono::seconds(20));
 }
 
 }  // namespace umbra::supervisor

@@ -71,11 +71,17 @@ int RunSupervise(const SuperviseOptions& o) {
       Supervise(scenario, start_version, monitor, run.get(), options, stop, {});
   const report::RunSummary summary = RunSummary(scenario, "supervise", result, {});
   if (run) WriteRunOutputs(*run, scenario, result, summary);
+  const bool singular = !result.coincident.empty();
+  if (singular) {
+    std::fprintf(stderr, "umbra supervise: singular: %s\n",
+                 report::SingularMessage(result.coincident, *result.singular_time_s).c_str());
+  }
   std::printf("%s: %s after %.1f s with %zu agents, H %.10g\n", scenario.name.c_str(),
-              result.converged ? "converged" : "not converged", result.time_s, result.agents.size(),
-              result.h_final);
-  return watchdog.Arm(result.converged ? report::kConverged : report::kNotConverged,
-                      std::chrono::seconds(20));
+              result.converged ? "converged"
+              : singular       ? "singular"
+                               : "not converged",
+              result.time_s, result.agents.size(), result.h_final);
+  return watchdog.Arm(RunExitCode(result), std::chrono::seconds(20));
 }
 
 namespace {

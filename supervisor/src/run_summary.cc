@@ -98,7 +98,11 @@ report::RunSummary RunSummary(const Scenario& scenario, const std::string& mode,
   for (const auto& [t_s, version] : result.missions) summary.missions->push_back({t_s, version});
   summary.scenario = scenario.name;
   summary.mode = mode;
-  summary.outcome = result.converged ? "converged" : "not_converged";
+  summary.outcome = result.converged             ? "converged"
+                    : !result.coincident.empty() ? "singular"
+                                                 : "not_converged";
+  summary.coincident = result.coincident;
+  summary.singular_time_s = result.singular_time_s;
   summary.converged = result.converged;
   summary.interrupted = result.interrupted;
   summary.time_s = result.time_s;

@@ -1,11 +1,13 @@
 #include "umbra/supervisor/supervision.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <optional>
 #include <thread>
 
 #include "umbra/core/path_exposure.h"
 #include "umbra/core/simulation.h"
+#include "umbra/report/exit_codes.h"
 
 namespace umbra::supervisor {
 namespace {
@@ -93,6 +95,31 @@ void TakeMission(MissionChange next, double t_s, TeamMonitor& monitor, report::R
 
 }  // namespace
 
+int RunExitCode(const SupervisionResult& result) {
+  if (result.converged) return report::kConverged;
+  return result.coincident.empty() ? report::kNotConverged : report::kSingular;
+}
+
+std::vector<std::pair<RobotId, RobotId>> CoincidentPointRobots(
+    const Scenario& scenario, const std::map<RobotId, Vec2>& poses) {
+  const double coincide_m = kCoincidentFraction * scenario.region.Diameter();
+  std::vector<std::pair<RobotId, Vec2>> points;
+  for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
+    const auto pose = poses.find(scenario.robots[i].id);
+    if (pose != poses.end() && scenario.RadiusOf(i) <= 0.0) points.emplace_back(*pose);
+  }
+  std::vector<std::pair<RobotId, RobotId>> met;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    for (std::size_t j = i + 1; j < points.size(); ++j) {
+      if ((points[i].second - points[j].second).norm() <= coincide_m)
+        met.emplace_back(std::min(points[i].first, points[j].first),
+                         std::max(points[i].first, points[j].first));
+    }
+  }
+  std::sort(met.begin(), met.end());
+  return met;
+}
+
 SupervisionResult Supervise(const Scenario& first_scenario, std::uint32_t first_version,
                             TeamMonitor& monitor, report::RunDirectory* run,
                             const SupervisionOptions& options, const std::atomic<bool>& stop,
@@ -132,6 +159,11 @@ SupervisionResult Supervise(const Scenario& first_scenario, std::uint32_t first_
     }
     result.agents = monitor.Agents();
     const std::map<RobotId, Vec2> poses = monitor.LatestPoses();
+    if (auto met = CoincidentPointRobots(scenario, poses); !met.empty()) {
+      result.coincident = std::move(met);
+      result.singular_time_s = result.time_s;
+      break;  // as simulate: a pile-up is reported, not run to max_time_s
+    }
     std::vector<Vec2> positions;
     LiveFrame frame;
     for (const auto& [id, x] :

@@ -133,6 +133,40 @@ TEST(Bodies, LaunchWithTenPercentLossOnAPileUpMissionNeverOverlapsAndAnEndIsAJoi
 // Where umbra simulate ends from `scenario` and from kNudges starts, each
 // robot moved by up to kNudge_m on each axis (a fixed seed), as distinct
 // configurations (apart by more than `same_m`).
+// The same mission with point robots: simulate stops it as singular, and so
+// must launch, naming the robots that met, instead of running to max_time_s.
+TEST(Bodies, LaunchOfPointRobotsThatMeetStopsAsSingularWithExit3AndNamesThem) {
+  Scenario points = PileUpMission();
+  points.hardware.cmd_loss = points.hardware.pose_loss = 0.0;
+  points.robot_radius_m = 0.0;
+  for (RobotSpec& robot : points.robots) robot.radius_m.reset();
+  const std::filesystem::path dir = TestDir("point-pile-up");
+  std::ofstream(dir / "mission.yaml") << ScenarioToYaml(points);
+  supervisor::ChildProcess launch(
+      {(BinDir() / "umbra").string(), "launch", (dir / "mission.yaml").string(), "--out",
+       (dir / "run").string(), "--domain", "192", "--quiet", "--profiles", ProfilesFile()},
+      dir / "launch.log");
+  const std::optional<int> status = launch.WaitFor(300s);
+  ASSERT_TRUE(status.has_value()) << "umbra launch did not finish";
+  EXPECT_EQ(*status, 3) << "see " << (dir / "launch.log");
+  nlohmann::json summary;
+  std::ifstream(dir / "run/summary.json") >> summary;
+  EXPECT_EQ(summary.value("outcome", ""), "singular");
+  ASSERT_TRUE(summary.contains("coincident") && !summary["coincident"].empty());
+  EXPECT_LT(summary.value("singular_time_s", 1e9), points.controller.max_time_s);
+  std::map<int, Vec2> final_m;
+  for (const auto& agent : summary["agents"])
+    final_m[agent["id"].get<int>()] = Vec2(agent["final"][0], agent["final"][1]);
+  std::string named;
+  for (const auto& [a, b] : Pairs(summary["coincident"])) {
+    ASSERT_TRUE(final_m.count(a) && final_m.count(b));
+    EXPECT_LE((final_m[a] - final_m[b]).norm(), 1e-4 * points.region.Diameter())
+        << "robots " << a << " and " << b << " are reported as met";
+    named += (named.empty() ? "robots " : ", ") + std::to_string(a) + " and " + std::to_string(b);
+  }
+  EXPECT_THAT(Slurp(dir / "launch.log"), ::testing::HasSubstr("singular: " + named + " met"));
+}
+
 constexpr int kNudges = 30;
 constexpr double kNudge_m = 0.01;
 

@@ -4,3 +4,4 @@ umbra_add_test(supervisor_fault_injector SOURCES fault_injector_test.cc LIBS umb
 target_include_directories(supervisor_fault_injector_test PRIVATE ${PROJECT_SOURCE_DIR}/supervisor/src)
 umbra_add_test(supervisor_silent_restart SOURCES silent_restart_test.cc LIBS umbra::supervisor)
 target_include_directories(supervisor_silent_restart_test PRIVATE ${PROJECT_SOURCE_DIR}/supervisor/src)
+umbra_add_test(supervisor_supervision SOURCES supervision_test.cc LIBS umbra::supervisor)

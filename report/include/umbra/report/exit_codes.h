@@ -12,7 +12,8 @@ enum ExitCode : int {
   kConverged = 0,     ///< the run converged (or the verb succeeded)
   kNotConverged = 1,  ///< no convergence within the time budget, or interrupted
   kBadInput = 2,      ///< bad flags, scenario, files or environment
-  kSingular = 3,      ///< point robots met on one point (`umbra simulate`; give them a radius)
+  kSingular =
+      3,  ///< point robots met on one point (simulate, launch, supervise; give them a radius)
 };
 
 /// Runs `body` (which returns an exit code) and stores its code in *exit_code;

@@ -44,7 +44,7 @@ struct MissionVersionRecord {
 struct RunSummary {
   std::string scenario;  ///< the mission's name
   std::string mode;      ///< "simulate", "launch" or "supervise"
-  /// "converged", "not_converged" or "singular" (simulate only).
+  /// "converged", "not_converged" or "singular".
   std::string outcome = "not_converged";
   bool converged = false;
   bool interrupted = false;
@@ -63,7 +63,7 @@ struct RunSummary {
   std::vector<std::pair<RobotId, RobotId>> contacts;  ///< bodies touching at the end
   std::vector<AgentRunSummary> agents;
   std::optional<std::vector<MissionVersionRecord>> missions;  ///< launch, supervise
-  /// simulate, outcome "singular": the pairs of point robots that met, and when.
+  /// Outcome "singular": the pairs of point robots that met, and when.
   std::vector<std::pair<RobotId, RobotId>> coincident;
   std::optional<double> singular_time_s;
   /// launch: how the run was set up and what happened around it (the wall-clock
@@ -73,5 +73,9 @@ struct RunSummary {
   /// The document summary.json holds.
   nlohmann::json ToJson() const;
 };
+
+/// Why a run of point robots stopped: "robots 2 and 7, 3 and 4 met on one
+/// point at t = 3.10 s (...); give the robots a body ..." (`t_s`: run clock).
+std::string SingularMessage(const std::vector<std::pair<RobotId, RobotId>>& pairs, double t_s);
 
 }  // namespace umbra::report

@@ -6,6 +6,7 @@
 #include <functional>
 #include <map>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "umbra/core/objective.h"
@@ -102,7 +103,26 @@ struct SupervisionResult {
   /// Every mission version the team ran, with the time it took effect.
   std::vector<std::pair<double, std::uint32_t>> missions;
   std::uint32_t final_version = 0;
+  /// Pairs of point robots (radius 0) whose poses met (CoincidentPointRobots):
+  /// the run stopped there (outcome "singular").
+  std::vector<std::pair<RobotId, RobotId>> coincident;
+  std::optional<double> singular_time_s;  ///< when they met (run clock), s
 };
+
+/// kConverged, kSingular (point robots met) or kNotConverged.
+int RunExitCode(const SupervisionResult& result);
+
+/// Point robots closer than this fraction of diameter(E) have met. Looser
+/// than simulate's 1e-9 (ActiveTolerance): the agents' steps shrink as two
+/// robots close in, so a pile-up nears one point without passing through it
+/// (random mission 5, 3 robots: 1.8e-9 of the diameter after 300 s).
+inline constexpr double kCoincidentFraction = 1e-6;
+
+/// The pairs of point robots of `scenario` whose `poses` lie within
+/// kCoincidentFraction·diameter(E) of each other (a pile-up: the paper's flow
+/// can bring robots together, Sec. VII), each pair (a, b) with a < b.
+std::vector<std::pair<RobotId, RobotId>> CoincidentPointRobots(
+    const Scenario& scenario, const std::map<RobotId, Vec2>& poses);
 
 /// Whether a team is converged: every live agent (fresh, alive, on the
 /// current mission) reports converged, and at least `expected` are live.
