@@ -37,8 +37,8 @@ TEST(CoincidentPointRobots, PointRobotsWithinAMillionthOfTheDiameterHaveMet) {
 
 TEST(CoincidentPointRobots, ARobotWithABodyOrWithoutAPoseNeverMeetsOne) {
   const Scenario scenario = FourRobots();
-  EXPECT_TRUE(CoincidentPointRobots(scenario, {{RobotId(1), Vec2(6, 6)}, {RobotId(4), Vec2(6, 6)}})
-                  .empty())
+  EXPECT_TRUE(
+      CoincidentPointRobots(scenario, {{RobotId(1), Vec2(6, 6)}, {RobotId(4), Vec2(6, 6)}}).empty())
       << "robot 4's body keeps contacts apart (the bridge counts overlaps)";
   EXPECT_TRUE(CoincidentPointRobots(scenario, {{RobotId(2), Vec2(6, 6)}}).empty());
 }
