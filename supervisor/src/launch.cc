@@ -238,11 +238,7 @@ int RunLaunch(const LaunchOptions& o) {
   if (!stopped_because.empty()) summary.launch["stopped_because"] = stopped_because;
   AddBridgeSeparations(logs, supervised_since_unix_s, events, summary);
   WriteRunOutputs(run, scenario, result, summary);
-  const bool singular = !result.coincident.empty();
-  if (singular) {
-    std::fprintf(stderr, "umbra launch: singular: %s\n",
-                 report::SingularMessage(result.coincident, *result.singular_time_s).c_str());
-  }
+  const bool singular = ReportSingular("launch", result);
   const std::string outcome = result.converged           ? "converged"
                               : singular                 ? "singular"
                               : !stopped_because.empty() ? "stopped: " + stopped_because + ";"

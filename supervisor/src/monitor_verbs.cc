@@ -71,11 +71,7 @@ int RunSupervise(const SuperviseOptions& o) {
       Supervise(scenario, start_version, monitor, run.get(), options, stop, {});
   const report::RunSummary summary = RunSummary(scenario, "supervise", result, {});
   if (run) WriteRunOutputs(*run, scenario, result, summary);
-  const bool singular = !result.coincident.empty();
-  if (singular) {
-    std::fprintf(stderr, "umbra supervise: singular: %s\n",
-                 report::SingularMessage(result.coincident, *result.singular_time_s).c_str());
-  }
+  const bool singular = ReportSingular("supervise", result);
   std::printf("%s: %s after %.1f s with %zu agents, H %.10g\n", scenario.name.c_str(),
               result.converged ? "converged"
               : singular       ? "singular"

@@ -8,6 +8,7 @@
 #include "umbra/core/path_exposure.h"
 #include "umbra/core/simulation.h"
 #include "umbra/report/exit_codes.h"
+#include "umbra/report/run_summary.h"
 
 namespace umbra::supervisor {
 namespace {
@@ -98,6 +99,14 @@ void TakeMission(MissionChange next, double t_s, TeamMonitor& monitor, report::R
 int RunExitCode(const SupervisionResult& result) {
   if (result.converged) return report::kConverged;
   return result.coincident.empty() ? report::kNotConverged : report::kSingular;
+}
+
+bool ReportSingular(const char* verb, const SupervisionResult& result) {
+  if (result.coincident.empty()) return false;
+  std::fprintf(
+      stderr, "umbra %s: singular: %s\n", verb,
+      report::SingularMessage(result.coincident, result.singular_time_s.value_or(0.0)).c_str());
+  return true;
 }
 
 std::vector<std::pair<RobotId, RobotId>> CoincidentPointRobots(

@@ -112,6 +112,10 @@ struct SupervisionResult {
 /// kConverged, kSingular (point robots met) or kNotConverged.
 int RunExitCode(const SupervisionResult& result);
 
+/// When point robots met: says so on stderr ("umbra VERB: singular: robots
+/// ... met ...") and returns true.
+bool ReportSingular(const char* verb, const SupervisionResult& result);
+
 /// Point robots closer than this fraction of diameter(E) have met. Looser
 /// than simulate's 1e-9 (ActiveTolerance): the agents' steps shrink as two
 /// robots close in, so a pile-up nears one point without passing through it
