@@ -177,12 +177,7 @@ struct Crew {
 };
 
 transport::ParticipantOptions Observer(int domain) {
-  transport::ParticipantOptions o;
-  o.domain_id = domain;
-  o.name = "test-observer";
-  o.profile = "umbra_local";
-  o.profiles_file = ProfilesFile();
-  return o;
+  return MonitorOptions(domain, "test-observer");
 }
 
 // An agent process that comes up but is never heard (seen at 100 agents: the

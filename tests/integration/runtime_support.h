@@ -125,10 +125,11 @@ inline std::vector<std::string> DdsArgs(int domain) {
 }
 
 /// A test monitor's participant on `domain`, loopback and shared memory only.
-inline transport::ParticipantOptions MonitorOptions(int domain) {
+inline transport::ParticipantOptions MonitorOptions(int domain,
+                                                    const std::string& name = "test-monitor") {
   transport::ParticipantOptions options;
   options.domain_id = domain;
-  options.name = "test-monitor";
+  options.name = name;
   options.profile = "umbra_local";
   options.profiles_file = ProfilesFile();
   return options;
