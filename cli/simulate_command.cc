@@ -66,15 +66,14 @@ int RunSimulate(const SimulateOptions& options) {
   run.WriteFileAtomically("figure.svg",
                           report::SimulationFigure(scenario, sim, record, options.shading_cells));
   report::WriteReplay(run, scenario);
-  run.WriteSummary(report::SimulationSummary(scenario, sim, record, wall_s(), g_interrupted != 0));
+  const report::RunSummary summary =
+      report::SimulationSummary(scenario, sim, record, wall_s(), g_interrupted != 0);
+  run.WriteSummary(summary);
   if (sim.singular()) {
-    std::vector<std::pair<RobotId, RobotId>> met;
-    for (const auto& [a, b] : sim.coincident_pairs())
-      met.emplace_back(scenario.robots[a].id, scenario.robots[b].id);
     std::fprintf(stderr, "umbra simulate: singular: %s\n",
-                 report::SingularMessage(met, sim.singular_time_s()).c_str());
+                 report::SingularMessage(summary.coincident, sim.singular_time_s()).c_str());
   }
-  const std::string outcome = report::SimulationOutcome(sim);
+  const std::string& outcome = summary.outcome;
   std::printf(
       "%s: %s after %d steps (%.2f s simulated, %.2f s wall), H %.10g -> %.10g, min separation "
       "%.4g m; "
