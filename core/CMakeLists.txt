@@ -8,6 +8,7 @@ target_link_libraries(umbra_core_cgal PRIVATE CGAL::CGAL Eigen3::Eigen)
 set_target_properties(umbra_core_cgal PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_library(umbra_core
+  src/batch_math.cc
   src/cell_integrals.cc
   src/check.cc
   src/owens_t.cc
@@ -38,3 +39,10 @@ target_link_libraries(umbra_core
   PUBLIC Eigen3::Eigen
   PRIVATE $<LINK_ONLY:CGAL::CGAL> Boost::headers yaml-cpp)
 set_target_properties(umbra_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# glibc's vector maths library for the integrals' exps (core/src/batch_exp.h).
+include(CheckLibraryExists)
+check_library_exists(mvec _ZGVbN2v_exp "" UMBRA_HAVE_LIBMVEC)
+if(UMBRA_HAVE_LIBMVEC AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  target_compile_definitions(umbra_core PRIVATE UMBRA_HAVE_LIBMVEC)
+  target_link_libraries(umbra_core PRIVATE mvec)
+endif()

@@ -1,10 +1,12 @@
 #include "umbra/core/cell_integrals.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
 #include <boost/math/quadrature/gauss.hpp>
 
+#include "batch_math.h"
 #include "owens_t.h"
 
 namespace umbra {
@@ -16,8 +18,6 @@ using internal::kInvTwoPi;
 constexpr double kNegligibleDistance = 9.0;
 // Edge lines closer than this to the mean carry a triangle of mass < 0.4·|h|.
 constexpr double kDegenerateDistance = 1e-15;
-// e^{-x} is below the smallest subnormal double beyond this.
-constexpr double kUnderflowExponent = 746.0;
 // Cells up to this many vertices are whitened on the stack.
 constexpr std::size_t kStackVertices = 32;
 
@@ -74,73 +74,85 @@ double AngleBetween(double h, double sa, double sb) {
   return std::atan2(h * (sb - sa), h * h + sa * sb);
 }
 
-// 1 - e^{-u/2}: expm1 only where it matters, and exactly 1 beyond u = 75
-// (e^{-37.5} is below half an ulp of 1).
-double PolarNumerator(double u) {
-  if (u > 75.0) return 1.0;
-  return u >= 1.0 ? 1.0 - std::exp(-0.5 * u) : -std::expm1(-0.5 * u);
-}
+// Scratch space for one polygon: on the stack for up to K elements.
+template <class T, std::size_t K>
+class Scratch {
+ public:
+  explicit Scratch(std::size_t size) {
+    if (size > K) heap_.resize(size);
+    data_ = size > K ? heap_.data() : stack_.data();
+  }
+  T& operator[](std::size_t i) { return data_[i]; }
+  T* data() { return data_; }
 
-// (h/2π)∫_{sa}^{sb} (1 - e^{-(h²+s²)/2})/(h²+s²) ds by an N-point Gauss–Legendre
-// rule: the triangle's mass in polar form, atan(sb/h)/2π - atan(sa/h)/2π -
-// T(h, sb/h) + T(h, sa/h) as one integral of an entire function, so no T and
-// no atan to cancel. The exps go first and the divisions after, in loops of
-// their own, so the divisions pipeline (and vectorise) instead of queueing
-// behind each call.
+ private:
+  std::array<T, K> stack_;
+  std::vector<T> heap_;
+  T* data_ = nullptr;
+};
+
+// A Gauss–Legendre rule on [-1, 1], node by node.
+struct GaussLegendreRule {
+  std::size_t size = 0;
+  const double* nodes = nullptr;
+  const double* weights = nullptr;
+};
+
+// Boost stores the nodes ≥ 0 only (the centre first when N is odd).
 template <int N>
-double GaussLegendreTriangleMass(double h, double sa, double sb) {
-  using Rule = boost::math::quadrature::gauss<double, N>;
-  const auto& nodes = Rule::abscissa();  // ≥ 0; the centre first when N is odd
-  const auto& weights = Rule::weights();
-  constexpr std::size_t kPairs = N / 2;
-  constexpr std::size_t kCentreNodes = N % 2;
-  const double centre = 0.5 * (sa + sb);
-  const double half = 0.5 * (sb - sa);
-  const double h2 = h * h;
-  std::array<double, kPairs> u_left, u_right, numerator_left, numerator_right;
-  for (std::size_t i = 0; i < kPairs; ++i) {
-    const double offset = half * nodes[i + kCentreNodes];
-    u_left[i] = h2 + (centre - offset) * (centre - offset);
-    u_right[i] = h2 + (centre + offset) * (centre + offset);
-  }
-  for (std::size_t i = 0; i < kPairs; ++i) {
-    numerator_left[i] = PolarNumerator(u_left[i]);
-    numerator_right[i] = PolarNumerator(u_right[i]);
-  }
-  double sum = 0.0;
-  if constexpr (kCentreNodes == 1) {
-    const double u_centre = h2 + centre * centre;
-    sum = weights[0] * PolarNumerator(u_centre) / u_centre;
-  }
-  for (std::size_t i = 0; i < kPairs; ++i) {
-    sum += weights[i + kCentreNodes] *
-           (numerator_left[i] / u_left[i] + numerator_right[i] / u_right[i]);
-  }
-  return sum * half * h * kInvTwoPi;
+GaussLegendreRule FullRule() {
+  struct Table {
+    std::array<double, N> nodes{};
+    std::array<double, N> weights{};
+  };
+  static const Table table = [] {
+    using Rule = boost::math::quadrature::gauss<double, N>;
+    Table t;
+    std::size_t k = 0;
+    for (std::size_t i = N % 2; i < Rule::abscissa().size(); ++i) {
+      for (const double sign : {-1.0, 1.0}) {
+        t.nodes[k] = sign * Rule::abscissa()[i];
+        t.weights[k++] = Rule::weights()[i];
+      }
+    }
+    if constexpr (N % 2 == 1) t.weights[k] = Rule::weights()[0];  // node 0
+    return t;
+  }();
+  return {N, table.nodes.data(), table.weights.data()};
 }
 
-// Edge lengths (whitened) up to which the 7-, 10-, 12-, 14- and 20-point rules
-// keep the triangle's mass within 1e-16 of Owen's T in long double, for any
-// position along the line (5 000–20 000 random edges per length; the cell test
-// checks whole triangles to 1e-15). Lines 5σ or more from the mean allow longer
-// edges: the integrand only varies fast where e^{-(h²+s²)/2} is not negligible.
-// Longer edges go to Owen's T, since the rules grow.
-constexpr double kNearLineLengths[5] = {1.0, 2.0, 3.0, 4.5, 5.0};
+// The 7-, 10-, 12-, 14- and 20-point rules, and the whitened edge lengths up
+// to which each keeps the triangle's mass within 1e-16 of Owen's T in long
+// double, for any position along the line (5 000–20 000 random edges per
+// length; the cell test checks whole triangles to 1e-15). Lines 5σ or more
+// from the mean allow longer edges: the integrand only varies fast where
+// e^{-(h²+s²)/2} is not negligible. Longer edges go to Owen's T, since the
+// rules grow.
+constexpr std::size_t kRuleCount = 5;
+const std::array<GaussLegendreRule, kRuleCount>& Rules() {
+  static const std::array<GaussLegendreRule, kRuleCount> rules = {
+      FullRule<7>(), FullRule<10>(), FullRule<12>(), FullRule<14>(), FullRule<20>()};
+  return rules;
+}
+constexpr std::size_t kMaxRuleSize = 20;
+constexpr double kNearLineLengths[kRuleCount] = {1.0, 2.0, 3.0, 4.5, 5.0};
 constexpr double kFarLine = 5.0;
-constexpr double kFarLineLengths[5] = {1.0, 3.0, 4.5, 6.0, 8.0};
+constexpr double kFarLineLengths[kRuleCount] = {1.0, 3.0, 4.5, 6.0, 8.0};
 
-// Signed mass of the triangle (0, a, b) whose edge line is h > 0 from the mean.
-// exp_half_h2 = e^{-h²/2}.
-double EdgeTriangleMass(double h_distance, double exp_half_h2, double sa, const NormalValues& at_a,
-                        double sb, const NormalValues& at_b) {
-  const double length = sb - sa;
+// The rule for an edge of whitened length `length` on a line h_distance > 0
+// from the mean, or nullptr for Owen's T.
+const GaussLegendreRule* RuleFor(double h_distance, double length) {
   const double* limits = h_distance >= kFarLine ? kFarLineLengths : kNearLineLengths;
-  if (length <= limits[0]) return GaussLegendreTriangleMass<7>(h_distance, sa, sb);
-  if (length <= limits[1]) return GaussLegendreTriangleMass<10>(h_distance, sa, sb);
-  if (length <= limits[2]) return GaussLegendreTriangleMass<12>(h_distance, sa, sb);
-  if (length <= limits[3]) return GaussLegendreTriangleMass<14>(h_distance, sa, sb);
-  if (length <= limits[4]) return GaussLegendreTriangleMass<20>(h_distance, sa, sb);
-  const NormalValues h = NormalValues::At(h_distance, exp_half_h2);
+  for (std::size_t r = 0; r < kRuleCount; ++r) {
+    if (length <= limits[r]) return &Rules()[r];
+  }
+  return nullptr;
+}
+
+// Signed mass of the triangle (0, a, b) whose edge line is h > 0 from the mean,
+// by two Owen's T (for edges too long for the rules).
+double OwensTriangleMass(const NormalValues& h, double sa, const NormalValues& at_a, double sb,
+                         const NormalValues& at_b) {
   const internal::RightTriangleMass to_a = SignedRightTriangleMass(h, sa, at_a);
   const internal::RightTriangleMass to_b = SignedRightTriangleMass(h, sb, at_b);
   double angle = 0.0;
@@ -154,6 +166,53 @@ double EdgeTriangleMass(double h_distance, double exp_half_h2, double sa, const 
   return angle * kInvTwoPi + (to_b.rest - to_a.rest);
 }
 
+// One edge of the whitened polygon, from vertex a to vertex b.
+struct EdgeFrame {
+  Vec2 t;       // unit direction
+  Vec2 normal;  // outward unit normal
+  double h;     // signed distance of the line from the mean, > 0 when inside
+  double sa;    // position of a along t, from the foot of the perpendicular
+  double sb;
+  const GaussLegendreRule* rule = nullptr;  // for the triangle's mass, if any
+  std::size_t first_node = 0;               // of the rule, in the polygon's node list
+};
+
+// The triangles' masses, (h/2π)∫_{sa}^{sb} (1 - e^{-(h²+s²)/2})/(h²+s²) ds per
+// edge with a rule: the triangle in polar form, atan(sb/h)/2π - atan(sa/h)/2π -
+// T(h, sb/h) + T(h, sa/h) as one integral of an entire function, so no T and no
+// atan to cancel. The nodes of every edge go to one BatchExp; 1 - e^{-u/2}
+// takes expm1 below u = 1, where the difference would lose digits.
+void RuleMasses(EdgeFrame* edges, std::size_t n, std::size_t node_count, double* masses) {
+  Scratch<double, kStackVertices * kMaxRuleSize> u(node_count), e(node_count);
+  for (std::size_t k = 0; k < n; ++k) {
+    const EdgeFrame& edge = edges[k];
+    if (edge.rule == nullptr) continue;
+    const double centre = 0.5 * (edge.sa + edge.sb);
+    const double half = 0.5 * (edge.sb - edge.sa);
+    for (std::size_t i = 0; i < edge.rule->size; ++i) {
+      const double s = centre + half * edge.rule->nodes[i];
+      u[edge.first_node + i] = edge.h * edge.h + s * s;
+    }
+  }
+  for (std::size_t i = 0; i < node_count; ++i) {
+    e[i] = std::max(-0.5 * u[i], internal::kBatchExpMin);
+  }
+  internal::BatchExp(e.data(), e.data(), node_count);
+  for (std::size_t i = 0; i < node_count; ++i) {
+    e[i] = (u[i] < 1.0 ? -std::expm1(-0.5 * u[i]) : 1.0 - e[i]) / u[i];
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    const EdgeFrame& edge = edges[k];
+    if (edge.rule == nullptr) continue;
+    double sum = 0.0;
+    for (std::size_t i = 0; i < edge.rule->size; ++i) {
+      sum += edge.rule->weights[i] * e[edge.first_node + i];
+    }
+    masses[k] =
+        std::copysign(sum * 0.5 * (edge.sb - edge.sa) * std::abs(edge.h) * kInvTwoPi, edge.h);
+  }
+}
+
 // Moments of the standard bivariate normal over a counter-clockwise polygon.
 struct StandardMoments {
   double m0 = 0.0;                               // ∫ φ
@@ -161,62 +220,100 @@ struct StandardMoments {
   Eigen::Matrix2d m2 = Eigen::Matrix2d::Zero();  // ∫ z zᵀ φ
 };
 
-// Mass: a signed fan of triangles from the origin, each split at the foot of
-// the perpendicular into two right triangles (Owen's T).
+// The exps and erfcs of a polygon, each family in one batch.
+struct PolygonValues {
+  explicit PolygonValues(std::size_t n) : exps(2 * n), erfcs(2 * n) {}
+  Scratch<double, 2 * kStackVertices> exps;   // e^{-|z_k|²/2}, then e^{-h_k²/2}
+  Scratch<double, 2 * kStackVertices> erfcs;  // erfc(|sa|/√2), erfc(|sb|/√2) per edge
+};
+
+// Frames of every edge, the polygon's exps and erfcs, and the rules' nodes.
+std::size_t PrepareEdges(const Vec2* z, std::size_t n, EdgeFrame* edges, PolygonValues& values) {
+  std::size_t node_count = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec2& a = z[k];
+    const Vec2& b = z[(k + 1) % n];
+    EdgeFrame& edge = edges[k];
+    edge.t = (b - a).normalized();
+    edge.normal = Vec2(edge.t.y(), -edge.t.x());
+    edge.h = edge.normal.dot(a);
+    edge.sa = edge.t.dot(a);
+    edge.sb = edge.t.dot(b);
+    const double abs_h = std::abs(edge.h);
+    const bool near = abs_h <= kNegligibleDistance;
+    if (near && abs_h >= kDegenerateDistance) edge.rule = RuleFor(abs_h, edge.sb - edge.sa);
+    if (edge.rule != nullptr) {
+      edge.first_node = node_count;
+      node_count += edge.rule->size;
+    }
+    values.exps[k] = std::max(-0.5 * a.squaredNorm(), internal::kBatchExpMin);
+    values.exps[n + k] = std::max(-0.5 * edge.h * edge.h, internal::kBatchExpMin);
+    const double x_a = near ? std::abs(edge.sa) * internal::kInvSqrt2 : 0.0;
+    const double x_b = near ? std::abs(edge.sb) * internal::kInvSqrt2 : 0.0;
+    values.erfcs[2 * k] = std::min(x_a, internal::kBatchErfcMax);
+    values.erfcs[2 * k + 1] = std::min(x_b, internal::kBatchErfcMax);
+  }
+  internal::BatchExp(values.exps.data(), values.exps.data(), 2 * n);
+  internal::BatchErfc(values.erfcs.data(), values.erfcs.data(), 2 * n);
+  // Far vertices underflow to 0.
+  for (std::size_t k = 0; k < n; ++k) {
+    if (0.5 * z[k].squaredNorm() > -internal::kBatchExpMin) values.exps[k] = 0.0;
+  }
+  return node_count;
+}
+
+// Mass: a signed fan of triangles from the origin, one per edge.
 // Moments: z φ = -∇φ and z_a z_b φ = δ_ab φ - ∂_b(z_a φ), so by the divergence
 // theorem m1 = -∮ φ n ds and m2 = m0·I - ∮ φ z nᵀ ds, edge by edge in closed form.
 StandardMoments IntegrateStandard(const Vec2* z, std::size_t n) {
   StandardMoments out;
-  std::array<double, kStackVertices> heap_free;
-  std::vector<double> overflow;
-  double* exp_half_r2 = heap_free.data();
-  if (n > kStackVertices) {
-    overflow.resize(n);
-    exp_half_r2 = overflow.data();
-  }
-  // Far vertices underflow to 0; glibc's underflow path is slow, so skip it.
-  for (std::size_t k = 0; k < n; ++k) {
-    const double half_r2 = 0.5 * z[k].squaredNorm();
-    exp_half_r2[k] = half_r2 > kUnderflowExponent ? 0.0 : std::exp(-half_r2);
-  }
+  Scratch<EdgeFrame, kStackVertices> edges(n);
+  Scratch<double, kStackVertices> rule_masses(n);
+  PolygonValues values(n);
+  const std::size_t node_count = PrepareEdges(z, n, edges.data(), values);
+  RuleMasses(edges.data(), n, node_count, rule_masses.data());
 
   Eigen::Matrix2d boundary = Eigen::Matrix2d::Zero();  // ∮ φ z nᵀ ds
   for (std::size_t k = 0; k < n; ++k) {
-    const Vec2& a = z[k];
-    const Vec2& b = z[(k + 1) % n];
-    const Vec2 t = (b - a).normalized();
-    const Vec2 normal(t.y(), -t.x());  // outward
-    const double h = normal.dot(a);    // > 0 when the origin is on the inner side
+    const EdgeFrame& edge = edges[k];
+    const double h = edge.h;
     const double abs_h = std::abs(h);
-    const double sa = t.dot(a);
-    const double sb = t.dot(b);
+    const double sa = edge.sa;
+    const double sb = edge.sb;
     if (abs_h > kNegligibleDistance) {
       // The edge and its triangle sit in the far tail; only the angle survives.
       out.m0 += std::copysign(AngleBetween(abs_h, sa, sb), h) * kInvTwoPi;
       continue;
     }
     // |a|² = h² + sa², so e^{-sa²/2} = e^{-|a|²/2} / e^{-h²/2} (e^{-h²/2} ≥ e^{-40.5}).
-    const double exp_half_h2 = std::exp(-0.5 * h * h);
-    const double exp_half_a2 = exp_half_r2[k];
-    const double exp_half_b2 = exp_half_r2[(k + 1) % n];
-    const NormalValues at_a = NormalValues::At(std::abs(sa), exp_half_a2 / exp_half_h2);
-    const NormalValues at_b = NormalValues::At(std::abs(sb), exp_half_b2 / exp_half_h2);
-    if (abs_h >= kDegenerateDistance) {
-      out.m0 += std::copysign(EdgeTriangleMass(abs_h, exp_half_h2, sa, at_a, sb, at_b), h);
+    const double exp_half_h2 = values.exps[n + k];
+    const double exp_half_a2 = values.exps[k];
+    const double exp_half_b2 = values.exps[(k + 1) % n];
+    const NormalValues at_a =
+        NormalValues::At(std::abs(sa), exp_half_a2 / exp_half_h2, values.erfcs[2 * k]);
+    const NormalValues at_b =
+        NormalValues::At(std::abs(sb), exp_half_b2 / exp_half_h2, values.erfcs[2 * k + 1]);
+    if (edge.rule != nullptr) {
+      out.m0 += rule_masses[k];
+    } else if (abs_h >= kDegenerateDistance) {
+      const NormalValues at_h = NormalValues::At(abs_h, exp_half_h2);
+      out.m0 += std::copysign(OwensTriangleMass(at_h, sa, at_a, sb, at_b), h);
     }
     const double line_mass = exp_half_h2 * kInvSqrtTwoPi * NormalInterval(sa, at_a, sb, at_b);
     // (e^{-|a|²/2} - e^{-|b|²/2})/2π. Where the gap d = (|b|² - |a|²)/2 is small
     // the two cancel, so factor on the larger exponential with expm1(d): short
     // edges near the mean keep their digits, and a far endpoint cannot overflow
     // expm1 (0·inf = NaN). Beyond |d| = 1/2 the plain difference loses < 2 bits.
+    const Vec2& a = z[k];
+    const Vec2& b = z[(k + 1) % n];
     const double gap = 0.5 * (b - a).dot(b + a);
     double exp_difference = exp_half_a2 - exp_half_b2;
     if (std::abs(gap) < 0.5) {
       exp_difference = gap >= 0.0 ? -exp_half_a2 * std::expm1(-gap) : exp_half_b2 * std::expm1(gap);
     }
     const double line_first = kInvTwoPi * exp_difference;
-    out.m1 -= line_mass * normal;
-    boundary += (h * line_mass * normal + line_first * t) * normal.transpose();
+    out.m1 -= line_mass * edge.normal;
+    boundary += (h * line_mass * edge.normal + line_first * edge.t) * edge.normal.transpose();
   }
   out.m2 = out.m0 * Eigen::Matrix2d::Identity() - 0.5 * (boundary + boundary.transpose());
   return out;

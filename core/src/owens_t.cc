@@ -198,15 +198,19 @@ double ReflectionTerm(const NormalValues& h, const NormalValues& ah) {
 NormalValues NormalValues::At(double x) { return At(x, std::exp(-0.5 * x * x)); }
 
 NormalValues NormalValues::At(double x, double exp_half_x2) {
+  return At(x, exp_half_x2, x < kErfBelow ? 0.0 : std::erfc(x * kInvSqrt2));
+}
+
+NormalValues NormalValues::At(double x, double exp_half_x2, double erfc_x_over_sqrt2) {
   NormalValues v;
   v.x = x;
   v.exp_half_x2 = exp_half_x2;
   // Each from the other where the other is at least 0.19: no digits lost.
-  if (x < 0.5) {
+  if (x < kErfBelow) {
     v.central = 0.5 * std::erf(x * kInvSqrt2);
     v.upper = 0.5 - v.central;
   } else {
-    v.upper = 0.5 * std::erfc(x * kInvSqrt2);
+    v.upper = 0.5 * erfc_x_over_sqrt2;
     v.central = 0.5 - v.upper;
   }
   return v;

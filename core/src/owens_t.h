@@ -22,6 +22,10 @@ struct NormalValues {
   static NormalValues At(double x);
   /// The same with e^{-x²/2} known: one erf or erfc.
   static NormalValues At(double x, double exp_half_x2);
+  /// The same with erfc(x/√2) known too, for x ≥ kErfBelow; below, one erf.
+  static NormalValues At(double x, double exp_half_x2, double erfc_x_over_sqrt2);
+  /// Below this x, Φ(x) - 1/2 comes from erf and 1 - Φ(x) from it.
+  static constexpr double kErfBelow = 0.5;
 };
 
 /// Owen's T(h, a) = (1/2π) ∫_0^a exp(-h²(1+x²)/2) / (1+x²) dx for any h and a,

@@ -23,3 +23,6 @@ umbra_add_test(neighbourhood LIBS umbra::core)
 # Owen's T is internal to the core (core/src/owens_t.h).
 umbra_add_test(owens_t LIBS umbra::core Boost::headers)
 target_include_directories(owens_t_test PRIVATE $<TARGET_PROPERTY:umbra_core,SOURCE_DIR>/src)
+# The vector exp and erfc are internal to the core (core/src/batch_math.h).
+umbra_add_test(batch_math LIBS umbra::core)
+target_include_directories(batch_math_test PRIVATE $<TARGET_PROPERTY:umbra_core,SOURCE_DIR>/src)
