@@ -230,6 +230,7 @@ struct PolygonValues {
 // Frames of every edge, the polygon's exps and erfcs, and the rules' nodes.
 std::size_t PrepareEdges(const Vec2* z, std::size_t n, EdgeFrame* edges, PolygonValues& values) {
   std::size_t node_count = 0;
+  bool any_near = false;
   for (std::size_t k = 0; k < n; ++k) {
     const Vec2& a = z[k];
     const Vec2& b = z[(k + 1) % n];
@@ -241,6 +242,7 @@ std::size_t PrepareEdges(const Vec2* z, std::size_t n, EdgeFrame* edges, Polygon
     edge.sb = edge.t.dot(b);
     const double abs_h = std::abs(edge.h);
     const bool near = abs_h <= kNegligibleDistance;
+    any_near = any_near || near;
     if (near && abs_h >= kDegenerateDistance) edge.rule = RuleFor(abs_h, edge.sb - edge.sa);
     if (edge.rule != nullptr) {
       edge.first_node = node_count;
@@ -253,6 +255,8 @@ std::size_t PrepareEdges(const Vec2* z, std::size_t n, EdgeFrame* edges, Polygon
     values.erfcs[2 * k] = std::min(x_a, internal::kBatchErfcMax);
     values.erfcs[2 * k + 1] = std::min(x_b, internal::kBatchErfcMax);
   }
+  // Far edges need only their angle: a cell in the far tail needs no exp.
+  if (!any_near) return 0;
   internal::BatchExp(values.exps.data(), values.exps.data(), 2 * n);
   internal::BatchErfc(values.erfcs.data(), values.erfcs.data(), 2 * n);
   // Far vertices underflow to 0.
