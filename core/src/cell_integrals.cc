@@ -8,6 +8,7 @@
 
 #include "batch_math.h"
 #include "owens_t.h"
+#include "scratch.h"
 
 namespace umbra {
 namespace {
@@ -22,6 +23,7 @@ constexpr double kDegenerateDistance = 1e-15;
 constexpr std::size_t kStackVertices = 32;
 
 using internal::NormalValues;
+using internal::Scratch;
 
 // Φ(b) - Φ(a) for a <= b, using the tail on the side where it is small so
 // that far-out edges keep their relative accuracy.
@@ -74,23 +76,6 @@ double AngleBetween(double h, double sa, double sb) {
   return std::atan2(h * (sb - sa), h * h + sa * sb);
 }
 
-// Scratch space for one polygon: on the stack for up to K elements.
-template <class T, std::size_t K>
-class Scratch {
- public:
-  explicit Scratch(std::size_t size) {
-    if (size > K) heap_.resize(size);
-    data_ = size > K ? heap_.data() : stack_.data();
-  }
-  T& operator[](std::size_t i) { return data_[i]; }
-  T* data() { return data_; }
-
- private:
-  std::array<T, K> stack_;
-  std::vector<T> heap_;
-  T* data_ = nullptr;
-};
-
 // A Gauss–Legendre rule on [-1, 1], node by node.
 struct GaussLegendreRule {
   std::size_t size = 0;
@@ -141,10 +126,11 @@ constexpr double kFarLineLengths[kRuleCount] = {1.0, 3.0, 4.5, 6.0, 8.0};
 
 // The rule for an edge of whitened length `length` on a line h_distance > 0
 // from the mean, or nullptr for Owen's T.
-const GaussLegendreRule* RuleFor(double h_distance, double length) {
+const GaussLegendreRule* RuleFor(const std::array<GaussLegendreRule, kRuleCount>& rules,
+                                 double h_distance, double length) {
   const double* limits = h_distance >= kFarLine ? kFarLineLengths : kNearLineLengths;
   for (std::size_t r = 0; r < kRuleCount; ++r) {
-    if (length <= limits[r]) return &Rules()[r];
+    if (length <= limits[r]) return &rules[r];
   }
   return nullptr;
 }
@@ -229,6 +215,7 @@ struct PolygonValues {
 
 // Frames of every edge, the polygon's exps and erfcs, and the rules' nodes.
 std::size_t PrepareEdges(const Vec2* z, std::size_t n, EdgeFrame* edges, PolygonValues& values) {
+  const std::array<GaussLegendreRule, kRuleCount>& rules = Rules();
   std::size_t node_count = 0;
   bool any_near = false;
   for (std::size_t k = 0; k < n; ++k) {
@@ -243,7 +230,7 @@ std::size_t PrepareEdges(const Vec2* z, std::size_t n, EdgeFrame* edges, Polygon
     const double abs_h = std::abs(edge.h);
     const bool near = abs_h <= kNegligibleDistance;
     any_near = any_near || near;
-    if (near && abs_h >= kDegenerateDistance) edge.rule = RuleFor(abs_h, edge.sb - edge.sa);
+    if (near && abs_h >= kDegenerateDistance) edge.rule = RuleFor(rules, abs_h, edge.sb - edge.sa);
     if (edge.rule != nullptr) {
       edge.first_node = node_count;
       node_count += edge.rule->size;

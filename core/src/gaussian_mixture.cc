@@ -1,10 +1,13 @@
 #include "umbra/core/gaussian_mixture.h"
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
+#include "batch_math.h"
+#include "scratch.h"
 #include "umbra/core/check.h"
 
 namespace umbra {
@@ -13,6 +16,8 @@ namespace {
 // Whitened distance beyond which the standard normal's tail mass, and the
 // moments it carries, fall below 1e-18 (Q(9) ≈ 1.1e-19).
 constexpr double kCutoffSigmas = 9.0;
+// Mixtures up to this many components are evaluated on the stack.
+constexpr std::size_t kStackComponents = 64;
 
 }  // namespace
 
@@ -83,35 +88,33 @@ PreparedMixture PreparedMixture::From(const GaussianMixture& mixture) {
   return prepared;
 }
 
-namespace {
+double PreparedMixture::Value(const Vec2& q) const { return At(q).value; }
 
-// N(q; μ, Σ) of a whitened component, and Σ⁻¹(q - μ).
-double ComponentDensity(const WhitenedGaussian& g, const Vec2& q, Vec2* precision_offset) {
-  const Vec2 z = g.whiten * (q - g.mean);
-  if (precision_offset) *precision_offset = g.whiten.transpose() * z;
-  const double half_r2 = 0.5 * z.squaredNorm();
-  // Beyond e^{-746} the density is 0 in double; glibc's underflow path is slow.
-  if (half_r2 > 746.0) return 0.0;
-  const double det_l = g.chol_lower(0, 0) * g.chol_lower(1, 1);
-  return std::exp(-half_r2) / (2.0 * M_PI * det_l);
-}
+Vec2 PreparedMixture::Gradient(const Vec2& q) const { return At(q).gradient; }
 
-}  // namespace
-
-double PreparedMixture::Value(const Vec2& q) const {
-  double value = floor;
-  for (const WhitenedGaussian& g : components) value += g.weight * ComponentDensity(g, q, nullptr);
-  return value;
-}
-
-Vec2 PreparedMixture::Gradient(const Vec2& q) const {
-  Vec2 gradient = Vec2::Zero();
-  for (const WhitenedGaussian& g : components) {
-    Vec2 precision_offset;
-    const double density = ComponentDensity(g, q, &precision_offset);
-    gradient -= g.weight * density * precision_offset;
+PreparedMixture::ValueAndGradient PreparedMixture::At(const Vec2& q) const {
+  // Every component's exp in one BatchExp. Beyond e^{-708} a density counts
+  // as 0 (BatchExp's range; it is below 1e-307 of the component's peak).
+  const std::size_t m = components.size();
+  internal::Scratch<Vec2, kStackComponents> whitened(m);
+  internal::Scratch<double, kStackComponents> exps(m);
+  for (std::size_t j = 0; j < m; ++j) {
+    const WhitenedGaussian& g = components[j];
+    whitened[j] = g.whiten * (q - g.mean);
+    exps[j] = std::max(-0.5 * whitened[j].squaredNorm(), internal::kBatchExpMin);
   }
-  return gradient;
+  internal::BatchExp(exps.data(), exps.data(), m);
+  ValueAndGradient out;
+  out.value = floor;
+  for (std::size_t j = 0; j < m; ++j) {
+    const WhitenedGaussian& g = components[j];
+    if (0.5 * whitened[j].squaredNorm() > -internal::kBatchExpMin) continue;
+    const double det_l = g.chol_lower(0, 0) * g.chol_lower(1, 1);
+    const double weighted = g.weight * exps[j] / (2.0 * M_PI * det_l);
+    out.value += weighted;
+    out.gradient -= weighted * (g.whiten.transpose() * whitened[j]);
+  }
+  return out;
 }
 
 }  // namespace umbra

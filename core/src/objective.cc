@@ -23,8 +23,9 @@ AgentTerms EvaluateAgent(const CoverageProblem& problem, const Vec2& x, ConvexPo
   const Vec2 pull = terms.interest.first_moment - terms.interest.mass * x;
   const Vec2 push = terms.avoid.first_moment - terms.avoid.mass * x;
   terms.gradient = 2.0 * problem.k1 * pull - 2.0 * problem.k2 * push;
-  terms.point_exposure = problem.avoid.Value(x);
-  terms.point_exposure_gradient = problem.avoid.Gradient(x);
+  const PreparedMixture::ValueAndGradient exposure_at_x = problem.avoid.At(x);
+  terms.point_exposure = exposure_at_x.value;
+  terms.point_exposure_gradient = exposure_at_x.gradient;
   // Eq. 8 and 9 stay the paper's: the k3 term enters only the controller's gradient.
   const Vec2 paper_gradient = terms.gradient;
   if (problem.k3 > 0.0) terms.gradient -= problem.k3 * terms.point_exposure_gradient;

@@ -294,6 +294,29 @@ TEST(CellIntegrals, TriangleOnTheMeanMatchesOwensTInLongDouble) {
   RecordProperty("worst_absolute_error", text.str());
 }
 
+// Cells of more than 32 vertices take the heap path: a 48-gon's integrals
+// are the sums of its two halves' (25 vertices each, on the stack).
+TEST(CellIntegrals, ALargePolygonIsTheSumOfItsHalves) {
+  std::vector<Vec2> ring;
+  for (int k = 0; k < 48; ++k) {
+    const double angle = 2.0 * M_PI * k / 48;
+    ring.emplace_back(3.0 * std::cos(angle), 2.0 * std::sin(angle));
+  }
+  std::vector<Vec2> upper(ring.begin(), ring.begin() + 25), lower(ring.begin() + 24, ring.end());
+  lower.push_back(ring[0]);
+  Eigen::Matrix2d covariance;
+  covariance << 1.2, 0.3, 0.3, 0.7;
+  const WhitenedGaussian g = Prepare(Vec2(0.4, -0.2), covariance, 2.0);
+  const Vec2 p(0.1, 0.3);
+  const CellIntegrals whole = IntegrateGaussian(ConvexPolygon::FromVertices(ring), g, p);
+  CellIntegrals halves = IntegrateGaussian(ConvexPolygon::FromVertices(upper), g, p);
+  halves += IntegrateGaussian(ConvexPolygon::FromVertices(lower), g, p);
+  ASSERT_GT(whole.mass, 1.0);
+  EXPECT_NEAR(whole.mass, halves.mass, 1e-14);
+  EXPECT_NEAR((whole.first_moment - halves.first_moment).norm(), 0.0, 1e-14);
+  EXPECT_NEAR(whole.second_moment, halves.second_moment, 1e-13);
+}
+
 TEST(CellIntegrals, AreZeroForAnEmptyCell) {
   GaussianMixture mixture{0.5, {{Vec2(0.1, 0.2), Eigen::Matrix2d::Identity(), 2.0}}};
   const PreparedMixture prepared = PreparedMixture::From(mixture);

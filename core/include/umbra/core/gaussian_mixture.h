@@ -53,6 +53,13 @@ struct PreparedMixture {
   double Value(const Vec2& q) const;
   /// ∇φ(q) = -Σ_j w_j N_j(q) Σ_j⁻¹(q - μ_j), density units per metre.
   Vec2 Gradient(const Vec2& q) const;
+
+  /// Both at once, from one exp per component.
+  struct ValueAndGradient {
+    double value = 0.0;
+    Vec2 gradient = Vec2::Zero();
+  };
+  ValueAndGradient At(const Vec2& q) const;
 };
 
 }  // namespace umbra
