@@ -61,6 +61,12 @@ std::vector<Row> BuildRows(const ConvexPolygon& region, std::span<const ClusterM
   return rows;
 }
 
+// A row this close is a contact of the joint problem (a pair beyond the
+// standoff), m.
+double TouchingDistance(const Row& row, const ClusterOptions& options) {
+  return options.contact_tolerance_m + (row.b >= 0 ? options.standoff_m : 0.0);
+}
+
 // a_r·Δ for the stacked displacements.
 double RowDot(const Row& row, const std::vector<Vec2>& delta) {
   double value = row.normal.dot(delta[row.a]);
@@ -145,13 +151,20 @@ ClusterStep SolveClusterStep(const ConvexPolygon& region, std::span<const Cluste
 
   // Δ = M⁻¹(g - Aᵀν); d_i = M_iΔ_i = g_i - (Aᵀν)_i.
   std::vector<Vec2> push(m.size(), Vec2::Zero());
+  // The part of it from constraints not yet within touching distance: a pair
+  // closing under its closing-rate bound, an edge the step has not reached.
+  std::vector<Vec2> loose_push(m.size(), Vec2::Zero());
   std::vector<double> pressed(m.size(), 0.0);  // Σ ν over the member's rows
   for (Eigen::Index r = 0; r < n; ++r) {
-    push[rows[r].a] += dual.nu(r) * rows[r].normal;
-    pressed[rows[r].a] += dual.nu(r);
-    if (rows[r].b >= 0) {
-      push[rows[r].b] -= dual.nu(r) * rows[r].normal;
-      pressed[rows[r].b] += dual.nu(r);
+    const Row& row = rows[r];
+    const bool loose = row.gap_m > TouchingDistance(row, options);
+    push[row.a] += dual.nu(r) * row.normal;
+    if (loose) loose_push[row.a] += dual.nu(r) * row.normal;
+    pressed[row.a] += dual.nu(r);
+    if (row.b >= 0) {
+      push[row.b] -= dual.nu(r) * row.normal;
+      if (loose) loose_push[row.b] -= dual.nu(r) * row.normal;
+      pressed[row.b] += dual.nu(r);
     }
   }
   std::vector<Vec2> delta(m.size());
@@ -164,8 +177,11 @@ ClusterStep SolveClusterStep(const ConvexPolygon& region, std::span<const Cluste
     // is weighed against 1e-5 of the cluster's largest s (as joint_kkt.h
     // does), not divided by its own vanishing s_i. A d_i at the round-off of
     // the pushes that cancel in it is zero.
+    // Convergence is judged with the loose constraints released: a bound
+    // that is not a contact of the joint problem only slows the approach,
+    // and a KKT point has no multiplier on it.
     const double noise = 1e-10 * (m[i].gradient.norm() + push[i].norm() + pressed[i]);
-    const double d_i = out.members[i].direction.norm();
+    const double d_i = (out.members[i].direction + loose_push[i]).norm();
     const double judged_scale = std::max(m[i].gradient_scale, kPassive * largest_scale);
     out.members[i].normalized_direction_m = d_i > noise ? d_i / judged_scale : 0.0;
   }
@@ -199,8 +215,7 @@ ClusterStep SolveClusterStep(const ConvexPolygon& region, std::span<const Cluste
   }
   for (Eigen::Index r = 0; r < n; ++r) {
     const Row& row = rows[r];
-    const double touching_m = options.contact_tolerance_m + (row.b >= 0 ? options.standoff_m : 0.0);
-    if (dual.nu(r) <= 0.0 && row.gap_m > touching_m) continue;
+    if (dual.nu(r) <= 0.0 && row.gap_m > TouchingDistance(row, options)) continue;
     out.members[row.a].constraints.push_back({row.ref, -dual.nu(r), row.gap_m});
     if (row.b >= 0) {
       out.members[row.b].constraints.push_back(

@@ -240,6 +240,31 @@ TEST(JointProjection, ClosingPairSharesThePushAndClosesAtTheBoundedRate) {
   EXPECT_NEAR((a.members[0].displacement_m - b.members[0].displacement_m).norm(), 0.0, 1e-12);
 }
 
+TEST(JointProjection, APairStillClosingUnderItsBoundHasNotConverged) {
+  const ConvexPolygon region = test::Square(10.0);
+  // Pulled into each other 5 mm apart, at 0.01/s they may close 0.05% of the
+  // gap a step: the bound holds them almost still, but it is no contact of
+  // the joint problem, so the direction judged is the whole pull, 0.8/s_i.
+  const std::vector<ClusterMember> apart = {Robot({4.5, 5.0}, {0.8, 0.0}),
+                                            Robot({5.505, 5.0}, {-0.8, 0.0})};
+  ClusterOptions bounded = Options();
+  bounded.closing_rate_per_s = 0.01;
+  const ClusterStep closing = SolveClusterStep(region, apart, bounded);
+  ASSERT_TRUE(closing.solved);
+  EXPECT_NEAR(closing.members[0].displacement_m.x() - closing.members[1].displacement_m.x(),
+              0.01 * 0.05 * 0.005, 1e-12);
+  for (const MemberStep& s : closing.members) {
+    EXPECT_NEAR(s.normalized_direction_m, 0.8 / 2.0, 1e-9);
+    ASSERT_THAT(s.constraints, SizeIs(1));  // it binds
+    EXPECT_LT(s.constraints[0].multiplier, -0.79);
+  }
+  // In contact the same pull is held by the contact: converged.
+  const std::vector<ClusterMember> touching = {Robot({4.5, 5.0}, {0.8, 0.0}),
+                                               Robot({5.5, 5.0}, {-0.8, 0.0})};
+  for (const MemberStep& s : SolveClusterStep(region, touching, bounded).members)
+    EXPECT_LT(s.normalized_direction_m, 1e-12);
+}
+
 TEST(JointProjection, TouchingPairSlidesPastEachOtherTangentially) {
   const ConvexPolygon region = test::Square(10.0);
   // Pressed together and pulled in opposite directions along the contact.

@@ -53,7 +53,9 @@ struct MemberStep {
   /// constraint binds.
   Vec2 direction = Vec2::Zero();
   /// |d_i|/max(s_i, 1e-5·the cluster's largest s), metres (|Δ_i|/τ for an
-  /// undamped member with density): what convergence is judged on.
+  /// undamped member with density), with the multipliers of constraints not
+  /// yet within touching distance released (a pair still closing under its
+  /// closing-rate bound has not converged): what convergence is judged on.
   double normalized_direction_m = 0.0;
   /// The member's constraints that bind (multiplier < 0) or are within the
   /// contact tolerance; kRobot indices are member indices.
