@@ -40,36 +40,40 @@ TEST(BatchMath, X86GlibcBuildsUseLibmvec) {
   EXPECT_STREQ(BatchMathPaths().back().name, "std");
 }
 
-TEST(BatchMath, ExpIsWithin4UlpOverItsWholeRangeAndEveryTail) {
-  for (const BatchMathPath& path : BatchMathPaths()) {
-    for (std::size_t count : {0u, 1u, 2u, 3u, 4u, 5u, 6u, 7u, 9u, 20u, 37u, 4000u}) {
-      std::vector<double> x = Arguments(kBatchExpMin, 0.0, count, 7 + count);
-      if (count >= 4) x[0] = kBatchExpMin, x[1] = 0.0, x[2] = -1e-300, x[3] = -0.5;
-      std::vector<double> out(count + 1, kSentinel);
-      path.exp(x.data(), out.data(), count);
-      for (std::size_t i = 0; i < count; ++i) {
-        ASSERT_LE(Error(out[i], std::exp(static_cast<long double>(x[i]))), 4 * kUlp)
-            << path.name << " exp(" << x[i] << ") = " << out[i] << " (count " << count << ")";
-      }
-      EXPECT_EQ(out[count], kSentinel) << path.name << " wrote past " << count;
+using Batch = void (*)(const double* x, double* out, std::size_t count);
+
+// One path's batch over random arguments in [lo, hi], the first ones pinned,
+// for each count: within 4 ulp of `truth` in long double, nothing written
+// past the count.
+void ExpectWithin4Ulp(const char* path, const char* what, Batch batch,
+                      long double (*truth)(long double), double lo, double hi,
+                      const std::vector<double>& pinned) {
+  for (std::size_t count : {0u, 1u, 2u, 3u, 4u, 5u, 6u, 7u, 9u, 20u, 37u, 4000u}) {
+    std::vector<double> x = Arguments(lo, hi, count, 7 + count);
+    for (std::size_t i = 0; i < pinned.size() && i < count; ++i) x[i] = pinned[i];
+    std::vector<double> out(count + 1, kSentinel);
+    batch(x.data(), out.data(), count);
+    for (std::size_t i = 0; i < count; ++i) {
+      ASSERT_LE(Error(out[i], truth(x[i])), 4 * kUlp)
+          << path << " " << what << "(" << x[i] << ") = " << out[i] << " (count " << count << ")";
     }
+    EXPECT_EQ(out[count], kSentinel) << path << " " << what << " wrote past " << count;
   }
 }
 
+long double ExpL(long double x) { return std::exp(x); }
+long double ErfcL(long double x) { return std::erfc(x); }
+
+TEST(BatchMath, ExpIsWithin4UlpOverItsWholeRangeAndEveryTail) {
+  for (const BatchMathPath& path : BatchMathPaths())
+    ExpectWithin4Ulp(path.name, "exp", path.exp, ExpL, kBatchExpMin, 0.0,
+                     {kBatchExpMin, 0.0, -1e-300, -0.5});
+}
+
 TEST(BatchMath, ErfcKeepsItsRelativePrecisionIntoTheTail) {
-  for (const BatchMathPath& path : BatchMathPaths()) {
-    for (std::size_t count : {0u, 1u, 3u, 5u, 8u, 4000u}) {
-      std::vector<double> x = Arguments(0.0, kBatchErfcMax, count, 11 + count);
-      if (count >= 3) x[0] = 0.0, x[1] = kBatchErfcMax, x[2] = 0.35;
-      std::vector<double> out(count + 1, kSentinel);
-      path.erfc(x.data(), out.data(), count);
-      for (std::size_t i = 0; i < count; ++i) {
-        ASSERT_LE(Error(out[i], std::erfc(static_cast<long double>(x[i]))), 4 * kUlp)
-            << path.name << " erfc(" << x[i] << ") = " << out[i] << " (count " << count << ")";
-      }
-      EXPECT_EQ(out[count], kSentinel) << path.name << " wrote past " << count;
-    }
-  }
+  for (const BatchMathPath& path : BatchMathPaths())
+    ExpectWithin4Ulp(path.name, "erfc", path.erfc, ErfcL, 0.0, kBatchErfcMax,
+                     {0.0, kBatchErfcMax, 0.35});
 }
 
 TEST(BatchMath, InPlaceGivesTheSameValues) {
