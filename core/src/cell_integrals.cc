@@ -214,13 +214,20 @@ struct PolygonValues {
 };
 
 // Frames of every edge, the polygon's exps and erfcs, and the rules' nodes.
-std::size_t PrepareEdges(const Vec2* z, std::size_t n, EdgeFrame* edges, PolygonValues& values) {
+// What PrepareEdges found: the rules' node count, and whether any edge line
+// is within the cut-off.
+struct PreparedEdges {
+  std::size_t node_count = 0;
+  bool any_near = false;
+};
+
+PreparedEdges PrepareEdges(const Vec2* z, std::size_t n, EdgeFrame* edges, PolygonValues& values) {
   const std::array<GaussLegendreRule, kRuleCount>& rules = Rules();
   std::size_t node_count = 0;
   bool any_near = false;
   for (std::size_t k = 0; k < n; ++k) {
     const Vec2& a = z[k];
-    const Vec2& b = z[(k + 1) % n];
+    const Vec2& b = z[k + 1 == n ? 0 : k + 1];
     EdgeFrame& edge = edges[k];
     edge.t = (b - a).normalized();
     edge.normal = Vec2(edge.t.y(), -edge.t.x());
@@ -243,14 +250,14 @@ std::size_t PrepareEdges(const Vec2* z, std::size_t n, EdgeFrame* edges, Polygon
     values.erfcs[2 * k + 1] = std::min(x_b, internal::kBatchErfcMax);
   }
   // Far edges need only their angle: a cell in the far tail needs no exp.
-  if (!any_near) return 0;
+  if (!any_near) return {};
   internal::BatchExp(values.exps.data(), values.exps.data(), 2 * n);
   internal::BatchErfc(values.erfcs.data(), values.erfcs.data(), 2 * n);
   // Far vertices underflow to 0.
   for (std::size_t k = 0; k < n; ++k) {
     if (0.5 * z[k].squaredNorm() > -internal::kBatchExpMin) values.exps[k] = 0.0;
   }
-  return node_count;
+  return {node_count, true};
 }
 
 // Mass: a signed fan of triangles from the origin, one per edge.
@@ -261,8 +268,17 @@ StandardMoments IntegrateStandard(const Vec2* z, std::size_t n) {
   Scratch<EdgeFrame, kStackVertices> edges(n);
   Scratch<double, kStackVertices> rule_masses(n);
   PolygonValues values(n);
-  const std::size_t node_count = PrepareEdges(z, n, edges.data(), values);
-  RuleMasses(edges.data(), n, node_count, rule_masses.data());
+  const PreparedEdges prepared = PrepareEdges(z, n, edges.data(), values);
+  if (!prepared.any_near) {
+    // Every edge line is beyond the cut-off: the cell holds the whole normal
+    // (the mean inside every edge) or none of it, to 1e-19.
+    bool inside = true;
+    for (std::size_t k = 0; k < n; ++k) inside = inside && edges[k].h > 0.0;
+    out.m0 = inside ? 1.0 : 0.0;
+    out.m2 = out.m0 * Eigen::Matrix2d::Identity();
+    return out;
+  }
+  RuleMasses(edges.data(), n, prepared.node_count, rule_masses.data());
 
   Eigen::Matrix2d boundary = Eigen::Matrix2d::Zero();  // ∮ φ z nᵀ ds
   for (std::size_t k = 0; k < n; ++k) {
@@ -279,7 +295,7 @@ StandardMoments IntegrateStandard(const Vec2* z, std::size_t n) {
     // |a|² = h² + sa², so e^{-sa²/2} = e^{-|a|²/2} / e^{-h²/2} (e^{-h²/2} ≥ e^{-40.5}).
     const double exp_half_h2 = values.exps[n + k];
     const double exp_half_a2 = values.exps[k];
-    const double exp_half_b2 = values.exps[(k + 1) % n];
+    const double exp_half_b2 = values.exps[k + 1 == n ? 0 : k + 1];
     const NormalValues at_a =
         NormalValues::At(std::abs(sa), exp_half_a2 / exp_half_h2, values.erfcs[2 * k]);
     const NormalValues at_b =
@@ -296,7 +312,7 @@ StandardMoments IntegrateStandard(const Vec2* z, std::size_t n) {
     // edges near the mean keep their digits, and a far endpoint cannot overflow
     // expm1 (0·inf = NaN). Beyond |d| = 1/2 the plain difference loses < 2 bits.
     const Vec2& a = z[k];
-    const Vec2& b = z[(k + 1) % n];
+    const Vec2& b = z[k + 1 == n ? 0 : k + 1];
     const double gap = 0.5 * (b - a).dot(b + a);
     double exp_difference = exp_half_a2 - exp_half_b2;
     if (std::abs(gap) < 0.5) {

@@ -38,7 +38,8 @@ void CheckSimple(const std::vector<Vec2>& v) {
 
 double SignedArea2(const std::vector<Vec2>& v) {
   double twice = 0.0;
-  for (std::size_t k = 0; k < v.size(); ++k) twice += Cross(v[k], v[(k + 1) % v.size()]);
+  // The wrap by a compare, not %: this runs on every clip of every cell.
+  for (std::size_t k = 0; k < v.size(); ++k) twice += Cross(v[k], v[k + 1 == v.size() ? 0 : k + 1]);
   return twice;
 }
 
@@ -125,31 +126,52 @@ bool ConvexPolygon::Contains(const Vec2& q, double tolerance_m) const {
   return true;
 }
 
-ConvexPolygon ConvexPolygon::ClipBy(const HalfPlane& h) const {
-  if (empty()) return {};
-  std::vector<Vec2> out;
-  out.reserve(size() + 1);
-  const std::size_t n = size();
+namespace {
+
+// Sutherland-Hodgman: `ring` clipped by h into `out` (cleared first), without
+// the repeated points produced when the line passes through a vertex. False
+// when nothing of positive area is left.
+bool ClipRing(const std::vector<Vec2>& ring, const HalfPlane& h, std::vector<Vec2>& out) {
+  out.clear();
+  const auto keep = [&out](const Vec2& p) {
+    if (out.empty() || (p - out.back()).squaredNorm() > 0.0) out.push_back(p);
+  };
+  const std::size_t n = ring.size();
   for (std::size_t k = 0; k < n; ++k) {
-    const Vec2& a = vertices_[k];
-    const Vec2& b = vertices_[(k + 1) % n];
+    const Vec2& a = ring[k];
+    const Vec2& b = ring[k + 1 == n ? 0 : k + 1];
     const double sa = h.Slack(a);
     const double sb = h.Slack(b);
-    if (sa >= 0.0) out.push_back(a);
+    if (sa >= 0.0) keep(a);
     if ((sa >= 0.0) != (sb >= 0.0)) {
       const double t = sa / (sa - sb);
-      out.push_back(a + t * (b - a));
+      keep(a + t * (b - a));
     }
   }
-  // Drop repeated points produced when the line passes through a vertex.
+  while (out.size() > 1 && (out.front() - out.back()).squaredNorm() == 0.0) out.pop_back();
+  return out.size() >= 3 && SignedArea2(out) > 0.0;
+}
+
+}  // namespace
+
+ConvexPolygon ConvexPolygon::ClipBy(const HalfPlane& h) const {
+  if (empty()) return {};
   std::vector<Vec2> ring;
-  ring.reserve(out.size());
-  for (const Vec2& p : out) {
-    if (ring.empty() || (p - ring.back()).squaredNorm() > 0.0) ring.push_back(p);
-  }
-  while (ring.size() > 1 && (ring.front() - ring.back()).squaredNorm() == 0.0) ring.pop_back();
-  if (ring.size() < 3 || SignedArea2(ring) <= 0.0) return {};
+  ring.reserve(size() + 1);
+  if (!ClipRing(vertices_, h, ring)) return {};
   return ConvexPolygon(std::move(ring));
+}
+
+ConvexPolygon ConvexPolygon::ClipByAll(std::span<const HalfPlane> half_planes) const {
+  if (empty()) return {};
+  std::vector<Vec2> current = vertices_, next;
+  current.reserve(size() + half_planes.size());
+  next.reserve(size() + half_planes.size());
+  for (const HalfPlane& h : half_planes) {
+    if (!ClipRing(current, h, next)) return {};
+    std::swap(current, next);
+  }
+  return ConvexPolygon(std::move(current));
 }
 
 ConvexPolygon ConvexPolygon::Eroded(double margin_m) const {
@@ -170,7 +192,7 @@ UniformMoments ComputeUniformMoments(const ConvexPolygon& polygon, const Vec2& p
   Vec2 first_about_p = Vec2::Zero();
   for (std::size_t k = 0; k < v.size(); ++k) {
     const Vec2 a = v[k] - p;
-    const Vec2 b = v[(k + 1) % v.size()] - p;
+    const Vec2 b = v[k + 1 == v.size() ? 0 : k + 1] - p;
     const double cross = Cross(a, b);
     m.area_m2 += 0.5 * cross;
     first_about_p += cross * (a + b) / 6.0;

@@ -46,32 +46,31 @@ std::vector<ConvexPolygon> ComputeVoronoiCells(const ConvexPolygon& region,
     }
     return cells;
   }
+  std::vector<HalfPlane> bisectors;
   for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v) {
     const std::size_t i = v->info();
-    ConvexPolygon cell = region;
+    bisectors.clear();
     auto circulator = dt.incident_vertices(v);
     const auto start = circulator;
     if (circulator != nullptr) {
       do {
-        if (!dt.is_infinite(circulator)) {
-          cell = cell.ClipBy(BisectorHalfPlane(sites[i], sites[circulator->info()]));
-        }
-      } while (++circulator != start && !cell.empty());
+        if (!dt.is_infinite(circulator))
+          bisectors.push_back(BisectorHalfPlane(sites[i], sites[circulator->info()]));
+      } while (++circulator != start);
     }
-    cells[i] = std::move(cell);
+    cells[i] = region.ClipByAll(bisectors);
   }
   return cells;
 }
 
 ConvexPolygon ComputeVoronoiCell(const ConvexPolygon& region, const Vec2& site,
                                  std::span<const Vec2> others) {
-  ConvexPolygon cell = region;
+  std::vector<HalfPlane> bisectors;
+  bisectors.reserve(others.size());
   for (const Vec2& other : others) {
-    if (other == site) continue;
-    cell = cell.ClipBy(BisectorHalfPlane(site, other));
-    if (cell.empty()) break;
+    if (other != site) bisectors.push_back(BisectorHalfPlane(site, other));
   }
-  return cell;
+  return region.ClipByAll(bisectors);
 }
 
 double CertificateRadius(const ConvexPolygon& cell, const Vec2& site) {

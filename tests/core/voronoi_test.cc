@@ -155,3 +155,34 @@ TEST(VoronoiCell, BisectorHalfPlaneHoldsThePointsCloserToTheSite) {
 
 }  // namespace
 }  // namespace umbra
+
+namespace umbra {
+namespace {
+
+// ClipByAll keeps two buffers instead of a polygon per step; it must give
+// exactly what clipping one half-plane after the other gives, empty included.
+TEST(ConvexPolygon, ClipByAllEqualsClippingOneAfterTheOther) {
+  test::Rng rng(20261224);
+  const ConvexPolygon square = test::Square(10.0);
+  int emptied = 0;
+  for (int trial = 0; trial < 500; ++trial) {
+    std::vector<HalfPlane> planes;
+    ConvexPolygon one_by_one = square;
+    const int count = 1 + trial % 8;
+    for (int k = 0; k < count; ++k) {
+      const double angle = test::Uniform(rng, 0.0, 2.0 * M_PI);
+      const Vec2 normal(std::cos(angle), std::sin(angle));
+      const Vec2 through(test::Uniform(rng, 0.0, 10.0), test::Uniform(rng, 0.0, 10.0));
+      planes.push_back({normal, normal.dot(through)});
+      one_by_one = one_by_one.ClipBy(planes.back());
+    }
+    const ConvexPolygon all = square.ClipByAll(planes);
+    ASSERT_EQ(all.vertices(), one_by_one.vertices()) << "trial " << trial;
+    emptied += all.empty() ? 1 : 0;
+  }
+  EXPECT_GT(emptied, 10);  // the empty case was reached
+  EXPECT_LT(emptied, 490);
+}
+
+}  // namespace
+}  // namespace umbra

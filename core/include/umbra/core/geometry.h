@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <span>
 #include <vector>
 
 namespace umbra {
@@ -64,6 +65,9 @@ class ConvexPolygon {
   /// The part of this polygon inside `half_plane` (Sutherland-Hodgman on a
   /// convex ring). Slivers thinner than round-off come back empty.
   ConvexPolygon ClipBy(const HalfPlane& half_plane) const;
+  /// The part inside every half-plane: ClipBy one after the other, in order,
+  /// with two buffers instead of a polygon per step (a Voronoi cell).
+  ConvexPolygon ClipByAll(std::span<const HalfPlane> half_planes) const;
 
   /// The points at least `margin_m` inside every edge: where the centre of a
   /// disc of that radius may go. Edges can vanish, so the result's edges are
