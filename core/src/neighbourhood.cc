@@ -27,8 +27,23 @@ bool Contains(const Box& box, const Vec2& point) { return Contains(box, Box{poin
 
 Box Intersection(const Box& a, const Box& b) { return {a.lo.cwiseMax(b.lo), a.hi.cwiseMin(b.hi)}; }
 
+bool Overlap(const Box& a, const Box& b) {
+  const Box common = Intersection(a, b);
+  return common.lo.x() <= common.hi.x() && common.lo.y() <= common.hi.y();
+}
+
+Box Hull(const Box& a, const Box& b) { return {a.lo.cwiseMin(b.lo), a.hi.cwiseMax(b.hi)}; }
+
 Box CertificateBox(const ConvexPolygon& cell, const Vec2& site) {
-  return SquareAround(site, CertificateRadius(cell, site));
+  // A robot that cuts the cell is nearer than the site to one of its vertices
+  // (its half-plane meets the convex cell, so it holds a vertex): it lies in
+  // a disc about that vertex through the site.
+  Box box{site, site};
+  for (const Vec2& v : cell.vertices()) {
+    const double radius_m = (v - site).norm();
+    box = Hull(box, SquareAround(v, radius_m));
+  }
+  return box;
 }
 
 Box Grown(const Box& box, double margin_m) {

@@ -22,7 +22,7 @@ std::vector<Vec2> Inside(const Box& box, const std::vector<Vec2>& sites, std::si
 }
 
 // The agent's protocol: hear the robots in a box, compute the cell from them,
-// and trust it when the box holds the cell's certificate square. Whenever it
+// and trust it when the box holds the cell's certificate box. Whenever it
 // does, the cell is the one computed from every robot.
 TEST(Neighbourhood, CertifiedCellsFromABoxEqualCellsFromEveryRobot) {
   test::Rng rng(2026);
@@ -55,8 +55,8 @@ TEST(Neighbourhood, CertifiedCellsFromABoxEqualCellsFromEveryRobot) {
   EXPECT_GT(uncertified, 100);
 }
 
-TEST(Neighbourhood, TheCertificateSquareOfTheFullCellIsSmallForLargeTeams) {
-  // With 100 robots a cell's certificate square holds a handful of them, not
+TEST(Neighbourhood, TheCertificateBoxOfTheFullCellIsSmallForLargeTeams) {
+  // With 100 robots a cell's certificate box holds a handful of them, not
   // the team: what makes the filter worth having.
   test::Rng rng(5);
   const ConvexPolygon region = test::Square(30.0);
@@ -67,8 +67,57 @@ TEST(Neighbourhood, TheCertificateSquareOfTheFullCellIsSmallForLargeTeams) {
   for (std::size_t i = 0; i < sites.size(); ++i) {
     heard += static_cast<double>(Inside(CertificateBox(cells[i], sites[i]), sites, i).size());
   }
-  EXPECT_LT(heard / 100.0, 40.0);
+  EXPECT_LT(heard / 100.0, 20.0);
   EXPECT_GT(heard / 100.0, 3.0);
+}
+
+// No side of the box can move in: a robot just inside its rim, where a
+// vertex's disc reaches it, cuts the cell.
+TEST(Neighbourhood, ARobotJustInsideTheCertificateBoxRimCutsTheCell) {
+  test::Rng rng(11);
+  const ConvexPolygon region = test::Square(20.0);
+  for (int trial = 0; trial < 30; ++trial) {
+    std::vector<Vec2> sites;
+    for (int k = 0; k < 12; ++k) sites.push_back(test::UniformIn(rng, region.BoundingBox()));
+    const std::vector<Vec2> others(sites.begin() + 1, sites.end());
+    const ConvexPolygon cell = ComputeVoronoiCell(region, sites[0], others);
+    const Box box = CertificateBox(cell, sites[0]);
+    for (const Vec2& side : {Vec2(1, 0), Vec2(-1, 0), Vec2(0, 1), Vec2(0, -1)}) {
+      // The vertex whose disc reaches farthest along `side` makes that rim.
+      Vec2 rim = sites[0];
+      for (const Vec2& v : cell.vertices()) {
+        const Vec2 reach = v + (v - sites[0]).norm() * (1.0 - 1e-3) * side;
+        if (reach.dot(side) > rim.dot(side)) rim = reach;
+      }
+      // 1e-3 of the farthest vertex short of the rim.
+      EXPECT_NEAR(rim.dot(side), (side.sum() > 0 ? box.hi : box.lo).dot(side),
+                  0.5e-3 * CertificateRadius(cell, sites[0]) + 1e-12);
+      std::vector<Vec2> with_rim = others;
+      with_rim.push_back(rim);
+      EXPECT_LT(ComputeVoronoiCell(region, sites[0], with_rim).Area(), cell.Area())
+          << "trial " << trial << " side " << side.transpose();
+    }
+  }
+}
+
+// A team packed in a corner (as at the start of a mission): the robots at its
+// rim own long cells, whose square about the robot would hold the whole team.
+TEST(Neighbourhood, TheCertificateBoxOfARimRobotHoldsFarFewerThanItsSquare) {
+  const ConvexPolygon region = test::Square(22.0);
+  std::vector<Vec2> sites;
+  for (int k = 0; k < 49; ++k) sites.push_back(Vec2(0.3 + 0.4 * (k % 7), 0.3 + 0.4 * (k / 7)));
+  const std::vector<ConvexPolygon> cells = ComputeVoronoiCells(region, sites);
+  double in_box = 0.0;
+  double in_square = 0.0;
+  for (std::size_t i = 0; i < sites.size(); ++i) {
+    const Box box = CertificateBox(cells[i], sites[i]);
+    const Box square = SquareAround(sites[i], CertificateRadius(cells[i], sites[i]));
+    EXPECT_TRUE(Contains(square, box)) << "robot " << i;
+    if (cells[i].Area() < 1.0) continue;  // inside the team
+    in_box += static_cast<double>(Inside(box, sites, i).size());
+    in_square += static_cast<double>(Inside(square, sites, i).size());
+  }
+  EXPECT_LT(in_box, 0.5 * in_square);
 }
 
 TEST(Neighbourhood, BoxesContainAndIntersect) {

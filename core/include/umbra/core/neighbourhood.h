@@ -27,10 +27,19 @@ bool Contains(const Box& box, const Vec2& point);
 /// empty box contains nothing.
 Box Intersection(const Box& a, const Box& b);
 
-/// The square about `site` whose robots can change `cell`. `cell` is the cell
-/// computed from the robots the agent knows (a superset of its true cell):
-/// a robot outside the disk of radius CertificateRadius(cell, site) cannot cut
-/// it, so hearing every robot in this square certifies that the cell is exact.
+/// Whether the two boxes share a point (boundaries included).
+bool Overlap(const Box& a, const Box& b);
+
+/// The smallest box that holds both.
+Box Hull(const Box& a, const Box& b);
+
+/// The box whose robots can change `cell`. `cell` is the cell computed from
+/// the robots the agent knows (a superset of its true cell): only a robot
+/// nearer than `site` to a vertex of it can cut it, so hearing every robot in
+/// the bounding box of the discs about its vertices through `site` certifies
+/// that the cell is exact. It lies inside the square of half-width
+/// CertificateRadius(cell, site) about `site`, and is much smaller for a site
+/// off its cell's centre (a robot at the rim of a team).
 Box CertificateBox(const ConvexPolygon& cell, const Vec2& site);
 
 /// `box` grown by `margin_m` on every side. Precondition: margin_m >= 0.
