@@ -293,8 +293,12 @@ std::optional<StepOutput> AgentCore::Step(double now_s, double peer_timeout_s) {
   return out;
 }
 
+double AgentCore::InformationAge_s(double now_s, const PeerEntry& peer) {
+  return now_s - peer.heard_s + peer.motion.age_when_heard_s;
+}
+
 bool AgentCore::Trusted(double now_s, const PeerEntry& peer) const {
-  return !filter_ || filter_->Trusts(now_s, peer.position, now_s - peer.heard_s);
+  return !filter_ || filter_->Trusts(now_s, peer.position, InformationAge_s(now_s, peer));
 }
 
 std::vector<RobotId> AgentCore::TrustedPeerIds(double now_s) const {

@@ -125,6 +125,49 @@ TEST(AgentCoreUnmatch, APeerUnmatchedInsideTheBoxReopensItAndIsKept) {
   EXPECT_FALSE(core.peers().Has(RobotId(6)));
 }
 
+// A state that was already old on arrival (a slow link, a late retry) says
+// less about where the peer is now than its local age alone: near the rim
+// it may have left the box unheard, so it is not trusted.
+TEST(AgentCoreTrust, CountsTheAgeAStateHadOnArrival) {
+  const std::map<int, Vec2> at = {{1, {10, 10}}, {3, {14, 10}}, {4, {12, 12}}, {5, {12, 8}}};
+  Scenario scenario;
+  scenario.name = "trust";
+  scenario.region = Square(100.0);
+  scenario.interest.components.push_back({Vec2(50, 50), Eigen::Matrix2d::Identity() * 100.0, 1.0});
+  scenario.robots.push_back({RobotId(2), Vec2(12, 10), {}, {}});
+  for (const auto& [id, p] : at) scenario.robots.push_back({RobotId(id), p, {}, {}});
+  scenario.hardware.max_speed_mps = 1.0;
+  scenario.Validate();
+  AgentCore core(RobotId(2), /*neighbour_filter=*/true, /*startup_wait_s=*/0.0);
+  ASSERT_TRUE(core.SetMission(scenario, 1, 0.0));
+  std::optional<Box> box;
+  double t = 0.0;
+  std::uint64_t seq = 1;
+  for (; seq <= 10; ++seq, t += 0.1) {
+    for (const auto& [id, p] : at) core.HearPeer({RobotId(id), "", p, seq, 1, false, {}}, t);
+    core.SetPose(Vec2(12, 10), t);
+    ASSERT_TRUE(core.Step(t, 1.0).has_value());
+    if (auto change = core.TakeFilterChange()) box = change;
+  }
+  ASSERT_TRUE(box.has_value());
+  // Robot 3 heard 0.5 m inside the box's east rim: 1 m/s for a period does
+  // not take it out, 1 m/s for the 0.8 s its state had travelled does.
+  const Vec2 near_rim(box->hi.x() - 0.5, 10.0);
+  const auto trusted = [&core](double now_s) {
+    const std::vector<RobotId> ids = core.TrustedPeerIds(now_s);
+    return std::find(ids.begin(), ids.end(), RobotId(3)) != ids.end();
+  };
+  PeerMotion fresh;
+  ASSERT_EQ(core.HearPeer({RobotId(3), "", near_rim, seq++, 1, false, fresh}, t),
+            PeerRejection::kNone);
+  EXPECT_TRUE(trusted(t));
+  PeerMotion stale;
+  stale.age_when_heard_s = 0.8;
+  ASSERT_EQ(core.HearPeer({RobotId(3), "", near_rim, seq++, 1, false, stale}, t),
+            PeerRejection::kNone);
+  EXPECT_FALSE(trusted(t));
+}
+
 TEST(NeighbourFilter, WidensWhenTheCellGrowsAndHoldsUntilTheWideBoxSettles) {
   NeighbourFilter filter(Options());
   const ConvexPolygon region = Square(40.0);

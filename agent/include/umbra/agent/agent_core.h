@@ -123,6 +123,9 @@ class AgentCore {
   std::vector<RobotId> TrustedPeerIds(double now_s) const;
 
  private:
+  /// How old the position of `peer` is at now_s: its age on arrival plus
+  /// the time since, s.
+  static double InformationAge_s(double now_s, const PeerEntry& peer);
   /// Whether the neighbour filter still trusts `peer` at now_s.
   bool Trusted(double now_s, const PeerEntry& peer) const;
   /// Positions of the peers the neighbour filter still trusts.
