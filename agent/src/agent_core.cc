@@ -275,7 +275,7 @@ std::optional<StepOutput> AgentCore::Step(double now_s, double peer_timeout_s) {
   // matched it once moved as if alone.
   if (filter_ && hold_.team_heard()) {
     const FilterDecision decision =
-        filter_->Update(now_s, out.position, out.terms.cell, ClusterBox(view));
+        filter_->Update(now_s, out.position, out.terms.cell, ClusterBox(view), Untrusted(now_s));
     out.certified = decision.certified;
     if (decision.new_box) filter_change_ = decision.new_box;
   }
@@ -307,6 +307,14 @@ std::vector<RobotId> AgentCore::TrustedPeerIds(double now_s) const {
     if (Trusted(now_s, peer)) ids.push_back(id);
   }
   return ids;
+}
+
+std::vector<Sighting> AgentCore::Untrusted(double now_s) const {
+  std::vector<Sighting> out;
+  for (const auto& [id, peer] : peers_.entries()) {
+    if (!Trusted(now_s, peer)) out.push_back({peer.position, InformationAge_s(now_s, peer)});
+  }
+  return out;
 }
 
 std::vector<Vec2> AgentCore::TrustedPeers(double now_s) const {

@@ -40,6 +40,10 @@ void NeighbourFilterOptions::Validate() const {
     fail("min_half_width_m must be >= 0", min_half_width_m);
 }
 
+double NeighbourFilterOptions::Reach_m(double age_s) const {
+  return top_speed_mps * (std::max(0.0, age_s) + period_s);
+}
+
 std::vector<std::string> NeighbourFilter::Parameters(const Box& box) {
   return {Micrometres(box.lo.x(), false), Micrometres(box.hi.x(), true),
           Micrometres(box.lo.y(), false), Micrometres(box.hi.y(), true)};
@@ -72,31 +76,38 @@ void NeighbourFilter::SetBox(double now_s, const Box& box) {
 
 bool NeighbourFilter::Trusts(double now_s, const Vec2& position, double age_s) const {
   const Box heard = HeardBox(now_s);
-  const double reach_m = options_.top_speed_mps * (std::max(0.0, age_s) + options_.period_s);
+  const double reach_m = options_.Reach_m(age_s);
   const Vec2 inside_lo = position - heard.lo;
   const Vec2 inside_hi = heard.hi - position;
   return std::min(inside_lo.minCoeff(), inside_hi.minCoeff()) > reach_m;
 }
 
 FilterDecision NeighbourFilter::Update(double now_s, const Vec2& site, const ConvexPolygon& cell,
-                                       const std::optional<Box>& also_cover) {
+                                       const std::optional<Box>& also_cover,
+                                       std::span<const Sighting> untrusted) {
   FilterDecision decision;
+  Box needed = Hull(CertificateBox(cell, site), SquareAround(site, options_.min_half_width_m));
+  if (also_cover) needed = Hull(needed, *also_cover);
   const Box heard = HeardBox(now_s);
-  double reach_m = std::max(CertificateRadius(cell, site), options_.min_half_width_m);
-  if (also_cover) {
-    reach_m =
-        std::max({reach_m, (also_cover->hi - site).maxCoeff(), (site - also_cover->lo).maxCoeff()});
-  }
-  decision.certified = Contains(heard, SquareAround(site, reach_m));
   const double margin_m = options_.motion_margin_m();
-  const double needed_m = reach_m + margin_m;
-  const double padded_m = needed_m * (1.0 + options_.slack_fraction) + margin_m;
-  const bool too_small = !Contains(box_, SquareAround(site, needed_m));
+  // A robot heard more than settle_s ago has been outside the heard box since,
+  // so it is at least the margin away from `needed`. One heard since and left
+  // out may be in it.
+  const auto may_cut = [&](const Sighting& s) {
+    return s.age_s <= options_.settle_s &&
+           Overlap(SquareAround(s.position_m, options_.Reach_m(s.age_s)), needed);
+  };
+  decision.certified = Contains(heard, Grown(needed, margin_m)) &&
+                       std::none_of(untrusted.begin(), untrusted.end(), may_cut);
+  // Twice the margin: a peer near the rim, left out, is then a margin away.
+  const Box wanted = Grown(needed, 2.0 * margin_m);
+  const Box padded = Grown(wanted, options_.slack_fraction * HalfWidth(wanted) + margin_m);
+  const bool too_small = !Contains(box_, wanted);
   const bool too_large = decision.certified && now_s >= wide_until_s_ &&
-                         HalfWidth(box_) > options_.shrink_ratio * padded_m;
+                         HalfWidth(box_) > options_.shrink_ratio * HalfWidth(padded);
   if (too_small || too_large) {
     previous_ = heard;  // what is known while the new box settles
-    SetBox(now_s, SquareAround(site, padded_m));
+    SetBox(now_s, padded);
     decision.new_box = box_;
   }
   return decision;

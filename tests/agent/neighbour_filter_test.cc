@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <random>
 #include <tuple>
@@ -27,8 +28,8 @@ ConvexPolygon Square(double side) {
 NeighbourFilterOptions Options() {
   NeighbourFilterOptions o;
   o.top_speed_mps = 1.0;
-  o.period_s = 0.1;  // a margin of 0.3 m
-  o.settle_s = 0.25;
+  o.period_s = 0.1;
+  o.settle_s = 0.25;  // a margin of 1 m/s for 0.35 s
   return o;
 }
 
@@ -58,14 +59,34 @@ TEST(NeighbourFilter, StartsWideOpenAndNarrowsToTheCell) {
   const FilterDecision first = filter.Update(0.0, site, cell);
   EXPECT_TRUE(first.certified);
   ASSERT_TRUE(first.new_box.has_value());
-  // Twice the farthest vertex (a corner at sqrt 2 m) plus the margins, padded.
-  const double needed_m = CertificateRadius(cell, site) + 0.3;
-  EXPECT_NEAR(first.new_box->hi.x() - site.x(), needed_m * 1.25 + 0.3, 1e-12);
+  // The cell is the square of side 2 m about the site: its corners' discs
+  // through the site reach 1 + sqrt 2 m out. Plus two margins, padded.
+  const double wanted_m = 1.0 + std::sqrt(2.0) + 0.7;
+  EXPECT_NEAR(first.new_box->hi.x() - site.x(), wanted_m * 1.25 + 0.35, 1e-12);
   // Narrowing keeps what was heard: still certified, and no further change.
   const FilterDecision second = filter.Update(0.05, site, cell);
   EXPECT_TRUE(second.certified);
   EXPECT_FALSE(second.new_box.has_value());
   EXPECT_EQ(filter.changes(), 1);
+}
+
+// A peer left out of the cell (untrusted) but heard within settle_s may be
+// inside the certificate box: no certificate then. Heard longer ago, it has
+// been outside the heard box since, a margin away.
+TEST(NeighbourFilter, APeerLeftOutButHeardJustNowSpoilsTheCertificate) {
+  NeighbourFilter filter(Options());
+  const Vec2 site(10.0, 10.0);
+  const ConvexPolygon cell = ComputeVoronoiCell(
+      Square(40.0), site, std::vector<Vec2>{{12, 10}, {10, 12}, {8, 10}, {10, 8}});
+  ASSERT_TRUE(filter.Update(0.0, site, cell).new_box.has_value());
+  const Box certificate = CertificateBox(cell, site);
+  // 0.25 m beyond the certificate box: at 1 m/s it may be 0.3 m from there.
+  const Sighting near{Vec2(certificate.hi.x() + 0.25, 10.0), 0.2};
+  EXPECT_FALSE(filter.Update(1.0, site, cell, std::nullopt, {&near, 1}).certified);
+  const Sighting old{near.position_m, 0.3};
+  EXPECT_TRUE(filter.Update(1.0, site, cell, std::nullopt, {&old, 1}).certified);
+  const Sighting far{Vec2(certificate.hi.x() + 0.35, 10.0), 0.2};
+  EXPECT_TRUE(filter.Update(1.0, site, cell, std::nullopt, {&far, 1}).certified);
 }
 
 TEST(NeighbourFilter, AReopenedBoxStaysWideForTheHoldThenNarrows) {

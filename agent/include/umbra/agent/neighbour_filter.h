@@ -3,6 +3,7 @@
 #pragma once
 
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -17,7 +18,8 @@ struct NeighbourFilterOptions {
   /// The control period, at which every agent publishes its state, s (> 0).
   double period_s = 0.1;
   /// How long after a change the wider box has surely been heard from: every
-  /// peer in it has published since (a few control periods), s.
+  /// peer in it has published since (a few control periods), s. Likewise a
+  /// robot inside the box is heard within this time: the certificate rests on it.
   double settle_s = 0.25;
   /// A new box is this much wider than needed, so it is not reset every step.
   double slack_fraction = 0.25;
@@ -30,9 +32,18 @@ struct NeighbourFilterOptions {
   /// (robots with bodies: the range at which a neighbour can constrain it).
   double min_half_width_m = 0.0;
   void Validate() const;
-  /// How far the agent and a peer can close in on each other before the next
-  /// check: both at top speed for 1.5 periods, m.
-  double motion_margin_m() const { return 3.0 * top_speed_mps * period_s; }
+  /// How far a peer heard `age_s` ago may be from where it was heard, by the
+  /// next check, m.
+  double Reach_m(double age_s) const;
+  /// How far into the box a robot can get before it is heard, and one more
+  /// period to the next check, m.
+  double motion_margin_m() const { return Reach_m(settle_s); }
+};
+
+/// Where a peer was last heard, and how old that is, s.
+struct Sighting {
+  Vec2 position_m = Vec2::Zero();
+  double age_s = 0.0;
 };
 
 /// What the agent should do after one step's cell.
@@ -64,8 +75,12 @@ class NeighbourFilter {
   /// Given the cell computed at `site` from the peers heard so far, and a box
   /// that must be heard as well (the robot's contact cluster), if any.
   /// Precondition: Reset() or construction happened at or before now_s.
+  /// `untrusted`: the peers heard but left out of the cell (Trusts is false).
+  /// The cell is certified when the certificate box and a margin were heard
+  /// from, and no peer heard within settle_s but left out can be in that box.
   FilterDecision Update(double now_s, const Vec2& site, const ConvexPolygon& cell,
-                        const std::optional<Box>& also_cover = std::nullopt);
+                        const std::optional<Box>& also_cover = std::nullopt,
+                        std::span<const Sighting> untrusted = {});
 
   /// Whether a peer last heard at `position`, `age_s` ago, is still where it
   /// was heard, as far as the filter can tell: a peer that could have left
