@@ -110,11 +110,10 @@ TEST(NeighbourFilter, AReopenedBoxStaysWideForTheHoldThenNarrows) {
   EXPECT_NEAR(after.new_box->hi.x(), narrow.hi.x(), 1e-12);
 }
 
-TEST(AgentCoreUnmatch, APeerUnmatchedInsideTheBoxReopensItAndIsKept) {
-  const std::map<int, Vec2> at = {
-      {1, {10, 10}}, {3, {14, 10}}, {4, {12, 12}}, {5, {12, 8}}, {6, {80, 80}}};
+// Robot 2 at (12, 10) with the robots `at` on a 100 m square, 1 m/s.
+Scenario RobotTwoAmong(const std::map<int, Vec2>& at) {
   Scenario scenario;
-  scenario.name = "unmatch";
+  scenario.name = "robot-two";
   scenario.region = Square(100.0);
   scenario.interest.components.push_back({Vec2(50, 50), Eigen::Matrix2d::Identity() * 100.0, 1.0});
   scenario.avoid.components.push_back({Vec2(5, 5), Eigen::Matrix2d::Identity(), 0.1});
@@ -122,16 +121,31 @@ TEST(AgentCoreUnmatch, APeerUnmatchedInsideTheBoxReopensItAndIsKept) {
   for (const auto& [id, p] : at) scenario.robots.push_back({RobotId(id), p, {}, {}});
   scenario.hardware.max_speed_mps = 1.0;
   scenario.Validate();
-  AgentCore core(RobotId(2), /*neighbour_filter=*/true, /*startup_wait_s=*/0.0);
-  ASSERT_TRUE(core.SetMission(scenario, 1, 0.0));
+  return scenario;
+}
+
+// Ten periods of robot 2 hearing the robots `at` still, from t and seq on;
+// the filter box they left it with, if any.
+std::optional<Box> HearStill(AgentCore& core, const std::map<int, Vec2>& at, double& t,
+                             std::uint64_t& seq) {
   std::optional<Box> box;
-  double t = 0.0;
-  for (std::uint64_t seq = 1; seq <= 10; ++seq, t += 0.1) {
+  for (const std::uint64_t last = seq + 10; seq < last; ++seq, t += 0.1) {
     for (const auto& [id, p] : at) core.HearPeer({RobotId(id), "", p, seq, 1, false, {}}, t);
     core.SetPose(Vec2(12, 10), t);
-    ASSERT_TRUE(core.Step(t, 1.0).has_value());
+    EXPECT_TRUE(core.Step(t, 1.0).has_value());
     if (auto change = core.TakeFilterChange()) box = change;
   }
+  return box;
+}
+
+TEST(AgentCoreUnmatch, APeerUnmatchedInsideTheBoxReopensItAndIsKept) {
+  const std::map<int, Vec2> at = {
+      {1, {10, 10}}, {3, {14, 10}}, {4, {12, 12}}, {5, {12, 8}}, {6, {80, 80}}};
+  AgentCore core(RobotId(2), /*neighbour_filter=*/true, /*startup_wait_s=*/0.0);
+  ASSERT_TRUE(core.SetMission(RobotTwoAmong(at), 1, 0.0));
+  double t = 0.0;
+  std::uint64_t seq = 1;
+  const std::optional<Box> box = HearStill(core, at, t, seq);
   ASSERT_TRUE(box.has_value());
   ASSERT_TRUE(Contains(*box, at.at(1)));
   ASSERT_FALSE(Contains(*box, at.at(6)));
@@ -151,25 +165,11 @@ TEST(AgentCoreUnmatch, APeerUnmatchedInsideTheBoxReopensItAndIsKept) {
 // it may have left the box unheard, so it is not trusted.
 TEST(AgentCoreTrust, CountsTheAgeAStateHadOnArrival) {
   const std::map<int, Vec2> at = {{1, {10, 10}}, {3, {14, 10}}, {4, {12, 12}}, {5, {12, 8}}};
-  Scenario scenario;
-  scenario.name = "trust";
-  scenario.region = Square(100.0);
-  scenario.interest.components.push_back({Vec2(50, 50), Eigen::Matrix2d::Identity() * 100.0, 1.0});
-  scenario.robots.push_back({RobotId(2), Vec2(12, 10), {}, {}});
-  for (const auto& [id, p] : at) scenario.robots.push_back({RobotId(id), p, {}, {}});
-  scenario.hardware.max_speed_mps = 1.0;
-  scenario.Validate();
   AgentCore core(RobotId(2), /*neighbour_filter=*/true, /*startup_wait_s=*/0.0);
-  ASSERT_TRUE(core.SetMission(scenario, 1, 0.0));
-  std::optional<Box> box;
+  ASSERT_TRUE(core.SetMission(RobotTwoAmong(at), 1, 0.0));
   double t = 0.0;
   std::uint64_t seq = 1;
-  for (; seq <= 10; ++seq, t += 0.1) {
-    for (const auto& [id, p] : at) core.HearPeer({RobotId(id), "", p, seq, 1, false, {}}, t);
-    core.SetPose(Vec2(12, 10), t);
-    ASSERT_TRUE(core.Step(t, 1.0).has_value());
-    if (auto change = core.TakeFilterChange()) box = change;
-  }
+  const std::optional<Box> box = HearStill(core, at, t, seq);
   ASSERT_TRUE(box.has_value());
   // Robot 3 heard 0.5 m inside the box's east rim: 1 m/s for a period does
   // not take it out, 1 m/s for the 0.8 s its state had travelled does.
