@@ -50,12 +50,18 @@ double MaxMismatch(const ConvexPolygon& a, const ConvexPolygon& b) {
   return std::max(OneWay(a, b), OneWay(b, a));
 }
 
+// The cell of `site` among four robots 2 m away: the square of side 2 m.
+ConvexPolygon RingCell(const Vec2& site) {
+  const std::vector<Vec2> ring = {site + Vec2(2, 0), site + Vec2(0, 2), site - Vec2(2, 0),
+                                  site - Vec2(0, 2)};
+  return ComputeVoronoiCell(Square(40.0), site, ring);
+}
+
 TEST(NeighbourFilter, StartsWideOpenAndNarrowsToTheCell) {
   NeighbourFilter filter(Options());
   EXPECT_TRUE(Contains(filter.box(), UnboundedBox()));
   const Vec2 site(10.0, 10.0);
-  const ConvexPolygon cell = ComputeVoronoiCell(
-      Square(40.0), site, std::vector<Vec2>{{12, 10}, {10, 12}, {8, 10}, {10, 8}});
+  const ConvexPolygon cell = RingCell(site);
   const FilterDecision first = filter.Update(0.0, site, cell);
   EXPECT_TRUE(first.certified);
   ASSERT_TRUE(first.new_box.has_value());
@@ -76,8 +82,7 @@ TEST(NeighbourFilter, StartsWideOpenAndNarrowsToTheCell) {
 TEST(NeighbourFilter, APeerLeftOutButHeardJustNowSpoilsTheCertificate) {
   NeighbourFilter filter(Options());
   const Vec2 site(10.0, 10.0);
-  const ConvexPolygon cell = ComputeVoronoiCell(
-      Square(40.0), site, std::vector<Vec2>{{12, 10}, {10, 12}, {8, 10}, {10, 8}});
+  const ConvexPolygon cell = RingCell(site);
   ASSERT_TRUE(filter.Update(0.0, site, cell).new_box.has_value());
   const Box certificate = CertificateBox(cell, site);
   // 0.25 m beyond the certificate box: at 1 m/s it may be 0.3 m from there.
@@ -92,8 +97,7 @@ TEST(NeighbourFilter, APeerLeftOutButHeardJustNowSpoilsTheCertificate) {
 TEST(NeighbourFilter, AReopenedBoxStaysWideForTheHoldThenNarrows) {
   NeighbourFilter filter(Options());
   const Vec2 site(10.0, 10.0);
-  const ConvexPolygon cell = ComputeVoronoiCell(
-      Square(40.0), site, std::vector<Vec2>{{12, 10}, {10, 12}, {8, 10}, {10, 8}});
+  const ConvexPolygon cell = RingCell(site);
   ASSERT_TRUE(filter.Update(0.0, site, cell).new_box.has_value());
   const Box narrow = filter.box();
   filter.Reopen(1.0, 5.0);
@@ -232,8 +236,7 @@ TEST(NeighbourFilter, FollowsAMovingRobotWithoutLosingTheCertificate) {
 TEST(NeighbourFilter, DistrustsStalePeersWithinReachOfTheRim) {
   NeighbourFilter filter(Options());
   const Vec2 site(10.0, 10.0);
-  const ConvexPolygon cell = ComputeVoronoiCell(
-      Square(40.0), site, std::vector<Vec2>{{12, 10}, {10, 12}, {8, 10}, {10, 8}});
+  const ConvexPolygon cell = RingCell(site);
   const Box box = *filter.Update(0.0, site, cell).new_box;
   const Vec2 near_rim(box.hi.x() - 0.15, 10.0);
   EXPECT_TRUE(filter.Trusts(1.0, near_rim, 0.0));          // fresh: one period of reach (0.1 m)
