@@ -142,17 +142,28 @@ std::optional<Box> HearStill(AgentCore& core, const std::map<int, Vec2>& at, dou
   return box;
 }
 
+// Robot 2's agent after ten periods of hearing the robots `at` still.
+struct SettledRobotTwo {
+  explicit SettledRobotTwo(const std::map<int, Vec2>& at) {
+    EXPECT_TRUE(core.SetMission(RobotTwoAmong(at), 1, 0.0));
+    box = HearStill(core, at, t, seq);
+  }
+  AgentCore core{RobotId(2), /*neighbour_filter=*/true, /*startup_wait_s=*/0.0};
+  double t = 0.0;
+  std::uint64_t seq = 1;
+  std::optional<Box> box;
+};
+
 TEST(AgentCoreUnmatch, APeerUnmatchedInsideTheBoxReopensItAndIsKept) {
   const std::map<int, Vec2> at = {
       {1, {10, 10}}, {3, {14, 10}}, {4, {12, 12}}, {5, {12, 8}}, {6, {80, 80}}};
-  AgentCore core(RobotId(2), /*neighbour_filter=*/true, /*startup_wait_s=*/0.0);
-  ASSERT_TRUE(core.SetMission(RobotTwoAmong(at), 1, 0.0));
-  double t = 0.0;
-  std::uint64_t seq = 1;
-  const std::optional<Box> box = HearStill(core, at, t, seq);
-  ASSERT_TRUE(box.has_value());
-  ASSERT_TRUE(Contains(*box, at.at(1)));
-  ASSERT_FALSE(Contains(*box, at.at(6)));
+  SettledRobotTwo robot(at);
+  ASSERT_TRUE(robot.box.has_value());
+  AgentCore& core = robot.core;
+  const Box& box = *robot.box;
+  const double t = robot.t;
+  ASSERT_TRUE(Contains(box, at.at(1)));
+  ASSERT_FALSE(Contains(box, at.at(6)));
   // Robot 1 (2 m away, inside the box) unmatched: a lost match, not a departure.
   EXPECT_TRUE(core.OnPeerUnmatched(RobotId(1), t, 5.0));
   EXPECT_TRUE(core.peers().Has(RobotId(1)));
@@ -169,26 +180,25 @@ TEST(AgentCoreUnmatch, APeerUnmatchedInsideTheBoxReopensItAndIsKept) {
 // it may have left the box unheard, so it is not trusted.
 TEST(AgentCoreTrust, CountsTheAgeAStateHadOnArrival) {
   const std::map<int, Vec2> at = {{1, {10, 10}}, {3, {14, 10}}, {4, {12, 12}}, {5, {12, 8}}};
-  AgentCore core(RobotId(2), /*neighbour_filter=*/true, /*startup_wait_s=*/0.0);
-  ASSERT_TRUE(core.SetMission(RobotTwoAmong(at), 1, 0.0));
-  double t = 0.0;
-  std::uint64_t seq = 1;
-  const std::optional<Box> box = HearStill(core, at, t, seq);
-  ASSERT_TRUE(box.has_value());
+  SettledRobotTwo robot(at);
+  ASSERT_TRUE(robot.box.has_value());
+  AgentCore& core = robot.core;
+  const Box& box = *robot.box;
+  const double t = robot.t;
   // Robot 3 heard 0.5 m inside the box's east rim: 1 m/s for a period does
   // not take it out, 1 m/s for the 0.8 s its state had travelled does.
-  const Vec2 near_rim(box->hi.x() - 0.5, 10.0);
+  const Vec2 near_rim(box.hi.x() - 0.5, 10.0);
   const auto trusted = [&core](double now_s) {
     const std::vector<RobotId> ids = core.TrustedPeerIds(now_s);
     return std::find(ids.begin(), ids.end(), RobotId(3)) != ids.end();
   };
   PeerMotion fresh;
-  ASSERT_EQ(core.HearPeer({RobotId(3), "", near_rim, seq++, 1, false, fresh}, t),
+  ASSERT_EQ(core.HearPeer({RobotId(3), "", near_rim, robot.seq++, 1, false, fresh}, t),
             PeerRejection::kNone);
   EXPECT_TRUE(trusted(t));
   PeerMotion stale;
   stale.age_when_heard_s = 0.8;
-  ASSERT_EQ(core.HearPeer({RobotId(3), "", near_rim, seq++, 1, false, stale}, t),
+  ASSERT_EQ(core.HearPeer({RobotId(3), "", near_rim, robot.seq++, 1, false, stale}, t),
             PeerRejection::kNone);
   EXPECT_FALSE(trusted(t));
 }
