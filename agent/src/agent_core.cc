@@ -228,9 +228,10 @@ std::optional<StepOutput> AgentCore::Step(double now_s, double peer_timeout_s) {
   out.position = *pose_;
   // A new mission with the same grid keeps the name: no change to announce.
   partitions_.MoveWriter(now_s, out.position);
-  out.terms = EvaluateAgent(
-      mission_->problem, out.position,
-      ComputeVoronoiCell(mission_->problem.region, out.position, TrustedPeers(now_s)));
+  const PeersByTrust by_trust = SortByTrust(now_s);
+  out.terms =
+      EvaluateAgent(mission_->problem, out.position,
+                    ComputeVoronoiCell(mission_->problem.region, out.position, by_trust.trusted));
   // As in umbra simulate: transit ends on arrival, or where it stalls.
   if (in_transit_ && ArrivedFromTransit(mission_->problem, out.terms)) in_transit_ = false;
   const AgentTerms terms_of_j = out.terms;
@@ -275,7 +276,7 @@ std::optional<StepOutput> AgentCore::Step(double now_s, double peer_timeout_s) {
   // matched it once moved as if alone.
   if (filter_ && hold_.team_heard()) {
     const FilterDecision decision =
-        filter_->Update(now_s, out.position, out.terms.cell, ClusterBox(view), Untrusted(now_s));
+        filter_->Update(now_s, out.position, out.terms.cell, ClusterBox(view), by_trust.untrusted);
     out.certified = decision.certified;
     if (decision.new_box) filter_change_ = decision.new_box;
   }
@@ -309,20 +310,16 @@ std::vector<RobotId> AgentCore::TrustedPeerIds(double now_s) const {
   return ids;
 }
 
-std::vector<Sighting> AgentCore::Untrusted(double now_s) const {
-  std::vector<Sighting> out;
+AgentCore::PeersByTrust AgentCore::SortByTrust(double now_s) const {
+  PeersByTrust sorted;
   for (const auto& [id, peer] : peers_.entries()) {
-    if (!Trusted(now_s, peer)) out.push_back({peer.position, InformationAge_s(now_s, peer)});
+    if (Trusted(now_s, peer)) {
+      sorted.trusted.push_back(peer.position);
+    } else {
+      sorted.untrusted.push_back({peer.position, InformationAge_s(now_s, peer)});
+    }
   }
-  return out;
-}
-
-std::vector<Vec2> AgentCore::TrustedPeers(double now_s) const {
-  std::vector<Vec2> others;
-  for (const auto& [id, peer] : peers_.entries()) {
-    if (Trusted(now_s, peer)) others.push_back(peer.position);
-  }
-  return others;
+  return sorted;
 }
 
 std::optional<Box> AgentCore::TakeFilterChange() {

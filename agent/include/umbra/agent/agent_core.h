@@ -128,10 +128,12 @@ class AgentCore {
   static double InformationAge_s(double now_s, const PeerEntry& peer);
   /// Whether the neighbour filter still trusts `peer` at now_s.
   bool Trusted(double now_s, const PeerEntry& peer) const;
-  /// The peers heard that the filter does not trust, as it last heard them.
-  std::vector<Sighting> Untrusted(double now_s) const;
-  /// Positions of the peers the neighbour filter still trusts.
-  std::vector<Vec2> TrustedPeers(double now_s) const;
+  /// The peers heard, by whether the neighbour filter still trusts them.
+  struct PeersByTrust {
+    std::vector<Vec2> trusted;        ///< positions, for the cell
+    std::vector<Sighting> untrusted;  ///< as last heard, for the filter
+  };
+  PeersByTrust SortByTrust(double now_s) const;
   /// This robot (first) and every peer heard, for the joint projection.
   std::vector<TeamMemberState> TeamView(const StepOutput& out) const;
   /// The command after the closing-speed bounds of every peer with a body:
