@@ -57,6 +57,8 @@ void AgentOptions::Validate() const {
     throw std::invalid_argument("--id must be a positive integer, got " + id.ToString());
   RequireFinitePositive("AgentOptions.peer_timeout_s", peer_timeout_s);
   RequireFinitePositive("AgentOptions.pose_timeout_s", pose_timeout_s);
+  ThrowUnless(std::isfinite(hold_state_interval_s) && hold_state_interval_s >= 0.0,
+              "--hold-state-interval", "a finite number >= 0", hold_state_interval_s);
   ThrowUnless(!std::isnan(startup_wait_s), "--startup-wait", "a number", startup_wait_s);
   ThrowUnless(!std::isnan(rejoin_after_s), "--rejoin-after", "a number", rejoin_after_s);
   ThrowUnless(rejoins >= 0, "AgentOptions.rejoins", ">= 0", rejoins);
@@ -68,6 +70,7 @@ void AgentOptions::Validate() const {
 AgentApp::AgentApp(const AgentOptions& options)
     : options_(options),
       core_(options.id, options.neighbour_filter, options.startup_wait_s),
+      state_pacer_(options.hold_state_interval_s),
       participant_(options.participant),
       duplicate_guard_(participant_.guid(), kDuplicateYieldWindow_s) {
   options_.Validate();
@@ -304,11 +307,12 @@ void AgentApp::OnSupervisor(const transport::SupervisorCommandSample& command,
 }
 
 void AgentApp::Publish(const StepOutput& out, std::uint32_t mission_version, bool running,
-                       std::int64_t pose_stamp_ns, const Vec2& pose_velocity) {
+                       std::int64_t pose_stamp_ns, const Vec2& pose_velocity, bool with_state) {
   const std::int64_t now_ns = transport::NowNs();
   const std::uint64_t seq = ++seq_;
   command_writer_->Write(transport::ToMessage(transport::VelocityCommandSample{
       options_.id, out.velocity_mps, seq, now_ns, out.command_valid_s}));
+  if (!with_state) return;
   transport::AgentStateSample state;
   state.id = options_.id;
   state.mission_version = mission_version;
@@ -369,11 +373,16 @@ void AgentApp::RecordCertification(const StepOutput& out) {
   if (!out.released && NowS() - last_waiting_log_s_ >= kWaitingLogInterval_s) {
     last_waiting_log_s_ = NowS();
     std::string missing;
+    std::size_t heard = 0;
     for (const RobotSpec& robot : core_.scenario()->robots) {
-      if (robot.id != options_.id && !core_.peers().Has(robot.id))
+      if (robot.id == options_.id) continue;
+      if (core_.HeardThisMission(robot.id)) {
+        ++heard;
+      } else {
         missing += " " + robot.id.ToString();
+      }
     }
-    spdlog::info("waiting for the team: {} peers heard{}{}", core_.peers().size(),
+    spdlog::info("waiting for the team: {} peers heard{}{}", heard,
                  missing.empty() ? "" : "; not heard:", missing.substr(0, 200));
   }
 }
@@ -414,6 +423,7 @@ void AgentApp::Run() {
             ? core_.ReaderPartitions(*filter_change, DiscoveredPartitions())
             : transport::Partitions{};
     const std::optional<transport::Partitions> writer_partitions = core_.TakeWriterPartitions();
+    const bool with_state = state_pacer_.Due(NowS(), core_.BeforeStart(NowS()));
     RecordCertification(*out);
     ReportUnheard(*out);
     // DDS may deliver our own state to our own reader on this thread: unlock first.
@@ -423,7 +433,7 @@ void AgentApp::Run() {
       state_writer_->SetPartitions(*writer_partitions);
       spdlog::debug("AgentState writer in [{}]", fmt::join(*writer_partitions, ", "));
     }
-    Publish(*out, mission_version, running, pose_measured_ns, pose_velocity);
+    Publish(*out, mission_version, running, pose_measured_ns, pose_velocity, with_state);
     const bool reader_moved = filter_change && ApplyFilter(*filter_change, reader_partitions);
     lock.lock();
     duplicate_guard_.OnPublished(seq_, NowS());

@@ -269,7 +269,11 @@ std::optional<StepOutput> AgentCore::Step(double now_s, double peer_timeout_s) {
   for (int j : out.control.contacts) out.contacts.push_back(view_ids[j]);
   out.command_valid_s = CommandValidity_s(mission_->scenario);
 
-  hold_.NoteHeard(peers_.size() + 1, now_s);
+  // Heard once is enough: before the start, states come seldom and a lost
+  // one may time a peer out.
+  const auto of_mission = [this](RobotId id) { return robot_limits_.count(id) > 0; };
+  hold_.NoteHeard(
+      1 + std::count_if(heard_this_mission_.begin(), heard_this_mission_.end(), of_mission), now_s);
   // The box stays wide open until the whole team has been heard: only a
   // sample proves that a peer's writer sends to this reader (discovery is
   // matched separately on each side), and an agent whose peers had not yet

@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   bool all_states = false;
   bool tile_partitions = true;
   double startup_wait_s = -1.0;
+  double hold_state_interval_s = umbra::agent::AgentOptions{}.hold_state_interval_s;
   double rejoin_after_s = -1.0;
   cli.add_option("--id", id, "Robot id from the mission's robot list (default: claim a free one)");
   cli.add_option("--claim-window", claim_window_s,
@@ -50,6 +51,10 @@ int main(int argc, char** argv) {
   cli.add_option("--startup-wait", startup_wait_s,
                  "After a mission, hold until every listed robot is discovered, or this long, s "
                  "(default: 10 + 0.3 per robot)");
+  cli.add_option("--hold-state-interval", hold_state_interval_s,
+                 "Before the team's start time, publish this agent's state at most this often, s "
+                 "(nobody moves before it; 0: every period)")
+      ->capture_default_str();
   cli.add_option("--rejoin-after", rejoin_after_s,
                  "With a mission and no pose for this long, join again as a new participant, s "
                  "(default: 15 + 0.5 per robot, secure 30 + 1 per robot; doubling per rejoin; 0: "
@@ -93,6 +98,7 @@ int main(int argc, char** argv) {
     options.neighbour_filter = !all_states;
     options.tile_partitions = tile_partitions && !all_states;
     options.startup_wait_s = startup_wait_s;
+    options.hold_state_interval_s = hold_state_interval_s;
     options.rejoin_after_s = rejoin_after_s;
     // Without --id, claim one. The claimer's participant goes before the
     // agent's is made (one participant per process); the agent keeps the claim.

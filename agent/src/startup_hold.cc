@@ -26,11 +26,17 @@ bool StartupHold::Released(double now_s) {
     team_heard_ = (team_heard_at_s_ && now_s - *team_heard_at_s_ >= settle_s_) ||
                   now_s - mission_s_ >= wait_s_;
   }
-  return team_heard_ && now_s >= start_s_;
+  return team_heard_ && now_s >= start_s_ + settle_s_;
 }
 
 double StartupHold::UnheardSince_s() const {
   return start_s_ > kNoStart ? std::min(mission_s_, start_s_) : mission_s_;
+}
+
+bool StatePacer::Due(double now_s, bool before_start) {
+  if (before_start && now_s - published_s_ < hold_interval_s_) return false;
+  published_s_ = now_s;
+  return true;
 }
 
 }  // namespace umbra::agent

@@ -147,5 +147,27 @@ TEST(AgentCoreBodies, KeepsClearOfAPeerSilentInsideItsBoxNotOfOneThatLeftIt) {
   EXPECT_THAT(out->unheard, Not(Contains(RobotId(2))));
 }
 
+// Before the start states come seldom, and a lost one can time a peer out:
+// a robot heard once this mission counts as heard.
+TEST(AgentCoreHold, TheTeamIsHeardOnceEveryRobotSentAStateEvenIfOneTimedOutSince) {
+  AgentCore core(RobotId(1), /*neighbour_filter=*/true);
+  ASSERT_TRUE(core.SetMission(FourRobots(), 1, 0.0));
+  core.SetStartTime(10.0);
+  const auto hear = [&core](int id, double t) {
+    core.HearPeer(
+        {RobotId(id), "w" + std::to_string(id), FourRobots().robots[id - 1].start, 1, 1, false, {}},
+        t);
+  };
+  hear(2, 0.1);
+  hear(3, 0.1);
+  StepAt(core, Vec2(10, 10), 0.2);
+  EXPECT_FALSE(core.team_heard_at_s());
+  hear(4, 1.5);
+  StepAt(core, Vec2(10, 10), 1.5);  // robots 2 and 3 timed out at 1.1
+  EXPECT_EQ(core.team_heard_at_s(), 1.5);
+  EXPECT_TRUE(core.BeforeStart(9.9));
+  EXPECT_FALSE(core.BeforeStart(10.0));
+}
+
 }  // namespace
 }  // namespace umbra::agent

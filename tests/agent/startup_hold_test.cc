@@ -44,7 +44,45 @@ TEST(StartupHold, WaitsForTheStartTimeOnceHeard) {
   hold.NoteHeard(1, 0.0);
   EXPECT_FALSE(hold.Released(1.0));
   EXPECT_TRUE(hold.team_heard());
-  EXPECT_TRUE(hold.Released(3.0));
+  EXPECT_TRUE(hold.BeforeStart(2.99));
+  EXPECT_FALSE(hold.BeforeStart(3.0));
+  // Two periods more, so the peers' first states of the run have arrived.
+  EXPECT_FALSE(hold.Released(3.05));
+  EXPECT_TRUE(hold.Released(3.11));
+}
+
+// A restarted agent gets the team's old start time: no hold beyond hearing.
+TEST(StartupHold, AStartInThePastHoldsOnlyUntilTheTeamIsHeard) {
+  StartupHold hold(30.0);
+  hold.Restart(100.0, 2, kPeriod_s);
+  hold.SetStartTime(40.0);
+  EXPECT_FALSE(hold.BeforeStart(100.0));
+  hold.NoteHeard(2, 100.5);
+  EXPECT_FALSE(hold.Released(100.55));
+  EXPECT_TRUE(hold.Released(100.61));
+}
+
+TEST(StatePacer, BeforeTheStartPublishesOnceAnInterval) {
+  StatePacer pacer(0.5);
+  EXPECT_TRUE(pacer.Due(0.0, true));
+  EXPECT_FALSE(pacer.Due(0.05, true));
+  EXPECT_FALSE(pacer.Due(0.45, true));
+  EXPECT_TRUE(pacer.Due(0.5, true));
+  EXPECT_FALSE(pacer.Due(0.55, true));
+}
+
+TEST(StatePacer, OnceStartedPublishesEveryStep) {
+  StatePacer pacer(0.5);
+  EXPECT_TRUE(pacer.Due(0.0, true));
+  EXPECT_TRUE(pacer.Due(0.05, false));
+  EXPECT_TRUE(pacer.Due(0.10, false));
+  EXPECT_TRUE(pacer.Due(0.15, false));
+}
+
+TEST(StatePacer, AZeroIntervalPublishesEveryStepBeforeTheStartToo) {
+  StatePacer pacer(0.0);
+  EXPECT_TRUE(pacer.Due(0.0, true));
+  EXPECT_TRUE(pacer.Due(0.05, true));
 }
 
 TEST(StartupHold, ANewMissionStartsTheHoldAgain) {

@@ -30,6 +30,11 @@ struct AgentOptions {
   /// filtered reader subscribes to the tiles around its box, so far states
   /// stay off the wire (docs/multihost.md). Needs neighbour_filter.
   bool tile_partitions = true;
+  /// Before the team's start time (umbra launch holds the team until every
+  /// agent is heard) no robot moves, so the AgentState goes out at most this
+  /// often, s (>= 0; 0: every period). Until the start, every agent listens
+  /// to every robot: at the full rate that is N² samples a period.
+  double hold_state_interval_s = 0.5;
   /// After a new mission, hold until every listed robot is discovered, or
   /// this long, s (negative: 10 s plus 0.3 s per robot).
   double startup_wait_s = -1.0;
@@ -74,9 +79,11 @@ class AgentApp {
   void OnPeerState(const transport::AgentStateSample& state, const transport::SampleMeta& meta);
   void OnSupervisor(const transport::SupervisorCommandSample& command,
                     const std::string& writer_guid);
-  /// Writes the command and the state. Called without the lock held.
+  /// Writes the command and, if `with_state`, the state. Called without the
+  /// lock held.
   void Publish(const StepOutput& out, std::uint32_t mission_version, bool running,
-               std::int64_t pose_stamp_ns, const Vec2& pose_velocity);
+               std::int64_t pose_stamp_ns, const Vec2& pose_velocity, bool with_state);
+
   /// Statistics of certification and discovery. Called with the lock held.
   void RecordCertification(const StepOutput& out);
   /// Moves the AgentState filter and its partitions; returns whether the
@@ -118,6 +125,7 @@ class AgentApp {
   double last_waiting_log_s_ = -1e9;
   double last_pose_silence_log_s_ = -1e9;
   double mission_heard_s_ = 0.0;  ///< when the current mission arrived (NowS)
+  StatePacer state_pacer_;        ///< used under mutex_
   const std::chrono::steady_clock::time_point epoch_ = std::chrono::steady_clock::now();
   /// state_reader_'s partitions: written by Run() under the lock, read by
   /// Run() and by the unmatch callback (locked).

@@ -115,9 +115,15 @@ class AgentCore {
   /// The team starts moving at monotonic time start_s (from Mission.start_ns);
   /// until then the agent holds. Call after SetMission.
   void SetStartTime(double start_s) { hold_.SetStartTime(start_s); }
+  /// Whether the team's start time is still to come at now_s: no robot
+  /// moves before it, so the agent's state need not go out every period.
+  bool BeforeStart(double now_s) const { return mission_ && hold_.BeforeStart(now_s); }
   /// When, since the mission arrived, a state of every robot it lists had
   /// been heard (not just waited for); monotonic time, s.
   std::optional<double> team_heard_at_s() const { return hold_.team_heard_at_s(); }
+  /// Whether a state of robot `id` has been heard since the mission arrived
+  /// (as of the last Step).
+  bool HeardThisMission(RobotId id) const { return heard_this_mission_.count(id) > 0; }
   /// The peers a step at now_s builds its cell from: heard, not timed out,
   /// and trusted by the neighbour filter.
   std::vector<RobotId> TrustedPeerIds(double now_s) const;

@@ -8,9 +8,11 @@ namespace umbra::agent {
 
 /// After a mission arrives, the agent holds until it has heard every robot the
 /// mission lists and two more control periods have passed, or for a wait at
-/// most (a dead robot must not keep the team waiting), and until the team's
-/// start time, so that no agent moves on a partial view. Times are monotonic,
-/// s. Not thread-safe.
+/// most (a dead robot must not keep the team waiting), and until two control
+/// periods after the team's start time, so that no agent moves on a partial
+/// view. (Before the start nobody moves, and agents publish their states
+/// seldom: the two periods bring every peer's first state of the run.) Times
+/// are monotonic, s. Not thread-safe.
 class StartupHold {
  public:
   /// `wait_s` < 0: TeamTiming::kAgentStartupWait for the mission's robots.
@@ -20,11 +22,16 @@ class StartupHold {
   void Restart(double now_s, std::size_t robots, double period_s);
   /// The team starts moving at start_s (from Mission.start_ns).
   void SetStartTime(double start_s) { start_s_ = start_s; }
-  /// `heard` robots of the mission, this one included, are heard at now_s.
+  /// `heard` robots of the mission, this one included, have been heard since
+  /// it arrived, as of now_s.
   void NoteHeard(std::size_t heard, double now_s);
-  /// Whether the hold is over at now_s: the team heard (or waited for) and the
-  /// start time passed. Once heard, the team stays heard until Restart.
+  /// Whether the hold is over at now_s: the team heard (or waited for) and two
+  /// periods since the start time passed. Once heard, the team stays heard
+  /// until Restart.
   bool Released(double now_s);
+  /// Whether the team has a start time still to come at now_s: until then no
+  /// robot of it moves.
+  bool BeforeStart(double now_s) const { return now_s < start_s_; }
 
   /// Whether the team counted as heard at the last Released call.
   bool team_heard() const { return team_heard_; }
@@ -45,6 +52,22 @@ class StartupHold {
   bool team_heard_ = false;
   std::optional<double> team_heard_at_s_;
   static constexpr double kNoStart = -1e300;
+};
+
+/// How often the agent's state goes out: every control step once the team has
+/// started; before its start time, when nobody moves and every agent still
+/// listens to every robot, at most once an interval. Times are monotonic, s.
+/// Not thread-safe.
+class StatePacer {
+ public:
+  /// Precondition: hold_interval_s >= 0 (0: every step).
+  explicit StatePacer(double hold_interval_s) : hold_interval_s_(hold_interval_s) {}
+  /// Whether a step at now_s publishes its state (and counts as published).
+  bool Due(double now_s, bool before_start);
+
+ private:
+  double hold_interval_s_;
+  double published_s_ = -1e300;
 };
 
 }  // namespace umbra::agent
