@@ -24,8 +24,13 @@ int DecodeStatus(int status) {
 }  // namespace
 
 ChildProcess::ChildProcess(const std::vector<std::string>& argv,
-                           const std::filesystem::path& log_file, const std::string& netns)
+                           const std::filesystem::path& log_file, const std::string& netns,
+                           int nice_increment)
     : log_file_(log_file) {
+  if (nice_increment < 0 || nice_increment > 19) {
+    throw std::invalid_argument("ChildProcess: nice_increment must be in [0, 19], got " +
+                                std::to_string(nice_increment));
+  }
   // Everything the child needs is prepared before fork: only async-signal-safe
   // calls may run between fork and exec in a multithreaded parent.
   std::vector<char*> args;
@@ -52,6 +57,10 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv,
     prctl(PR_SET_PDEATHSIG, SIGKILL);
     if (getppid() != parent) _exit(126);  // the parent died before prctl took effect
     if (netns_fd >= 0 && setns(netns_fd, CLONE_NEWNET) != 0) _exit(125);
+    // Best effort: a priority is a hint, and a child that keeps the launcher's still runs.
+    if (nice_increment > 0) {
+      [[maybe_unused]] const int niceness = nice(nice_increment);
+    }
     const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
     if (fd >= 0) {
       dup2(fd, STDOUT_FILENO);

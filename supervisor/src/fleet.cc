@@ -63,7 +63,8 @@ void Fleet::StartAgent(RobotId id) {
   }
   const std::string host = agent_host_.contains(id) ? agent_host_[id] : "";
   agents_[id] =
-      std::make_unique<ChildProcess>(args, options_.logs / (name + suffix + ".log"), host);
+      std::make_unique<ChildProcess>(args, options_.logs / (name + suffix + ".log"), host,
+                                     options_.agent_nice);
 }
 
 void Fleet::StartDiscoveryServer(const std::string& address, int port) {

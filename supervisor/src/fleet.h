@@ -31,6 +31,10 @@ struct FleetOptions {
   /// Non-empty: the bridge is umbra-ros2-bridge, reading this scenario's
   /// hardware.ros2; empty: umbra-sim.
   std::filesystem::path ros2_scenario;
+  /// Agents run this much nicer than the launcher, the bridge and the
+  /// Discovery Server (0..19), which serve every robot (docs/benchmarks.md:
+  /// it helped 100 agents on 4 namespace hosts, not 50 on one).
+  int agent_nice = 0;
 };
 
 class Fleet final : public FleetControl {

@@ -152,7 +152,8 @@ int RunLaunch(const LaunchOptions& o) {
   const bool tile_partitions = o.tile_partitions && !o.all_states;
   Fleet fleet({participant, logs, o.lease_s, o.child_log_level, o.hosts, o.all_states,
                tile_partitions,
-               o.bridge == "ros2" ? std::filesystem::path(o.scenario) : std::filesystem::path()});
+               o.bridge == "ros2" ? std::filesystem::path(o.scenario) : std::filesystem::path(),
+               o.agent_nice});
   UseDiscoveryServer(o, fleet);
   TeamMonitor monitor(participant);
   std::unique_ptr<LiveDashboard> live;

@@ -51,7 +51,8 @@ class AgentCore {
   /// neighbour filter wide open), until it has heard every robot the mission
   /// lists and two more periods have passed, or for `startup_wait_s` at most
   /// (a dead robot must not keep the team waiting; negative: 10 s plus 0.3 s
-  /// per robot), so that no agent moves on a partial view.
+  /// per robot), so that no agent moves on a partial view; and until two
+  /// periods past the team's start time (StartupHold).
   explicit AgentCore(RobotId self, bool neighbour_filter = false, double startup_wait_s = 0.0)
       : self_(self), peers_(self), use_filter_(neighbour_filter), hold_(startup_wait_s) {}
 

@@ -17,11 +17,13 @@ namespace umbra::supervisor {
 class ChildProcess {
  public:
   /// fork + exec of argv[0] (a path). With `netns` (a name made by `ip netns
-  /// add`), the child runs in that network namespace: another "host". Throws
+  /// add`), the child runs in that network namespace: another "host". The
+  /// child runs `nice_increment` (0..19) nicer than the launcher (nice(2)).
+  /// Throws std::invalid_argument for a nice_increment out of range, and
   /// std::runtime_error when the fork fails or the namespace does not exist;
   /// an exec failure shows as exit code 127, a failed setns as 125.
   ChildProcess(const std::vector<std::string>& argv, const std::filesystem::path& log_file,
-               const std::string& netns = "");
+               const std::string& netns = "", int nice_increment = 0);
   ~ChildProcess();  ///< Kills (SIGKILL) and reaps a child still running.
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;
