@@ -61,9 +61,10 @@ void AddLaunchCommand(CLI::App& app, int* exit_code) {
       "--tile-partitions,!--no-tile-partitions", o->tile_partitions,
       "Agents sort states into DDS partitions by tile (default; --no-tile-partitions: "
       "the content filter alone; docs/multihost.md)");
-  cmd->add_option("--agent-nice", o->agent_nice,
-                  "Run the agents this much nicer (nice(2)) than the bridge, the supervisor and the "
-                  "Discovery Server, which serve every robot: 0..19")
+  cmd->add_option(
+         "--agent-nice", o->agent_nice,
+         "Run the agents this much nicer (nice(2)) than the bridge, the supervisor and the "
+         "Discovery Server, which serve every robot: 0..19")
       ->check(CLI::Range(0, 19))
       ->capture_default_str();
   cmd->add_option("--start-delay", o->start_delay_s,

@@ -62,9 +62,8 @@ void Fleet::StartAgent(RobotId id) {
     agent_host_[id] = options_.agent_hosts[agent_host_.size() % options_.agent_hosts.size()];
   }
   const std::string host = agent_host_.contains(id) ? agent_host_[id] : "";
-  agents_[id] =
-      std::make_unique<ChildProcess>(args, options_.logs / (name + suffix + ".log"), host,
-                                     options_.agent_nice);
+  agents_[id] = std::make_unique<ChildProcess>(args, options_.logs / (name + suffix + ".log"), host,
+                                               options_.agent_nice);
 }
 
 void Fleet::StartDiscoveryServer(const std::string& address, int port) {

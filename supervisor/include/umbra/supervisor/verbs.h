@@ -29,7 +29,7 @@ struct LaunchOptions {
   bool start_discovery_server = false;
   bool all_states = false;
   bool tile_partitions = true;
-  int agent_nice = 0;  ///< agents run this much nicer than the rest (0..19)
+  int agent_nice = 0;                   ///< agents run this much nicer than the rest (0..19)
   std::string bridge = "sim";           ///< "sim" (umbra-sim) or "ros2" (umbra-ros2-bridge)
   std::optional<double> start_delay_s;  ///< default: 1 s + 0.02 s per robot
   std::optional<double> restart_silent_after_s;  ///< default: 20 s + 0.2 s per robot
