@@ -178,7 +178,7 @@ std::vector<NeighbourMotion> AgentCore::SilentRobots(std::vector<RobotId>& ids) 
 
 void AgentCore::RecordHeard(double now_s, double peer_timeout_s) {
   for (const auto& [id, peer] : peers_.entries()) {
-    heard_this_mission_.insert(id);
+    if (robot_limits_.count(id)) heard_this_mission_.insert(id);
     last_known_[id] = {peer.position, peer.heard_s - peer.motion.age_when_heard_s};
     if (!bodies_) continue;
     if (now_s - peer.heard_s <= peer_timeout_s) {
@@ -271,9 +271,7 @@ std::optional<StepOutput> AgentCore::Step(double now_s, double peer_timeout_s) {
 
   // Heard once is enough: before the start, states come seldom and a lost
   // one may time a peer out.
-  const auto of_mission = [this](RobotId id) { return robot_limits_.count(id) > 0; };
-  hold_.NoteHeard(
-      1 + std::count_if(heard_this_mission_.begin(), heard_this_mission_.end(), of_mission), now_s);
+  hold_.NoteHeard(1 + heard_this_mission_.size(), now_s);
   // The box stays wide open until the whole team has been heard: only a
   // sample proves that a peer's writer sends to this reader (discovery is
   // matched separately on each side), and an agent whose peers had not yet

@@ -189,7 +189,7 @@ class AgentCore {
     double at_s;  ///< when it was there (monotonic), s
   };
   std::map<RobotId, LastKnown> last_known_;  ///< every robot ever heard, over missions
-  std::set<RobotId> heard_this_mission_;
+  std::set<RobotId> heard_this_mission_;     ///< robots of the mission, not this one
   struct SilentPeer {
     Vec2 position;     ///< where it was last measured, m
     double speed_mps;  ///< its speed then
