@@ -130,7 +130,7 @@ void AgentApp::CreateEndpoints() {
         continue;
       }
       // Another writer claiming this id (a restart, an impostor) keeps the state it sent.
-      if (core_.ForgetPeerWriter(id, loss.writer_guid)) {
+      if (core_.ForgetPeerWriter(id, loss.writer_guid, NowS())) {
         spdlog::info("peer {} lost ({})", id.value(), unmatched ? "unmatched" : "liveliness");
       }
     }

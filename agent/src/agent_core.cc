@@ -191,6 +191,19 @@ void AgentCore::RecordHeard(double now_s, double peer_timeout_s) {
   }
 }
 
+bool AgentCore::ForgetPeerWriter(RobotId id, const std::string& writer, double now_s) {
+  const auto& entries = peers_.entries();
+  const auto peer = entries.find(id);
+  if (peer == entries.end() || peer->second.writer != writer)
+    return peers_.ForgetWriter(id, writer);
+  // Gone before its states timed out: RecordHeard would not see it fall silent.
+  if (bodies_ && Trusted(now_s, peer->second)) {
+    silent_[id] = {peer->second.position, peer->second.motion.speed_mps,
+                   peer->second.motion.age_when_heard_s};
+  }
+  return peers_.ForgetWriter(id, writer);
+}
+
 OwnMotion AgentCore::SelfMotion(double now_s, const TeamMemberState& self) const {
   OwnMotion motion{self.position,   radius_m_,      now_s - pose_heard_s_ + pose_age_when_heard_s_,
                    pose_speed_mps_, max_speed_mps_, {}};

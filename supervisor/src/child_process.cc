@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
@@ -116,6 +117,34 @@ int ChildProcess::Terminate(std::chrono::milliseconds grace) {
   if (const auto status = WaitFor(grace)) return *status;
   Signal(SIGKILL);
   return WaitFor(std::chrono::seconds(5)).value_or(-1);
+}
+
+namespace {
+
+// Waits for every child within one `timeout` shared by all of them.
+void WaitForAll(const std::vector<ChildProcess*>& children, std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  for (ChildProcess* child : children) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+        deadline - std::chrono::steady_clock::now());
+    child->WaitFor(std::max(left, std::chrono::milliseconds(0)));
+  }
+}
+
+void SignalAll(const std::vector<ChildProcess*>& children, int signal) {
+  for (ChildProcess* child : children) child->Signal(signal);
+}
+
+}  // namespace
+
+void StopTogether(const std::vector<ChildProcess*>& children, std::chrono::milliseconds grace,
+                  std::chrono::milliseconds term_grace) {
+  SignalAll(children, SIGCONT);
+  WaitForAll(children, grace);
+  SignalAll(children, SIGTERM);  // Signal skips those that have ended
+  WaitForAll(children, term_grace);
+  SignalAll(children, SIGKILL);
+  WaitForAll(children, std::chrono::seconds(5));
 }
 
 std::filesystem::path ExecutableDir() {

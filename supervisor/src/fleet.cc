@@ -101,10 +101,12 @@ std::map<RobotId, pid_t> Fleet::AgentPids() const {
 void Fleet::StopAll(TeamMonitor& monitor) {
   monitor.SendCommand(transport::CommandKind::kShutdown, 0, std::chrono::seconds(2));
   const auto grace = std::chrono::seconds(3);
-  for (auto& [id, agent] : agents_) {
-    agent->Signal(SIGCONT);  // a paused agent cannot hear the shutdown
-    if (!agent->WaitFor(grace)) agent->Terminate(std::chrono::seconds(2));
-  }
+  // One grace period for the whole team: a team that did not hear the
+  // shutdown (a deaf supervisor) used to stop one agent per grace period, 5
+  // minutes for 100, while the others drove on.
+  std::vector<ChildProcess*> agents;
+  for (auto& [id, agent] : agents_) agents.push_back(agent.get());
+  StopTogether(agents, grace, std::chrono::seconds(2));
   if (sim_ && !sim_->WaitFor(grace)) sim_->Terminate(std::chrono::seconds(2));
   if (discovery_server_) discovery_server_->Terminate(std::chrono::seconds(2));
 }

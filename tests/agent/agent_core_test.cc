@@ -147,6 +147,56 @@ TEST(AgentCoreBodies, KeepsClearOfAPeerSilentInsideItsBoxNotOfOneThatLeftIt) {
   EXPECT_THAT(out->unheard, Not(Contains(RobotId(2))));
 }
 
+// A peer whose writer is gone (its agent exited, or its participant's lease
+// ran out at the Discovery Server) before its states timed out: its robot
+// is still there, so one deep inside the box is kept clear of at once, until
+// it is heard again; one outside the box is not. Before, the writer's loss
+// erased it, and in a 100-agent run robots drove into robots whose agents
+// had left.
+TEST(AgentCoreBodies, KeepsClearOfAPeerWhoseWriterLeftInsideItsBoxUntilItIsHeardAgain) {
+  const Scenario scenario = Corridor();
+  AgentCore core(RobotId(1), /*neighbour_filter=*/true);
+  ASSERT_TRUE(core.SetMission(scenario, 1, 0.0));
+  core.SetStartTime(0.0);
+  std::map<int, Vec2> where{{2, {12, 5}}, {3, {11, 7}}, {4, {60, 5}}};
+  std::map<int, std::string> writer{{2, "w2"}, {3, "w3"}, {4, "w4"}};
+  std::set<int> gone;
+  std::uint64_t seq = 0;
+  std::optional<Box> box;
+  const auto step = [&](int k) {
+    const double t = k * kPeriod_s;
+    ++seq;
+    for (const auto& [id, position] : where) {
+      if (gone.count(id)) continue;
+      core.HearPeer({RobotId(id), writer[id], position, seq, 1, false, {}}, t);
+    }
+    core.SetPose(Vec2(10, 5), t);
+    std::optional<StepOutput> out = core.Step(t, 1.0);
+    if (auto change = core.TakeFilterChange()) box = change;
+    return out;
+  };
+  for (int k = 1; k <= 30; ++k) ASSERT_TRUE(step(k).has_value());
+  ASSERT_TRUE(box.has_value());
+  ASSERT_LT(box->hi.x(), 59.0) << "the box did not narrow";
+  ASSERT_GT(where[4].x(), box->hi.x());  // robot 4 is outside the box
+  ASSERT_TRUE(step(31).has_value());
+  gone = {3, 4};
+  const double left_s = 31.5 * kPeriod_s;
+  EXPECT_TRUE(core.ForgetPeerWriter(RobotId(3), "w3", left_s));
+  EXPECT_TRUE(core.ForgetPeerWriter(RobotId(4), "w4", left_s));
+  std::optional<StepOutput> out = step(32);  // one period later, long before any timeout
+  ASSERT_TRUE(out.has_value());
+  EXPECT_THAT(out->unheard, Contains(RobotId(3)));
+  EXPECT_THAT(out->unheard, Not(Contains(RobotId(4))));
+  EXPECT_THAT(out->unheard, Not(Contains(RobotId(2))));
+  // Its agent back (a new writer): heard, no longer an obstacle of its own.
+  writer[3] = "w3-restarted";
+  gone = {4};
+  out = step(33);
+  ASSERT_TRUE(out.has_value());
+  EXPECT_THAT(out->unheard, Not(Contains(RobotId(3))));
+}
+
 // Before the start states come seldom, and a lost one can time a peer out:
 // a robot heard once this mission counts as heard.
 TEST(AgentCoreHold, TheTeamIsHeardOnceEveryRobotSentAStateEvenIfOneTimedOutSince) {

@@ -1,7 +1,9 @@
-// ChildProcess (supervisor/child_process.h): a child's priority and log.
+// ChildProcess (supervisor/child_process.h): a child's priority and log, and
+// stopping many children together.
 #include "umbra/supervisor/child_process.h"
 
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -9,8 +11,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <stdexcept>
 #include <string>
+#include <thread>
+#include <vector>
 
 namespace umbra::supervisor {
 namespace {
@@ -57,6 +62,51 @@ TEST_F(ChildProcessTest, RejectsANiceIncrementOutOfRange) {
           << e.what();
     }
   }
+}
+
+// Children that ignore SIGTERM (as an agent stuck in Fast DDS's teardown
+// may): each one, on SIGTERM, counts the siblings still running. Stopped
+// together, every one of them sees all of its siblings alive, because no
+// SIGKILL goes out before every SIGTERM has. One by one (Terminate in a
+// loop, as Fleet::StopAll did), the later ones would see the earlier ones
+// killed already.
+TEST_F(ChildProcessTest, StopsChildrenThatIgnoreSigtermTogether) {
+  constexpr int kChildren = 4;
+  const std::string marker = "umbra-stop-together-" + std::to_string(getpid());
+  const std::filesystem::path counts = Log("counts.txt");
+  const std::string script = "trap 'pgrep -c -f " + marker + " >> " + counts.string() +
+                             "' TERM; echo ready; while :; do sleep 0.02; done";
+  std::vector<std::unique_ptr<ChildProcess>> owned;
+  std::vector<ChildProcess*> children;
+  for (int k = 0; k < kChildren; ++k) {
+    owned.push_back(
+        std::make_unique<ChildProcess>(std::vector<std::string>{"/bin/sh", "-c", script, marker},
+                                       Log("child" + std::to_string(k) + ".log")));
+    children.push_back(owned.back().get());
+  }
+  // Wait (with a deadline) until every child has set its trap.
+  const auto ready = [&] {
+    for (int k = 0; k < kChildren; ++k) {
+      std::ifstream in(Log("child" + std::to_string(k) + ".log"));
+      std::string word;
+      if (!(in >> word) || word != "ready") return false;
+    }
+    return true;
+  };
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (!ready() && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ASSERT_TRUE(ready());
+
+  StopTogether(children, std::chrono::milliseconds(100), std::chrono::seconds(1));
+
+  for (ChildProcess* child : children) EXPECT_EQ(child->Poll(), 128 + SIGKILL);
+  std::ifstream in(counts);
+  std::vector<int> seen;
+  for (int n = 0; in >> n;) seen.push_back(n);
+  ASSERT_EQ(seen.size(), static_cast<std::size_t>(kChildren));
+  for (int n : seen) EXPECT_GE(n, kChildren) << "a sibling was killed before this one got SIGTERM";
 }
 
 }  // namespace

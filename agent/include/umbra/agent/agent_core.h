@@ -79,11 +79,13 @@ class AgentCore {
   PeerRejection HearPeer(const PeerSample& sample, double now_s) {
     return peers_.Update(sample, mission_version_, now_s);
   }
-  /// The writer of robot `id`'s states is gone: forgets what it said
-  /// (PeerTable::ForgetWriter). Returns whether it did.
-  bool ForgetPeerWriter(RobotId id, const std::string& writer) {
-    return peers_.ForgetWriter(id, writer);
-  }
+  /// The writer of robot `id`'s states is gone at `now_s` (its agent left
+  /// or its participant's lease ran out): forgets what it said
+  /// (PeerTable::ForgetWriter), and returns whether it did. Its robot is
+  /// still there: one last heard deep inside the box is kept clear of as a
+  /// silent robot (SilentRobots) until it is heard again, as if it had timed
+  /// out.
+  bool ForgetPeerWriter(RobotId id, const std::string& writer, double now_s);
   const PeerTable& peers() const { return peers_; }
   void set_mode(RunMode mode) { mode_ = mode; }
   RunMode mode() const { return mode_; }

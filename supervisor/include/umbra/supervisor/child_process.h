@@ -47,6 +47,14 @@ class ChildProcess {
   std::filesystem::path log_file_;
 };
 
+/// Stops `children` together: SIGCONT (a stopped child cannot exit), up to
+/// `grace` for all of them to end by themselves, then SIGTERM to all still
+/// running, up to `term_grace`, then SIGKILL, and reaps them. Each stage's
+/// wait is shared by all, so N children take one grace period, not N.
+/// Precondition: no null pointers.
+void StopTogether(const std::vector<ChildProcess*>& children, std::chrono::milliseconds grace,
+                  std::chrono::milliseconds term_grace);
+
 /// The directory holding the running executable (from /proc/self/exe).
 std::filesystem::path ExecutableDir();
 
