@@ -230,6 +230,7 @@ int RunLaunch(const LaunchOptions& o) {
                     {"finished_unix_s", 1e-9 * static_cast<double>(finished_ns)},
                     {"domain", participant.domain_id},
                     {"hosts", o.hosts},
+                    {"agent_nice", o.agent_nice},
                     {"discovery_server", o.discovery_server},
                     {"neighbour_filter", !o.all_states},
                     {"tile_partitions", tile_partitions},
