@@ -136,7 +136,9 @@ try:
     wait_for(lambda: (get(base + "/api/frame") or {}).get("t", 0) >= 3, 60, "the run never reached t = 3 s")
     first = get(base + "/api/mission")
     browser_tools.open(url)
-    wait_for(lambda: browser_tools.js("document.body.getAttribute('data-ready')") == "1", 30, "the page never drew")
+    # Until the page has loaded there is no body (null, not an error).
+    wait_for(lambda: browser_tools.js("document.body && document.body.getAttribute('data-ready')") == "1", 30,
+             "the page never drew")
 
     # Where the first observer is on the page, in CSS pixels, and metres per pixel.
     mean = first["avoid"][0]["mean"]
