@@ -192,12 +192,10 @@ void AgentCore::RecordHeard(double now_s, double peer_timeout_s) {
 }
 
 bool AgentCore::ForgetPeerWriter(RobotId id, const std::string& writer, double now_s) {
-  const auto& entries = peers_.entries();
-  const auto peer = entries.find(id);
-  if (peer == entries.end() || peer->second.writer != writer)
-    return peers_.ForgetWriter(id, writer);
   // Gone before its states timed out: RecordHeard would not see it fall silent.
-  if (bodies_ && Trusted(now_s, peer->second)) {
+  const auto peer = peers_.entries().find(id);
+  if (bodies_ && peer != peers_.entries().end() && peer->second.writer == writer &&
+      Trusted(now_s, peer->second)) {
     silent_[id] = {peer->second.position, peer->second.motion.speed_mps,
                    peer->second.motion.age_when_heard_s};
   }
