@@ -21,6 +21,7 @@ add_library(umbra_core
   src/geometry.cc
   src/neighbourhood.cc
   src/objective.cc
+  src/own_speed_history.cc
   src/path_exposure.cc
   src/fault_schedule.cc
   src/scenario.cc

@@ -51,6 +51,9 @@ bool AgentCore::SetMission(const Scenario& scenario, std::uint32_t version, doub
   radius_m_ = scenario.RadiusOf(*index);
   bodies_ = LargestRadius_m(scenario) > 0.0;
   keeping_ = ContactKeepingFor(scenario);
+  const double command_valid_s = SafetyOptionsFor(scenario).command_valid_s;
+  if (own_speeds_.options().command_valid_s != command_valid_s)
+    own_speeds_ = OwnSpeedHistory({.command_valid_s = command_valid_s});
   robot_limits_.clear();
   for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
     robot_limits_[scenario.robots[i].id] = {scenario.RadiusOf(i), scenario.MaxSpeedOf(i)};
@@ -79,6 +82,7 @@ void AgentCore::SetPose(const Vec2& position, double now_s, double speed_mps, do
   pose_heard_s_ = now_s;
   pose_speed_mps_ = speed_mps;
   pose_age_when_heard_s_ = std::max(0.0, age_s);
+  own_speeds_.RecordMeasured(now_s - pose_age_when_heard_s_, speed_mps);
 }
 
 std::vector<TeamMemberState> AgentCore::TeamView(const StepOutput& out) const {
@@ -203,11 +207,17 @@ bool AgentCore::ForgetPeerWriter(RobotId id, const std::string& writer, double n
 }
 
 OwnMotion AgentCore::SelfMotion(double now_s, const TeamMemberState& self) const {
-  OwnMotion motion{self.position,   radius_m_,      now_s - pose_heard_s_ + pose_age_when_heard_s_,
-                   pose_speed_mps_, max_speed_mps_, {}};
+  OwnMotion motion{self.position,
+                   radius_m_,
+                   now_s - pose_heard_s_ + pose_age_when_heard_s_,
+                   pose_speed_mps_,
+                   max_speed_mps_,
+                   {},
+                   {}};
   for (std::size_t k = 0; k < mission_->problem.region.size(); ++k) {
     motion.walls.push_back(BodyHalfPlane(mission_->problem.region, k, radius_m_));
   }
+  motion.recent_speeds = own_speeds_.Bounds(now_s, kRecentSpeedWindows_s);
   return motion;
 }
 
@@ -304,6 +314,7 @@ std::optional<StepOutput> AgentCore::Step(double now_s, double peer_timeout_s) {
         mission_->scenario.controller.period_s(), out.control.projection.active_edges, radius_m_);
   }
   if (bodies_ && moving) KeepClear(now_s, view, out);
+  own_speeds_.RecordCommand(now_s, out.velocity_mps.norm());  // the app sends every output
   return out;
 }
 

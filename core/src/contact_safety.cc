@@ -23,6 +23,16 @@ double Reach_m(double speed_mps, double max_speed_mps, double accel_mps2, double
   return std::min(max_speed_mps * t_s, speed_mps * t_s + 0.5 * accel_mps2 * t_s * t_s);
 }
 
+// How far this robot can have got from its pose within the last t_s: its
+// commands may say it was slower than its acceleration limit allows.
+double OwnReach_m(const OwnMotion& self, double accel_mps2, double t_s) {
+  const double reach_m = Reach_m(self.speed_mps, self.max_speed_mps, accel_mps2, t_s);
+  for (const RecentSpeed& recent : self.recent_speeds) {
+    if (recent.window_s >= t_s) return std::min(reach_m, recent.top_speed_mps * t_s);
+  }
+  return reach_m;
+}
+
 // One neighbour's bound n̂·u + κ·|t̂·u| <= b for a robot that would move at
 // `speed_mps`: in the plane it is exactly the two half-planes
 // (n̂ ± κt̂)·u <= b.
@@ -47,13 +57,11 @@ Bound NeighbourBound(const OwnMotion& self, const NeighbourMotion& other, double
   const double horizon_s = o.command_valid_s + speed_mps / o.max_accel_mps2;
   const double drift_m =
       Reach_m(other.speed_mps, other.max_speed_mps, o.max_accel_mps2, other.age_s) +
-      other.speed_mps * horizon_s +
-      Reach_m(self.speed_mps, self.max_speed_mps, o.max_accel_mps2, self.age_s);
+      other.speed_mps * horizon_s + OwnReach_m(self, o.max_accel_mps2, self.age_s);
   const double near_m = std::max(distance - drift_m, radii);
   // The gap is measured from this robot's position now to the neighbour's
   // then; this robot's sideways motion since then overstates it, to second order.
-  const double moved_m =
-      Reach_m(self.speed_mps, self.max_speed_mps, o.max_accel_mps2, other.age_s + self.age_s);
+  const double moved_m = OwnReach_m(self, o.max_accel_mps2, other.age_s + self.age_s);
   const double gap_m =
       std::max(0.0, distance - radii - moved_m * moved_m / (2.0 * std::max(distance, radii)));
   const double delay_s = other.age_s + self.age_s + o.command_valid_s;

@@ -104,7 +104,8 @@ TEST(AgentBodies, NoRobotDrivesIntoOneWhoseAgentDied) {
           test::RunLockstepTeam(scenario, 0.0, 1, {}, {{dead, death_s}});
       EXPECT_EQ(run.separations.overlaps, 0u)
           << "robot " << scenario.robots[dead].id.value() << " dead at " << death_s;
-      EXPECT_GE(run.separations.min_separation_m, 0.0)
+      // Touching is allowed (the bridge's overlap is a gap below -1e-9·diameter).
+      EXPECT_GE(run.separations.min_separation_m, -1e-9 * scenario.region.Diameter())
           << "robot " << scenario.robots[dead].id.value() << " dead at " << death_s;
     }
   }

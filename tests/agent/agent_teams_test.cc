@@ -7,6 +7,7 @@
 
 #include <map>
 #include <string>
+#include <tuple>
 
 #include "../support/joint_kkt.h"
 #include "../support/lockstep_team.h"
@@ -29,13 +30,16 @@ struct TeamRun {
 };
 
 // A seed's run, once per process (ctest runs each test in its own).
-const TeamRun& RunOf(std::uint64_t seed, DriveModel model = DriveModel::kSingleIntegrator) {
-  static std::map<std::pair<std::uint64_t, DriveModel>, TeamRun> runs;
-  const auto key = std::pair(seed, model);
+// `max_accel_mps2` > 0 replaces the mission's acceleration limit.
+const TeamRun& RunOf(std::uint64_t seed, DriveModel model = DriveModel::kSingleIntegrator,
+                     double max_accel_mps2 = 0.0) {
+  static std::map<std::tuple<std::uint64_t, DriveModel, double>, TeamRun> runs;
+  const auto key = std::tuple(seed, model, max_accel_mps2);
   if (!runs.count(key)) {
     RandomMissionOptions options;
     options.drive_model = model;
-    const Scenario scenario = RandomMission(seed, options);
+    Scenario scenario = RandomMission(seed, options);
+    if (max_accel_mps2 > 0.0) scenario.hardware.max_accel_mps2 = max_accel_mps2;
     runs[key] = {scenario, test::RunLockstepTeam(scenario, kLoss, seed)};
   }
   return runs.at(key);
@@ -70,10 +74,11 @@ struct Tally {
   std::string not_converged;
 };
 
-Tally CountConverged(std::uint64_t first, std::uint64_t last, DriveModel model) {
+Tally CountConverged(std::uint64_t first, std::uint64_t last, DriveModel model,
+                     double max_accel_mps2 = 0.0) {
   Tally tally;
   for (std::uint64_t seed = first; seed <= last; ++seed) {
-    if (RunOf(seed, model).result.converged)
+    if (RunOf(seed, model, max_accel_mps2).result.converged)
       ++tally.converged;
     else
       tally.not_converged += " " + std::to_string(seed);
@@ -115,6 +120,39 @@ INSTANTIATE_TEST_SUITE_P(Seeds, UnicycleTeams,
 TEST(UnicycleTeamsTally, MostConvergeWithinTheBudget) {
   const Tally tally = CountConverged(kFirstSeed, kLastUnicycleSeed, DriveModel::kUnicycle);
   EXPECT_GE(tally.converged, kUnicyclesMustConverge)
+      << "not converged within max_time_s:" << tally.not_converged;
+}
+
+}  // namespace
+}  // namespace umbra::agent
+
+namespace umbra::agent {
+namespace {
+
+// Agile robots (max_accel 10 m/s², the missions' 2 m/s² otherwise): with
+// only the acceleration limit to bound how far a robot can have drifted,
+// touching clusters froze and 3 of 30 teams converged; bounded by their own
+// commands (OwnSpeedHistory) they converge as the others do.
+constexpr double kAgileAccel_mps2 = 10.0;
+constexpr std::uint64_t kLastAgileSeed = 12;
+constexpr int kAgileMustConverge = 11;  // seed 8 does not yet, as above
+
+class AgileTeams : public ::testing::TestWithParam<std::uint64_t> {};
+
+TEST_P(AgileTeams, NeverOverlapAndEndAtAJointKktPointWhenConverged) {
+  const TeamRun& run = RunOf(GetParam(), DriveModel::kSingleIntegrator, kAgileAccel_mps2);
+  ASSERT_EQ(run.scenario.hardware.max_accel_mps2, kAgileAccel_mps2);
+  RecordProperty("converged", run.result.converged ? "yes" : "no");
+  ExpectNoOverlapAndJointKktWhenConverged(run);
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, AgileTeams,
+                         ::testing::Range<std::uint64_t>(kFirstSeed, kLastAgileSeed + 1));
+
+TEST(AgileTeamsTally, MostConvergeWithinTheBudget) {
+  const Tally tally =
+      CountConverged(kFirstSeed, kLastAgileSeed, DriveModel::kSingleIntegrator, kAgileAccel_mps2);
+  EXPECT_GE(tally.converged, kAgileMustConverge)
       << "not converged within max_time_s:" << tally.not_converged;
 }
 

@@ -7,6 +7,7 @@ umbra_add_test(joint_projection LIBS umbra::core)
 # The independent KKT check the sweeps use (tests/support/joint_kkt.h).
 umbra_add_test(joint_kkt LIBS umbra::core)
 umbra_add_test(contact_safety LIBS umbra::core)
+umbra_add_test(own_speed_history LIBS umbra::core)
 # The sweep of random missions (scripts/sweep.sh runs a hundred): label sweep, outside the quick unit run.
 umbra_add_test(random_missions LIBS umbra::core LABELS sweep)
 umbra_add_test(objective SOURCES objective_test.cc reference_quadrature.cc LIBS umbra::core)

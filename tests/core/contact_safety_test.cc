@@ -42,10 +42,11 @@ struct Outcome {
 // n robots with their goals on the far side of each other; each agent steps
 // every period at its own phase on the others' last heard states (which arrive
 // `delay_s` late and are lost with probability `loss`), and its commands are
-// lost with the same probability.
+// lost with the same probability. Each robot also bounds its own speed by
+// the commands it sent (OwnSpeedHistory, applied at once here: no latency).
 Outcome Play(std::vector<Body> bodies, double delay_s, double loss, std::uint64_t seed,
-             double duration_s) {
-  const SafetyOptions options{2.0, 2.5 * kPeriod_s};
+             double duration_s, double accel_mps2 = 2.0) {
+  const SafetyOptions options{accel_mps2, 2.5 * kPeriod_s};
   const double top_speed = 0.5;
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u01(0.0, 1.0);
@@ -55,6 +56,8 @@ Outcome Play(std::vector<Body> bodies, double delay_s, double loss, std::uint64_
   std::vector<double> phase(n);
   for (std::size_t i = 0; i < n; ++i) phase[i] = u01(rng) * kPeriod_s;
   std::vector<double> next_step = phase;
+  std::vector<OwnSpeedHistory> own_speeds(
+      n, OwnSpeedHistory({.command_valid_s = options.command_valid_s, .command_latency_s = 0.0}));
   Outcome run;
   for (double t = 0.0; t < duration_s; t += kBridgeStep_s) {
     for (std::size_t i = 0; i < n; ++i) {
@@ -77,8 +80,16 @@ Outcome Play(std::vector<Body> bodies, double delay_s, double loss, std::uint64_
           others.push_back({heard[i][j]->position, bodies[j].radius_m, t - heard[i][j]->measured_s,
                             heard[i][j]->speed_mps, top_speed});
       }
-      const OwnMotion self{b.position, b.radius_m, 0.0, b.velocity.norm(), top_speed, {}};
+      own_speeds[i].RecordMeasured(t, b.velocity.norm());
+      const OwnMotion self{b.position,
+                           b.radius_m,
+                           0.0,
+                           b.velocity.norm(),
+                           top_speed,
+                           {},
+                           own_speeds[i].Bounds(t, kRecentSpeedWindows_s)};
       const Vec2 command = LimitApproach(self, desired, others, options).velocity_mps;
+      own_speeds[i].RecordCommand(t, command.norm());
       if (u01(rng) >= loss) {
         b.setpoint = command;
         b.expires_s = t + options.command_valid_s;
@@ -135,23 +146,26 @@ TEST(ContactSafety, CrowdsRushingThroughOneAnotherWithTenPercentLossNeverOverlap
     }
     const Outcome run = Play(bodies, 0.03, 0.1, 1000 + trial, 20.0);
     EXPECT_GE(run.min_gap_m, 0.0) << "trial " << trial;
+    // Agile robots (max_accel 10 m/s²) are bounded by what they were told.
+    const Outcome agile = Play(bodies, 0.03, 0.1, 2000 + trial, 20.0, 10.0);
+    EXPECT_GE(agile.min_gap_m, 0.0) << "agile, trial " << trial;
   }
 }
 
 TEST(ContactSafety, StayingStillIsAlwaysAllowed) {
   const std::vector<NeighbourMotion> around = {{{0.5, 0}, 0.25, 0.1, 0.3, 0.5},
                                                {{-0.5, 0}, 0.25, 0.1, 0.3, 0.5}};
-  const OwnMotion self{{0, 0}, 0.25, 0.0, 0.0, 0.5, {}};
+  const OwnMotion self{{0, 0}, 0.25, 0.0, 0.0, 0.5, {}, {}};
   EXPECT_EQ(LimitApproach(self, Vec2::Zero(), around, {}).velocity_mps, Vec2::Zero());
   // Pinned between two touching neighbours and asked to go through one.
   EXPECT_LE(LimitApproach(self, {0.5, 0}, around, {}).velocity_mps.x(), 1e-12);
 }
 
 TEST(ContactSafety, FarNeighboursAndPointRobotsDoNotConstrain) {
-  const OwnMotion self{{0, 0}, 0.2, 0.0, 0.5, 0.5, {}};
+  const OwnMotion self{{0, 0}, 0.2, 0.0, 0.5, 0.5, {}, {}};
   const std::vector<NeighbourMotion> far = {{{20, 0}, 0.2, 0.05, 0.5, 0.5}};
   EXPECT_EQ(LimitApproach(self, {0.5, 0}, far, {}).velocity_mps, Vec2(0.5, 0));
-  const OwnMotion point{{0, 0}, 0.0, 0.0, 0.5, 0.5, {}};
+  const OwnMotion point{{0, 0}, 0.0, 0.0, 0.5, 0.5, {}, {}};
   const std::vector<NeighbourMotion> near_point = {{{0.01, 0}, 0.0, 0.05, 0.5, 0.5}};
   EXPECT_EQ(LimitApproach(point, {0.5, 0}, near_point, {}).velocity_mps, Vec2(0.5, 0));
 }
@@ -160,7 +174,7 @@ TEST(ContactSafety, FarNeighboursAndPointRobotsDoNotConstrain) {
 // floor and along it, towards a smaller neighbour standing lower than itself
 // on that floor (the freeze of docs/paper.md, 2026-12-17).
 struct FloorSlide {
-  OwnMotion self{{0.0, 0.3}, 0.3, 0.0, 0.0, 0.5, {HalfPlane{{0.0, -1.0}, -0.3}}};
+  OwnMotion self{{0.0, 0.3}, 0.3, 0.0, 0.0, 0.5, {HalfPlane{{0.0, -1.0}, -0.3}}, {}};
   Vec2 gradient{0.5, -1.0};
   Vec2 wanted_mps{0.5, 0.0};  ///< the gradient projected onto the floor
   SafetyOptions options{2.0, 2.5 * kPeriod_s};
@@ -190,6 +204,29 @@ TEST(ContactSafety, NoShareIsSafeTowardsANeighbourAlreadyTouchingAhead) {
   const FloorSlide f;
   const std::vector<NeighbourMotion> touching = {{{0.6, 0.3}, 0.3, 0.05, 0.0, 0.5}};
   EXPECT_EQ(LargestSafeShare(f.self, f.wanted_mps, touching, f.options), Vec2::Zero());
+}
+
+}  // namespace
+}  // namespace umbra
+
+namespace umbra {
+namespace {
+
+// Two agile robots (10 m/s²) at rest, 3 mm apart: what the acceleration limit
+// alone allows this one to have drifted since the neighbour's state (8 cm)
+// swallows the gap, and it may not close in at all; its own commands, which
+// kept it still, leave it the gap (the jam of docs/paper.md, "agile robots").
+TEST(ContactSafety, AnAgileRobotThatWasToldToStandStillMayCloseOnItsGap) {
+  const SafetyOptions agile{10.0, 0.15};
+  const std::vector<NeighbourMotion> touching = {{{0.403, 0.0}, 0.2, 0.13, 0.0, 1.0}};
+  const Vec2 creep_mps(0.001, 0.0);
+  OwnMotion self{{0, 0}, 0.2, 0.0, 0.0, 1.0, {}, {}};
+  EXPECT_LE(LimitApproach(self, creep_mps, touching, agile).velocity_mps.x(), 1e-12);
+  for (double window_s : kRecentSpeedWindows_s) self.recent_speeds.push_back({window_s, 0.0});
+  EXPECT_EQ(LimitApproach(self, creep_mps, touching, agile).velocity_mps, creep_mps);
+  // Told to move at 1 m/s, it is as bound as before.
+  for (RecentSpeed& recent : self.recent_speeds) recent.top_speed_mps = 1.0;
+  EXPECT_LE(LimitApproach(self, creep_mps, touching, agile).velocity_mps.x(), 1e-12);
 }
 
 }  // namespace

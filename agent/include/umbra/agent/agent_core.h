@@ -13,6 +13,7 @@
 #include "umbra/agent/startup_hold.h"
 #include "umbra/core/contact_safety.h"
 #include "umbra/core/control_law.h"
+#include "umbra/core/own_speed_history.h"
 #include "umbra/core/scenario.h"
 #include "umbra/core/simulation.h"
 
@@ -201,6 +202,7 @@ class AgentCore {
   std::optional<Vec2> pose_;
   double pose_heard_s_ = 0.0;
   double pose_speed_mps_ = 0.0;
+  OwnSpeedHistory own_speeds_;          ///< its poses' speeds and its commands (SelfMotion)
   StepDamping damping_;                 ///< NextStepDamping
   Vec2 last_direction_ = Vec2::Zero();  ///< the last step's d_i
   bool in_transit_ = false;  ///< transit_exposure_weight applies (Simulation::in_transit)

@@ -22,6 +22,7 @@
 
 #include "umbra/core/geometry.h"
 #include "umbra/core/joint_projection.h"
+#include "umbra/core/own_speed_history.h"
 #include "umbra/core/scenario.h"
 
 namespace umbra {
@@ -46,6 +47,9 @@ struct OwnMotion {
   /// the bridge stops a robot there, so the velocity chosen must not lean
   /// on them (what a wall takes off could turn it towards a neighbour).
   std::vector<HalfPlane> walls;
+  /// What its own commands bound its speed by (OwnSpeedHistory), windows
+  /// ascending; where none covers a span, its acceleration limit does.
+  std::vector<RecentSpeed> recent_speeds;
 };
 
 struct SafetyOptions {
