@@ -42,8 +42,7 @@ void OwnSpeedHistory::Forget(double now_s) {
   const double oldest_s = now_s - options_.keep_s;
   // Keep the last measurement before the horizon: it starts the oldest span.
   while (measured_.size() > 1 && measured_[1].at_s <= oldest_s) measured_.pop_front();
-  const double commands_oldest_s =
-      oldest_s - options_.command_valid_s - options_.command_latency_s;
+  const double commands_oldest_s = oldest_s - options_.command_valid_s - options_.command_latency_s;
   while (!commands_.empty() && commands_.front().at_s < commands_oldest_s) commands_.pop_front();
 }
 

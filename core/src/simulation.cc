@@ -50,12 +50,6 @@ Simulation::Simulation(const Scenario& scenario)
   }
   // The clearance the agents keep (contact_safety.h): both runs end in one place.
   keeping_ = ContactKeepingFor(scenario);
-  if (keeping_.standoff_m > 0.0) {
-    own_speeds_.assign(
-        positions_.size(),
-        OwnSpeedHistory({.command_valid_s = SafetyOptionsFor(scenario).command_valid_s}));
-    for (OwnSpeedHistory& history : own_speeds_) history.RecordMeasured(0.0, 0.0);
-  }
   double largest_radius_m = 0.0, top_speed_mps = 0.0;
   for (std::size_t i = 0; i < radii_.size(); ++i) {
     largest_radius_m = std::max(largest_radius_m, radii_[i]);
@@ -123,14 +117,12 @@ void Simulation::Refresh() {
 
 void Simulation::KeepClear() {
   // Fresh information here: the bounds take the design ages, as the agents' do.
+  // They keep the acceleration limit's reach (no OwnSpeedHistory): with the
+  // agents' looser one, seed 8 of the sweep took 446 s, not 211 (docs/paper.md).
   const SafetyOptions options = SafetyOptionsFor(scenario_);
-  const double dt_s = scenario_.controller.period_s();
   for (std::size_t i = 0; i < positions_.size(); ++i) {
     AgentControl& c = controls_[i];
-    if (c.displacement_m) {  // in a cluster: the joint step keeps it clear
-      own_speeds_[i].RecordCommand(time_s_, c.displacement_m->norm() / dt_s);
-      continue;
-    }
+    if (c.displacement_m) continue;  // in a cluster: the joint step keeps it clear
     std::vector<NeighbourMotion> others;
     for (std::size_t j = 0; j < positions_.size(); ++j) {
       // Only neighbours that can bind within the next second (SafetyRange_m).
@@ -138,7 +130,6 @@ void Simulation::KeepClear() {
       others.push_back({positions_[j], radii_[j], 0.0, speeds_mps_[j], max_speeds_mps_[j]});
     }
     OwnMotion self{positions_[i], radii_[i], 0.0, speeds_mps_[i], max_speeds_mps_[i], {}, {}};
-    self.recent_speeds = own_speeds_[i].Bounds(time_s_, kRecentSpeedWindows_s);
     for (std::size_t k = 0; k < problem_.region.size(); ++k) {
       self.walls.push_back(BodyHalfPlane(problem_.region, k, radii_[i]));
     }
@@ -148,7 +139,6 @@ void Simulation::KeepClear() {
     // neighbour): a safe share of what it wanted, so that H still rises.
     if (ascent_[i].dot(c.velocity_mps) < 0.0)
       c.velocity_mps = LargestSafeShare(self, wanted_mps, others, options);
-    own_speeds_[i].RecordCommand(time_s_, c.velocity_mps.norm());
   }
 }
 
@@ -251,8 +241,6 @@ bool Simulation::Step() {
   ++steps_;
   for (std::size_t i = 0; i < positions_.size(); ++i)
     speeds_mps_[i] = (positions_[i] - before[i]).norm() / dt_s;
-  for (std::size_t i = 0; i < own_speeds_.size(); ++i)
-    own_speeds_[i].RecordMeasured(time_s_, speeds_mps_[i]);
   RecordSeparations(before);
   Refresh();
   return true;

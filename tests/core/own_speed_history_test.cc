@@ -76,8 +76,8 @@ TEST(OwnSpeedHistory, NeverUnderstatesTheSpeedOfARampingBridge) {
       const double angle = test::Uniform(rng, 0, 6.283);
       history.RecordCommand(t, speed);
       if (test::Uniform(rng, 0, 1) > 0.1)  // 10% lost
-        in_flight.push_back(
-            {t + test::Uniform(rng, 0, kLatency_s), speed * Vec2(std::cos(angle), std::sin(angle))});
+        in_flight.push_back({t + test::Uniform(rng, 0, kLatency_s),
+                             speed * Vec2(std::cos(angle), std::sin(angle))});
     }
     while (!in_flight.empty() && in_flight.front().arrives_s <= t) {
       setpoint = in_flight.front().velocity_mps;

@@ -21,8 +21,8 @@ struct RecentSpeed {
   double top_speed_mps = 0.0;  ///< m/s (>= 0)
 };
 
-/// The spans an agent and `umbra simulate` bound their speed over, s: as
-/// long as a neighbour's information is old, and longer.
+/// The spans an agent bounds its speed over, s: as long as a neighbour's
+/// information is old, and longer.
 inline constexpr double kRecentSpeedWindows_s[] = {0.05, 0.1, 0.2, 0.4, 0.8, 1.6};
 
 struct OwnSpeedHistoryOptions {

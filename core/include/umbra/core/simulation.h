@@ -6,7 +6,6 @@
 
 #include "umbra/core/control_law.h"
 #include "umbra/core/objective.h"
-#include "umbra/core/own_speed_history.h"
 #include "umbra/core/scenario.h"
 
 namespace umbra {
@@ -100,11 +99,10 @@ class Simulation {
   std::vector<double> headings_rad_;
   std::vector<double> radii_;
   std::vector<double> max_speeds_mps_;
-  std::vector<StepDamping> dampings_;        ///< NextStepDamping per robot
-  ContactKeeping keeping_;                   ///< ContactKeepingFor
-  double range_m_ = 0.0;                     ///< SafetyRange_m: farther robots cannot bind
-  std::vector<double> speeds_mps_;           ///< each robot's speed over the last step
-  std::vector<OwnSpeedHistory> own_speeds_;  ///< speeds and commands, as each agent keeps them
+  std::vector<StepDamping> dampings_;  ///< NextStepDamping per robot
+  ContactKeeping keeping_;             ///< ContactKeepingFor
+  double range_m_ = 0.0;               ///< SafetyRange_m: farther robots cannot bind
+  std::vector<double> speeds_mps_;     ///< each robot's speed over the last step
   Evaluation evaluation_;
   std::vector<bool> in_transit_;
   std::vector<Vec2> ascent_;  ///< the gradient each robot ascends (bent in transit)
