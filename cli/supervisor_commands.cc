@@ -75,6 +75,11 @@ void AddLaunchCommand(CLI::App& app, int* exit_code) {
                   "Restart an agent not heard this long after its start, s (default 20 + 0.2 per "
                   "robot; twice at most)")
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--rejoin-deaf-after", o->rejoin_deaf_after_s,
+                  "Leave the domain and join again as a new participant after hearing no pose "
+                  "and no state this long, s (default 15 + 0.1 per robot; the wait doubles, 3 "
+                  "times at most)")
+      ->check(CLI::PositiveNumber);
   app::AddDdsFlags(*cmd, o->dds);
   cmd->callback([o, exit_code, tiles] {
     if (o->all_states && tiles->count() > 0 && o->tile_partitions) {

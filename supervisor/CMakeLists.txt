@@ -1,6 +1,7 @@
 # umbra::supervisor — the verbs launch, supervise, status and stop of `umbra`.
 add_library(umbra_supervisor
   src/child_process.cc
+  src/deaf_rejoin.cc
   src/exit_watch.cc
   src/fault_injector.cc
   src/silent_restart.cc

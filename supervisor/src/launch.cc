@@ -9,6 +9,7 @@
 #include <set>
 #include <thread>
 
+#include "deaf_rejoin.h"
 #include "exit_watch.h"
 #include "fault_injector.h"
 #include "fleet.h"
@@ -184,9 +185,19 @@ int RunLaunch(const LaunchOptions& o) {
   };
   SilentAgentRestarter silent(scenario, fleet, heard, events,
                               o.restart_silent_after_s.value_or(silent_default_s));
+  DeafMonitorRejoiner deaf(
+      {[&monitor] { return monitor.LastHeardS(); }, [&monitor] { return monitor.NowS(); },
+       [&monitor] { monitor.Rejoin(); }},
+      events,
+      o.rejoin_deaf_after_s.value_or((participant.secure_dir ? TeamTiming::kMonitorDeafRejoinSecure
+                                                             : TeamTiming::kMonitorDeafRejoin)
+                                         .For(scenario.robots.size())));
   TeamStartOptions start_options;
   start_options.delay_s = o.start_delay_s;
-  start_options.on_tick = [&silent] { silent.OnTick(0.0); };
+  start_options.on_tick = [&silent, &deaf] {
+    silent.OnTick(0.0);
+    deaf.OnTick(0.0);
+  };
   const TeamStart start = StartTogether(scenario, monitor, holding, start_options, stop);
   SupervisionOptions options;
   options.hold_s = o.hold_s;
@@ -218,6 +229,7 @@ int RunLaunch(const LaunchOptions& o) {
           stop = true;
         }
         silent.OnTick(tick.t_s);
+        deaf.OnTick(tick.t_s);
         faults.OnTick(tick.t_s, tick.team_converged);
       });
   const std::int64_t finished_ns = transport::NowNs();

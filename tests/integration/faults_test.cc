@@ -215,6 +215,33 @@ TEST(Faults, LaunchRestartsAnAgentThatIsNeverHeard) {
   EXPECT_THAT(ReadText(dir / "run/events.csv"), ::testing::Not(HasSubstr(",restart_silent,1,")));
 }
 
+// A launcher that hears nothing for --rejoin-deaf-after leaves the domain and
+// joins again: here because the bridge is dead for 6 s (the agents hold
+// without poses, so nobody publishes). Joined again, it hears the team, and
+// the run converges and shuts the team down as usual.
+TEST(Faults, LaunchRejoinsTheDomainWhenItHearsNothingAndFinishesTheRun) {
+  const std::filesystem::path dir = TestDir("deaf");
+  const std::string scenario = ReadText(SourceDir() / "scenarios/two-robots.yaml") +
+                               "faults:\n"
+                               "  - {at_s: 1, kill_sim: true}\n"
+                               "  - {at_s: 7, restart_sim: true}\n";
+  const auto scenario_file = WriteFile(dir / "deaf.yaml", scenario);
+  supervisor::ChildProcess launch(
+      {(BinDir() / "umbra").string(), "launch", scenario_file.string(), "--out",
+       (dir / "run").string(), "--domain", "229", "--quiet", "--hold", "1", "--rejoin-deaf-after",
+       "3", "--profiles", ProfilesFile()},
+      dir / "launch.log");
+  const std::optional<int> status = launch.WaitFor(180s);
+  ASSERT_TRUE(status.has_value());
+  ASSERT_EQ(*status, 0) << ReadText(dir / "launch.log");
+  const std::string events = ReadText(dir / "run/events.csv");
+  EXPECT_THAT(events, HasSubstr(",launcher_rejoin,0,heard nothing for "));
+  EXPECT_THAT(ReadText(dir / "launch.log"), HasSubstr("joined again as"));
+  nlohmann::json summary;
+  std::ifstream(dir / "run/summary.json") >> summary;
+  EXPECT_EQ(summary["outcome"], "converged") << summary.dump();
+}
+
 TEST(Faults, KilledSupervisorLeavesTheTeamRunningAndANewSuperviseTakesOver) {
   const std::filesystem::path dir = TestDir("supervisor");
   const auto scenario_file = WriteFile(dir / "team.yaml", kFourRobots);

@@ -44,6 +44,11 @@ struct TeamTiming {
   static constexpr TeamScaledDuration kSilentRestart{20.0, 0.2};
   /// ... and longer with DDS Security, whose handshakes are N² at start.
   static constexpr TeamScaledDuration kSilentRestartSecure{60.0, 1.0};
+  /// `umbra launch` leaves the domain and joins again when it has heard no
+  /// pose and no state this long (the bridge sends poses at its pose rate) ...
+  static constexpr TeamScaledDuration kMonitorDeafRejoin{15.0, 0.1};
+  /// ... and longer with DDS Security, as kPoseSilenceRejoinSecure.
+  static constexpr TeamScaledDuration kMonitorDeafRejoinSecure{30.0, 0.3};
 };
 
 }  // namespace umbra

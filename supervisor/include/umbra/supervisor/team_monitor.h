@@ -9,7 +9,9 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <shared_mutex>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "umbra/core/scenario.h"
@@ -90,25 +92,55 @@ class TeamMonitor {
   std::optional<std::pair<Scenario, std::uint32_t>> LatestMission() const;
   /// Seconds since the monitor started.
   double NowS() const;
-  std::string guid() const { return participant_.guid(); }
+  /// When the last pose or state arrived (NowS), or nullopt: nothing yet.
+  std::optional<double> LastHeardS() const;
+  /// The current participant's GUID (a new one after each Rejoin).
+  std::string guid() const;
+
+  /// Leaves the domain and joins it again as a new participant with new
+  /// endpoints, and publishes the last mission again (same version: agents
+  /// that have it ignore it). What was heard stays. For a monitor that hears
+  /// nothing any more: a Discovery Server that dropped this participant
+  /// never relays its endpoints again (docs/benchmarks.md). Other threads
+  /// may call the other methods meanwhile; they wait for the new endpoints.
+  /// Throws std::runtime_error when a DDS entity cannot be created.
+  void Rejoin();
 
  private:
-  mutable std::mutex mutex_;
+  // The DDS side, replaced by Rejoin. Participant first: destroyed last.
+  struct Endpoints {
+    explicit Endpoints(const transport::ParticipantOptions& options) : participant(options) {}
+    transport::Participant participant;
+    std::unique_ptr<transport::Writer<msg::Mission>> mission_writer;
+    std::unique_ptr<transport::Writer<msg::SupervisorCommand>> command_writer;
+    std::unique_ptr<transport::Reader<msg::Pose>> pose_reader;
+    std::unique_ptr<transport::Reader<msg::AgentState>> state_reader;
+    std::unique_ptr<transport::Reader<msg::Mission>> mission_reader;
+  };
+  std::unique_ptr<Endpoints> Join();
+  void SendCommandLocked(transport::CommandKind kind, std::int32_t target_id,
+                         std::chrono::milliseconds timeout, double cmd_loss, double pose_loss);
+  void OnState(const transport::AgentStateSample& s, const transport::SampleMeta& meta);
+
+  const transport::ParticipantOptions options_;
+  const Access access_;
+  mutable std::mutex mutex_;  // what was heard; taken by the DDS callbacks
   std::vector<PoseSample> pending_poses_;
   std::vector<AgentRecord> pending_states_;
   std::map<RobotId, Vec2> latest_poses_;
   std::map<RobotId, AgentRecord> agents_;
   std::optional<std::pair<Scenario, std::uint32_t>> latest_mission_;
+  std::optional<double> last_heard_s_;
   std::atomic<std::uint64_t> command_seq_{0};  // the dashboard sends from its own thread
   const std::chrono::steady_clock::time_point epoch_ = std::chrono::steady_clock::now();
 
+  // Shared by the calls that use the endpoints, exclusive for Rejoin.
+  // Never taken by a DDS callback, so destroying a reader under it cannot
+  // wait for a callback that waits for it.
+  mutable std::shared_mutex endpoints_mutex_;
+  std::optional<std::tuple<Scenario, std::uint32_t, std::int64_t>> published_;
   // DDS last: destroyed first, so no callback outlives what it uses.
-  transport::Participant participant_;
-  std::unique_ptr<transport::Writer<msg::Mission>> mission_writer_;
-  std::unique_ptr<transport::Writer<msg::SupervisorCommand>> command_writer_;
-  std::unique_ptr<transport::Reader<msg::Pose>> pose_reader_;
-  std::unique_ptr<transport::Reader<msg::AgentState>> state_reader_;
-  std::unique_ptr<transport::Reader<msg::Mission>> mission_reader_;
+  std::unique_ptr<Endpoints> dds_;
 };
 
 }  // namespace umbra::supervisor

@@ -33,7 +33,10 @@ struct LaunchOptions {
   std::string bridge = "sim";           ///< "sim" (umbra-sim) or "ros2" (umbra-ros2-bridge)
   std::optional<double> start_delay_s;  ///< default: 1 s + 0.02 s per robot
   std::optional<double> restart_silent_after_s;  ///< default: 20 s + 0.2 s per robot
-  std::string dashboard;                         ///< [ADDR:]PORT, empty: none
+  /// Leave the domain and join again after hearing nothing this long, s
+  /// (DeafMonitorRejoiner); default: 15 s + 0.1 s per robot.
+  std::optional<double> rejoin_deaf_after_s;
+  std::string dashboard;  ///< [ADDR:]PORT, empty: none
 };
 int RunLaunch(const LaunchOptions& options);
 
