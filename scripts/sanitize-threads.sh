@@ -2,15 +2,15 @@
 # ThreadSanitizer: builds a clang tree with -fsanitize=thread and runs the
 # transport and agent tests in it: the DDS suites (listeners on Fast DDS's
 # threads) and the agents' logic (not the minutes-long `loop` suites), then
-# teams of TSan-built umbra-agent and umbra-sim processes (UMBRA_TSAN_TESTS, a
-# ctest regex of Runtime's tests). Every process writes
+# teams of TSan-built umbra-agent and umbra-sim processes and the launcher's
+# rejoin under a sending thread (UMBRA_TSAN_TESTS, a ctest regex). Every process writes
 # its reports to a log directory; any report fails this script, as does a
 # failed or missing test. Suppressions (scripts/tsan.supp) cover Fast DDS's
 # internals only.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${UMBRA_TSAN_BUILD_DIR:-$root/build-tsan}
-teams=${UMBRA_TSAN_TESTS:-'^Runtime\.(LaunchReachesTheConfigurationOfSimulate|AgentStoppedWithSigterm)'}
+teams=${UMBRA_TSAN_TESTS:-'^(Runtime\.(LaunchReachesTheConfigurationOfSimulate|AgentStoppedWithSigterm)|TeamMonitorRejoin\.)'}
 # shellcheck source=lib/clang_tree.sh
 source "$root/scripts/lib/clang_tree.sh"
 configure_clang_tree "$root" "$build" -DUMBRA_SANITIZE_THREADS=ON

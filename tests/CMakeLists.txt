@@ -25,12 +25,12 @@ get_property(umbra_unit_tests GLOBAL PROPERTY UMBRA_UNIT_TESTS)
 add_custom_target(unit_tests DEPENDS ${umbra_unit_tests})
 
 # The thread-sanitizer stage (scripts/sanitize-threads.sh): the transport and
-# agent suites, and the programs that Runtime's teams run.
+# agent suites, the launcher's rejoin, and the programs that Runtime's teams run.
 if(UMBRA_BUILD_DDS)
   get_property(umbra_transport_tests GLOBAL PROPERTY UMBRA_transport_TESTS)
   get_property(umbra_agent_tests GLOBAL PROPERTY UMBRA_agent_TESTS)
   add_custom_target(tsan_tests DEPENDS ${umbra_transport_tests} ${umbra_agent_tests}
-    transport_test_peer runtime_test umbra umbra-agent umbra-sim)
+    transport_test_peer runtime_test supervisor_team_monitor_test umbra umbra-agent umbra-sim)
   # The address-sanitizer stage (scripts/sanitize-fuzz.sh): unit tests, and
   # the integration suites that run teams of processes.
   add_custom_target(asan_tests DEPENDS unit_tests ${umbra_transport_tests} transport_test_peer
