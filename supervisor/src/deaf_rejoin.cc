@@ -33,10 +33,11 @@ bool DeafMonitorRejoiner::OnTick(double t_s) {
   if (now_s - silent_since_s < wait_s) return false;
   ++rejoins_;
   deaf_since_s_ = now_s;
-  spdlog::warn("heard no pose and no state for {:.0f} s: leaving the domain to join again ({} of {})",
-               now_s - silent_since_s, rejoins_, max_rejoins_);
-  events_.row() << t_s << ",launcher_rejoin,0,heard nothing for " << std::lround(now_s - silent_since_s)
-                << " s\n";
+  spdlog::warn(
+      "heard no pose and no state for {:.0f} s: leaving the domain to join again ({} of {})",
+      now_s - silent_since_s, rejoins_, max_rejoins_);
+  events_.row() << t_s << ",launcher_rejoin,0,heard nothing for "
+                << std::lround(now_s - silent_since_s) << " s\n";
   events_.Flush();
   try {
     hooks_.rejoin();

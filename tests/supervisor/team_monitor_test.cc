@@ -68,7 +68,8 @@ TEST(TeamMonitorRejoin, CommandsSentFromAnotherThreadMeanwhileReachTheTeamAfterw
   auto reader = agent.CreateReader<msg::SupervisorCommand>(commands.callbacks());
   std::atomic<bool> done{false};
   std::thread dashboard([&] {
-    while (!done) monitor.SendCommand(transport::CommandKind::kPause, 0, std::chrono::milliseconds(5));
+    while (!done)
+      monitor.SendCommand(transport::CommandKind::kPause, 0, std::chrono::milliseconds(5));
   });
   for (int k = 0; k < 3; ++k) monitor.Rejoin();
   const std::string last = monitor.guid();
